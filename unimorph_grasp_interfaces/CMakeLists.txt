@@ -1,0 +1,19 @@
+cmake_minimum_required(VERSION 3.8)
+project(unimorph_grasp_interfaces)
+
+find_package(ament_cmake REQUIRED)
+find_package(rosidl_default_generators REQUIRED)
+find_package(std_msgs REQUIRED)
+find_package(sensor_msgs REQUIRED)
+find_package(geometry_msgs REQUIRED)
+find_package(builtin_interfaces REQUIRED)
+
+rosidl_generate_interfaces(${PROJECT_NAME}
+  "msg/Grasp.msg"
+  "msg/GraspArray.msg"
+  "srv/GenerateGrasps.srv"
+  DEPENDENCIES std_msgs sensor_msgs geometry_msgs builtin_interfaces
+)
+
+ament_export_dependencies(rosidl_default_runtime)
+ament_package()

@@ -1,0 +1,1 @@
+"""Subcommands of the `unimorph-grasp` CLI, one module each."""

@@ -1,0 +1,229 @@
+"""Automatic canonical mapping (paper Sec. 3.2, Appendix A): URDF tree -> palm -> finger chains -> slots.
+
+Rules: actuated joints before the palm are wrist joints (at most 2); each branch off the palm is a finger;
+the thumb is the finger whose base lies farthest from the line through the other fingers' bases; the other
+fingers take index, middle, ring, pinky in order across the palm starting next to the thumb. Each chain
+fills its slots from the base; excess distal slots are masked. Mimic joints are coupled, never slots.
+A YAML override (config/hands/*.yaml) pins chains or slots by joint name where the heuristics need help.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+from .canonical import FINGER_RANGES, NON_THUMB_FINGERS, NUM_SLOTS, SLOT_NAMES
+from .errors import UnsupportedHandError
+from .tree import HandTree
+
+
+@dataclass
+class CanonicalMapping:
+    """Which of the hand's joints sits in each of the 24 canonical slots."""
+
+    slot_joint: list[str | None]
+    palm_link: str
+    fingers: dict[str, list[str]] = field(default_factory=dict)  # canonical finger -> actuated chain (mimic incl.)
+    source: str = 'auto'  # 'auto' or the override file
+
+    @property
+    def mask(self) -> np.ndarray:
+        return np.array([j is not None for j in self.slot_joint], dtype=bool)
+
+    def slot_of(self, joint: str) -> int | None:
+        try:
+            return self.slot_joint.index(joint)
+        except ValueError:
+            return None
+
+    def as_dict(self) -> dict[str, str | None]:
+        return dict(zip(SLOT_NAMES, self.slot_joint))
+
+
+def _zero_pose_positions(tree: HandTree) -> dict[str, np.ndarray]:
+    """Joint-frame origins of every actuated joint at the in-limits configuration nearest zero, root frame."""
+    model = tree.model
+    cfg = {n: float(np.clip(0.0, j.lower, j.upper)) for n, j in tree.joints.items() if not j.is_mimic}
+    model.update_cfg(cfg)
+    out = {}
+    for name, j in tree.joints.items():
+        out[name] = (model.get_transform(j.parent_link, tree.root_link) @ j.origin)[:3, 3]
+    return out
+
+
+def _tip_position(tree: HandTree, chain: list[str]) -> np.ndarray:
+    last = tree.joints[chain[-1]].child_link
+    deepest = tree.body_links(last)[-1]
+    return tree.model.get_transform(deepest, tree.root_link)[:3, 3]
+
+
+def _find_palm(tree: HandTree) -> tuple[str, list[str], list[str]]:
+    """Walk from the root while the structure is a single chain; the first branching body is the palm."""
+    wrist: list[str] = []
+    link = tree.root_link
+    while True:
+        branches = tree.branches(link)
+        if not branches:
+            if not wrist:
+                raise UnsupportedHandError('URDF has no actuated joints: nothing to map')
+            raise UnsupportedHandError(
+                f'no branching: the {len(wrist)} actuated joints form a single chain, so no palm with fingers '
+                'was found (one finger, or a gripper with one moving jaw); give the chains in a YAML override')
+        if len(branches) >= 2:
+            return link, wrist, branches
+        wrist.append(branches[0])
+        link = tree.joints[branches[0]].child_link
+
+
+def _chain(tree: HandTree, base: str) -> list[str]:
+    chain = [base]
+    while True:
+        nxt = tree.branches(tree.joints[chain[-1]].child_link)
+        if not nxt:
+            return chain
+        if len(nxt) > 1:
+            raise UnsupportedHandError(
+                f'finger starting at joint {base!r} branches again below {chain[-1]!r} ({nxt}); '
+                'pin its chain in a YAML override')
+        chain.append(nxt[0])
+
+
+def _dofs(tree: HandTree, chain: list[str]) -> list[str]:
+    return [j for j in chain if not tree.joints[j].is_mimic]
+
+
+def _line_distance(p: np.ndarray, pts: np.ndarray) -> float:
+    """Distance of p from the principal line through pts (or from the point, if only one)."""
+    c = pts.mean(0)
+    if len(pts) < 2:
+        return float(np.linalg.norm(p - c))
+    d = np.linalg.svd(pts - c)[2][0]
+    r = p - c
+    return float(np.linalg.norm(r - d * (r @ d)))
+
+
+def _assign_fingers(tree: HandTree, chains: list[list[str]]) -> dict[str, list[str]]:
+    pos = _zero_pose_positions(tree)
+    bases = np.array([pos[c[0]] for c in chains])
+    tips = np.array([_tip_position(tree, c) for c in chains])
+    n = len(chains)
+    if n > 5:
+        raise UnsupportedHandError(f'{n} fingers found; the canonical layout has at most 5 (thumb + 4)')
+    if n == 2:
+        # Two fingers: the one with more independent joints is the thumb; ties go to the one listed last.
+        k = int(np.argmax([len(_dofs(tree, c)) - 0.1 * i for i, c in enumerate(chains)][::-1]))
+        thumb = n - 1 - k
+    else:
+        # Finger bases and mid-chain points: the thumb stands apart from the row the other fingers form.
+        feats = (bases + tips) / 2.0
+        scores = []
+        for k in range(n):
+            others = [i for i in range(n) if i != k]
+            scores.append(_line_distance(bases[k], bases[others]) + _line_distance(feats[k], feats[others]))
+        thumb = int(np.argmax(scores))
+    others = [i for i in range(n) if i != thumb]
+    if len(others) > 1:
+        pts = bases[others]
+        c = pts.mean(0)
+        d = np.linalg.svd(pts - c)[2][0]
+        proj = (pts - c) @ d
+        order = list(np.argsort(proj))
+        # index = the end of the row closest to the thumb
+        if np.linalg.norm(pts[order[-1]] - bases[thumb]) < np.linalg.norm(pts[order[0]] - bases[thumb]):
+            order = order[::-1]
+        others = [others[i] for i in order]
+    out = {'thumb': chains[thumb]}
+    for name, idx in zip(NON_THUMB_FINGERS, others):
+        out[name] = chains[idx]
+    return out
+
+
+def _fill_slots(tree: HandTree, wrist: list[str], fingers: dict[str, list[str]]) -> list[str | None]:
+    slots: list[str | None] = [None] * NUM_SLOTS
+    groups = {'wrist': _dofs(tree, wrist), **{f: _dofs(tree, c) for f, c in fingers.items()}}
+    for group, dofs in groups.items():
+        rng = FINGER_RANGES[group]
+        if len(dofs) > len(rng):
+            raise UnsupportedHandError(
+                f'{group} has {len(dofs)} independent joints ({dofs}) but the canonical layout has {len(rng)} '
+                'slots for it; use a YAML override that drops or regroups joints')
+        for slot, joint in zip(rng, dofs):
+            slots[slot] = joint
+    return slots
+
+
+def map_hand(tree: HandTree, override: dict | None = None) -> CanonicalMapping:
+    """Map a hand onto the canonical slots, automatically or as an override dictionary says."""
+    if override:
+        return _apply_override(tree, override)
+    palm, wrist, bases = _find_palm(tree)
+    if len(wrist) > 2:
+        raise UnsupportedHandError(
+            f'{len(wrist)} actuated joints before the palm ({wrist}); the canonical layout has 2 wrist slots. '
+            'Publish the hand without its arm, or pin the mapping in a YAML override')
+    chains = [_chain(tree, b) for b in bases]
+    chains = [c for c in chains if _dofs(tree, c)]
+    if len(chains) < 2:
+        raise UnsupportedHandError(f'only {len(chains)} finger with independent joints below palm {palm!r}')
+    fingers = _assign_fingers(tree, chains)
+    return CanonicalMapping(_fill_slots(tree, wrist, fingers), palm, fingers)
+
+
+def _apply_override(tree: HandTree, override: dict) -> CanonicalMapping:
+    src = str(override.get('_source', 'override'))
+    known = set(tree.joints)
+    slots: list[str | None] = [None] * NUM_SLOTS
+    fingers: dict[str, list[str]] = {}
+    if 'fingers' in override or 'wrist' in override:
+        for group in ('wrist', 'thumb', *NON_THUMB_FINGERS):
+            chain = list(override.get('fingers', {}).get(group, [])) if group != 'wrist' else list(
+                override.get('wrist', []))
+            bad = [j for j in chain if j not in known]
+            if bad:
+                raise UnsupportedHandError(f'override {src}: unknown joints {bad} for {group}')
+            if chain and group != 'wrist':
+                fingers[group] = chain
+        slots = _fill_slots(tree, list(override.get('wrist', [])), fingers)
+    for slot, joint in (override.get('slots') or {}).items():
+        if slot not in SLOT_NAMES:
+            raise UnsupportedHandError(f'override {src}: unknown slot {slot!r} (valid: {SLOT_NAMES})')
+        if joint is not None and (joint not in known or tree.joints[joint].is_mimic):
+            raise UnsupportedHandError(f'override {src}: {joint!r} is not an independent actuated joint')
+        slots[SLOT_NAMES.index(slot)] = joint
+    used = [j for j in slots if j is not None]
+    if len(set(used)) != len(used):
+        raise UnsupportedHandError(f'override {src}: a joint is placed in two slots')
+    if not fingers:  # derive chains from slots so that variants and rendering still know fingers
+        from .canonical import FINGER_RANGES as fr
+        fingers = {f: [slots[i] for i in r if slots[i]] for f, r in fr.items() if f != 'wrist' and any(slots[i] for i in r)}
+    palm = override.get('palm_link') or _find_palm_safe(tree)
+    return CanonicalMapping(slots, palm, fingers, source=src)
+
+
+def _find_palm_safe(tree: HandTree) -> str:
+    try:
+        return _find_palm(tree)[0]
+    except UnsupportedHandError:
+        return tree.root_link
+
+
+def load_override(path: str | Path) -> dict:
+    """Read a mapping override YAML: keys `fingers` ({thumb: [..], index: [..]}), `wrist`, `slots`, `palm_link`."""
+    path = Path(path)
+    data = yaml.safe_load(path.read_text()) or {}
+    if not isinstance(data, dict):
+        raise UnsupportedHandError(f'override {path}: expected a mapping at the top level')
+    data['_source'] = str(path)
+    return data
+
+
+def find_override(hand_name: str, search_dirs: list[str | Path]) -> dict | None:
+    """The override file `<dir>/<hand_name>.yaml` from the first directory that has one."""
+    for d in search_dirs:
+        p = Path(d) / f'{hand_name}.yaml'
+        if p.is_file():
+            return load_override(p)
+    return None
