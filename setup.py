@@ -1,7 +1,7 @@
 """ament_python package: library, node and CLI of unimorph_grasp_ros."""
 
-from glob import glob
 import os
+from glob import glob
 
 from setuptools import find_packages, setup
 

@@ -1,0 +1,92 @@
+"""Hand surface points per link (paper App. B physics losses): a fixed, deterministic sample with link ids."""
+
+from __future__ import annotations
+
+import hashlib
+from dataclasses import dataclass
+
+import numpy as np
+import torch
+
+from .geometry import link_mesh
+from .tree import HandTree
+
+
+@dataclass
+class SurfacePoints:
+    """Points and outward normals in their link frames; `link_index` indexes `HandKinematics.link_names`."""
+
+    points: np.ndarray  # (N, 3) float32
+    normals: np.ndarray  # (N, 3) float32
+    link_index: np.ndarray  # (N,) int64
+    body_index: np.ndarray  # (N,) int64: rigid body (links fused through fixed joints)
+
+    def world(self, link_poses: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        """Points and normals in the frame of `link_poses` (B, L, 4, 4) -> (B, N, 3) each."""
+        T = link_poses[:, torch.as_tensor(self.link_index)]  # (B, N, 4, 4)
+        p = torch.as_tensor(self.points, dtype=T.dtype)
+        n = torch.as_tensor(self.normals, dtype=T.dtype)
+        pts = (T[..., :3, :3] @ p[..., None]).squeeze(-1) + T[..., :3, 3]
+        nrm = (T[..., :3, :3] @ n[..., None]).squeeze(-1)
+        return pts, nrm
+
+
+def _sample(mesh, count: int, seed: int) -> tuple[np.ndarray, np.ndarray]:
+    """Area-weighted uniform sample of a mesh surface, seeded so the same hand gives the same points."""
+    rng = np.random.default_rng(seed)
+    areas = np.asarray(mesh.area_faces, dtype=float)
+    faces = rng.choice(len(areas), size=count, p=areas / areas.sum())
+    u, v = rng.random(count), rng.random(count)
+    flip = u + v > 1
+    u[flip], v[flip] = 1 - u[flip], 1 - v[flip]
+    tri = np.asarray(mesh.triangles)[faces]
+    pts = tri[:, 0] + u[:, None] * (tri[:, 1] - tri[:, 0]) + v[:, None] * (tri[:, 2] - tri[:, 0])
+    return pts, np.asarray(mesh.face_normals)[faces]
+
+
+def sample_surface(tree: HandTree, link_names: list[str], total: int = 1024, min_per_link: int = 8) -> SurfacePoints:
+    """`total` points over all links with geometry, shared by area with at least `min_per_link` each."""
+    meshes = {ln: link_mesh(tree.model.link_map[ln]) for ln in link_names}
+    meshes = {k: m for k, m in meshes.items() if m is not None and m.area > 0}
+    if not meshes:
+        raise ValueError('hand has no collision or visual geometry to sample surface points from')
+    names = list(meshes)
+    area = np.array([meshes[n].area for n in names])
+    spare = max(total - min_per_link * len(names), 0)
+    counts = min_per_link + np.floor(spare * area / area.sum()).astype(int)
+    counts[np.argmax(area)] += total - counts.sum()  # exact total
+    body_of = {}
+    for b, root in enumerate(_body_roots(tree)):
+        for ln in tree.body_links(root):
+            body_of[ln] = b
+    pts, nrm, lid, bid = [], [], [], []
+    for name, c in zip(names, counts):
+        if c <= 0:
+            continue
+        seed = int(hashlib.sha1(name.encode()).hexdigest()[:8], 16)
+        p, n = _sample(meshes[name], int(c), seed)
+        pts.append(p)
+        nrm.append(n)
+        lid.append(np.full(int(c), link_names.index(name)))
+        bid.append(np.full(int(c), body_of[name]))
+    return SurfacePoints(np.concatenate(pts).astype(np.float32), np.concatenate(nrm).astype(np.float32),
+                         np.concatenate(lid).astype(np.int64), np.concatenate(bid).astype(np.int64))
+
+
+def _body_roots(tree: HandTree) -> list[str]:
+    """Top link of each rigid body: the root, and every child of an actuated joint."""
+    return [tree.root_link] + [j.child_link for j in tree.joints.values()]
+
+
+def adjacent_body_pairs(tree: HandTree) -> set[tuple[int, int]]:
+    """Body pairs joined by one actuated joint: always touching, so self-collision checks skip them."""
+    roots = _body_roots(tree)
+    index = {}
+    for b, r in enumerate(roots):
+        for ln in tree.body_links(r):
+            index[ln] = b
+    pairs = set()
+    for j in tree.joints.values():
+        a, b = index[j.parent_link], index[j.child_link]
+        pairs.add((min(a, b), max(a, b)))
+    return pairs
