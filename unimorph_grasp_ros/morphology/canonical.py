@@ -2,7 +2,8 @@
 
 from __future__ import annotations
 
-#: Finger groups in slot order: (name, number of slots). Slots within a finger run from the base (J5/J4) to the tip (J1).
+#: Finger groups in slot order: (name, number of slots).
+#: Slots within a finger run from the base (J5/J4) to the tip (J1).
 FINGER_SLOTS: tuple[tuple[str, int], ...] = (
     ('wrist', 2),
     ('index', 4),

@@ -197,8 +197,8 @@ def _apply_override(tree: HandTree, override: dict) -> CanonicalMapping:
     if len(set(used)) != len(used):
         raise UnsupportedHandError(f'override {src}: a joint is placed in two slots')
     if not fingers:  # derive chains from slots so that variants and rendering still know fingers
-        from .canonical import FINGER_RANGES as fr
-        fingers = {f: [slots[i] for i in r if slots[i]] for f, r in fr.items() if f != 'wrist' and any(slots[i] for i in r)}
+        fingers = {f: [slots[i] for i in r if slots[i]] for f, r in FINGER_RANGES.items()
+                   if f != 'wrist' and any(slots[i] for i in r)}
     palm = override.get('palm_link') or _find_palm_safe(tree)
     return CanonicalMapping(slots, palm, fingers, source=src)
 
