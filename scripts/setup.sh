@@ -48,4 +48,6 @@ if [ "$(cat install/.build_stamp 2>/dev/null)" != "$SRC_HASH" ] || [ ! -x instal
   )
   echo "$SRC_HASH" > install/.build_stamp
 fi
+# The CLI on PATH inside the venv (ament_python puts console scripts in lib/<pkg>/ for `ros2 run`).
+ln -sf "$ROOT/install/unimorph_grasp_ros/lib/unimorph_grasp_ros/unimorph-grasp" "$VENV/bin/unimorph-grasp"
 echo "[setup] ready: source scripts/env.sh"

@@ -50,7 +50,8 @@ def mimic_gripper() -> str:
     for i, (x, y) in enumerate([(0.03, 0.02), (-0.03, 0.02), (0.0, -0.03)]):
         parts += [_box_link(f'p{i}'), _box_link(f'd{i}')]
         parts.append(_rev(f'prox{i}', 'palm', f'p{i}', xyz=f'{x} {y} 0.01'))
-        parts.append(_rev(f'dist{i}', f'p{i}', f'd{i}', mimic=f'<mimic joint="prox{i}" multiplier="0.5" offset="0.1"/>'))
+        mimic = f'<mimic joint="prox{i}" multiplier="0.5" offset="0.1"/>'
+        parts.append(_rev(f'dist{i}', f'p{i}', f'd{i}', mimic=mimic))
     return '<robot name="mimic_gripper">' + ''.join(parts) + '</robot>'
 
 
