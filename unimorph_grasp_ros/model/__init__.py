@@ -1,0 +1,1 @@
+"""UniMorphGrasp network: morphology encoder, object encoder, denoiser, noise schedule, losses."""
