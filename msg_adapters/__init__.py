@@ -1,0 +1,39 @@
+"""The only place where ROS messages meet numpy: pure functions, no node state."""
+
+from .grasps import (
+    GraspRecord,
+    from_grasp,
+    from_pose,
+    link_poses,
+    normalised_scores,
+    score_colour,
+    to_grasp,
+    to_grasp_array,
+    to_joint_state,
+    to_marker_array,
+    to_pose,
+    to_pose_array,
+    unit_quaternion,
+)
+from .pointcloud import (
+    DATATYPES,
+    CloudFormatError,
+    array_to_pointcloud2,
+    dtype_to_fields,
+    empty_cloud,
+    fields_to_dtype,
+    is_unset,
+    num_points,
+    pointcloud2_to_xyz,
+    read_points,
+    xyz_to_pointcloud2,
+)
+from .status import STATUS_CODES, STATUS_NAMES, status_for_error, status_for_no_hand, status_for_result, status_name
+
+__all__ = [
+    'DATATYPES', 'STATUS_CODES', 'STATUS_NAMES', 'CloudFormatError', 'GraspRecord', 'array_to_pointcloud2',
+    'dtype_to_fields', 'empty_cloud', 'fields_to_dtype', 'from_grasp', 'from_pose', 'is_unset', 'link_poses',
+    'normalised_scores', 'num_points', 'pointcloud2_to_xyz', 'read_points', 'score_colour', 'status_for_error',
+    'status_for_no_hand', 'status_for_result', 'status_name', 'to_grasp', 'to_grasp_array', 'to_joint_state',
+    'to_marker_array', 'to_pose', 'to_pose_array', 'unit_quaternion', 'xyz_to_pointcloud2',
+]

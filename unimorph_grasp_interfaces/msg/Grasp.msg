@@ -3,8 +3,9 @@ std_msgs/Header header
 
 # Closed (grasp) posture: the hand's own actuated joint names, mimic joints included, in URDF order.
 sensor_msgs/JointState joint_state
-# Pose of the hand's URDF root link in header.frame_id.
+# Pose of the hand's URDF root link (named in wrist_link) in header.frame_id.
 geometry_msgs/Pose wrist_pose
+string wrist_link
 # Opened posture to approach with before closing to joint_state (same joint names).
 sensor_msgs/JointState pre_grasp
 
