@@ -100,9 +100,14 @@ class Denoiser(nn.Module):
         self.blocks = nn.ModuleList(DenoiserBlock(dim, heads, dropout) for _ in range(blocks))
         self.out = nn.Sequential(nn.LayerNorm(dim), nn.Linear(dim, POSE_DIM))
 
-    def condition(self, morph: torch.Tensor, mask: torch.Tensor, points: torch.Tensor) -> Condition:
-        return Condition([b.morph_attn.keys_values(morph) for b in self.blocks],
-                         [b.point_attn.keys_values(points) for b in self.blocks], mask.bool())
+    def condition(self, morph: torch.Tensor, mask: torch.Tensor, points: torch.Tensor,
+                  point_group: torch.Tensor | None = None) -> Condition:
+        """K/V per block. `point_group` (B,) maps each sample to its object's row in `points` (O, Np, D), so
+        that objects shared by several grasps are projected once."""
+        pkv = [b.point_attn.keys_values(points) for b in self.blocks]
+        if point_group is not None:
+            pkv = [(k[point_group], v[point_group]) for k, v in pkv]
+        return Condition([b.morph_attn.keys_values(morph) for b in self.blocks], pkv, mask.bool())
 
     def forward(self, x_t: torch.Tensor, t: torch.Tensor, cond: Condition) -> torch.Tensor:
         B = x_t.shape[0]

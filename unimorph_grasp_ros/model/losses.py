@@ -32,14 +32,16 @@ def reconstruction_loss(eps_pred: torch.Tensor, eps: torch.Tensor, mask: torch.T
 
 
 def kinematic_tree_loss(x0_pred: torch.Tensor, x0: torch.Tensor, mask: torch.Tensor, weights: torch.Tensor,
-                        lower: torch.Tensor, upper: torch.Tensor) -> torch.Tensor:
+                        lower: torch.Tensor, upper: torch.Tensor,
+                        sample_weight: torch.Tensor | None = None) -> torch.Tensor:
     """L_m (paper Eq. 10): translation and 6D rotation errors plus w_i-weighted joint-angle errors in radians."""
     _, _, q_pred = decode(x0_pred, mask, lower, upper)
     _, _, q_true = decode(x0, mask, lower, upper)
     l_t = (x0_pred[:, :3] - x0[:, :3]).square().sum(-1)
     l_r = (x0_pred[:, 3:9] - x0[:, 3:9]).square().sum(-1)
     l_q = (mask.float() * weights * (q_pred - q_true).square()).sum(-1)
-    return (l_t + l_r + l_q).mean()
+    per = l_t + l_r + l_q
+    return (per * sample_weight).mean() if sample_weight is not None else per.mean()
 
 
 class HandSurface:

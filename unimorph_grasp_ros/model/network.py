@@ -57,11 +57,12 @@ class UniMorphGrasp(nn.Module):
         self.schedule = NoiseSchedule(config.diffusion_steps)
 
     def condition(self, morph: MorphologyBatch, points: torch.Tensor, normals: torch.Tensor | None = None,
-                  point_idx: PointIndices | None = None) -> Condition:
-        """Encode hand and object once; the keys/values serve every denoising step and sample."""
+                  point_idx: PointIndices | None = None, point_group: torch.Tensor | None = None) -> Condition:
+        """Encode hand and object once; the keys/values serve every denoising step and sample.
+        `point_group` (B,) says which of the O clouds each of the B hands grasps (training batches)."""
         M = self.morph_encoder(morph.features, morph.spatial, morph.parent, morph.child, morph.mask)
         P, _ = self.point_encoder(points, normals, point_idx)
-        return self.denoiser.condition(M, morph.mask, P)
+        return self.denoiser.condition(M, morph.mask, P, point_group)
 
     def forward(self, x_t: torch.Tensor, t: torch.Tensor, cond: Condition) -> torch.Tensor:
         return self.denoiser(x_t, t, cond)

@@ -1,0 +1,1 @@
+"""Training of the UniMorphGrasp diffusion model: data assembly, the loop, checkpoints."""
