@@ -1,0 +1,40 @@
+# Default parameters of the unimorph_grasp node (the same values the node declares; test_node_params checks it).
+# Use: ros2 run unimorph_grasp_ros server --ros-args --params-file config/params.yaml
+/**:
+  ros__parameters:
+    # topics (read at start-up)
+    robot_description_topic: robot_description   # std_msgs/String, transient local + reliable
+    cloud_topic: object_cloud                     # sensor_msgs/PointCloud2, sensor-data QoS
+    # planning defaults (a request's 0 / empty fields fall back to these)
+    planner: optimization
+    num_grasps: 5
+    num_samples: 64
+    verify: true            # streaming mode only: requests carry their own flag
+    timeout: 60.0           # s, preprocessing + planning + verification
+    seed: 0
+    device: cpu             # learned planners only
+    checkpoint: ''          # learned planners only; empty = the shipped checkpoint
+    verifier:
+      profile: robust       # robust (node default) | paper (reference protocol of the paper's tables)
+      workers: 0            # verification processes; 0 = one per CPU core
+    # cloud preprocessing, in the cloud's frame (no TF look-up)
+    crop_box:
+      enabled: false
+      min: [-1.0, -1.0, -1.0]
+      max: [1.0, 1.0, 1.0]
+    remove_table: false     # drop the dominant support plane (clouds that still contain the table)
+    table_distance: 0.01
+    voxel_size: 0.002       # m, 0 = off
+    max_points: 2048        # farthest-point sampling down to this budget
+    min_points: 32          # fewer usable points -> INVALID_CLOUD
+    # streaming: plan on each new cloud, publish on ~/grasps
+    streaming:
+      enabled: false
+      max_rate: 1.0         # Hz at most (read at start-up); clouds arriving in between are dropped
+      max_age: 5.0          # s; older clouds are not planned on
+    # hands
+    hand_override_file: ''  # mapping override YAML; empty = config/hands/<robot name>.yaml when present
+    mesh_search_paths: ['']  # folders for package:// and relative mesh URIs ('' entries are ignored)
+    markers:
+      max_grasps: 10
+      alpha: 0.6

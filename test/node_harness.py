@@ -1,0 +1,185 @@
+"""Process harness for tests that start ROS nodes: isolated DDS settings, the installed server, helper processes.
+
+Every process started here inherits ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST, the loopback-only Fast DDS profile
+and a ROS_DOMAIN_ID drawn per test module (`ros_domain` fixture), so parallel runs and other machines never cross.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import queue
+import random
+import signal
+import subprocess
+import sys
+import threading
+import time
+from pathlib import Path
+
+import pytest
+
+REPO = Path(__file__).resolve().parents[1]
+TOOLS = REPO / 'test' / 'ros_tools.py'
+PROFILE = REPO / 'config' / 'fastdds_localhost.xml'
+
+
+def isolated_ros_env(domain_id: int) -> dict[str, str]:
+    """Environment variables that keep DDS on loopback and on one domain."""
+    return {'ROS_DOMAIN_ID': str(domain_id), 'ROS_AUTOMATIC_DISCOVERY_RANGE': 'LOCALHOST',
+            'FASTRTPS_DEFAULT_PROFILES_FILE': str(PROFILE), 'FASTDDS_DEFAULT_PROFILES_FILE': str(PROFILE),
+            'RMW_IMPLEMENTATION': os.environ.get('RMW_IMPLEMENTATION', 'rmw_fastrtps_cpp')}
+
+
+@pytest.fixture(scope='module')
+def ros_domain():
+    """A fresh random ROS_DOMAIN_ID (and loopback-only DDS) for this test module and every process it starts."""
+    current = os.environ.get('ROS_DOMAIN_ID')
+    domain = random.SystemRandom().randint(1, 101)
+    while str(domain) == current:
+        domain = random.SystemRandom().randint(1, 101)
+    with pytest.MonkeyPatch.context() as mp:
+        for k, v in isolated_ros_env(domain).items():
+            mp.setenv(k, v)
+        yield domain
+
+
+def server_executable() -> Path:
+    """`ros2 run unimorph_grasp_ros server` resolution: ament index prefix + lib/<package>/<executable>."""
+    from ament_index_python.packages import get_package_prefix
+    return Path(get_package_prefix('unimorph_grasp_ros')) / 'lib' / 'unimorph_grasp_ros' / 'server'
+
+
+class Proc:
+    """A child process with its output in files (read after it stopped)."""
+
+    def __init__(self, cmd: list[str], log_dir: Path, name: str, stdin: bool = False):
+        self.name = name
+        self.out_path, self.err_path = log_dir / f'{name}.out', log_dir / f'{name}.err'
+        self._out, self._err = open(self.out_path, 'w'), open(self.err_path, 'w')
+        self.p = subprocess.Popen(cmd, stdout=self._out, stderr=self._err, cwd=REPO,
+                                  stdin=subprocess.PIPE if stdin else subprocess.DEVNULL)
+
+    def alive(self) -> bool:
+        return self.p.poll() is None
+
+    def stop(self, sig: int = signal.SIGINT, timeout: float = 20.0) -> int:
+        """Send `sig`, wait; SIGKILL if it does not stop. Returns the exit code."""
+        if self.alive():
+            self.p.send_signal(sig)
+            try:
+                self.p.wait(timeout)
+            except subprocess.TimeoutExpired:
+                self.p.kill()
+                self.p.wait(5)
+        self._out.close()
+        self._err.close()
+        return self.p.returncode
+
+    def stderr(self) -> str:
+        return self.err_path.read_text()
+
+    def stdout(self) -> str:
+        return self.out_path.read_text()
+
+
+class ServerProc(Proc):
+    """The installed `server` executable, found like `ros2 run` finds it."""
+
+    def __init__(self, log_dir: Path, params: dict[str, object] | None = None, name: str = 'server'):
+        args = []
+        for k, v in (params or {}).items():
+            args += ['-p', f'{k}:={json.dumps(v) if not isinstance(v, str) else v}']
+        super().__init__([str(server_executable()), '--ros-args', *args], log_dir, name)
+
+    def wait_ready(self, timeout: float = 90.0) -> None:
+        end = time.monotonic() + timeout
+        while time.monotonic() < end:
+            if not self.alive():
+                raise RuntimeError(f'server exited with {self.p.returncode}:\n{self.stderr()[-3000:]}')
+            if 'ready:' in self.stderr():
+                return
+            time.sleep(0.1)
+        raise TimeoutError(f'server not ready after {timeout} s:\n{self.stderr()[-3000:]}')
+
+
+class DescriptionPublisher:
+    """One robot_description publisher process for the module; `publish` sends a new URDF through the same writer
+    (a new process per hand would cost a DDS discovery round, seconds, each time)."""
+
+    def __init__(self, log_dir: Path):
+        self.log_dir, self.proc = log_dir, None
+
+    def publish(self, urdf_file: Path) -> str:
+        import hashlib
+
+        if self.proc is None or not self.proc.alive():
+            self.proc = Proc([sys.executable, str(TOOLS), 'publish-description', '--stdin', str(urdf_file)],
+                             self.log_dir, 'description', stdin=True)
+        else:
+            self.proc.p.stdin.write((str(urdf_file) + '\n').encode())
+            self.proc.p.stdin.flush()
+        return hashlib.sha1(Path(urdf_file).read_text().encode()).hexdigest()
+
+    def stop(self) -> None:
+        if self.proc is not None:
+            self.proc.stop()
+            self.proc = None
+
+
+class ClientProc(Proc):
+    """The JSON-lines client process of ros_tools.py."""
+
+    def __init__(self, log_dir: Path, name: str = 'client'):
+        super().__init__([sys.executable, str(TOOLS), 'client'], log_dir, name, stdin=True)
+        self._out.close()  # stdout is read live through a pipe instead
+        self.p.stdout = None
+        self._lines: queue.Queue[str] = queue.Queue()
+        self._reader = None
+
+    def _start_reader(self) -> None:
+        def read():
+            with open(self.out_path) as f:
+                while True:
+                    line = f.readline()
+                    if line:
+                        self._lines.put(line)
+                    elif not self.alive():
+                        return
+                    else:
+                        time.sleep(0.02)
+        self._reader = threading.Thread(target=read, daemon=True)
+        self._reader.start()
+
+    def _next(self, timeout: float) -> dict:
+        if self._reader is None:
+            self._start_reader()
+        end = time.monotonic() + timeout
+        while time.monotonic() < end:
+            try:
+                line = self._lines.get(timeout=0.2)
+            except queue.Empty:
+                if not self.alive():
+                    raise RuntimeError(f'client exited:\n{self.stderr()[-3000:]}') from None
+                continue
+            if line.startswith('{'):
+                return json.loads(line)
+        raise TimeoutError(f'client gave no answer in {timeout} s')
+
+    def wait_ready(self, timeout: float = 60.0) -> None:
+        assert self._next(timeout).get('ready')
+
+    def send(self, op: str, timeout: float = 600.0, **kw) -> dict:
+        self.p.stdin.write((json.dumps({'op': op, **kw}) + '\n').encode())
+        self.p.stdin.flush()
+        return self._next(timeout)
+
+    def close(self) -> None:
+        if self.alive():
+            try:
+                self.p.stdin.write(b'{"op": "quit"}\n')
+                self.p.stdin.flush()
+                self.p.wait(10)
+            except (BrokenPipeError, subprocess.TimeoutExpired):
+                pass
+        self.stop()

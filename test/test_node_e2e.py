@@ -1,0 +1,287 @@
+"""End to end over DDS with real processes: the installed `server` executable (found like `ros2 run` finds it), a
+robot_description publisher process (transient local), and a client process that publishes a pybullet_data cloud
+and calls ~/generate_grasps. Tests run in file order against one server: error paths that need "no hand yet" or
+"no cloud yet" come first.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import signal
+from pathlib import Path
+
+import node_harness
+import numpy as np
+import pytest
+from lxml import etree
+from node_harness import REPO, ClientProc, DescriptionPublisher, ServerProc, server_executable
+
+from unimorph_grasp_ros.morphology import embedded_hands_dir, load_hand
+
+
+def _planner_missing() -> str:
+    """The e2e tests need the default planner and the verifier; say which is missing rather than fail obscurely."""
+    import importlib.util
+
+    from unimorph_grasp_ros.planner import available_planners
+    if 'optimization' not in available_planners():
+        return "planner 'optimization' is not registered (unimorph_grasp_ros/synthesis/planner.py missing)"
+    if importlib.util.find_spec('unimorph_grasp_ros.physics.verifier') is None:
+        return 'unimorph_grasp_ros.physics is missing'
+    return ''
+
+
+pytestmark = pytest.mark.timeout(300)
+ros_domain = node_harness.ros_domain  # fixture: fresh ROS_DOMAIN_ID + loopback DDS for this module
+
+OK, NO_HAND, NO_CLOUD, INVALID_CLOUD, TIMEOUT, BUSY = 0, 1, 2, 3, 5, 6
+HANDS = ['barrett_like', 'allegro_like', 'shadow_like']
+FAST_HAND = 'barrett_like'  # fewest joints: used where the hand does not matter
+FRAME = 'camera_depth_optical_frame'
+OBJECT_CENTER = np.array([0.42, -0.07, 0.55])  # the object is somewhere in the camera's frame, not at its origin
+NUM_GRASPS, NUM_SAMPLES = 2, 24
+SERVER_PARAMS = {'verifier.workers': 2, 'voxel_size': 0.0, 'timeout': 240.0, 'num_samples': NUM_SAMPLES}
+
+
+def hand_file(name: str) -> Path:
+    return embedded_hands_dir() / f'{name}.urdf'
+
+
+def urdf_actuated_joints(path: Path) -> list[str]:
+    """Actuated joints straight from the XML (URDF order, mimic joints included): independent of the library."""
+    root = etree.parse(str(path)).getroot()
+    return [j.get('name') for j in root.findall('joint') if j.get('type') in ('revolute', 'continuous', 'prismatic')]
+
+
+@pytest.fixture(scope='module')
+def logs(tmp_path_factory) -> Path:
+    return tmp_path_factory.mktemp('node_e2e')
+
+
+@pytest.fixture(scope='module')
+def cloud_file(logs) -> Path:
+    """2048 surface points of pybullet_data's duck, 8 cm long, placed at OBJECT_CENTER in the camera frame."""
+    from unimorph_grasp_ros.synthesis.objects import sample_cloud, scaled_mesh
+
+    pts, _ = sample_cloud(scaled_mesh('pb_duck', 0.08), 2048, seed=0)
+    path = logs / 'duck.npy'
+    np.save(path, pts.astype(np.float64) + OBJECT_CENTER)
+    return path
+
+
+@pytest.fixture(scope='module')
+def server(ros_domain, logs):
+    if _planner_missing():
+        pytest.skip(_planner_missing())
+    srv = ServerProc(logs, SERVER_PARAMS)
+    srv.wait_ready()
+    yield srv
+    if srv.alive():
+        srv.stop()
+
+
+@pytest.fixture(scope='module')
+def client(server, logs):
+    c = ClientProc(logs)
+    c.wait_ready()
+    yield c
+    c.close()
+
+
+@pytest.fixture(scope='module')
+def descriptions(ros_domain, logs):
+    d = DescriptionPublisher(logs)
+    yield d
+    d.stop()
+
+
+def use_hand(descriptions: DescriptionPublisher, client: ClientProc, path: Path) -> dict:
+    """Publish `path` on robot_description and wait until the node reports it in service."""
+    seen = client.send('status_count')['n']
+    sha1 = descriptions.publish(path)
+    st = client.send('wait_hand', state='loaded', sha1=sha1, after=seen, wait=120)
+    assert st.get('state') == 'loaded', st
+    return st
+
+
+def call(client: ClientProc, **request) -> dict:
+    cloud = request.pop('cloud', None)
+    extra = {k: request.pop(k) for k in ('empty', 'nan') if k in request}
+    out = client.send('call', request=request, cloud=str(cloud) if cloud else None, frame_id=FRAME, **extra)
+    assert 'error' not in out, out
+    return out
+
+
+def reverify(hand_path: Path, points: np.ndarray, grasps: list[dict]) -> list:
+    """Check the returned grasps again in this process with a fresh verifier (robust profile, as the node)."""
+    from unimorph_grasp_ros.physics import GraspCandidate, Verifier, VerifierConfig, make_object
+
+    hand = load_hand(hand_path)
+    cands = [GraspCandidate(np.array(g['wrist']['position']), np.array(g['wrist']['quaternion']),
+                            hand.joints_from_dict(g['joints'])) for g in grasps]
+    with Verifier(hand, make_object(points), VerifierConfig.robust(), workers=2) as v:
+        return v.verify(cands)
+
+
+# -- resolution and parameters (no planning) ----------------------------------------------------------------
+
+def test_server_executable_resolves_through_the_ament_index():
+    """What `ros2 run unimorph_grasp_ros server` does: package marker in share/ament_index, executable under
+    <prefix>/lib/unimorph_grasp_ros/ (ros2cli is not on PyPI, so the look-up is reproduced here)."""
+    from ament_index_python.packages import get_package_prefix, get_packages_with_prefixes
+
+    prefix = Path(get_package_prefix('unimorph_grasp_ros'))
+    assert 'unimorph_grasp_ros' in get_packages_with_prefixes()
+    assert (prefix / 'share' / 'ament_index' / 'resource_index' / 'packages' / 'unimorph_grasp_ros').is_file()
+    lib = prefix / 'lib' / 'unimorph_grasp_ros'
+    executables = sorted(p.name for p in lib.iterdir() if p.is_file() and os.access(p, os.X_OK))
+    assert 'server' in executables
+    exe = server_executable()
+    assert exe == lib / 'server' and os.access(exe, os.X_OK)
+    assert 'unimorph_grasp_ros.server' in exe.read_text() or 'server' in exe.read_text()
+
+
+def test_params_yaml_holds_the_declared_defaults():
+    import yaml
+
+    from unimorph_grasp_ros.server import PARAMETERS
+
+    data = yaml.safe_load((REPO / 'config' / 'params.yaml').read_text())['/**']['ros__parameters']
+
+    def flat(d, prefix=''):
+        for k, v in d.items():
+            if isinstance(v, dict):
+                yield from flat(v, prefix + k + '.')
+            else:
+                yield prefix + k, v
+    yaml_params = dict(flat(data))
+    declared = {p.name: p.default for p in PARAMETERS}
+    assert yaml_params == declared
+    assert all(p.description for p in PARAMETERS)
+
+
+def test_no_hand_before_any_robot_description(client):
+    out = call(client, verify=False)
+    assert out['status'] == NO_HAND, out
+    assert 'robot_description' in out['message']
+
+
+def test_parameters_have_descriptions_and_ranges(client):
+    out = client.send('describe_params', names=['num_samples', 'timeout', 'verifier.profile', 'cloud_topic'])
+    d = {x['name']: x for x in out['descriptors']}
+    assert all(x['description'] for x in d.values())
+    assert d['num_samples']['integer_range'] == [[1, 8192]]
+    assert d['timeout']['floating_point_range'][0][1] == 3600.0
+    assert d['cloud_topic']['read_only']
+    res = client.send('set_params', params={'num_samples': 0, 'max_points': 1})['results']
+    assert not any(r['successful'] for r in res), res  # out of range: rejected by rclpy
+
+
+def test_no_cloud_before_any_cloud(client, descriptions):
+    st = use_hand(descriptions, client, hand_file(FAST_HAND))
+    assert st['joints'] == urdf_actuated_joints(hand_file(FAST_HAND))
+    out = call(client, verify=False)
+    assert out['status'] == NO_CLOUD, out
+    assert out['hand_name'] == FAST_HAND
+
+
+def test_invalid_clouds(client):
+    assert call(client, verify=False, empty=True)['status'] == INVALID_CLOUD
+    nan = call(client, verify=False, nan=True)
+    assert nan['status'] == INVALID_CLOUD and 'finite' in nan['message']
+    client.send('publish_cloud', empty=True, frame_id=FRAME)  # a segmenter that found nothing
+    out = call(client, verify=False)
+    assert out['status'] == INVALID_CLOUD, out
+
+
+@pytest.mark.parametrize('hand', HANDS)
+def test_verified_grasps_for_each_embedded_hand(client, descriptions, cloud_file, hand):
+    """SUCCESS, the requested count, the URDF's joint names, finite poses near the object in the cloud's frame,
+    every grasp verified, and the same grasps pass again in an independent verifier. Parametrised in sequence,
+    so hands 2 and 3 are also run-time hand switches."""
+    path = hand_file(hand)
+    use_hand(descriptions, client, path)
+    client.send('publish_cloud', cloud=str(cloud_file), frame_id=FRAME)
+    out = call(client, num_grasps=NUM_GRASPS, num_samples=NUM_SAMPLES, verify=True, seed=7)
+    assert out['status'] == OK, out
+    assert out['hand_name'] == hand and len(out['grasps']) == NUM_GRASPS
+    assert out['num_points'] == 2048 and out['time_total'] > 0
+    names = urdf_actuated_joints(path)
+    for g in out['grasps']:
+        assert g['frame_id'] == FRAME
+        assert list(g['joints']) == names and list(g['pre_grasp']) == names
+        p, q = np.array(g['wrist']['position']), np.array(g['wrist']['quaternion'])
+        assert np.isfinite(p).all() and np.isfinite(q).all() and abs(np.linalg.norm(q) - 1) < 1e-9
+        assert np.linalg.norm(p - OBJECT_CENTER) < 0.3, p  # in the cloud's frame, at the object
+        assert all(math.isfinite(v) for v in g['joints'].values())
+        assert g['verified'] and g['verifier_profile'] == 'robust' and g['displacement'] <= 0.02
+    scores = [g['score'] for g in out['grasps']]
+    assert scores == sorted(scores, reverse=True)
+    again = reverify(path, np.load(cloud_file), out['grasps'])
+    assert [r.success for r in again] == [True] * NUM_GRASPS, [r.reason for r in again]
+    pub = client.send('outputs')
+    assert pub['grasps']['n'] == NUM_GRASPS and pub['grasps']['hand_name'] == hand
+    assert pub['grasp_poses']['n'] == NUM_GRASPS and pub['grasp_poses']['frame_id'] == FRAME
+    assert pub['joint_states']['name'] == names
+    assert pub['joint_states']['position'] == pytest.approx(list(out['grasps'][0]['joints'].values()))
+    assert pub['markers']['first_action'] == 3 and pub['markers']['frames'] == [FRAME]  # DELETEALL first
+    assert len(pub['markers']['namespaces']) == NUM_GRASPS
+
+
+def test_hand_switch_at_run_time(client, descriptions, cloud_file):
+    for hand in ('allegro_like', FAST_HAND):
+        use_hand(descriptions, client, hand_file(hand))
+        out = call(client, cloud=cloud_file, num_grasps=1, num_samples=4, verify=False)
+        assert out['status'] == OK and out['hand_name'] == hand, out
+        assert list(out['grasps'][0]['joints']) == urdf_actuated_joints(hand_file(hand))
+
+
+def test_malformed_urdf_keeps_the_old_hand(client, descriptions, cloud_file, logs):
+    bad = logs / 'broken.urdf'
+    bad.write_text('<robot name="broken"><link name="palm"/><joint name="j" type="revolute">'
+                   '<parent link="palm"/><child link="missing"/></joint>')
+    seen = client.send('status_count')['n']
+    sha1 = descriptions.publish(bad)
+    st = client.send('wait_hand', state='rejected', sha1=sha1, after=seen, wait=60)
+    assert st.get('state') == 'rejected' and st['hand'] == FAST_HAND, st
+    out = call(client, cloud=cloud_file, num_grasps=1, num_samples=4, verify=False)
+    assert out['status'] == OK and out['hand_name'] == FAST_HAND, out
+    assert 'rejected' in out['message']
+    use_hand(descriptions, client, hand_file(FAST_HAND))  # back to a good description
+
+
+def test_concurrent_request_gets_busy(client, cloud_file):
+    req = {'num_grasps': 1, 'num_samples': NUM_SAMPLES, 'verify': True}
+    out = client.send('calls', requests=[{'request': req, 'cloud': str(cloud_file), 'frame_id': FRAME},
+                                         {'request': {'verify': False}, 'cloud': str(cloud_file),
+                                          'frame_id': FRAME}], stagger=0.3)
+    first, second = out['responses']
+    assert second['status'] == BUSY, second
+    assert first['status'] != BUSY, first
+
+
+def test_timeout_returns_what_was_found(client, cloud_file):
+    out = call(client, cloud=cloud_file, num_grasps=64, num_samples=256, verify=True, timeout=4.0)
+    assert out['status'] == TIMEOUT, out
+    assert out['time_total'] < 4.0 + 15.0, out['time_total']
+    assert len(out['grasps']) < 64 and all(g['verified'] for g in out['grasps'])
+
+
+def test_streaming_publishes_results_for_new_clouds(client, cloud_file):
+    before = client.send('outputs', settle=0.0)['counts']['grasps']
+    res = client.send('set_params', params={'streaming.enabled': True, 'verify': False, 'num_samples': 4})
+    assert all(r['successful'] for r in res['results']), res
+    client.send('publish_cloud', cloud=str(cloud_file), frame_id=FRAME)
+    got = client.send('wait_grasps', after=before, wait=60)
+    client.send('set_params', params={'streaming.enabled': False, 'verify': True, 'num_samples': NUM_SAMPLES})
+    assert 'error' not in got, got
+    assert got['frame_id'] == FRAME and got['hand_name'] == FAST_HAND and got['grasps']
+
+
+def test_sigint_stops_cleanly(server, client):
+    client.close()
+    rc = server.stop(signal.SIGINT, timeout=30)
+    err = server.stderr()
+    assert rc == 0, err[-2000:]
+    assert 'Traceback' not in err, err[-3000:]
