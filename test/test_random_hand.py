@@ -1,0 +1,118 @@
+"""Random morphologies: valid in every library, mapped as drawn, varied, deterministic per seed."""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from collections import Counter
+
+import numpy as np
+import pytest
+import pytorch_kinematics as pk
+import yourdfpy
+
+from unimorph_grasp_ros.morphology import FINGER_RANGES, load_hand
+from unimorph_grasp_ros.morphology.random_hand import random_hand, random_hand_with_fingers
+
+SEEDS = range(30)
+
+
+@pytest.fixture(scope='module')
+def hands():
+    return {s: random_hand_with_fingers(s) for s in SEEDS}
+
+
+def test_deterministic_per_seed(hands):
+    assert random_hand(7) == hands[7][0]
+    assert len({text for text, _ in hands.values()}) == len(SEEDS)
+
+
+def test_valid_and_mapped_as_drawn(hands):
+    for seed, (text, fingers) in hands.items():
+        hand = load_hand(text)
+        assert hand.name == f'random_hand_{seed}'
+        assert hand.mapping.fingers == fingers, seed
+        assert 2 <= len(fingers) <= 5 and 'thumb' in fingers
+        assert all(2 <= len(chain) <= 4 for chain in fingers.values())
+        wrist = [j for j in hand.mapping.slot_joint[:2] if j is not None]
+        assert len(wrist) <= 2 and wrist == [j for j in hand.dof_names if j.startswith('wrist_')]
+        for finger, chain in fingers.items():  # filled from the base, excess distal slots masked
+            rng = list(FINGER_RANGES[finger])
+            assert [hand.mapping.slot_joint[i] for i in rng] == chain + [None] * (len(rng) - len(chain))
+        assert hand.mapping.mask.sum() == len(hand.dof_names)
+
+
+def test_loads_in_yourdfpy_and_pytorch_kinematics(hands):
+    for text, _ in hands.values():
+        with tempfile.NamedTemporaryFile('w', suffix='.urdf', delete=False) as f:
+            f.write(text)
+        try:
+            model = yourdfpy.URDF.load(f.name)
+        finally:
+            os.unlink(f.name)
+        chain = pk.build_chain_from_urdf(text)
+        assert sorted(chain.get_joint_parameter_names()) == sorted(model.actuated_joint_names)
+
+
+def test_loads_in_pybullet_without_warnings(hands, tmp_path):
+    import pybullet as p
+    cid = p.connect(p.DIRECT)
+    log = tmp_path / 'pybullet.log'
+    try:
+        with open(log, 'w') as sink:
+            saved = os.dup(1), os.dup(2)
+            os.dup2(sink.fileno(), 1)
+            os.dup2(sink.fileno(), 2)
+            try:
+                for seed, (text, _) in hands.items():
+                    path = tmp_path / f'random_{seed}.urdf'
+                    path.write_text(text)
+                    body = p.loadURDF(str(path), flags=p.URDF_USE_INERTIA_FROM_FILE, physicsClientId=cid)
+                    n = p.getNumJoints(body, physicsClientId=cid)
+                    assert n == len(yourdfpy.URDF.load(str(path)).robot.joints)
+                    masses = [p.getDynamicsInfo(body, k, physicsClientId=cid)[0] for k in range(-1, n)]
+                    assert all(0 < m < 1.0 for m in masses), (seed, masses)
+            finally:
+                os.dup2(saved[0], 1)
+                os.dup2(saved[1], 2)
+                os.close(saved[0])
+                os.close(saved[1])
+    finally:
+        p.disconnect(cid)
+    text = log.read_text().lower()
+    assert 'inertia' not in text and 'warning' not in text, text
+
+
+def test_morphologies_vary(hands):
+    n_fingers = Counter(len(f) for _, f in hands.values())
+    assert set(n_fingers) == {2, 3, 4, 5}
+    n_wrist, abduction, chain_lengths, palms = Counter(), Counter(), Counter(), set()
+    for text, fingers in hands.values():
+        hand = load_hand(text)
+        n_wrist[sum(j is not None for j in hand.mapping.slot_joint[:2])] += 1
+        abduction[any(c[0].endswith('_j0') for f, c in fingers.items() if f != 'thumb')] += 1
+        chain_lengths.update(len(c) for c in fingers.values())
+        palms.add(tuple(hand.tree.model.link_map['palm'].collisions[0].geometry.box.size.round(4)))
+    assert set(n_wrist) == {0, 1, 2}
+    assert set(abduction) == {True, False}
+    assert set(chain_lengths) == {2, 3, 4}
+    assert len(palms) == len(SEEDS)
+
+
+def test_flexion_closes_toward_the_palm_front(hands):
+    """From the straight pose, a small flexion of a non-thumb finger moves its tip to the palm side (-y)."""
+    for seed, (text, fingers) in hands.items():
+        hand = load_hand(text)
+        m = hand.tree.model
+        base = {n: float(np.clip(0.0, j.lower, j.upper)) for n, j in hand.tree.joints.items()}
+        for finger, chain in fingers.items():
+            if finger == 'thumb':
+                continue
+            tip = hand.tree.body_links(hand.tree.joints[chain[-1]].child_link)[-1]
+            m.update_cfg(base)
+            y0 = m.get_transform(tip, 'palm')[1, 3]
+            for joint in chain:
+                if joint.endswith('_j0'):
+                    continue
+                m.update_cfg({**base, joint: 0.1})
+                assert m.get_transform(tip, 'palm')[1, 3] < y0, (seed, joint)

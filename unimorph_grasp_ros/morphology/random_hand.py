@@ -1,0 +1,164 @@
+"""Random hand morphologies for training diversity: 2-5 fingers (one opposed thumb), 2-4 joints each, 0-2 wrist joints.
+
+Palm size, finger placement and splay, link lengths and radii, joint axes (tilted a little), the presence of an
+abduction joint and joint limits all vary. Layout follows the project's palm frame (+z toward the fingers,
+-y the palm normal, +x the thumb side) so that flexion closes toward the palm and the thumb opposes the
+fingers. Deterministic per seed. A draw is kept only if the automatic mapping reads it as drawn (thumb and
+finger order); the rare draw that it would misread is replaced by the next one from the same generator.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .errors import HandModelError
+from .hand_builder import Finger, HandSpec, Joint, Shape, build_urdf
+from .mapping import map_hand
+from .tree import HandTree
+from .urdf_loader import load_urdf
+
+FINGER_NAMES = ('index', 'middle', 'ring', 'pinky')
+MAX_DRAWS = 50
+PHALANX = ((0.035, 0.06), (0.022, 0.04), (0.018, 0.032), (0.016, 0.026))  # metres, before scaling
+
+
+def _tilted(rng: np.random.Generator, axis, max_tilt: float) -> tuple[float, float, float]:
+    """`axis` turned by a random small angle about a random perpendicular direction."""
+    a = np.asarray(axis, dtype=float)
+    perp = np.cross(a, rng.normal(size=3))
+    perp /= np.linalg.norm(perp)
+    angle = rng.uniform(-max_tilt, max_tilt)
+    v = a * np.cos(angle) + perp * np.sin(angle)
+    return tuple(float(c) for c in np.round(v / np.linalg.norm(v), 6))
+
+
+def _flexion(rng: np.random.Generator, name: str, axis, length: float, radius: float, section: str,
+             xyz=None, rpy=(0.0, 0.0, 0.0)) -> Joint:
+    return Joint(name, axis, float(rng.uniform(-0.35, 0.0)), float(rng.uniform(1.2, 1.9)), length=length,
+                 radius=radius, section=section, xyz=xyz, rpy=rpy, link=f'{name}_link')
+
+
+def _lengths(rng: np.random.Generator, n: int, scale: float) -> list[float]:
+    """Proximal to distal phalanx lengths: proximal longest, as in real hands."""
+    return [float(rng.uniform(lo, hi) * scale) for lo, hi in PHALANX[:n]]
+
+
+def _finger(rng: np.random.Generator, name: str, n_joints: int, xyz, splay: float, scale: float,
+            section: str) -> Finger:
+    radius = float(rng.uniform(0.007, 0.012))
+    abduction = n_joints >= 3 and rng.random() < 0.6
+    n_flex = n_joints - int(abduction)
+    lengths = _lengths(rng, n_flex, scale)
+    joints: list[Joint] = []
+    if abduction:
+        lim = float(rng.uniform(0.2, 0.6))
+        joints.append(Joint(f'{name}_j0', _tilted(rng, (0.0, 1.0, 0.0), 0.1), -lim, lim,
+                            length=float(rng.choice([0.0, rng.uniform(0.008, 0.018)])), radius=radius,
+                            section=section, link=f'{name}_j0_link'))
+    for k, length in enumerate(lengths):
+        r = radius * 0.93 ** k
+        joints.append(_flexion(rng, f'{name}_j{k + 1}', _tilted(rng, (1.0, 0.0, 0.0), 0.15), length, r, section))
+    tip = min(joints[-1].radius, 0.8 * lengths[-1])
+    return Finger(name, xyz, (0.0, splay, 0.0), tuple(joints), tip_radius=tip)
+
+
+def _thumb(rng: np.random.Generator, n_joints: int, width: float, length: float, thickness: float,
+           scale: float, section: str, centred: bool) -> Finger:
+    """Thumb low on the palm front, pointing up and out, flexing toward the palm and fingers: at the +x edge,
+    or nearer the middle (`centred`, three-finger hands, where it opposes both fingers)."""
+    radius = float(rng.uniform(0.008, 0.012))
+    x = width / 2 * float(rng.uniform(0.5, 0.8)) if centred else width / 2 - float(rng.uniform(0.0, 0.012))
+    xyz = (x, -thickness / 2 - float(rng.uniform(0.0, 0.004)), length * float(rng.uniform(0.2, 0.45)))
+    rpy = (0.0, float(rng.uniform(0.5, 1.1)), 0.0)  # +z of the thumb frame points up and out
+    roll = n_joints >= 3 and rng.random() < 0.5
+    joints: list[Joint] = []
+    if roll:  # opposition: turns the plane the thumb flexes in
+        lim = float(rng.uniform(0.5, 1.05))
+        joints.append(Joint('thumb_j0', _tilted(rng, (0.0, 0.0, -1.0), 0.1), -lim, lim, radius=radius,
+                            section=section, link='thumb_j0_link'))
+    lengths = _lengths(rng, n_joints - int(roll), scale)
+    for k, ln in enumerate(lengths):
+        # any blend of "toward the palm front" (x) and "inward across the palm" (-y) closes onto the fingers
+        phi = float(rng.uniform(0.0, np.pi / 2))
+        axis = _tilted(rng, (np.cos(phi), -np.sin(phi), 0.0), 0.1)
+        joints.append(_flexion(rng, f'thumb_j{k + 1}', axis, ln, radius * 0.95 ** k, section))
+    tip = min(joints[-1].radius, 0.8 * lengths[-1])
+    return Finger('thumb', xyz, rpy, tuple(joints), tip_radius=tip)
+
+
+def _wrist(rng: np.random.Generator) -> tuple[tuple[Joint, ...], tuple[Shape, ...]]:
+    n = int(rng.integers(0, 3))
+    if n == 0:
+        return (), ()
+    r, h = float(rng.uniform(0.02, 0.035)), float(rng.uniform(0.03, 0.08))
+    forearm = (Shape('cylinder', (r, h), (0.0, 0.0, h / 2)),)
+    kinds = [('dev', (0.0, 1.0, 0.0)), ('flex', (1.0, 0.0, 0.0))]
+    if n == 1:
+        kinds = [kinds[int(rng.integers(0, 2))]]
+    joints = []
+    gap = float(rng.uniform(0.02, 0.035))
+    for k, (kind, axis) in enumerate(kinds):
+        xyz = (0.0, 0.0, h + float(rng.uniform(0.005, 0.015))) if k == 0 else (0.0, 0.0, gap)
+        shapes = (Shape('cylinder', (0.012, 0.04), (0.0, 0.0, gap / 2), (0.0, np.pi / 2, 0.0)),)
+        joints.append(Joint(f'wrist_{kind}', axis, float(rng.uniform(-0.7, -0.2)), float(rng.uniform(0.15, 0.5)),
+                            length=gap, xyz=xyz, link=f'wrist_{kind}_link', shapes=shapes, effort=20.0))
+    return tuple(joints), forearm
+
+
+def _draw(rng: np.random.Generator, name: str) -> tuple[HandSpec, dict[str, list[str]]]:
+    width, length = float(rng.uniform(0.06, 0.11)), float(rng.uniform(0.07, 0.12))
+    thickness = float(rng.uniform(0.018, 0.035))
+    scale = float(rng.uniform(0.8, 1.25))
+    section = 'box' if rng.random() < 0.4 else 'cylinder'
+    n = int(rng.integers(1, 5))  # fingers besides the thumb
+    if n == 1:  # two-finger hand: the mapping takes the chain with more joints as the thumb
+        counts = [int(rng.integers(2, 4))]
+        thumb_joints = int(rng.integers(counts[0] + 1, 5))
+    else:
+        counts = [int(rng.integers(2, 5)) for _ in range(n)]
+        thumb_joints = int(rng.integers(2, 5))
+    margin = 0.012
+    if n == 1:
+        xs = [0.0]
+    elif n == 2:  # two fingers side by side, closer to each other than to the thumb (it opposes both)
+        gap = float(rng.uniform(0.024, 0.03))
+        xs = [gap / 2, -gap / 2]
+    else:
+        xs = list(np.linspace(width / 2 - margin, -width / 2 + margin, n))
+    fingers = []
+    max_splay = float(rng.uniform(0.0, 0.15))
+    for name_, k, x in zip(FINGER_NAMES, counts, xs):
+        z = length + float(rng.uniform(-0.004, 0.006))
+        splay = max_splay * x / (width / 2)
+        fingers.append(_finger(rng, name_, k, (float(x), 0.0, z), splay, scale, section))
+    thumb = _thumb(rng, thumb_joints, width, length, thickness, scale, section, centred=n == 2)
+    wrist, forearm = _wrist(rng)
+    palm = (Shape('box', (width, thickness, length), (0.0, 0.0, length / 2)),)
+    spec = HandSpec(name, palm, (*fingers, thumb), wrist=wrist, forearm=forearm,
+                    comment='random morphology from unimorph_grasp_ros.morphology.random_hand')
+    expected = {'thumb': [j.name for j in thumb.joints], **{f.name: [j.name for j in f.joints] for f in fingers}}
+    return spec, expected
+
+
+def _maps_as_drawn(urdf: str, expected: dict[str, list[str]]) -> bool:
+    try:
+        mapping = map_hand(HandTree(load_urdf(urdf).model))
+    except HandModelError:
+        return False
+    return mapping.fingers == expected
+
+
+def random_hand_with_fingers(seed: int) -> tuple[str, dict[str, list[str]]]:
+    """URDF text of a random hand and its finger chains by canonical finger name (how it will map)."""
+    rng = np.random.default_rng(seed)
+    for _ in range(MAX_DRAWS):
+        spec, expected = _draw(rng, f'random_hand_{seed}')
+        urdf = build_urdf(spec)
+        if _maps_as_drawn(urdf, expected):
+            return urdf, expected
+    raise RuntimeError(f'no mappable random hand in {MAX_DRAWS} draws for seed {seed}')
+
+
+def random_hand(seed: int) -> str:
+    """URDF text of a random, valid, automatically mappable hand; the same seed gives the same text."""
+    return random_hand_with_fingers(seed)[0]
