@@ -1,0 +1,150 @@
+"""Request latency of the running node: 5 verified grasps from a 2048-point cloud, per planner and hand.
+
+Starts the installed `server` (as `ros2 run` finds it) on a private loopback DDS domain, publishes each embedded
+hand on robot_description, and calls /unimorph_grasp/generate_grasps `--repeats` times per (planner, hand) with the
+cloud in the request (objects of the test split, one per repeat, seeded). Latency is measured at the client, from
+call to answer, so it includes DDS transport and the node's preprocessing; the node's own split (sampling,
+verification) is reported too. Results: benchmarks/results/node_latency.json and a markdown table on stdout.
+
+  source scripts/env.sh && python benchmarks/bench_node_latency.py [--planners optimization] [--repeats 5]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import platform
+import random
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+REPO = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(REPO))
+PROFILE = REPO / 'config' / 'fastdds_localhost.xml'
+
+
+def isolate_dds() -> int:
+    domain = random.SystemRandom().randint(110, 199)
+    os.environ.update({'ROS_DOMAIN_ID': str(domain), 'ROS_AUTOMATIC_DISCOVERY_RANGE': 'LOCALHOST',
+                       'FASTRTPS_DEFAULT_PROFILES_FILE': str(PROFILE), 'FASTDDS_DEFAULT_PROFILES_FILE': str(PROFILE)})
+    os.environ.setdefault('RMW_IMPLEMENTATION', 'rmw_fastrtps_cpp')
+    return domain
+
+
+def percentile(xs: list[float], q: float) -> float:
+    return float(np.percentile(np.asarray(xs), q)) if xs else float('nan')
+
+
+def main() -> int:
+    from unimorph_grasp_ros.planner import available_planners
+
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument('--planners', nargs='+', default=None, help='default: every registered planner that loads')
+    ap.add_argument('--hands', nargs='+', default=['barrett_like', 'allegro_like', 'shadow_like'])
+    ap.add_argument('--repeats', type=int, default=5)
+    ap.add_argument('--num-grasps', type=int, default=5)
+    ap.add_argument('--num-samples', type=int, default=64)
+    ap.add_argument('--points', type=int, default=2048)
+    ap.add_argument('--workers', type=int, default=0, help='verifier.workers of the node (0 = one per core)')
+    ap.add_argument('--timeout', type=float, default=300.0)
+    ap.add_argument('--out', default=str(REPO / 'benchmarks' / 'results' / 'node_latency.json'))
+    args = ap.parse_args()
+    planners = args.planners or available_planners()
+    isolate_dds()
+
+    import rclpy
+    from ament_index_python.packages import get_package_prefix
+    from rclpy.node import Node
+    from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+    from std_msgs.msg import String
+
+    import msg_adapters as ma
+    from unimorph_grasp_interfaces.srv import GenerateGrasps
+    from unimorph_grasp_ros.morphology import embedded_hands_dir
+    from unimorph_grasp_ros.synthesis.objects import objects_in_split, sample_cloud, scaled_mesh
+
+    test_objects = [o.object_id for o in objects_in_split('test')]
+    objects = [test_objects[i % len(test_objects)] for i in range(args.repeats)]
+    exe = Path(get_package_prefix('unimorph_grasp_ros')) / 'lib' / 'unimorph_grasp_ros' / 'server'
+    clouds = [sample_cloud(scaled_mesh(o, 0.08), args.points, seed=i)[0].astype(np.float64)
+              for i, o in enumerate(objects)]
+    log_path = Path(args.out).with_suffix('.server.log')
+    log_path.parent.mkdir(parents=True, exist_ok=True)
+    log = open(log_path, 'w')
+    # voxel_size 0: the planner sees exactly the 2048 points sent (the default 2 mm grid would thin them)
+    server = subprocess.Popen([str(exe), '--ros-args', '-p', f'verifier.workers:={args.workers}',
+                               '-p', 'voxel_size:=0.0', '-p', f'max_points:={args.points}'], stdout=log, stderr=log)
+    rclpy.init()
+    node = Node('bench_node_latency')
+    rows = []
+    try:
+        latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL,
+                             reliability=ReliabilityPolicy.RELIABLE)
+        desc = node.create_publisher(String, 'robot_description', latched)
+        status: list[str] = []
+        node.create_subscription(String, '/unimorph_grasp/hand_status', lambda m: status.append(m.data), latched)
+        client = node.create_client(GenerateGrasps, '/unimorph_grasp/generate_grasps')
+        while not client.wait_for_service(timeout_sec=1.0):
+            if server.poll() is not None:
+                raise SystemExit(log_path.read_text()[-3000:])
+        for hand in args.hands:
+            seen = len(status)
+            desc.publish(String(data=(embedded_hands_dir() / f'{hand}.urdf').read_text()))
+            while not any(f'"hand": "{hand}"' in s and '"loaded"' in s for s in status[seen:]):
+                rclpy.spin_once(node, timeout_sec=0.1)
+            for planner in planners:
+                lat, parts = [], []
+                for i, pts in enumerate(clouds):
+                    req = GenerateGrasps.Request(cloud=ma.xyz_to_pointcloud2(pts, frame_id='object'),
+                                                 num_grasps=args.num_grasps, num_samples=args.num_samples,
+                                                 verify=True, timeout=args.timeout, seed=1 + i, planner=planner)
+                    t0 = time.monotonic()
+                    fut = client.call_async(req)
+                    rclpy.spin_until_future_complete(node, fut, timeout_sec=args.timeout + 60)
+                    dt = time.monotonic() - t0
+                    r = fut.result()
+                    lat.append(dt)
+                    parts.append({'object': objects[i], 'seconds': dt,
+                                  'status': ma.status_name(r.status), 'grasps': len(r.grasps),
+                                  'sampling': r.time_sampling, 'verification': r.time_verification,
+                                  'candidates': r.num_candidates, 'message': r.message})
+                    print(f'{planner:>12} {hand:>13} #{i} {parts[-1]["object"]:>8}: {dt:6.2f} s '
+                          f'{parts[-1]["status"]} {len(r.grasps)} grasps ({r.time_sampling:.2f} s sampling, '
+                          f'{r.time_verification:.2f} s verification)', flush=True)
+                ok = [p for p in parts if p['status'] == 'SUCCESS' and p['grasps'] == args.num_grasps]
+                rows.append({'planner': planner, 'hand': hand, 'p50': percentile(lat, 50), 'p95': percentile(lat, 95),
+                             'mean_sampling': float(np.mean([p['sampling'] for p in parts])),
+                             'mean_verification': float(np.mean([p['verification'] for p in parts])),
+                             'complete': f'{len(ok)}/{len(parts)}', 'requests': parts})
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown()
+        server.send_signal(signal.SIGINT)
+        try:
+            server.wait(30)
+        except subprocess.TimeoutExpired:
+            server.kill()
+        log.close()
+    meta = {'num_grasps': args.num_grasps, 'num_samples': args.num_samples, 'points': args.points,
+            'repeats': args.repeats, 'workers': args.workers or os.cpu_count(), 'cpu_count': os.cpu_count(),
+            'machine': platform.processor() or platform.machine(), 'verifier_profile': 'robust',
+            'command': 'python benchmarks/bench_node_latency.py ' + ' '.join(sys.argv[1:])}
+    Path(args.out).write_text(json.dumps({'meta': meta, 'rows': rows}, indent=1))
+    print(f'\n{args.num_grasps} verified grasps from a {args.points}-point cloud, {args.num_samples} samples, '
+          f'{meta["workers"]} verifier workers on {os.cpu_count()} cores (client round trip)\n')
+    print('| planner | hand | p50 (s) | p95 (s) | sampling (s, mean) | verification (s, mean) | complete |')
+    print('|---|---|---|---|---|---|---|')
+    for r in rows:
+        print(f'| {r["planner"]} | {r["hand"]} | {r["p50"]:.2f} | {r["p95"]:.2f} | {r["mean_sampling"]:.2f} | '
+              f'{r["mean_verification"]:.2f} | {r["complete"]} |')
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())
