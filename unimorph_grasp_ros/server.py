@@ -339,6 +339,9 @@ class GraspServer(Node):
             self._drop_verifier()
         verifier = Verifier(hand, make_object(points), VerifierConfig.from_profile(profile), workers=workers)
         with self._state:
+            if self._closing.is_set():  # shutting down meanwhile: do not leave its workers behind
+                verifier.close()
+                raise RuntimeError('node is shutting down')
             self._verifier, self._verifier_key = verifier, key
         return verifier
 
@@ -401,5 +404,12 @@ def main(args: list[str] | None = None) -> None:
         rclpy.try_shutdown()
     if node is not None and busy:
         # a plan is still running in a worker thread: it cannot be interrupted, and waiting for it would make
-        # Ctrl-C feel broken; its result has nowhere to go
+        # Ctrl-C feel broken; its result has nowhere to go. Its verifier may still be starting worker processes
+        # (not yet cached, so close() missed them): end those first, or they would outlive the node.
+        import multiprocessing
+
+        for child in multiprocessing.active_children():
+            child.terminate()
+        for child in multiprocessing.active_children():
+            child.join(2.0)
         os._exit(0)
