@@ -9,7 +9,8 @@
       Reads one JSON command per line on stdin and answers one JSON line on stdout:
         {"op": "call", "request": {...}, "cloud": "x.npy"|null, "frame_id": "f", "wait": s}
         {"op": "calls", "requests": [{...}, ...]}             concurrent calls (BUSY behaviour)
-        {"op": "publish_cloud", "cloud": "x.npy"|null, "frame_id": "f", "empty": bool, "nan": bool}
+        {"op": "publish_cloud", "cloud": "x.npy"|null, "frame_id": "f", "empty": bool, "nan": bool,
+         "best_effort": bool}
         {"op": "status_count"}                                  hand_status messages seen so far
         {"op": "wait_hand", "state": "loaded"|"rejected", "sha1": "...", "after": n, "wait": s}
         {"op": "wait_grasps", "after": n, "wait": s}          a GraspArray on ~/grasps newer than count n
@@ -35,7 +36,7 @@ from rcl_interfaces.srv import DescribeParameters, SetParameters
 from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
 from rclpy.node import Node
 from rclpy.parameter import Parameter
-from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy, qos_profile_sensor_data
 from sensor_msgs.msg import JointState, PointCloud2
 from std_msgs.msg import Header, String
 from visualization_msgs.msg import MarkerArray
@@ -98,6 +99,8 @@ class Client(Node):
         self.set_srv = self.create_client(SetParameters, f'/{target}/set_parameters')
         self.describe_srv = self.create_client(DescribeParameters, f'/{target}/describe_parameters')
         self.cloud_pub = self.create_publisher(PointCloud2, 'object_cloud', 10)
+        # camera drivers often publish best effort (sensor data QoS): the node must accept both
+        self.cloud_pub_best_effort = self.create_publisher(PointCloud2, 'object_cloud', qos_profile_sensor_data)
         self.lock = threading.Lock()
         self.hand_status: list[dict] = []
         self.outputs: dict[str, list] = {'grasps': [], 'grasp_poses': [], 'joint_states': [], 'markers': []}
@@ -163,14 +166,15 @@ class Client(Node):
             msg = ma.xyz_to_pointcloud2(np.full((500, 3), np.nan), header=header)
         else:
             msg = ma.xyz_to_pointcloud2(np.load(cmd['cloud']), header=header)
+        pub = self.cloud_pub_best_effort if cmd.get('best_effort') else self.cloud_pub
         end = time.monotonic() + cmd.get('wait', 20)
-        while self.cloud_pub.get_subscription_count() == 0 and time.monotonic() < end:
+        while pub.get_subscription_count() == 0 and time.monotonic() < end:
             time.sleep(0.05)
         # sensor-data (best effort) subscribers: send a few copies, as a camera would keep publishing
         for _ in range(cmd.get('copies', 3)):
-            self.cloud_pub.publish(msg)
+            pub.publish(msg)
             time.sleep(0.1)
-        return {'subscribers': self.cloud_pub.get_subscription_count()}
+        return {'subscribers': pub.get_subscription_count()}
 
     def op_status_count(self, cmd: dict) -> dict:
         with self.lock:

@@ -193,6 +193,9 @@ def test_invalid_clouds(client):
     client.send('publish_cloud', empty=True, frame_id=FRAME)  # a segmenter that found nothing
     out = call(client, verify=False)
     assert out['status'] == INVALID_CLOUD, out
+    client.send('publish_cloud', nan=True, frame_id=FRAME, best_effort=True)  # a best-effort camera driver
+    out = call(client, verify=False)
+    assert out['status'] == INVALID_CLOUD and 'finite' in out['message'], out
 
 
 @pytest.mark.parametrize('hand', HANDS)
