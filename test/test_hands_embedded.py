@@ -185,6 +185,41 @@ def test_loads_in_pybullet_without_warnings(name):
         assert 'inertia' not in log.lower() and 'warning' not in log.lower(), log
 
 
+def overlaps(path: Path, hand, q: dict[str, float] | None = None, cid: int | None = None) -> dict:
+    """Penetrating link pairs (pybullet self-collision; links joined by a joint are exempt) at a pose."""
+    import pybullet as p
+    own = cid is None
+    cid = p.connect(p.DIRECT) if own else cid
+    try:
+        body = p.loadURDF(str(path), flags=p.URDF_USE_SELF_COLLISION, physicsClientId=cid)
+        names, index = {-1: 'root'}, {}
+        for k in range(p.getNumJoints(body, physicsClientId=cid)):
+            info = p.getJointInfo(body, k, physicsClientId=cid)
+            names[k], index[info[1].decode()] = info[12].decode(), k
+        values = {n: float(np.clip(0.0, lo, hi)) for n, lo, hi in zip(hand.joint_names, hand.lower, hand.upper)}
+        values.update(q or {})
+        full = hand.joints_from_dict(values)
+        for n, v in zip(hand.joint_names, full):
+            p.resetJointState(body, index[n], v, physicsClientId=cid)
+        p.performCollisionDetection(physicsClientId=cid)
+        return {(names[c[3]], names[c[4]]): c[8] for c in p.getContactPoints(body, body, physicsClientId=cid)
+                if c[8] < 0.0}
+    finally:
+        if own:
+            p.disconnect(cid)
+        else:
+            p.resetSimulation(physicsClientId=cid)
+
+
+@pytest.mark.parametrize('name', NAMES)
+def test_no_link_overlaps_at_rest(name):
+    """Links not joined by a joint do not interpenetrate at the zero pose (self-penetration terms start at 0)."""
+    hand = load_hand(_path(name))
+    assert overlaps(_path(name), hand) == {}
+    if name == 'barrett_like':  # spread fully: F1 and F2 stand beside F3
+        assert overlaps(_path(name), hand, {'f1_spread': np.pi, 'f2_spread': np.pi}) == {}
+
+
 @pytest.mark.parametrize('name', NAMES)
 def test_loads_in_yourdfpy_and_pytorch_kinematics(name):
     text = _path(name).read_text()

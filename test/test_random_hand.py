@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 import pytorch_kinematics as pk
 import yourdfpy
+from test_hands_embedded import overlaps
 
 from unimorph_grasp_ros.morphology import FINGER_RANGES, load_hand
 from unimorph_grasp_ros.morphology.random_hand import random_hand, random_hand_with_fingers
@@ -22,14 +23,19 @@ def hands():
     return {s: random_hand_with_fingers(s) for s in SEEDS}
 
 
+@pytest.fixture(scope='module')
+def loaded(hands):
+    return {s: load_hand(text) for s, (text, _) in hands.items()}
+
+
 def test_deterministic_per_seed(hands):
     assert random_hand(7) == hands[7][0]
     assert len({text for text, _ in hands.values()}) == len(SEEDS)
 
 
-def test_valid_and_mapped_as_drawn(hands):
-    for seed, (text, fingers) in hands.items():
-        hand = load_hand(text)
+def test_valid_and_mapped_as_drawn(hands, loaded):
+    for seed, (_, fingers) in hands.items():
+        hand = loaded[seed]
         assert hand.name == f'random_hand_{seed}'
         assert hand.mapping.fingers == fingers, seed
         assert 2 <= len(fingers) <= 5 and 'thumb' in fingers
@@ -83,12 +89,24 @@ def test_loads_in_pybullet_without_warnings(hands, tmp_path):
     assert 'inertia' not in text and 'warning' not in text, text
 
 
-def test_morphologies_vary(hands):
+def test_no_link_overlaps_at_rest(hands, loaded, tmp_path):
+    import pybullet as p
+    cid = p.connect(p.DIRECT)
+    try:
+        for seed, (text, _) in hands.items():
+            path = tmp_path / f'random_{seed}.urdf'
+            path.write_text(text)
+            assert overlaps(path, loaded[seed], cid=cid) == {}, seed
+    finally:
+        p.disconnect(cid)
+
+
+def test_morphologies_vary(hands, loaded):
     n_fingers = Counter(len(f) for _, f in hands.values())
     assert set(n_fingers) == {2, 3, 4, 5}
     n_wrist, abduction, chain_lengths, palms = Counter(), Counter(), Counter(), set()
-    for text, fingers in hands.values():
-        hand = load_hand(text)
+    for seed, (_, fingers) in hands.items():
+        hand = loaded[seed]
         n_wrist[sum(j is not None for j in hand.mapping.slot_joint[:2])] += 1
         abduction[any(c[0].endswith('_j0') for f, c in fingers.items() if f != 'thumb')] += 1
         chain_lengths.update(len(c) for c in fingers.values())
@@ -99,10 +117,10 @@ def test_morphologies_vary(hands):
     assert len(palms) == len(SEEDS)
 
 
-def test_flexion_closes_toward_the_palm_front(hands):
+def test_flexion_closes_toward_the_palm_front(hands, loaded):
     """From the straight pose, a small flexion of a non-thumb finger moves its tip to the palm side (-y)."""
-    for seed, (text, fingers) in hands.items():
-        hand = load_hand(text)
+    for seed, (_, fingers) in hands.items():
+        hand = loaded[seed]
         m = hand.tree.model
         base = {n: float(np.clip(0.0, j.lower, j.upper)) for n, j in hand.tree.joints.items()}
         for finger, chain in fingers.items():

@@ -26,13 +26,13 @@
   <link name="f1_knuckle">
     <inertial>
       <origin xyz="0 0.025 0.017" rpy="0 0 0"/>
-      <mass value="0.068068"/>
-      <inertia ixx="3.43516507e-05" ixy="0" ixz="0" iyy="1.03917147e-05" iyz="0" izz="3.16289307e-05"/>
+      <mass value="0.057596"/>
+      <inertia ixx="2.90667813e-05" ixy="0" ixz="0" iyy="7.87145333e-06" iyz="0" izz="2.58414053e-05"/>
     </inertial>
     <visual>
       <origin xyz="0 0.025 0.017" rpy="0 0 0"/>
       <geometry>
-        <box size="0.026 0.07 0.034"/>
+        <box size="0.022 0.07 0.034"/>
       </geometry>
       <material name="unimorph_finger">
         <color rgba="0.85 0.85 0.82 1"/>
@@ -41,7 +41,7 @@
     <collision>
       <origin xyz="0 0.025 0.017" rpy="0 0 0"/>
       <geometry>
-        <box size="0.026 0.07 0.034"/>
+        <box size="0.022 0.07 0.034"/>
       </geometry>
     </collision>
   </link>
@@ -55,13 +55,13 @@
   <link name="f1_proximal">
     <inertial>
       <origin xyz="0 0 0.035" rpy="0 0 0"/>
-      <mass value="0.048125"/>
-      <inertia ixx="2.21575521e-05" ixy="0" ixz="0" iyy="2.21575521e-05" iyz="0" izz="5.01302083e-06"/>
+      <mass value="0.037268"/>
+      <inertia ixx="1.67209093e-05" ixy="0" ixz="0" iyy="1.67209093e-05" iyz="0" izz="3.00628533e-06"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0.035" rpy="0 0 0"/>
       <geometry>
-        <box size="0.025 0.025 0.07"/>
+        <box size="0.022 0.022 0.07"/>
       </geometry>
       <material name="unimorph_finger">
         <color rgba="0.85 0.85 0.82 1"/>
@@ -70,7 +70,7 @@
     <collision>
       <origin xyz="0 0 0.035" rpy="0 0 0"/>
       <geometry>
-        <box size="0.025 0.025 0.07"/>
+        <box size="0.022 0.022 0.07"/>
       </geometry>
     </collision>
   </link>
@@ -83,23 +83,23 @@
   </joint>
   <link name="f1_distal">
     <inertial>
-      <origin xyz="0 0 0.0235" rpy="0 0 0"/>
-      <mass value="0.0250228"/>
-      <inertia ixx="5.61553337e-06" ixy="0" ixz="0" iyy="5.61553337e-06" iyz="0" izz="2.01850587e-06"/>
+      <origin xyz="0 0 0.02425" rpy="0 0 0"/>
+      <mass value="0.01925935"/>
+      <inertia ixx="4.35461928e-06" ixy="0" ixz="0" iyy="4.35461928e-06" iyz="0" izz="1.15877089e-06"/>
     </inertial>
     <visual>
-      <origin xyz="0 0 0.0235" rpy="0 0 0"/>
+      <origin xyz="0 0 0.02425" rpy="0 0 0"/>
       <geometry>
-        <box size="0.022 0.022 0.047"/>
+        <box size="0.019 0.019 0.0485"/>
       </geometry>
       <material name="unimorph_finger">
         <color rgba="0.85 0.85 0.82 1"/>
       </material>
     </visual>
     <collision>
-      <origin xyz="0 0 0.0235" rpy="0 0 0"/>
+      <origin xyz="0 0 0.02425" rpy="0 0 0"/>
       <geometry>
-        <box size="0.022 0.022 0.047"/>
+        <box size="0.019 0.019 0.0485"/>
       </geometry>
     </collision>
   </link>
@@ -113,23 +113,23 @@
   </joint>
   <link name="f1_tip">
     <inertial>
-      <origin xyz="0 0 -0.011" rpy="0 0 0"/>
-      <mass value="0.00613280774"/>
-      <inertia ixx="2.96827895e-07" ixy="0" ixz="0" iyy="2.96827895e-07" iyz="0" izz="2.96827895e-07"/>
+      <origin xyz="0 0 -0.0095" rpy="0 0 0"/>
+      <mass value="0.0039505004"/>
+      <inertia ixx="1.42613065e-07" ixy="0" ixz="0" iyy="1.42613065e-07" iyz="0" izz="1.42613065e-07"/>
     </inertial>
     <visual>
-      <origin xyz="0 0 -0.011" rpy="0 0 0"/>
+      <origin xyz="0 0 -0.0095" rpy="0 0 0"/>
       <geometry>
-        <sphere radius="0.011"/>
+        <sphere radius="0.0095"/>
       </geometry>
       <material name="unimorph_tip">
         <color rgba="0.15 0.35 0.75 1"/>
       </material>
     </visual>
     <collision>
-      <origin xyz="0 0 -0.011" rpy="0 0 0"/>
+      <origin xyz="0 0 -0.0095" rpy="0 0 0"/>
       <geometry>
-        <sphere radius="0.011"/>
+        <sphere radius="0.0095"/>
       </geometry>
     </collision>
   </link>
@@ -141,13 +141,13 @@
   <link name="f2_knuckle">
     <inertial>
       <origin xyz="0 0.025 0.017" rpy="0 0 0"/>
-      <mass value="0.068068"/>
-      <inertia ixx="3.43516507e-05" ixy="0" ixz="0" iyy="1.03917147e-05" iyz="0" izz="3.16289307e-05"/>
+      <mass value="0.057596"/>
+      <inertia ixx="2.90667813e-05" ixy="0" ixz="0" iyy="7.87145333e-06" iyz="0" izz="2.58414053e-05"/>
     </inertial>
     <visual>
       <origin xyz="0 0.025 0.017" rpy="0 0 0"/>
       <geometry>
-        <box size="0.026 0.07 0.034"/>
+        <box size="0.022 0.07 0.034"/>
       </geometry>
       <material name="unimorph_finger">
         <color rgba="0.85 0.85 0.82 1"/>
@@ -156,7 +156,7 @@
     <collision>
       <origin xyz="0 0.025 0.017" rpy="0 0 0"/>
       <geometry>
-        <box size="0.026 0.07 0.034"/>
+        <box size="0.022 0.07 0.034"/>
       </geometry>
     </collision>
   </link>
@@ -170,13 +170,13 @@
   <link name="f2_proximal">
     <inertial>
       <origin xyz="0 0 0.035" rpy="0 0 0"/>
-      <mass value="0.048125"/>
-      <inertia ixx="2.21575521e-05" ixy="0" ixz="0" iyy="2.21575521e-05" iyz="0" izz="5.01302083e-06"/>
+      <mass value="0.037268"/>
+      <inertia ixx="1.67209093e-05" ixy="0" ixz="0" iyy="1.67209093e-05" iyz="0" izz="3.00628533e-06"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0.035" rpy="0 0 0"/>
       <geometry>
-        <box size="0.025 0.025 0.07"/>
+        <box size="0.022 0.022 0.07"/>
       </geometry>
       <material name="unimorph_finger">
         <color rgba="0.85 0.85 0.82 1"/>
@@ -185,7 +185,7 @@
     <collision>
       <origin xyz="0 0 0.035" rpy="0 0 0"/>
       <geometry>
-        <box size="0.025 0.025 0.07"/>
+        <box size="0.022 0.022 0.07"/>
       </geometry>
     </collision>
   </link>
@@ -198,23 +198,23 @@
   </joint>
   <link name="f2_distal">
     <inertial>
-      <origin xyz="0 0 0.0235" rpy="0 0 0"/>
-      <mass value="0.0250228"/>
-      <inertia ixx="5.61553337e-06" ixy="0" ixz="0" iyy="5.61553337e-06" iyz="0" izz="2.01850587e-06"/>
+      <origin xyz="0 0 0.02425" rpy="0 0 0"/>
+      <mass value="0.01925935"/>
+      <inertia ixx="4.35461928e-06" ixy="0" ixz="0" iyy="4.35461928e-06" iyz="0" izz="1.15877089e-06"/>
     </inertial>
     <visual>
-      <origin xyz="0 0 0.0235" rpy="0 0 0"/>
+      <origin xyz="0 0 0.02425" rpy="0 0 0"/>
       <geometry>
-        <box size="0.022 0.022 0.047"/>
+        <box size="0.019 0.019 0.0485"/>
       </geometry>
       <material name="unimorph_finger">
         <color rgba="0.85 0.85 0.82 1"/>
       </material>
     </visual>
     <collision>
-      <origin xyz="0 0 0.0235" rpy="0 0 0"/>
+      <origin xyz="0 0 0.02425" rpy="0 0 0"/>
       <geometry>
-        <box size="0.022 0.022 0.047"/>
+        <box size="0.019 0.019 0.0485"/>
       </geometry>
     </collision>
   </link>
@@ -228,23 +228,23 @@
   </joint>
   <link name="f2_tip">
     <inertial>
-      <origin xyz="0 0 -0.011" rpy="0 0 0"/>
-      <mass value="0.00613280774"/>
-      <inertia ixx="2.96827895e-07" ixy="0" ixz="0" iyy="2.96827895e-07" iyz="0" izz="2.96827895e-07"/>
+      <origin xyz="0 0 -0.0095" rpy="0 0 0"/>
+      <mass value="0.0039505004"/>
+      <inertia ixx="1.42613065e-07" ixy="0" ixz="0" iyy="1.42613065e-07" iyz="0" izz="1.42613065e-07"/>
     </inertial>
     <visual>
-      <origin xyz="0 0 -0.011" rpy="0 0 0"/>
+      <origin xyz="0 0 -0.0095" rpy="0 0 0"/>
       <geometry>
-        <sphere radius="0.011"/>
+        <sphere radius="0.0095"/>
       </geometry>
       <material name="unimorph_tip">
         <color rgba="0.15 0.35 0.75 1"/>
       </material>
     </visual>
     <collision>
-      <origin xyz="0 0 -0.011" rpy="0 0 0"/>
+      <origin xyz="0 0 -0.0095" rpy="0 0 0"/>
       <geometry>
-        <sphere radius="0.011"/>
+        <sphere radius="0.0095"/>
       </geometry>
     </collision>
   </link>
@@ -256,13 +256,13 @@
   <link name="f3_mount">
     <inertial>
       <origin xyz="0 0 0.017" rpy="0 0 0"/>
-      <mass value="0.029172"/>
-      <inertia ixx="4.998136e-06" ixy="0" ixz="0" iyy="4.453592e-06" iyz="0" izz="3.831256e-06"/>
+      <mass value="0.024684"/>
+      <inertia ixx="4.229192e-06" ixy="0" ixz="0" iyy="3.37348e-06" iyz="0" izz="2.846888e-06"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0.017" rpy="0 0 0"/>
       <geometry>
-        <box size="0.026 0.03 0.034"/>
+        <box size="0.022 0.03 0.034"/>
       </geometry>
       <material name="unimorph_palm">
         <color rgba="0.25 0.25 0.28 1"/>
@@ -271,7 +271,7 @@
     <collision>
       <origin xyz="0 0 0.017" rpy="0 0 0"/>
       <geometry>
-        <box size="0.026 0.03 0.034"/>
+        <box size="0.022 0.03 0.034"/>
       </geometry>
     </collision>
   </link>
@@ -283,13 +283,13 @@
   <link name="f3_proximal">
     <inertial>
       <origin xyz="0 0 0.035" rpy="0 0 0"/>
-      <mass value="0.048125"/>
-      <inertia ixx="2.21575521e-05" ixy="0" ixz="0" iyy="2.21575521e-05" iyz="0" izz="5.01302083e-06"/>
+      <mass value="0.037268"/>
+      <inertia ixx="1.67209093e-05" ixy="0" ixz="0" iyy="1.67209093e-05" iyz="0" izz="3.00628533e-06"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0.035" rpy="0 0 0"/>
       <geometry>
-        <box size="0.025 0.025 0.07"/>
+        <box size="0.022 0.022 0.07"/>
       </geometry>
       <material name="unimorph_finger">
         <color rgba="0.85 0.85 0.82 1"/>
@@ -298,7 +298,7 @@
     <collision>
       <origin xyz="0 0 0.035" rpy="0 0 0"/>
       <geometry>
-        <box size="0.025 0.025 0.07"/>
+        <box size="0.022 0.022 0.07"/>
       </geometry>
     </collision>
   </link>
@@ -311,23 +311,23 @@
   </joint>
   <link name="f3_distal">
     <inertial>
-      <origin xyz="0 0 0.0235" rpy="0 0 0"/>
-      <mass value="0.0250228"/>
-      <inertia ixx="5.61553337e-06" ixy="0" ixz="0" iyy="5.61553337e-06" iyz="0" izz="2.01850587e-06"/>
+      <origin xyz="0 0 0.02425" rpy="0 0 0"/>
+      <mass value="0.01925935"/>
+      <inertia ixx="4.35461928e-06" ixy="0" ixz="0" iyy="4.35461928e-06" iyz="0" izz="1.15877089e-06"/>
     </inertial>
     <visual>
-      <origin xyz="0 0 0.0235" rpy="0 0 0"/>
+      <origin xyz="0 0 0.02425" rpy="0 0 0"/>
       <geometry>
-        <box size="0.022 0.022 0.047"/>
+        <box size="0.019 0.019 0.0485"/>
       </geometry>
       <material name="unimorph_finger">
         <color rgba="0.85 0.85 0.82 1"/>
       </material>
     </visual>
     <collision>
-      <origin xyz="0 0 0.0235" rpy="0 0 0"/>
+      <origin xyz="0 0 0.02425" rpy="0 0 0"/>
       <geometry>
-        <box size="0.022 0.022 0.047"/>
+        <box size="0.019 0.019 0.0485"/>
       </geometry>
     </collision>
   </link>
@@ -341,23 +341,23 @@
   </joint>
   <link name="f3_tip">
     <inertial>
-      <origin xyz="0 0 -0.011" rpy="0 0 0"/>
-      <mass value="0.00613280774"/>
-      <inertia ixx="2.96827895e-07" ixy="0" ixz="0" iyy="2.96827895e-07" iyz="0" izz="2.96827895e-07"/>
+      <origin xyz="0 0 -0.0095" rpy="0 0 0"/>
+      <mass value="0.0039505004"/>
+      <inertia ixx="1.42613065e-07" ixy="0" ixz="0" iyy="1.42613065e-07" iyz="0" izz="1.42613065e-07"/>
     </inertial>
     <visual>
-      <origin xyz="0 0 -0.011" rpy="0 0 0"/>
+      <origin xyz="0 0 -0.0095" rpy="0 0 0"/>
       <geometry>
-        <sphere radius="0.011"/>
+        <sphere radius="0.0095"/>
       </geometry>
       <material name="unimorph_tip">
         <color rgba="0.15 0.35 0.75 1"/>
       </material>
     </visual>
     <collision>
-      <origin xyz="0 0 -0.011" rpy="0 0 0"/>
+      <origin xyz="0 0 -0.0095" rpy="0 0 0"/>
       <geometry>
-        <sphere radius="0.011"/>
+        <sphere radius="0.0095"/>
       </geometry>
     </collision>
   </link>

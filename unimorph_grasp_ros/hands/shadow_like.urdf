@@ -54,23 +54,23 @@
   </joint>
   <link name="palm">
     <inertial>
-      <origin xyz="0.01025 0 0.044" rpy="0 0 0"/>
-      <mass value="0.1521696"/>
-      <inertia ixx="0.000105504256" ixy="0" ixz="0" iyy="0.000152603917" iyz="0" izz="6.1707943e-05"/>
+      <origin xyz="0.01025 0 0.0425" rpy="0 0 0"/>
+      <mass value="0.146982"/>
+      <inertia ixx="9.55505485e-05" ixy="0" ixz="0" iyy="0.00014104454" iyz="0" izz="5.96042631e-05"/>
     </inertial>
     <visual>
-      <origin xyz="0.01025 0 0.044" rpy="0 0 0"/>
+      <origin xyz="0.01025 0 0.0425" rpy="0 0 0"/>
       <geometry>
-        <box size="0.0655 0.024 0.088"/>
+        <box size="0.0655 0.024 0.085"/>
       </geometry>
       <material name="unimorph_palm">
         <color rgba="0.25 0.25 0.28 1"/>
       </material>
     </visual>
     <collision>
-      <origin xyz="0.01025 0 0.044" rpy="0 0 0"/>
+      <origin xyz="0.01025 0 0.0425" rpy="0 0 0"/>
       <geometry>
-        <box size="0.0655 0.024 0.088"/>
+        <box size="0.0655 0.024 0.085"/>
       </geometry>
     </collision>
   </link>
@@ -112,23 +112,23 @@
   </joint>
   <link name="ff_proximal">
     <inertial>
-      <origin xyz="0 0 0.0225" rpy="0 0 0"/>
-      <mass value="0.0140346725"/>
-      <inertia ixx="2.68500828e-06" ixy="0" ixz="0" iyy="2.68500828e-06" iyz="0" izz="6.33314596e-07"/>
+      <origin xyz="0 0 0.02725" rpy="0 0 0"/>
+      <mass value="0.0110717972"/>
+      <inertia ixx="1.41257679e-06" ixy="0" ixz="0" iyy="1.41257679e-06" iyz="0" izz="4.99614848e-07"/>
     </inertial>
     <visual>
-      <origin xyz="0 0 0.0225" rpy="0 0 0"/>
+      <origin xyz="0 0 0.02725" rpy="0 0 0"/>
       <geometry>
-        <cylinder radius="0.0095" length="0.045"/>
+        <cylinder radius="0.0095" length="0.0355"/>
       </geometry>
       <material name="unimorph_finger">
         <color rgba="0.85 0.85 0.82 1"/>
       </material>
     </visual>
     <collision>
-      <origin xyz="0 0 0.0225" rpy="0 0 0"/>
+      <origin xyz="0 0 0.02725" rpy="0 0 0"/>
       <geometry>
-        <cylinder radius="0.0095" length="0.045"/>
+        <cylinder radius="0.0095" length="0.0355"/>
       </geometry>
     </collision>
   </link>
@@ -255,23 +255,23 @@
   </joint>
   <link name="mf_proximal">
     <inertial>
-      <origin xyz="0 0 0.0225" rpy="0 0 0"/>
-      <mass value="0.0140346725"/>
-      <inertia ixx="2.68500828e-06" ixy="0" ixz="0" iyy="2.68500828e-06" iyz="0" izz="6.33314596e-07"/>
+      <origin xyz="0 0 0.02725" rpy="0 0 0"/>
+      <mass value="0.0110717972"/>
+      <inertia ixx="1.41257679e-06" ixy="0" ixz="0" iyy="1.41257679e-06" iyz="0" izz="4.99614848e-07"/>
     </inertial>
     <visual>
-      <origin xyz="0 0 0.0225" rpy="0 0 0"/>
+      <origin xyz="0 0 0.02725" rpy="0 0 0"/>
       <geometry>
-        <cylinder radius="0.0095" length="0.045"/>
+        <cylinder radius="0.0095" length="0.0355"/>
       </geometry>
       <material name="unimorph_finger">
         <color rgba="0.85 0.85 0.82 1"/>
       </material>
     </visual>
     <collision>
-      <origin xyz="0 0 0.0225" rpy="0 0 0"/>
+      <origin xyz="0 0 0.02725" rpy="0 0 0"/>
       <geometry>
-        <cylinder radius="0.0095" length="0.045"/>
+        <cylinder radius="0.0095" length="0.0355"/>
       </geometry>
     </collision>
   </link>
@@ -398,23 +398,23 @@
   </joint>
   <link name="rf_proximal">
     <inertial>
-      <origin xyz="0 0 0.0225" rpy="0 0 0"/>
-      <mass value="0.0140346725"/>
-      <inertia ixx="2.68500828e-06" ixy="0" ixz="0" iyy="2.68500828e-06" iyz="0" izz="6.33314596e-07"/>
+      <origin xyz="0 0 0.02725" rpy="0 0 0"/>
+      <mass value="0.0110717972"/>
+      <inertia ixx="1.41257679e-06" ixy="0" ixz="0" iyy="1.41257679e-06" iyz="0" izz="4.99614848e-07"/>
     </inertial>
     <visual>
-      <origin xyz="0 0 0.0225" rpy="0 0 0"/>
+      <origin xyz="0 0 0.02725" rpy="0 0 0"/>
       <geometry>
-        <cylinder radius="0.0095" length="0.045"/>
+        <cylinder radius="0.0095" length="0.0355"/>
       </geometry>
       <material name="unimorph_finger">
         <color rgba="0.85 0.85 0.82 1"/>
       </material>
     </visual>
     <collision>
-      <origin xyz="0 0 0.0225" rpy="0 0 0"/>
+      <origin xyz="0 0 0.02725" rpy="0 0 0"/>
       <geometry>
-        <cylinder radius="0.0095" length="0.045"/>
+        <cylinder radius="0.0095" length="0.0355"/>
       </geometry>
     </collision>
   </link>
@@ -512,23 +512,23 @@
   </joint>
   <link name="lf_metacarpal">
     <inertial>
-      <origin xyz="0.0269904723 0 0.0189001827" rpy="0 0 0"/>
-      <mass value="0.03196809"/>
-      <inertia ixx="5.769628e-06" ixy="0" ixz="-4.88390501e-06" iyy="1.27441057e-05" iyz="0" izz="9.32413233e-06"/>
+      <origin xyz="0.0230995848 0 0.0161755736" rpy="0 0 0"/>
+      <mass value="0.02735964"/>
+      <inertia ixx="4.06632487e-06" ixy="0" ixz="-2.93520882e-06" iyy="8.25796014e-06" iyz="0" izz="6.20256881e-06"/>
     </inertial>
     <visual>
-      <origin xyz="0.0269904723 0 0.0189001827" rpy="0 0.9599 0"/>
+      <origin xyz="0.0230995848 0 0.0161755736" rpy="0 0.9599 0"/>
       <geometry>
-        <box size="0.021 0.021 0.0659"/>
+        <box size="0.021 0.021 0.0564"/>
       </geometry>
       <material name="unimorph_finger">
         <color rgba="0.85 0.85 0.82 1"/>
       </material>
     </visual>
     <collision>
-      <origin xyz="0.0269904723 0 0.0189001827" rpy="0 0.9599 0"/>
+      <origin xyz="0.0230995848 0 0.0161755736" rpy="0 0.9599 0"/>
       <geometry>
-        <box size="0.021 0.021 0.0659"/>
+        <box size="0.021 0.021 0.0564"/>
       </geometry>
     </collision>
   </link>
@@ -570,23 +570,23 @@
   </joint>
   <link name="lf_proximal">
     <inertial>
-      <origin xyz="0 0 0.0225" rpy="0 0 0"/>
-      <mass value="0.0140346725"/>
-      <inertia ixx="2.68500828e-06" ixy="0" ixz="0" iyy="2.68500828e-06" iyz="0" izz="6.33314596e-07"/>
+      <origin xyz="0 0 0.02725" rpy="0 0 0"/>
+      <mass value="0.0110717972"/>
+      <inertia ixx="1.41257679e-06" ixy="0" ixz="0" iyy="1.41257679e-06" iyz="0" izz="4.99614848e-07"/>
     </inertial>
     <visual>
-      <origin xyz="0 0 0.0225" rpy="0 0 0"/>
+      <origin xyz="0 0 0.02725" rpy="0 0 0"/>
       <geometry>
-        <cylinder radius="0.0095" length="0.045"/>
+        <cylinder radius="0.0095" length="0.0355"/>
       </geometry>
       <material name="unimorph_finger">
         <color rgba="0.85 0.85 0.82 1"/>
       </material>
     </visual>
     <collision>
-      <origin xyz="0 0 0.0225" rpy="0 0 0"/>
+      <origin xyz="0 0 0.02725" rpy="0 0 0"/>
       <geometry>
-        <cylinder radius="0.0095" length="0.045"/>
+        <cylinder radius="0.0095" length="0.0355"/>
       </geometry>
     </collision>
   </link>
@@ -707,29 +707,29 @@
   <joint name="th_j5" type="revolute">
     <parent link="palm"/>
     <child link="th_base"/>
-    <origin xyz="0.034 -0.012 0.034" rpy="0 0.785398163 0"/>
+    <origin xyz="0.034 -0.0245 0.034" rpy="0 0.785398163 0"/>
     <axis xyz="0 0 -1"/>
     <limit lower="-1.047" upper="1.047" effort="5" velocity="3"/>
   </joint>
   <link name="th_proximal">
     <inertial>
-      <origin xyz="0 0 0.019" rpy="0 0 0"/>
-      <mass value="0.0158895473"/>
-      <inertia ixx="2.392701e-06" ixy="0" ixz="0" iyy="2.392701e-06" iyz="0" izz="9.61317613e-07"/>
+      <origin xyz="0 0 0.01925" rpy="0 0 0"/>
+      <mass value="0.00689940871"/>
+      <inertia ixx="3.65237448e-07" ixy="0" ixz="0" iyy="3.65237448e-07" iyz="0" izz="4.17414227e-07"/>
     </inertial>
     <visual>
-      <origin xyz="0 0 0.019" rpy="0 0 0"/>
+      <origin xyz="0 0 0.01925" rpy="0 0 0"/>
       <geometry>
-        <cylinder radius="0.011" length="0.038"/>
+        <cylinder radius="0.011" length="0.0165"/>
       </geometry>
       <material name="unimorph_finger">
         <color rgba="0.85 0.85 0.82 1"/>
       </material>
     </visual>
     <collision>
-      <origin xyz="0 0 0.019" rpy="0 0 0"/>
+      <origin xyz="0 0 0.01925" rpy="0 0 0"/>
       <geometry>
-        <cylinder radius="0.011" length="0.038"/>
+        <cylinder radius="0.011" length="0.0165"/>
       </geometry>
     </collision>
   </link>
@@ -771,23 +771,23 @@
   </joint>
   <link name="th_middle">
     <inertial>
-      <origin xyz="0 0 0.016" rpy="0 0 0"/>
-      <mass value="0.0121918928"/>
-      <inertia ixx="1.37641389e-06" ixy="0" ixz="0" iyy="1.37641389e-06" iyz="0" izz="6.72078089e-07"/>
+      <origin xyz="0 0 0.02125" rpy="0 0 0"/>
+      <mass value="0.00819142795"/>
+      <inertia ixx="5.41316864e-07" ixy="0" ixz="0" iyy="5.41316864e-07" iyz="0" izz="4.51552466e-07"/>
     </inertial>
     <visual>
-      <origin xyz="0 0 0.016" rpy="0 0 0"/>
+      <origin xyz="0 0 0.02125" rpy="0 0 0"/>
       <geometry>
-        <cylinder radius="0.0105" length="0.032"/>
+        <cylinder radius="0.0105" length="0.0215"/>
       </geometry>
       <material name="unimorph_finger">
         <color rgba="0.85 0.85 0.82 1"/>
       </material>
     </visual>
     <collision>
-      <origin xyz="0 0 0.016" rpy="0 0 0"/>
+      <origin xyz="0 0 0.02125" rpy="0 0 0"/>
       <geometry>
-        <cylinder radius="0.0105" length="0.032"/>
+        <cylinder radius="0.0105" length="0.0215"/>
       </geometry>
     </collision>
   </link>

@@ -160,17 +160,23 @@ def inertial(shapes: tuple[Shape, ...], density: float) -> tuple[float, np.ndarr
     return mass, com, tensor
 
 
-def segment_shapes(end: np.ndarray, radius: float, section: str = 'cylinder') -> tuple[Shape, ...]:
-    """A limb from the link origin to `end`: cylinder or square box along the segment, sphere if it is empty."""
+def segment_shapes(end: np.ndarray, radius: float, section: str = 'cylinder', start: float = 0.0,
+                   stop: float = 0.0) -> tuple[Shape, ...]:
+    """A limb from the link origin to `end`, less `start`/`stop` at its ends: cylinder or square box along the
+    segment; a sphere if the segment is empty (a knuckle where two joints meet) or trimmed away."""
     end = np.asarray(end, dtype=float)
     length = float(np.linalg.norm(end))
     if length < 1e-9:
         return (Shape('sphere', (radius,)),)
-    centre = tuple(float(v) for v in end / 2.0)
+    d = end / length
+    limb = length - start - stop
+    centre = tuple(float(v) for v in d * (start + limb / 2.0))
+    if limb < 1e-4:
+        return (Shape('sphere', (radius,), centre),)
     rpy = z_to(end)
     if section == 'box':
-        return (Shape('box', (2 * radius, 2 * radius, length), centre, rpy),)
-    return (Shape('cylinder', (radius, length), centre, rpy),)
+        return (Shape('box', (2 * radius, 2 * radius, limb), centre, rpy),)
+    return (Shape('cylinder', (radius, limb), centre, rpy),)
 
 
 # -- XML ----------------------------------------------------------------------------------------------------------
@@ -264,6 +270,15 @@ def _add_chain(robot: etree._Element, finger: Finger, palm: str, density: float)
         add_joint(robot, f'{finger.name}_mount_joint', 'fixed', palm, mount, finger.xyz, finger.rpy)
         parent = mount
     joints = finger.joints
+    if 2 * finger.tip_radius > joints[-1].length:
+        raise ValueError(f'{finger.name}: tip radius {finger.tip_radius} needs a distal link of at least twice '
+                         f'its length ({joints[-1].length})')
+    # where each link's limb ends: the next joint, or for the distal link the start of the tip sphere
+    ends = [np.asarray(nxt.xyz if nxt.xyz is not None else (0.0, 0.0, j.length), dtype=float)
+            for j, nxt in zip(joints[:-1], joints[1:])]
+    ends.append(np.array([0.0, 0.0, max(joints[-1].length - finger.tip_radius, 0.0)]))
+    # radius of the knuckle sphere a zero-length link carries (0 for links with a limb or explicit shapes)
+    knuckle = [j.radius if j.shapes is None and np.linalg.norm(e) < 1e-9 else 0.0 for j, e in zip(joints, ends)]
     for k, j in enumerate(joints):
         _check_joint(j)
         if k > 0:
@@ -274,16 +289,11 @@ def _add_chain(robot: etree._Element, finger: Finger, palm: str, density: float)
             xyz, rpy = finger.xyz, finger.rpy
         else:
             raise ValueError(f'{finger.name}: its first joint sits at the finger base; give xyz/rpy on the Finger')
-        last = k == len(joints) - 1
         if j.shapes is not None:
             shapes = j.shapes
-        elif last:  # the distal limb stops where the tip sphere starts
-            shapes = segment_shapes(np.array([0.0, 0.0, max(j.length - finger.tip_radius, 0.0)]), j.radius,
-                                    j.section)
-        else:
-            nxt = joints[k + 1]
-            end = np.asarray(nxt.xyz if nxt.xyz is not None else (0.0, 0.0, j.length), dtype=float)
-            shapes = segment_shapes(end, j.radius, j.section)
+        else:  # limbs next to a knuckle sphere start/stop outside it, so they never touch at rest
+            shapes = segment_shapes(ends[k], j.radius, j.section, start=knuckle[k - 1] if k > 0 else 0.0,
+                                    stop=knuckle[k + 1] if k + 1 < len(joints) else 0.0)
         add_link(robot, j.link_name, shapes, density)
         add_joint(robot, j.name, 'revolute', parent, j.link_name, xyz, rpy, j)
         parent, prev_length = j.link_name, j.length

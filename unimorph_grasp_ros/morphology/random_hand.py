@@ -43,23 +43,25 @@ def _lengths(rng: np.random.Generator, n: int, scale: float) -> list[float]:
     return [float(rng.uniform(lo, hi) * scale) for lo, hi in PHALANX[:n]]
 
 
-def _finger(rng: np.random.Generator, name: str, n_joints: int, xyz, splay: float, scale: float,
-            section: str) -> Finger:
-    radius = float(rng.uniform(0.007, 0.012))
+def _finger(rng: np.random.Generator, name: str, n_joints: int, x: float, radius: float, top: float,
+            splay: float, scale: float, section: str) -> Finger:
+    """A finger standing on the palm top at `x`; an abduction joint, if any, comes first."""
     abduction = n_joints >= 3 and rng.random() < 0.6
     n_flex = n_joints - int(abduction)
     lengths = _lengths(rng, n_flex, scale)
     joints: list[Joint] = []
+    z = top + float(rng.uniform(0.0, 0.004))
     if abduction:
         lim = float(rng.uniform(0.2, 0.6))
-        joints.append(Joint(f'{name}_j0', _tilted(rng, (0.0, 1.0, 0.0), 0.1), -lim, lim,
-                            length=float(rng.choice([0.0, rng.uniform(0.008, 0.018)])), radius=radius,
-                            section=section, link=f'{name}_j0_link'))
+        knuckle = float(rng.choice([0.0, rng.uniform(0.008, 0.018)]))
+        z += max(radius - knuckle, 0.0)  # a proximal phalanx flexed 90 deg clears the palm
+        joints.append(Joint(f'{name}_j0', _tilted(rng, (0.0, 1.0, 0.0), 0.1), -lim, lim, length=knuckle,
+                            radius=radius, section=section, link=f'{name}_j0_link'))
     for k, length in enumerate(lengths):
         r = radius * 0.93 ** k
         joints.append(_flexion(rng, f'{name}_j{k + 1}', _tilted(rng, (1.0, 0.0, 0.0), 0.15), length, r, section))
-    tip = min(joints[-1].radius, 0.8 * lengths[-1])
-    return Finger(name, xyz, (0.0, splay, 0.0), tuple(joints), tip_radius=tip)
+    tip = min(joints[-1].radius, 0.4 * lengths[-1])  # the tip sphere stays clear of the middle link
+    return Finger(name, (x, 0.0, z), (0.0, splay, 0.0), tuple(joints), tip_radius=tip)
 
 
 def _thumb(rng: np.random.Generator, n_joints: int, width: float, length: float, thickness: float,
@@ -68,7 +70,8 @@ def _thumb(rng: np.random.Generator, n_joints: int, width: float, length: float,
     or nearer the middle (`centred`, three-finger hands, where it opposes both fingers)."""
     radius = float(rng.uniform(0.008, 0.012))
     x = width / 2 * float(rng.uniform(0.5, 0.8)) if centred else width / 2 - float(rng.uniform(0.0, 0.012))
-    xyz = (x, -thickness / 2 - float(rng.uniform(0.0, 0.004)), length * float(rng.uniform(0.2, 0.45)))
+    # in front of the palm face by its own radius: the thumb sweeps across the palm without entering it
+    xyz = (x, -thickness / 2 - radius - float(rng.uniform(0.0015, 0.004)), length * float(rng.uniform(0.2, 0.45)))
     rpy = (0.0, float(rng.uniform(0.5, 1.1)), 0.0)  # +z of the thumb frame points up and out
     roll = n_joints >= 3 and rng.random() < 0.5
     joints: list[Joint] = []
@@ -82,7 +85,7 @@ def _thumb(rng: np.random.Generator, n_joints: int, width: float, length: float,
         phi = float(rng.uniform(0.0, np.pi / 2))
         axis = _tilted(rng, (np.cos(phi), -np.sin(phi), 0.0), 0.1)
         joints.append(_flexion(rng, f'thumb_j{k + 1}', axis, ln, radius * 0.95 ** k, section))
-    tip = min(joints[-1].radius, 0.8 * lengths[-1])
+    tip = min(joints[-1].radius, 0.4 * lengths[-1])  # the tip sphere stays clear of the middle link
     return Finger('thumb', xyz, rpy, tuple(joints), tip_radius=tip)
 
 
@@ -105,6 +108,26 @@ def _wrist(rng: np.random.Generator) -> tuple[tuple[Joint, ...], tuple[Shape, ..
     return tuple(joints), forearm
 
 
+def _row(rng: np.random.Generator, radii: list[float], width: float) -> tuple[list[float], float]:
+    """x of each finger base, index first (+x, the thumb side), and the palm width that holds them.
+
+    Neighbours keep 3-8 mm between their surfaces; with more fingers the palm widens if it must. Two fingers
+    stand close together in the middle, nearer to each other than to the thumb that opposes both.
+    """
+    if len(radii) == 1:
+        return [0.0], width
+    gaps = [radii[i] + radii[i + 1] + float(rng.uniform(0.003, 0.008)) for i in range(len(radii) - 1)]
+    span = sum(gaps)
+    if len(radii) > 2:
+        room = width - 2 * 0.003 - radii[0] - radii[-1]
+        if room > span:  # spread the fingers over the palm
+            gaps = [g * room / span for g in gaps]
+            span = room
+        width = max(width, span + radii[0] + radii[-1] + 2 * 0.003)
+    xs = [span / 2 - sum(gaps[:i]) for i in range(len(radii))]
+    return [float(x) for x in xs], width
+
+
 def _draw(rng: np.random.Generator, name: str) -> tuple[HandSpec, dict[str, list[str]]]:
     width, length = float(rng.uniform(0.06, 0.11)), float(rng.uniform(0.07, 0.12))
     thickness = float(rng.uniform(0.018, 0.035))
@@ -117,20 +140,12 @@ def _draw(rng: np.random.Generator, name: str) -> tuple[HandSpec, dict[str, list
     else:
         counts = [int(rng.integers(2, 5)) for _ in range(n)]
         thumb_joints = int(rng.integers(2, 5))
-    margin = 0.012
-    if n == 1:
-        xs = [0.0]
-    elif n == 2:  # two fingers side by side, closer to each other than to the thumb (it opposes both)
-        gap = float(rng.uniform(0.024, 0.03))
-        xs = [gap / 2, -gap / 2]
-    else:
-        xs = list(np.linspace(width / 2 - margin, -width / 2 + margin, n))
+    radii = [float(rng.uniform(0.007, 0.012)) for _ in range(n)]
+    xs, width = _row(rng, radii, width)
     fingers = []
     max_splay = float(rng.uniform(0.0, 0.15))
-    for name_, k, x in zip(FINGER_NAMES, counts, xs):
-        z = length + float(rng.uniform(-0.004, 0.006))
-        splay = max_splay * x / (width / 2)
-        fingers.append(_finger(rng, name_, k, (float(x), 0.0, z), splay, scale, section))
+    for name_, k, x, r in zip(FINGER_NAMES, counts, xs, radii):
+        fingers.append(_finger(rng, name_, k, x, r, length, max_splay * x / (width / 2), scale, section))
     thumb = _thumb(rng, thumb_joints, width, length, thickness, scale, section, centred=n == 2)
     wrist, forearm = _wrist(rng)
     palm = (Shape('box', (width, thickness, length), (0.0, 0.0, length / 2)),)
