@@ -396,6 +396,10 @@ def main(args: list[str] | None = None) -> None:
         executor.spin()
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
+    except (ValueError, FileNotFoundError) as exc:  # configuration errors: say what, no traceback
+        rclpy.logging.get_logger(NODE_NAME).fatal(f'cannot start: {exc}')
+        rclpy.try_shutdown()
+        raise SystemExit(1) from None
     finally:
         if node is not None:
             node.close()
