@@ -222,3 +222,17 @@ def test_string_and_path_give_the_same_hand():
     by_text = load_hand(path.read_text(), mesh_search_paths=[path.parent])
     assert by_path.mapping.slot_joint == by_text.mapping.slot_joint
     assert np.array_equal(by_path.graph.features, by_text.graph.features)
+
+
+def test_load_hand_reads_a_carried_mapping():
+    """A finger-removed variant cannot be mapped from geometry alone (its ring finger would read as the middle);
+    the mapping it carries in <unimorph_mapping> is used by load_hand and stripped from the XML."""
+    from unimorph_grasp_ros.morphology import embedded_hands_dir
+    from unimorph_grasp_ros.morphology.variants import remove_fingers
+    hand = load_hand(embedded_hands_dir() / 'shadow_like.urdf')
+    text = remove_fingers(hand, ['middle'])
+    variant = load_hand(text)
+    slots = variant.mapping.as_dict()
+    assert slots['MFJ4'] is None and slots['RFJ4'] == hand.mapping.as_dict()['RFJ4']
+    assert slots['LFJ5'] == hand.mapping.as_dict()['LFJ5']
+    assert 'unimorph_mapping' not in variant.xml and variant.mapping.source.startswith('<unimorph_mapping>')

@@ -105,6 +105,70 @@ def _line_distance(p: np.ndarray, pts: np.ndarray) -> float:
     return float(np.linalg.norm(r - d * (r @ d)))
 
 
+def _closing_vector(tree: HandTree, chain: list[str]) -> np.ndarray:
+    """Unit displacement of the fingertip when the chain's flexion joints move toward their larger-range limit.
+
+    Fingers curl toward the palm in parallel; an opposed thumb curls toward the fingers, so its vector points the
+    other way. Near-symmetric joints (abduction, |lower + upper| small) are left at rest: their side is arbitrary.
+    """
+    model = tree.model
+    base = {n: float(np.clip(0.0, j.lower, j.upper)) for n, j in tree.joints.items() if not j.is_mimic}
+    model.update_cfg(base)
+    tip0 = _tip_position(tree, chain)
+    closed = dict(base)
+    for name in _dofs(tree, chain):
+        j = tree.joints[name]
+        if abs(j.upper + j.lower) < 0.2 * (j.upper - j.lower):
+            continue
+        closed[name] = 0.5 * (j.upper if abs(j.upper) >= abs(j.lower) else j.lower)
+    model.update_cfg(closed)
+    v = _tip_position(tree, chain) - tip0
+    model.update_cfg(base)
+    n = np.linalg.norm(v)
+    return v / n if n > 1e-9 else v
+
+
+def _pick_thumb(tree: HandTree, chains: list[list[str]], bases: np.ndarray, tips: np.ndarray) -> int:
+    n = len(chains)
+    if n == 2:  # two fingers: the one with more independent joints; a tie goes to the one listed last
+        return max(range(n), key=lambda i: (len(_dofs(tree, chains[i])), i))
+    # (a) the thumb stands apart from the row the other fingers' bases and mid-chains form;
+    # (b) it closes against the fingers: its closing vector opposes theirs.
+    feats = (bases + tips) / 2.0
+    apart = np.array([_line_distance(bases[k], np.delete(bases, k, 0))
+                      + _line_distance(feats[k], np.delete(feats, k, 0)) for k in range(n)])
+    apart = apart / max(apart.max(), 1e-12)
+    c = np.array([_closing_vector(tree, ch) for ch in chains])
+    cos = c @ c.T
+    oppose = np.array([-np.delete(cos[k], k).mean() for k in range(n)])
+    return int(np.argmax(apart + oppose))
+
+
+def _order_fingers(others: list[int], bases: np.ndarray, tips: np.ndarray, thumb_base: np.ndarray) -> list[int]:
+    """Order the non-thumb fingers across the palm, index first: the end of the row on the thumb's side.
+    Positions are taken across the fingers' pointing direction, so a low metacarpal base (Shadow LFJ5) or a low
+    thumb does not tilt the row. When the thumb sits mid-row (Barrett-like), URDF order decides."""
+    if len(others) < 2:
+        return others
+    u = (tips[others] - bases[others]).mean(0)
+    u = u / max(np.linalg.norm(u), 1e-12)
+    across = np.eye(3) - np.outer(u, u)
+    pts = bases[others] @ across
+    thumb_base = thumb_base @ across
+    c = pts.mean(0)
+    d = np.linalg.svd(pts - c)[2][0]
+    proj = (pts - c) @ d
+    order = list(np.argsort(proj, kind='stable'))
+    half = (proj.max() - proj.min()) / 2
+    side = float((thumb_base - c) @ d)
+    if abs(side) < 0.1 * half:  # no side: keep URDF order of the row ends
+        if others[order[0]] > others[order[-1]]:
+            order = order[::-1]
+    elif side > 0:
+        order = order[::-1]
+    return [others[i] for i in order]
+
+
 def _assign_fingers(tree: HandTree, chains: list[list[str]]) -> dict[str, list[str]]:
     pos = _zero_pose_positions(tree)
     bases = np.array([pos[c[0]] for c in chains])
@@ -112,31 +176,14 @@ def _assign_fingers(tree: HandTree, chains: list[list[str]]) -> dict[str, list[s
     n = len(chains)
     if n > 5:
         raise UnsupportedHandError(f'{n} fingers found; the canonical layout has at most 5 (thumb + 4)')
-    if n == 2:
-        # Two fingers: the one with more independent joints is the thumb; ties go to the one listed last.
-        k = int(np.argmax([len(_dofs(tree, c)) - 0.1 * i for i, c in enumerate(chains)][::-1]))
-        thumb = n - 1 - k
-    else:
-        # Finger bases and mid-chain points: the thumb stands apart from the row the other fingers form.
-        feats = (bases + tips) / 2.0
-        scores = []
-        for k in range(n):
-            others = [i for i in range(n) if i != k]
-            scores.append(_line_distance(bases[k], bases[others]) + _line_distance(feats[k], feats[others]))
-        thumb = int(np.argmax(scores))
-    others = [i for i in range(n) if i != thumb]
-    if len(others) > 1:
-        pts = bases[others]
-        c = pts.mean(0)
-        d = np.linalg.svd(pts - c)[2][0]
-        proj = (pts - c) @ d
-        order = list(np.argsort(proj))
-        # index = the end of the row closest to the thumb
-        if np.linalg.norm(pts[order[-1]] - bases[thumb]) < np.linalg.norm(pts[order[0]] - bases[thumb]):
-            order = order[::-1]
-        others = [others[i] for i in order]
+    thumb = _pick_thumb(tree, chains, bases, tips)
+    others = _order_fingers([i for i in range(n) if i != thumb], bases, tips, bases[thumb])
     out = {'thumb': chains[thumb]}
-    for name, idx in zip(NON_THUMB_FINGERS, others):
+    names = list(NON_THUMB_FINGERS[:len(others)])
+    # a five-joint finger at the far end of the row is a pinky with a metacarpal joint (LF has 5 slots)
+    if others and len(_dofs(tree, chains[others[-1]])) == len(FINGER_RANGES['pinky']):
+        names[-1] = 'pinky'
+    for name, idx in zip(names, others):
         out[name] = chains[idx]
     return out
 

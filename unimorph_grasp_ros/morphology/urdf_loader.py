@@ -19,6 +19,8 @@ from lxml import etree
 from .errors import MalformedURDFError, MeshNotFoundError
 
 _ACTUATED = ('revolute', 'continuous', 'prismatic')
+#: URDF extension element with a hand's canonical mapping (written by morphology/variants.py); stripped on load.
+MAPPING_TAG = 'unimorph_mapping'
 
 
 @dataclass
@@ -30,6 +32,7 @@ class LoadedURDF:
     source_xml: str  # as received, for hashing and round trips
     base_dir: Path | None
     search_paths: list[Path] = field(default_factory=list)
+    embedded_mapping: dict | None = None  # from a <unimorph_mapping> element, a map_hand override
 
     @property
     def name(self) -> str:
@@ -129,6 +132,16 @@ def _validate(root: etree._Element) -> None:
             cur = root.find(f"joint[@name='{children[cur]}']/parent").get('link')
 
 
+def read_embedded_mapping(root: etree._Element) -> dict | None:
+    """The `<unimorph_mapping palm_link=..><group name=..><joint name=../>..` element as a map_hand override."""
+    el = root.find(MAPPING_TAG)
+    if el is None:
+        return None
+    groups = {g.get('name'): [j.get('name') for j in g.findall('joint')] for g in el.findall('group')}
+    return {'palm_link': el.get('palm_link'), 'wrist': groups.pop('wrist', []), 'fingers': groups,
+            '_source': f'<{MAPPING_TAG}> of {root.get("name")}'}
+
+
 def load_urdf(source: str | os.PathLike, mesh_search_paths: list[str | os.PathLike] | None = None) -> LoadedURDF:
     """Load a URDF from XML text or a file path; raise MalformedURDFError / MeshNotFoundError with the reason."""
     search = [Path(p) for p in (mesh_search_paths or [])]
@@ -145,6 +158,9 @@ def load_urdf(source: str | os.PathLike, mesh_search_paths: list[str | os.PathLi
     except etree.XMLSyntaxError as exc:
         raise MalformedURDFError(f'URDF is not well-formed XML: {exc}') from exc
     _validate(root)
+    embedded = read_embedded_mapping(root)
+    for el in root.findall(MAPPING_TAG):  # other parsers warn on unknown tags
+        root.remove(el)
     for mesh in root.iter('mesh'):
         fname = mesh.get('filename')
         if not fname:
@@ -156,4 +172,5 @@ def load_urdf(source: str | os.PathLike, mesh_search_paths: list[str | os.PathLi
                                    filename_handler=yourdfpy.filename_handler_null)
     except Exception as exc:  # yourdfpy raises assorted errors on bad content
         raise MalformedURDFError(f'URDF could not be parsed: {exc}') from exc
-    return LoadedURDF(model=model, xml=xml, source_xml=text, base_dir=base_dir, search_paths=search)
+    return LoadedURDF(model=model, xml=xml, source_xml=text, base_dir=base_dir, search_paths=search,
+                      embedded_mapping=embedded)

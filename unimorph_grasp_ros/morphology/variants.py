@@ -20,8 +20,8 @@ from .canonical import FINGER_RANGES
 from .geometry import link_mesh
 from .hand import Hand, load_hand
 from .hand_builder import matrix_rpy, num, vec
+from .urdf_loader import MAPPING_TAG, read_embedded_mapping
 
-MAPPING_TAG = 'unimorph_mapping'
 _PARSER = etree.XMLParser(remove_blank_text=True, remove_comments=True)
 
 
@@ -96,13 +96,7 @@ def _wrist(hand: Hand) -> list[str]:
 
 def mapping_override(urdf: str) -> dict | None:
     """The mapping a variant carries, as a `map_hand` override (None when the URDF has none)."""
-    root = etree.fromstring(urdf.encode(), parser=_PARSER)
-    el = root.find(MAPPING_TAG)
-    if el is None:
-        return None
-    groups = {g.get('name'): [j.get('name') for j in g.findall('joint')] for g in el.findall('group')}
-    return {'palm_link': el.get('palm_link'), 'wrist': groups.pop('wrist', []), 'fingers': groups,
-            '_source': f'<{MAPPING_TAG}> of {root.get("name")}'}
+    return read_embedded_mapping(etree.fromstring(urdf.encode(), parser=_PARSER))
 
 
 def strip_mapping(urdf: str) -> str:
@@ -115,12 +109,8 @@ def strip_mapping(urdf: str) -> str:
 
 def load_variant(urdf: str, mesh_search_paths: list[str | os.PathLike] | None = None,
                  num_surface_points: int = 1024) -> Hand:
-    """load_hand with the mapping the variant carries (automatic mapping when it carries none)."""
-    override = mapping_override(urdf)
-    if override is None:
-        return load_hand(urdf, mesh_search_paths, num_surface_points=num_surface_points)
-    return load_hand(strip_mapping(urdf), mesh_search_paths, override=override,
-                     num_surface_points=num_surface_points)
+    """Load a variant: load_hand itself reads the mapping the variant carries (named here for readability)."""
+    return load_hand(urdf, mesh_search_paths, num_surface_points=num_surface_points)
 
 
 def _check_fingers(hand: Hand, fingers: Iterable[str]) -> None:
