@@ -1,0 +1,247 @@
+"""A persistent pybullet world: the hand (static held part + finger chains) loaded once, and a free object.
+
+Between grasps only states are reset, so one worker pays the URDF load once; `set_object` swaps the object
+(its collision shape is built once per object and kept) without touching the hand. The object body is re-created for
+every run (from cached collision shapes, ~0.1 ms) so that no contact cache survives from the previous grasp:
+the same task gives bit-identical results whatever ran before it. Hand parts never collide with each other
+(pybullet's default for one body without self-collision); hand and object do.
+"""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from dataclasses import dataclass
+
+import numpy as np
+import pybullet as pb
+
+from .config import VerifierConfig
+from .obj_io import write_obj_hulls
+from .objects import SimObject
+from .sim_parts import HandParts
+
+HAND_GROUP, OBJECT_GROUP = 1, 2
+
+
+@dataclass
+class Body:
+    """One hand body in the world and how its links map to URDF link names."""
+
+    uid: int
+    link_names: dict[int, str]  # pybullet link index (-1 = base) -> URDF link name
+    joint_index: dict[str, int]  # actuated joint name -> pybullet joint index
+
+
+class World:
+    """Hand and object in a DIRECT pybullet client; `set_*` place things, `step` advances one control period."""
+
+    def __init__(self, parts: HandParts, cfg: VerifierConfig, obj: SimObject | None = None):
+        self.cfg = cfg
+        self.parts = parts
+        self.client = pb.connect(pb.DIRECT)
+        c = self.client
+        pb.setPhysicsEngineParameter(fixedTimeStep=cfg.physics_dt, numSubSteps=1,
+                                     numSolverIterations=cfg.solver_iterations, deterministicOverlappingPairs=1,
+                                     physicsClientId=c)
+        pb.setGravity(0, 0, -cfg.gravity, physicsClientId=c)
+        self.statics: dict[str, Body] = {}
+        self.chains: dict[str, Body] = {}
+        with tempfile.TemporaryDirectory(prefix='unimorph_world_') as tmp:
+            for name, hulls in parts.meshes:
+                write_obj_hulls(os.path.join(tmp, name), list(hulls))
+            for part in parts.statics:
+                self.statics[part.link] = self._load(tmp, f'static_{len(self.statics)}', part.urdf, part.link)
+            for part in parts.chains:
+                self.chains[part.root_joint] = self._load(tmp, f'chain_{len(self.chains)}', part.urdf, None)
+        self.joint_slots: list[tuple[Body, int, int]] = []  # (body, pybullet index, index in parts.joint_names)
+        for body in self.chains.values():
+            for name, idx in body.joint_index.items():
+                self.joint_slots.append((body, idx, parts.joint_names.index(name)))
+        self.hand_uids = {b.uid for b in (*self.statics.values(), *self.chains.values())}
+        self.link_name = {(b.uid, i): n for b in (*self.statics.values(), *self.chains.values())
+                          for i, n in b.link_names.items()}
+        self.object_uid: int | None = None
+        self.object_key: str | None = None
+        self._shapes: dict[str, tuple] = {}
+        if obj is not None:
+            self.set_object(obj)
+
+    # -- construction ---------------------------------------------------------------------------------
+    def _load(self, tmp: str, stem: str, urdf: str, base_name: str | None) -> Body:
+        path = os.path.join(tmp, f'{stem}.urdf')
+        with open(path, 'w') as f:
+            f.write(urdf)
+        c, cfg = self.client, self.cfg
+        uid = pb.loadURDF(path, useFixedBase=True, flags=pb.URDF_MERGE_FIXED_LINKS | pb.URDF_USE_INERTIA_FROM_FILE,
+                         physicsClientId=c)
+        names = {-1: base_name or ''}
+        joints = {}
+        for i in range(pb.getNumJoints(uid, physicsClientId=c)):
+            info = pb.getJointInfo(uid, i, physicsClientId=c)
+            names[i] = info[12].decode()
+            if info[2] != pb.JOINT_FIXED:
+                joints[info[1].decode()] = i
+        for i in names:
+            pb.setCollisionFilterGroupMask(uid, i, HAND_GROUP, OBJECT_GROUP, physicsClientId=c)
+            pb.changeDynamics(uid, i, lateralFriction=cfg.hand_friction, spinningFriction=cfg.spinning_friction,
+                              rollingFriction=cfg.rolling_friction, frictionAnchor=int(cfg.friction_anchor),
+                              linearDamping=0.0, angularDamping=0.0, jointDamping=0.0, physicsClientId=c)
+        if joints:  # pybullet adds velocity motors to every joint; position motors replace them per run
+            idx = list(joints.values())
+            pb.setJointMotorControlArray(uid, idx, pb.VELOCITY_CONTROL, forces=[0.0] * len(idx), physicsClientId=c)
+        return Body(uid, names, joints)
+
+    def set_object(self, obj: SimObject) -> None:
+        """Make `obj` the object of the following runs (cheap when it already was)."""
+        if obj.key == self.object_key:
+            return
+        if obj.key not in self._shapes:
+            if len(self._shapes) >= 8:  # a node sees a new cloud per request: keep the newest few
+                self._shapes.pop(next(iter(self._shapes)))
+            self._shapes[obj.key] = self._object_shape(obj)
+        self.object_shape, self.object_com, self.object_inertia_quat, self.object_inertia_diag = self._shapes[obj.key]
+        self.mass = obj.mass(self.cfg.object_density, self.cfg.object_mass)
+        self.object_key = obj.key
+        if self.object_uid is not None:
+            pb.removeBody(self.object_uid, physicsClientId=self.client)
+            self.object_uid = None
+
+    def _object_shape(self, obj: SimObject) -> tuple:
+        """Collision shape, COM and principal inertia frame of an object."""
+        from scipy.spatial.transform import Rotation
+
+        c = self.client
+        com = np.asarray(obj.com, dtype=float)
+        evals, evecs = np.linalg.eigh(obj.inertia_per_mass)
+        if np.linalg.det(evecs) < 0:
+            evecs[:, 0] = -evecs[:, 0]
+        shapes = []
+        if obj.hulls:
+            with tempfile.TemporaryDirectory(prefix='unimorph_object_') as tmp:
+                path = os.path.join(tmp, 'object.obj')
+                write_obj_hulls(path, obj.hulls)
+                shapes.append(pb.createCollisionShape(pb.GEOM_MESH, fileName=path, physicsClientId=c))
+        if len(obj.spheres):
+            n = len(obj.spheres)
+            shapes.append(pb.createCollisionShapeArray([pb.GEOM_SPHERE] * n, radii=obj.spheres[:, 3].tolist(),
+                                                       collisionFramePositions=obj.spheres[:, :3].tolist(),
+                                                       physicsClientId=c))
+        if len(shapes) != 1:
+            raise ValueError('object must be made of convex pieces or of spheres, not both or neither')
+        return shapes[0], com, Rotation.from_matrix(evecs).as_quat(), np.maximum(evals, 1e-12)
+
+    # -- per run ---------------------------------------------------------------------------------------
+    def reset_object(self) -> None:
+        """Fresh object body at its own frame (= world), at rest: drops every contact cache of the last run."""
+        c, cfg = self.client, self.cfg
+        if self.object_uid is not None:
+            pb.removeBody(self.object_uid, physicsClientId=c)
+        uid = pb.createMultiBody(self.mass, self.object_shape, basePosition=self.object_com.tolist(),
+                                 baseInertialFramePosition=self.object_com.tolist(),
+                                 baseInertialFrameOrientation=self.object_inertia_quat.tolist(), physicsClientId=c)
+        # createMultiBody takes the COM as base position; the base frame then coincides with the object frame
+        pb.resetBasePositionAndOrientation(uid, self.object_com.tolist(), self.object_inertia_quat.tolist(),
+                                           physicsClientId=c)
+        pb.changeDynamics(uid, -1, lateralFriction=cfg.object_friction, spinningFriction=cfg.spinning_friction,
+                          rollingFriction=cfg.rolling_friction, frictionAnchor=int(cfg.friction_anchor),
+                          linearDamping=0.0, angularDamping=0.0,
+                          localInertiaDiagonal=(self.object_inertia_diag * self.mass).tolist(), physicsClientId=c)
+        pb.setCollisionFilterGroupMask(uid, -1, OBJECT_GROUP, HAND_GROUP, physicsClientId=c)
+        self.object_uid = uid
+
+    def set_hand(self, static_poses: dict[str, np.ndarray], chain_poses: dict[str, np.ndarray],
+                 q: np.ndarray) -> None:
+        """Place static bodies and chain bases (4x4 world poses) and set every joint to q (at rest)."""
+        c = self.client
+        for name, body in self.statics.items():
+            _set_pose(body.uid, static_poses[name], c)
+        for name, body in self.chains.items():
+            _set_pose(body.uid, chain_poses[name], c)
+        self.set_joints(q)
+
+    def set_joints(self, q: np.ndarray) -> None:
+        for body, idx, k in self.joint_slots:
+            pb.resetJointState(body.uid, idx, float(q[k]), 0.0, physicsClientId=self.client)
+
+    def drive(self, target: np.ndarray) -> None:
+        """Position motors toward `target` with the configured time constant and torque limits."""
+        c, cfg, forces = self.client, self.cfg, self.parts.max_force
+        by_body: dict[int, list[tuple[int, int]]] = {}
+        for body, idx, k in self.joint_slots:
+            by_body.setdefault(body.uid, []).append((idx, k))
+        for uid, rows in by_body.items():
+            idx = [i for i, _ in rows]
+            pb.setJointMotorControlArray(uid, idx, pb.POSITION_CONTROL,
+                                         targetPositions=[float(target[k]) for _, k in rows],
+                                         targetVelocities=[0.0] * len(rows), forces=[forces[k] for _, k in rows],
+                                         positionGains=[cfg.position_gain] * len(rows),
+                                         velocityGains=[1.0] * len(rows), physicsClientId=c)
+
+    def step(self, force: np.ndarray | None = None) -> None:
+        """One control period: `substeps` physics steps, the external force applied at the COM in each."""
+        c = self.client
+        for _ in range(self.cfg.substeps):
+            if force is not None:
+                pb.applyExternalForce(self.object_uid, -1, force.tolist(), self.object_position().tolist(),
+                                      pb.WORLD_FRAME, physicsClientId=c)
+            pb.stepSimulation(physicsClientId=c)
+
+    # -- queries ---------------------------------------------------------------------------------------
+    def object_position(self) -> np.ndarray:
+        """World position of the object's COM."""
+        return np.asarray(pb.getBasePositionAndOrientation(self.object_uid, physicsClientId=self.client)[0])
+
+    def object_pose(self) -> tuple[np.ndarray, np.ndarray]:
+        """Object frame pose (position, quaternion xyzw) in the world."""
+        p, q = pb.getBasePositionAndOrientation(self.object_uid, physicsClientId=self.client)
+        inv_p, inv_q = pb.invertTransform(self.object_com.tolist(), self.object_inertia_quat.tolist())
+        pos, quat = pb.multiplyTransforms(p, q, inv_p, inv_q)
+        return np.asarray(pos), np.asarray(quat)
+
+    def joint_positions(self) -> np.ndarray:
+        q = np.zeros(len(self.parts.joint_names))
+        for body, idx, k in self.joint_slots:
+            q[k] = pb.getJointState(body.uid, idx, physicsClientId=self.client)[0]
+        return q
+
+    def contacts(self) -> list[tuple[str, float]]:
+        """(hand link, normal force) for every hand-object contact point now."""
+        out = []
+        for pt in pb.getContactPoints(bodyA=self.object_uid, physicsClientId=self.client):
+            if pt[2] in self.hand_uids:
+                out.append((self.link_name.get((pt[2], pt[4]), '?'), float(pt[9])))
+        return out
+
+    def in_contact(self) -> bool:
+        return any(pt[2] in self.hand_uids
+                   for pt in pb.getContactPoints(bodyA=self.object_uid, physicsClientId=self.client))
+
+    def penetration(self, margin: float = 0.0) -> tuple[float, list[str]]:
+        """Deepest hand-object overlap (m, >= 0) and the links that overlap, from pybullet's closest points."""
+        pb.performCollisionDetection(physicsClientId=self.client)
+        depth, links = 0.0, set()
+        for uid in self.hand_uids:
+            for pt in pb.getClosestPoints(uid, self.object_uid, margin, physicsClientId=self.client):
+                if pt[8] < 0:
+                    depth = max(depth, -pt[8])
+                    links.add(self.link_name.get((uid, pt[3]), '?'))
+        return depth, sorted(links)
+
+    def close(self) -> None:
+        if self.client is not None and pb.isConnected(self.client):
+            pb.disconnect(self.client)
+        self.client = None
+
+    def __del__(self):
+        try:
+            self.close()
+        except Exception:  # interpreter shutdown
+            pass
+
+
+def _set_pose(uid: int, T: np.ndarray, client: int) -> None:
+    from scipy.spatial.transform import Rotation
+
+    pb.resetBasePositionAndOrientation(uid, T[:3, 3].tolist(), Rotation.from_matrix(T[:3, :3]).as_quat().tolist(),
+                                       physicsClientId=client)
