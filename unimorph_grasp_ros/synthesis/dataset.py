@@ -1,0 +1,241 @@
+"""Grasp dataset on disk: hand URDFs, shards of verified grasps, a manifest; and a torch loader for training.
+
+Layout of a dataset root (see docs/synthesis.md):
+    manifest.json              num_grasps, per_hand, hands, shards, objects per split, generator settings, command
+    hands/<hand_id>.urdf       every hand used (hand_id = <urdf name>-<sha1[:10]>), so the set is self-contained
+    shards/<hand_id>/<k>.npz   one hand, a few objects; written atomically, so an existing file is a finished shard
+Each shard holds one row per verified grasp (RECORD_FIELDS) plus `meta` (JSON: hand, per-object statistics).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from ..morphology import NUM_SLOTS, Hand, load_hand
+from .objects import all_objects, sample_cloud, scaled_mesh, split_of
+
+FORMAT = 'unimorph-grasps'
+VERSION = 1
+RECORD_FIELDS = {
+    'object_id': 'str: object of the set (synthesis.objects)',
+    'object_scale': 'float32: largest extent of the object in m (normalized mesh x scale)',
+    't': 'float32 (3,): root-link position in the object frame (m)',
+    'rot6d': 'float32 (6,): first two columns of the root-link rotation',
+    'angles': 'float32 (24,): canonical joint angles (rad), 0 in inactive slots',
+    'mask_bits': 'int64: 24-bit active-slot mask, bit i = slot i',
+    'joints': "float32 (J,): the hand's own joints, URDF order, mimic joints filled in",
+    'quaternion': 'float32 (4,): root-link rotation x, y, z, w',
+    'displacement': 'float32: object displacement after the six forces (m)',
+    'quality': 'float32: verifier quality 0..1 (1 - worst displacement / threshold)',
+    'penetration': 'float32: hand-object penetration at the start as pybullet reads it (m)',
+    'grasp_displacement': 'float32: object motion during the squeeze (m)',
+    'rotation_deg': 'float32: object rotation over the test (deg)',
+    'contacts': 'int16: hand-object contact points after the squeeze',
+    'energy': 'float32: final optimization energy',
+    'contact_distance': 'float32: worst required contact distance before the squeeze (m)',
+    'sim_seconds': 'float32: simulation time of the check (s)',
+    'robust': 'int8: verdict of the robust profile (1 pass, 0 fail, -1 not run)',
+}
+
+
+@dataclass(frozen=True)
+class ShardPlan:
+    hand_id: str
+    index: int
+    object_ids: tuple[str, ...]
+
+    @property
+    def relpath(self) -> str:
+        return f'shards/{self.hand_id}/{self.index:04d}.npz'
+
+
+def hand_objects(hand: Hand, split: str, count: int) -> list[str]:
+    """A hand's own deterministic subset of a split's objects: different hands see different objects, so a few
+    dozen objects per hand still cover the whole set."""
+    ids = [o.object_id for o in all_objects() if o.split == split]
+    ids.sort(key=lambda oid: hashlib.sha1(f'{hand.sha1}/{oid}'.encode()).hexdigest())
+    return ids[:count] if count > 0 else ids
+
+
+def plan_shards(hands: list[Hand], split: str, objects_per_hand: int, shard_size: int) -> list[ShardPlan]:
+    """All shards of a run; the same arguments always give the same plan (resume relies on it). Ordered shard
+    index first, so every hand grows together and a run cut short still covers all hands."""
+    out = []
+    for hand in hands:
+        ids = hand_objects(hand, split, objects_per_hand)
+        for k in range(0, len(ids), shard_size):
+            out.append(ShardPlan(hand.hand_id, k // shard_size, tuple(ids[k:k + shard_size])))
+    order = {h.hand_id: i for i, h in enumerate(hands)}
+    return sorted(out, key=lambda p: (p.index, order[p.hand_id]))
+
+
+def write_hand(root: Path, hand: Hand, source: str) -> None:
+    """Keep the hand's URDF (its original text) and where it came from next to the shards."""
+    d = Path(root) / 'hands'
+    d.mkdir(parents=True, exist_ok=True)
+    path = d / f'{hand.hand_id}.urdf'
+    if not path.is_file():
+        _atomic_write_text(path, hand.urdf.source_xml)  # the text the sha1 is of
+        _atomic_write_text(d / f'{hand.hand_id}.json', json.dumps({'source': source, 'name': hand.name,
+                                                                    'sha1': hand.sha1}, indent=1))
+
+
+def write_shard(root: Path, plan: ShardPlan, hand: Hand, results: list) -> Path:
+    """Concatenate the jobs' records into one compressed shard, written atomically (tmp file + rename)."""
+    path = Path(root) / plan.relpath
+    path.parent.mkdir(parents=True, exist_ok=True)
+    cols: dict[str, list[np.ndarray]] = {}
+    for r in results:
+        for k, v in r.records.items():
+            cols.setdefault(k, []).append(v)
+    arrays = {k: np.concatenate(v) for k, v in cols.items()}
+    if 'object_id' in arrays:  # a fixed-width text column (empty jobs contribute '<U1')
+        arrays['object_id'] = arrays['object_id'].astype('<U24')
+    meta = {'hand_id': hand.hand_id, 'hand_name': hand.name, 'hand_sha1': hand.sha1,
+            'joint_names': hand.joint_names, 'num_grasps': int(len(arrays.get('t', ()))),
+            'objects': [{'object_id': r.object_id, 'scale': r.scale, 'candidates': r.candidates,
+                         'plausible': r.plausible, 'checked': r.checked, 'verified': r.verified,
+                         'seconds_optimize': round(r.seconds_optimize, 3),
+                         'seconds_verify': round(r.seconds_verify, 3)} for r in results]}
+    tmp = path.with_name(f'.{path.name}.{os.getpid()}.tmp')  # never matches shards/*/*.npz
+    with open(tmp, 'wb') as f:
+        np.savez_compressed(f, meta=np.array(json.dumps(meta)), **arrays)
+    os.replace(tmp, path)
+    return path
+
+
+def shard_meta(path: Path) -> dict:
+    with np.load(path, allow_pickle=False) as z:
+        return json.loads(str(z['meta']))
+
+
+def update_manifest(root: Path, extra: dict | None = None) -> dict:
+    """Rebuild manifest.json from the shards present (cheap: only their metadata is read)."""
+    root = Path(root)
+    old = json.loads((root / 'manifest.json').read_text()) if (root / 'manifest.json').is_file() else {}
+    shards, per_hand, objects = [], {}, set()
+    for path in sorted((root / 'shards').glob('*/[0-9]*.npz')):
+        meta = shard_meta(path)
+        n = meta['num_grasps']
+        per_hand[meta['hand_id']] = per_hand.get(meta['hand_id'], 0) + n
+        objects.update(o['object_id'] for o in meta['objects'] if o['verified'] > 0)
+        shards.append({'file': str(path.relative_to(root)), 'hand_id': meta['hand_id'], 'num_grasps': n,
+                       'candidates': sum(o['candidates'] for o in meta['objects']),
+                       'objects': len(meta['objects'])})
+    hands = {}
+    for p in sorted((root / 'hands').glob('*.json')):
+        info = json.loads(p.read_text())
+        hands[p.stem] = {**info, 'urdf': f'hands/{p.stem}.urdf'}
+    manifest = {**old, **(extra or {})}
+    manifest.update({
+        'format': FORMAT, 'version': VERSION, 'updated': time.strftime('%Y-%m-%dT%H:%M:%SZ', time.gmtime()),
+        'num_grasps': int(sum(per_hand.values())), 'per_hand': dict(sorted(per_hand.items())),
+        'num_hands': len(per_hand), 'num_objects_with_grasps': len(objects),
+        'objects_with_grasps_by_split': {s: sum(split_of(o) == s for o in objects) for s in ('train', 'val', 'test')},
+        'hands': hands, 'shards': shards, 'fields': RECORD_FIELDS,
+    })
+    _atomic_write_text(root / 'manifest.json', json.dumps(manifest, indent=1))
+    return manifest
+
+
+def _atomic_write_text(path: Path, text: str) -> None:
+    tmp = path.with_name(f'.{path.name}.{os.getpid()}.tmp')
+    tmp.write_text(text)
+    os.replace(tmp, path)
+
+
+# -- loading --------------------------------------------------------------------------------------------------
+
+def load_records(root: str | os.PathLike, split: str | None = 'train', hands: list[str] | None = None,
+                 remap: bool = True) -> dict:
+    """All records of a dataset as numpy arrays (joints left out: their width differs per hand), plus
+    `hand_index` into the returned `hand_ids`. `split` filters by object split (None keeps all). With `remap`,
+    canonical angles and masks are recomputed from each grasp's own joints with the current canonical mapping,
+    so a dataset stays valid when the mapping rules improve after it was made."""
+    root = Path(root)
+    manifest = json.loads((root / 'manifest.json').read_text())
+    hand_ids = sorted(manifest['per_hand']) if hands is None else list(hands)
+    cols: dict[str, list[np.ndarray]] = {}
+    for entry in manifest['shards']:
+        if entry['hand_id'] not in hand_ids or entry['num_grasps'] == 0:
+            continue
+        with np.load(root / entry['file'], allow_pickle=False) as z:
+            keep = np.ones(entry['num_grasps'], dtype=bool) if split is None else \
+                np.array([split_of(o) == split for o in z['object_id']], dtype=bool)
+            for k in z.files:
+                if k not in ('meta', 'joints'):
+                    cols.setdefault(k, []).append(z[k][keep])
+            if remap:
+                hand = load_hand((root / 'hands' / f'{entry["hand_id"]}.urdf').read_text())
+                cols['angles'][-1] = np.asarray(hand.joints_to_canonical(z['joints'][keep]), dtype=np.float32)
+                bits = int(sum(1 << i for i, m in enumerate(hand.mapping.mask) if m))
+                cols['mask_bits'][-1] = np.full(int(keep.sum()), bits, dtype=np.int64)
+            cols.setdefault('hand_index', []).append(np.full(int(keep.sum()), hand_ids.index(entry['hand_id'])))
+    out = {k: np.concatenate(v) for k, v in cols.items()}
+    out['hand_ids'] = hand_ids
+    return out
+
+
+def unpack_mask(bits: np.ndarray) -> np.ndarray:
+    """(N,) 24-bit integers -> (N, 24) bool."""
+    return (np.asarray(bits, dtype=np.int64)[:, None] >> np.arange(NUM_SLOTS)) & 1 == 1
+
+
+class GraspDataset(torch.utils.data.Dataset):
+    """Verified grasps for training. Item: `pose` (33,) float32 = t (3) + rot6d (6) + angles (24); `mask` (24,)
+    bool; `hand` long (index into `hand_ids`); `object` long (index into `object_ids`); `scale` and `quality`
+    float32; with `num_points` > 0 also `points` and `normals` (num_points, 3) float32 of the scaled object,
+    sampled with a seed fixed per object so every epoch sees the same cloud."""
+
+    def __init__(self, root: str | os.PathLike, split: str = 'train', hands: list[str] | None = None,
+                 num_points: int = 0, min_quality: float = 0.0, robust_only: bool = False):
+        self.root = Path(root)
+        rec = load_records(self.root, split, hands)
+        keep = rec['quality'] >= min_quality
+        if robust_only:
+            keep &= rec['robust'] == 1
+        self.hand_ids: list[str] = rec['hand_ids']
+        self.object_ids: list[str] = sorted(set(rec['object_id'][keep].tolist()))
+        obj_index = {o: i for i, o in enumerate(self.object_ids)}
+        self.pose = torch.as_tensor(np.concatenate([rec['t'], rec['rot6d'], rec['angles']], 1)[keep])
+        self.mask = torch.as_tensor(unpack_mask(rec['mask_bits'][keep]))
+        self.hand = torch.as_tensor(rec['hand_index'][keep], dtype=torch.long)
+        self.object = torch.as_tensor([obj_index[o] for o in rec['object_id'][keep]], dtype=torch.long)
+        self.scale = torch.as_tensor(rec['object_scale'][keep])
+        self.quality = torch.as_tensor(rec['quality'][keep])
+        self.num_points = num_points
+        self._clouds: dict[tuple[str, float], tuple[torch.Tensor, torch.Tensor]] = {}
+
+    def __len__(self) -> int:
+        return len(self.pose)
+
+    def cloud(self, object_id: str, scale: float) -> tuple[torch.Tensor, torch.Tensor]:
+        """Seeded surface sample of an object at a scale (cached)."""
+        key = (object_id, round(float(scale), 4))
+        if key not in self._clouds:
+            seed = int(hashlib.sha1(object_id.encode()).hexdigest()[:8], 16)
+            p, n = sample_cloud(scaled_mesh(object_id, key[1]), self.num_points, seed)
+            self._clouds[key] = (torch.as_tensor(p), torch.as_tensor(n))
+        return self._clouds[key]
+
+    def __getitem__(self, i: int) -> dict[str, torch.Tensor]:
+        item = {'pose': self.pose[i], 'mask': self.mask[i], 'hand': self.hand[i], 'object': self.object[i],
+                'scale': self.scale[i], 'quality': self.quality[i]}
+        if self.num_points > 0:
+            item['points'], item['normals'] = self.cloud(self.object_ids[int(self.object[i])], float(self.scale[i]))
+        return item
+
+    def hand_urdf(self, index: int) -> str:
+        return (self.root / 'hands' / f'{self.hand_ids[index]}.urdf').read_text()
+
+    def load_hand(self, index: int) -> Hand:
+        """The Hand of a record's `hand` index (morphology graph, FK, ...)."""
+        return load_hand(self.hand_urdf(index))

@@ -1,0 +1,261 @@
+"""Grasp energy (DFC / DexGraspNet family), batched and differentiable through pytorch-kinematics FK.
+
+E = w_dis E_dis + w_fc E_fc + w_pen E_pen + w_spen E_spen + w_joint E_joint, per candidate:
+- E_dis: for each finger that must touch, the distance from its closest inner-surface contact candidate to the
+  object surface (and the palm's, when the candidate asks for a palm contact);
+- E_fc: squared norm of the net wrench of unit normal forces at those contacts (DFC's relaxed force closure);
+- E_pen: depth of hand surface points inside the object plus depth of object points inside the hand;
+- E_spen: depth of hand points inside non-adjacent bodies of the same hand;
+- E_joint: distance outside the joint limits.
+The object is an `ObjectField`: a signed-distance grid built from points with outward normals (what the node has),
+sampled trilinearly so that every query is O(1) and smooth, instead of a cdist against the whole cloud.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import torch
+import torch.nn.functional as F
+from scipy.spatial import cKDTree
+
+from ..morphology.rotations import rot6d_to_matrix
+from .handinfo import HandInfo
+
+
+class ObjectField:
+    """Signed distance (positive outside) and outward normal of an object on a regular grid."""
+
+    def __init__(self, grid: torch.Tensor, lo: np.ndarray, hi: np.ndarray, points: np.ndarray, normals: np.ndarray):
+        self.sd_grid = grid[:, :1].contiguous()  # (1, 1, Z, Y, X)
+        self.n_grid = grid[:, 1:].contiguous()  # (1, 3, Z, Y, X): unit gradient of the distance
+        self.lo = torch.as_tensor(lo, dtype=torch.float32)
+        self.hi = torch.as_tensor(hi, dtype=torch.float32)
+        self.points = torch.as_tensor(points, dtype=torch.float32)
+        self.normals = torch.as_tensor(normals, dtype=torch.float32)
+        self.center = self.points.mean(0)
+        self.radius = float((self.points - self.center).norm(dim=1).max())
+
+    @classmethod
+    def from_cloud(cls, points: np.ndarray, normals: np.ndarray, resolution: int = 64,
+                   margin: float = 0.04) -> ObjectField:
+        """Grid over the cloud's box plus `margin`; sign from normal votes of the 8 nearest points."""
+        points = np.asarray(points, dtype=np.float64)
+        normals = np.asarray(normals, dtype=np.float64)
+        normals = normals / np.maximum(np.linalg.norm(normals, axis=1, keepdims=True), 1e-12)
+        lo, hi = points.min(0) - margin, points.max(0) + margin
+        axes = [np.linspace(lo[i], hi[i], resolution) for i in range(3)]
+        zz, yy, xx = np.meshgrid(axes[2], axes[1], axes[0], indexing='ij')
+        x = np.stack([xx, yy, zz], -1).reshape(-1, 3)
+        tree = cKDTree(points)
+        spacing = float(np.median(tree.query(points, k=2)[0][:, 1]))
+        d, idx = tree.query(x, k=8)
+        plane = np.einsum('nkj,nkj->nk', x[:, None] - points[idx], normals[idx])
+        w = 1.0 / (d ** 2 + spacing ** 2)
+        s = (w * plane).sum(1) / w.sum(1)
+        h = 2.0 * max(spacing, 1e-4)
+        blend = np.clip((d[:, 0] - h) / h, 0.0, 1.0)
+        sd = np.sign(s) * ((1 - blend) * np.abs(s) + blend * d[:, 0])
+        sd = sd.reshape(zz.shape)
+        cell = (hi - lo) / (resolution - 1)
+        gz, gy, gx = np.gradient(sd, cell[2], cell[1], cell[0])
+        g = np.stack([gx, gy, gz], 0)
+        g = g / np.maximum(np.linalg.norm(g, axis=0, keepdims=True), 1e-9)
+        grid = torch.as_tensor(np.concatenate([sd[None], g], 0)[None], dtype=torch.float32)
+        return cls(grid, lo, hi, points, normals)
+
+    def _sample(self, grid: torch.Tensor, flat: torch.Tensor) -> torch.Tensor:
+        clamped = torch.maximum(torch.minimum(flat, self.hi), self.lo)
+        g = 2 * (clamped - self.lo) / (self.hi - self.lo) - 1
+        out = F.grid_sample(grid, g.view(1, -1, 1, 1, 3), mode='bilinear', align_corners=True)
+        return out.view(grid.shape[1], -1), flat - clamped
+
+    def distance(self, x: torch.Tensor) -> torch.Tensor:
+        """Signed distance (...,) at points x (..., 3), differentiable; beyond the grid it grows with the
+        distance to the grid, so far points are still pulled in."""
+        out, off = self._sample(self.sd_grid, x.reshape(-1, 3))
+        return (out[0] + off.norm(dim=-1)).view(x.shape[:-1])
+
+    def normal(self, x: torch.Tensor) -> torch.Tensor:
+        """Unit outward normal (..., 3) at points x, without gradient (the force-closure term treats the
+        normal at a contact as a direction, as DFC does)."""
+        with torch.no_grad():
+            out, _ = self._sample(self.n_grid, x.reshape(-1, 3))
+            return F.normalize(out.T, dim=-1).view(x.shape)
+
+    def query(self, x: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        """Signed distance and normal at x."""
+        return self.distance(x), self.normal(x)
+
+
+@dataclass
+class EnergyWeights:
+    dis: float = 100.0
+    fc: float = 1.0
+    pen: float = 300.0
+    spen: float = 100.0
+    joint: float = 10.0
+    pen_margin: float = 0.0025  # m of clearance asked of non-contact hand points (see `penetration`)
+
+
+TERMS = ('dis', 'fc', 'pen', 'spen', 'joint')
+
+
+@dataclass
+class HandState:
+    """World-frame quantities of a batch of hand poses, shared by the energy terms and the filters."""
+
+    link_poses: torch.Tensor  # (B, L, 4, 4)
+    contacts: torch.Tensor  # (B, M, 3)
+    pen: torch.Tensor  # (B, P, 3)
+    pen_normals: torch.Tensor  # (B, P, 3)
+
+
+def hand_state(info: HandInfo, t: torch.Tensor, r6: torch.Tensor, q_dof: torch.Tensor) -> HandState:
+    T = info.hand.kinematics.forward(info.full_joints(q_dof), t, rot6d_to_matrix(r6))
+    c, _ = info.contacts.world(T)
+    p, n = info.pen.world(T)
+    return HandState(T, c, p, n)
+
+
+def contact_distance(info: HandInfo, field: ObjectField, state: HandState,
+                     groups: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+    """Per contact group (fingers, then palm): distance of its closest candidate to the surface (B, G), that
+    candidate's position (B, G, 3) and the object normal there (B, G, 3). `groups` (B, G) selects nothing here;
+    it is applied by the caller."""
+    sd = field.distance(state.contacts)  # (B, M)
+    G = groups.shape[1]
+    member = info.contacts.group[None, :] == torch.arange(G)[:, None]  # (G, M)
+    big = torch.where(member, 0.0, 1e3)  # (G, M)
+    d = sd.abs()[:, None, :] + big[None]  # (B, G, M)
+    dmin, arg = d.min(-1)
+    B = sd.shape[0]
+    bi = torch.arange(B)[:, None]
+    points = state.contacts[bi, arg]
+    return dmin, points, field.normal(points)
+
+
+def force_closure(points: torch.Tensor, normals: torch.Tensor, active: torch.Tensor, center: torch.Tensor,
+                  radius: float) -> torch.Tensor:
+    """|sum of the wrenches of unit inward normal forces at the active contacts|^2 (B,): zero when they balance.
+    Torques are divided by the object radius so that force and torque count alike."""
+    f = -normals * active[..., None]
+    tau = torch.cross(points - center, f, dim=-1) / max(radius, 1e-3)
+    w = torch.cat([f.sum(1), tau.sum(1)], -1)
+    return (w ** 2).sum(-1)
+
+
+def penetration(field: ObjectField, state: HandState, object_points: torch.Tensor, arg: torch.Tensor | None = None,
+                reach: float = 0.01, margin: float = 0.0) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+    """Sum and max (B,) of penetration depths: hand points inside the object and object points inside the hand
+    (an object point is inside when it lies behind the outward normal of its nearest hand point, within `reach`).
+    `arg` (B, K) are nearest hand points from an earlier call (they move slowly); returned for reuse. The sum
+    counts hand points closer than `margin` to the surface too: simulators see shapes slightly fatter than the
+    sampled surface (collision margins), so the optimum keeps that clearance; the max is the true depth."""
+    sd = field.distance(state.pen)
+    depth_h = torch.relu(-sd)
+    soft_h = torch.relu(margin - sd)
+    if arg is None:
+        arg = _nearest(object_points[None].expand(state.pen.shape[0], -1, -1), state.pen)  # (B, K)
+    bi = torch.arange(state.pen.shape[0])[:, None]
+    h, n = state.pen[bi, arg], state.pen_normals[bi, arg]
+    rel = object_points[None] - h
+    s = (rel * n).sum(-1)
+    depth_o = torch.relu(-s) * _within(rel, reach)
+    total = soft_h.sum(-1) + depth_o.sum(-1)
+    worst = torch.maximum(depth_h.max(-1).values, depth_o.max(-1).values)
+    return total, worst, arg
+
+
+def self_penetration(info: HandInfo, state: HandState, subset: torch.Tensor, arg: torch.Tensor | None = None,
+                     reach: float = 0.01) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+    """Sum and max (B,) of depths of hand points behind the nearest point of another, non-adjacent body;
+    `arg` as in `penetration`."""
+    p, n = state.pen[:, subset], state.pen_normals[:, subset]
+    if arg is None:
+        body = info.pen.group[subset]
+        allowed = info.nonadjacent[body][:, body]  # (S, S)
+        arg = _nearest(p, p, torch.where(allowed, 0.0, 1e3))
+    bi = torch.arange(p.shape[0])[:, None]
+    rel = p - p[bi, arg]
+    s = (rel * n[bi, arg]).sum(-1)
+    depth = torch.relu(-s) * _within(rel, reach)
+    return depth.sum(-1), depth.max(-1).values, arg
+
+
+def hand_surface_depth(info: HandInfo, field: ObjectField, link_poses: torch.Tensor) -> torch.Tensor:
+    """Deepest point (B,) of the hand's full surface sample inside the object: the filter before verification."""
+    p, _ = info.hand.surface.world(link_poses)
+    sd = field.distance(p)
+    return torch.relu(-sd).max(-1).values
+
+
+def _within(rel: torch.Tensor, reach: float) -> torch.Tensor:
+    with torch.no_grad():
+        return (rel * rel).sum(-1) < reach * reach
+
+
+def _nearest(a: torch.Tensor, b: torch.Tensor, penalty: torch.Tensor | None = None) -> torch.Tensor:
+    """Index into b (B, P, 3) of the nearest point for each of a (B, K, 3), without autograd: the gradient only
+    needs the chosen pair, and the full distance matrix is the costly part."""
+    with torch.no_grad():
+        d2 = (a * a).sum(-1)[..., None] - 2 * a @ b.transpose(1, 2) + (b * b).sum(-1)[:, None, :]
+        if penalty is not None:
+            d2 = d2 + penalty
+        return d2.argmin(-1)
+
+
+def joint_violation(info: HandInfo, q_dof: torch.Tensor) -> torch.Tensor:
+    return (torch.relu(q_dof - info.upper) + torch.relu(info.lower - q_dof)).sum(-1)
+
+
+class GraspEnergy:
+    """All terms for one hand and one object; `__call__` returns the weighted total and the raw terms."""
+
+    def __init__(self, info: HandInfo, field: ObjectField, weights: EnergyWeights | None = None,
+                 object_points: int = 192, self_points: int = 192, refresh: int = 8, seed: int = 0):
+        self.info, self.field = info, field
+        self.weights = weights or EnergyWeights()
+        g = torch.Generator().manual_seed(seed)
+        k = min(object_points, len(field.points))
+        self.object_points = field.points[torch.randperm(len(field.points), generator=g)[:k]]
+        s = min(self_points, len(info.pen.points))
+        self.self_subset = torch.randperm(len(info.pen.points), generator=g)[:s].sort().values
+        self.num_groups = len(info.fingers) + 1
+        self.refresh = refresh
+        self._calls = 0
+        self._arg_pen: torch.Tensor | None = None
+        self._arg_spen: torch.Tensor | None = None
+
+    def terms(self, t: torch.Tensor, r6: torch.Tensor, q_dof: torch.Tensor, groups: torch.Tensor,
+              exact: bool = False) -> tuple[dict[str, torch.Tensor], dict[str, torch.Tensor]]:
+        """Raw energy terms (B,) and diagnostics: per-group contact distances, max penetration depths.
+        Nearest-neighbour pairs for the penetration terms are recomputed every `refresh` calls (always if `exact`)."""
+        state = hand_state(self.info, t, r6, q_dof)
+        dmin, cp, cn = contact_distance(self.info, self.field, state, groups)
+        active = groups.to(dmin.dtype)
+        stale = exact or self._calls % self.refresh == 0 or self._arg_pen is None \
+            or self._arg_pen.shape[0] != t.shape[0]
+        self._calls += 1
+        pen_sum, pen_max, arg_p = penetration(self.field, state, self.object_points, None if stale else self._arg_pen,
+                                              margin=self.weights.pen_margin)
+        spen_sum, spen_max, arg_s = self_penetration(self.info, state, self.self_subset,
+                                                     None if stale else self._arg_spen)
+        self._arg_pen, self._arg_spen = arg_p, arg_s
+        if exact:  # final check on the hand's full surface sample, not the optimization subset
+            dense = hand_surface_depth(self.info, self.field, state.link_poses)
+            pen_max = torch.maximum(pen_max, dense)
+        terms = {
+            'dis': (dmin * active).sum(-1),
+            'fc': force_closure(cp, cn, active, self.field.center, self.field.radius),
+            'pen': pen_sum,
+            'spen': spen_sum,
+            'joint': joint_violation(self.info, q_dof),
+        }
+        diag = {'contact': torch.where(groups, dmin, torch.zeros_like(dmin)).max(-1).values,
+                'pen_depth': pen_max, 'spen_depth': spen_max}
+        return terms, diag
+
+    def total(self, terms: dict[str, torch.Tensor]) -> torch.Tensor:
+        return sum(getattr(self.weights, k) * terms[k] for k in TERMS)

@@ -1,0 +1,197 @@
+"""Dataset generation: hands x objects x grasps-per-object, in worker processes, resumable shard by shard.
+
+Each worker takes a whole shard (one hand, a few objects), runs the synthesis job of every object with its own
+in-process verifier, and writes the shard atomically. A rerun with the same arguments plans the same shards and
+skips every shard file that exists, so an interrupted run loses at most the shards in flight.
+"""
+
+from __future__ import annotations
+
+import multiprocessing as mp
+import os
+import queue
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from ..morphology import Hand, embedded_hands_dir, load_hand
+from .dataset import ShardPlan, plan_shards, shard_meta, update_manifest, write_hand, write_shard
+from .engine import EngineConfig, synthesize_object
+from .handinfo import hand_info
+from .optimizer import OptimizerConfig
+
+EMBEDDED = ('barrett_like', 'allegro_like', 'shadow_like')
+
+
+@dataclass
+class HandSource:
+    """Where a hand came from (recorded in the dataset) and its URDF text."""
+
+    source: str
+    urdf: str
+
+
+def resolve_hands(specs: list[str]) -> list[HandSource]:
+    """`embedded` (the three shipped hands), an embedded hand's name, `random:A-B` (random_hand seeds A..B,
+    inclusive) or `random:S`, or a URDF path."""
+    out: list[HandSource] = []
+    for spec in specs:
+        if spec == 'embedded':
+            out += resolve_hands(list(EMBEDDED))
+        elif spec in EMBEDDED:
+            out.append(HandSource(f'embedded:{spec}', (embedded_hands_dir() / f'{spec}.urdf').read_text()))
+        elif spec.startswith('random:'):
+            from ..morphology.random_hand import random_hand
+            lo, _, hi = spec[len('random:'):].partition('-')
+            for s in range(int(lo), int(hi or lo) + 1):
+                out.append(HandSource(f'random_hand:{s}', random_hand(s)))
+        else:
+            path = Path(spec)
+            if not path.is_file():
+                raise ValueError(f'hand {spec!r}: not "embedded", an embedded hand {EMBEDDED}, random:A-B or a file')
+            out.append(HandSource(f'file:{path.name}', path.read_text()))
+    return out
+
+
+def dataset_hands(root: Path) -> list[HandSource]:
+    """The hands a dataset was made with, from its own copies (resume must not depend on generators that may
+    have changed since)."""
+    import json
+    manifest = json.loads((Path(root) / 'manifest.json').read_text())
+    return [HandSource(h['source'], (Path(root) / 'hands' / f'{h["hand_id"]}.urdf').read_text())
+            for h in manifest['generator']['hands']]
+
+
+def run_config_from_manifest(root: Path, workers: int) -> RunConfig:
+    """The RunConfig recorded by the run that started a dataset (for --resume)."""
+    import json
+    g = json.loads((Path(root) / 'manifest.json').read_text())['generator']
+    eng = EngineConfig(candidates=g['candidates'], grasps_per_object=g['grasps_per_object'],
+                       cloud_points=g['cloud_points'], profile=g['profile'], robust_metric=g['robust_metric'],
+                       optimizer=OptimizerConfig(steps=g['steps']))
+    return RunConfig(Path(root), g['split'], g['objects_per_hand'], g['shard_size'], g['seed'], workers, eng)
+
+
+def _code_version() -> str:
+    import subprocess
+    try:
+        out = subprocess.run(['git', 'rev-parse', '--short', 'HEAD'], cwd=Path(__file__).parent, text=True,
+                             capture_output=True, timeout=10)
+        return out.stdout.strip()
+    except (OSError, subprocess.SubprocessError):
+        return ''
+
+
+@dataclass
+class RunConfig:
+    root: Path
+    split: str = 'train'
+    objects_per_hand: int = 40
+    shard_size: int = 8
+    seed: int = 0
+    workers: int = 2
+    engine: EngineConfig = field(default_factory=EngineConfig)
+
+
+def _worker_init() -> None:
+    import torch
+    os.environ['OMP_NUM_THREADS'] = '1'
+    torch.set_num_threads(1)
+
+
+def run_shard(root: Path, plan: ShardPlan, urdf: str, cfg: EngineConfig, seed: int, events=None) -> dict:
+    """Synthesize every object of one shard and write it; returns the shard's metadata."""
+    hand = load_hand(urdf)
+    info = hand_info(hand)
+    results = []
+    for oid in plan.object_ids:
+        res = synthesize_object(hand, oid, seed, cfg, info=info, workers=1)
+        results.append(res)
+        if events is not None:
+            events.put((plan.hand_id, res.candidates, res.verified, res.seconds_optimize + res.seconds_verify))
+    write_shard(root, plan, hand, results)
+    return shard_meta(Path(root) / plan.relpath)
+
+
+def _new_stats() -> dict:
+    return {'objects': 0, 'candidates': 0, 'verified': 0, 'shards': 0, 'worker_seconds': 0.0}
+
+
+def pending_shards(cfg: RunConfig, hands: list[Hand]) -> tuple[list[ShardPlan], list[ShardPlan]]:
+    """(all planned shards, those without a shard file yet)."""
+    plans = plan_shards(hands, cfg.split, cfg.objects_per_hand, cfg.shard_size)
+    return plans, [p for p in plans if not (cfg.root / p.relpath).is_file()]
+
+
+def generate(cfg: RunConfig, sources: list[HandSource], command: str = '', progress: bool = True,
+             max_shards: int | None = None) -> dict:
+    """Run (or resume) a generation; returns {'manifest', 'run': per-hand stats of this run, 'seconds'}."""
+    from tqdm import tqdm
+
+    root = Path(cfg.root)
+    root.mkdir(parents=True, exist_ok=True)
+    hands = [load_hand(s.urdf) for s in sources]
+    for h, s in zip(hands, sources):
+        write_hand(root, h, s.source)
+    urdf_of = {h.hand_id: s.urdf for h, s in zip(hands, sources)}
+    plans, todo = pending_shards(cfg, hands)
+    if max_shards is not None:
+        todo = todo[:max_shards]
+    settings = {'split': cfg.split, 'objects_per_hand': cfg.objects_per_hand, 'shard_size': cfg.shard_size,
+                'seed': cfg.seed, 'candidates': cfg.engine.candidates,
+                'grasps_per_object': cfg.engine.grasps_per_object, 'cloud_points': cfg.engine.cloud_points,
+                'profile': cfg.engine.profile, 'robust_metric': cfg.engine.robust_metric,
+                'steps': cfg.engine.optimizer.steps,
+                'hands': [{'source': s.source, 'hand_id': h.hand_id} for h, s in zip(hands, sources)]}
+    old = update_manifest(root)
+    if old.get('generator', settings) != settings:
+        raise ValueError(f'{root} was made with other settings ({old["generator"]}); use --resume, or another --out')
+    commands = list(old.get('commands', []))
+    if command:
+        commands.append({'command': command, 'code': _code_version(),
+                         'started': time.strftime('%Y-%m-%dT%H:%M:%SZ', time.gmtime())})
+    update_manifest(root, {'generator': settings, 'commands': commands})
+    run: dict[str, dict] = {}
+    t0 = time.monotonic()
+    bar = tqdm(total=sum(len(p.object_ids) for p in todo), unit='obj', disable=not progress,
+               desc=f'{len(todo)}/{len(plans)} shards to do')
+
+    def note(hand_id: str, cands: int, verified: int, seconds: float) -> None:
+        r = run.setdefault(hand_id, _new_stats())
+        r['objects'] += 1
+        r['candidates'] += cands
+        r['verified'] += verified
+        r['worker_seconds'] += seconds
+        bar.update(1)
+        bar.set_postfix(verified=sum(v['verified'] for v in run.values()))
+
+    if cfg.workers <= 1:
+        for p in todo:
+            meta = run_shard(root, p, urdf_of[p.hand_id], cfg.engine, cfg.seed)
+            for o in meta['objects']:
+                note(p.hand_id, o['candidates'], o['verified'], o['seconds_optimize'] + o['seconds_verify'])
+            run[p.hand_id]['shards'] += 1
+            update_manifest(root)
+    elif todo:
+        ctx = mp.get_context('spawn')
+        with ctx.Manager() as manager, ctx.Pool(cfg.workers, initializer=_worker_init) as pool:
+            events = manager.Queue()
+            jobs = {p: pool.apply_async(run_shard, (root, p, urdf_of[p.hand_id], cfg.engine, cfg.seed, events))
+                    for p in todo}
+            while jobs:
+                try:
+                    note(*events.get(timeout=1.0))
+                except queue.Empty:
+                    pass
+                for p in [p for p, j in jobs.items() if j.ready()]:
+                    jobs.pop(p).get()  # re-raises a worker's error
+                    run.setdefault(p.hand_id, _new_stats())
+                    run[p.hand_id]['shards'] += 1
+                    update_manifest(root)
+            while True:
+                try:
+                    note(*events.get_nowait())
+                except queue.Empty:
+                    break
+    bar.close()
+    return {'manifest': update_manifest(root), 'run': run, 'seconds': time.monotonic() - t0}

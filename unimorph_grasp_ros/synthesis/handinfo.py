@@ -1,0 +1,255 @@
+"""What the optimizer needs to know about a hand, derived from its geometry alone (no annotation).
+
+- closing sign per joint: the direction that moves the joint's child links toward the hand's grasp centre, the
+  centroid of the fingers' surface in a half-closed posture (half-closed = each joint halfway toward its farther
+  limit), i.e. the middle of the space the closing fingers enclose;
+- contact candidates: a few points per link on the inner surface (outward normal within 60 degrees of the link's
+  closing motion) of the two most distal links of every finger, plus the palm's face toward the grasp centre;
+- penetration points: a fixed subsample of the hand's surface points, with their rigid-body index;
+- a length scale (palm centre to fingertips) that sizes objects and the initial stand-off.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import lru_cache
+
+import numpy as np
+import torch
+
+from ..morphology import Hand
+from ..morphology.geometry import link_mesh
+
+FINGER_ORDER = ('thumb', 'index', 'middle', 'ring', 'pinky')
+
+
+@dataclass
+class PointSet:
+    """Points fixed on links: local coordinates, local normals, link index; `group` is user data (finger id)."""
+
+    points: torch.Tensor  # (N, 3)
+    normals: torch.Tensor  # (N, 3)
+    link_index: torch.Tensor  # (N,) long
+    group: torch.Tensor  # (N,) long
+
+    def world(self, link_poses: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        """(B, L, 4, 4) link poses -> world points and normals (B, N, 3)."""
+        T = link_poses[:, self.link_index]
+        R, t = T[..., :3, :3], T[..., :3, 3]
+        return (R @ self.points[:, :, None]).squeeze(-1) + t, (R @ self.normals[:, :, None]).squeeze(-1)
+
+
+@dataclass
+class HandInfo:
+    hand: Hand
+    dof_index: np.ndarray  # rows of hand.joint_names that are independent DoFs
+    lower: torch.Tensor  # (D,) limits of the DoFs
+    upper: torch.Tensor
+    rest: torch.Tensor  # (D,) in-limits posture nearest zero
+    closing: torch.Tensor  # (D,) +1 / -1 per DoF
+    fingers: list[str]  # canonical finger names present, FINGER_ORDER order
+    contacts: PointSet  # group = finger position in `fingers`, len(fingers) for the palm
+    pen: PointSet  # group = rigid-body index
+    palm_center: np.ndarray  # (3,) root frame, rest posture
+    grasp_center: np.ndarray  # (3,) root frame
+    length: float  # mean distance palm centre -> fingertips at rest (m)
+    nonadjacent: torch.Tensor  # (Nb, Nb) bool: body pairs checked for self-penetration
+
+    @property
+    def approach_axis(self) -> np.ndarray:
+        """Unit vector from the palm centre toward the grasp centre, in the root frame (where the palm faces)."""
+        v = self.grasp_center - self.palm_center
+        return v / max(np.linalg.norm(v), 1e-9)
+
+    def full_joints(self, q_dof: torch.Tensor) -> torch.Tensor:
+        """(B, D) independent DoFs -> (B, J) joints in URDF order with mimic joints filled in."""
+        q = torch.zeros(q_dof.shape[0], len(self.hand.joint_names), dtype=q_dof.dtype)
+        q = q.index_copy(1, torch.as_tensor(self.dof_index), q_dof)
+        return self.hand.expand_mimic(q)
+
+    def object_size(self) -> float:
+        """Comfortable largest object extent for this hand: about its finger reach, clamped to 5-25 cm."""
+        return float(np.clip(0.8 * self.length, 0.05, 0.25))
+
+
+def _body_of(hand: Hand) -> dict[str, int]:
+    """Link name -> rigid-body index, the same numbering as Hand.surface.body_index."""
+    tree = hand.tree
+    roots = [tree.root_link] + [j.child_link for j in tree.joints.values()]
+    out = {}
+    for b, r in enumerate(roots):
+        for ln in tree.body_links(r):
+            out[ln] = b
+    return out
+
+
+def _fps(points: np.ndarray, k: int, seed: int = 0) -> np.ndarray:
+    """Farthest-point sampling indices: spread a few candidates over a face instead of clustering them."""
+    if len(points) <= k:
+        return np.arange(len(points))
+    idx = [int(np.random.default_rng(seed).integers(len(points)))]
+    d = np.linalg.norm(points - points[idx[0]], axis=1)
+    for _ in range(k - 1):
+        idx.append(int(np.argmax(d)))
+        d = np.minimum(d, np.linalg.norm(points - points[idx[-1]], axis=1))
+    return np.array(idx)
+
+
+def _sample_link(hand: Hand, link: str, count: int) -> tuple[np.ndarray, np.ndarray]:
+    mesh = link_mesh(hand.tree.model.link_map[link])
+    if mesh is None or mesh.area <= 0:
+        return np.zeros((0, 3)), np.zeros((0, 3))
+    rng = np.random.default_rng(abs(hash(link)) % (2 ** 32))
+    areas = np.asarray(mesh.area_faces)
+    faces = rng.choice(len(areas), size=count, p=areas / areas.sum())
+    u, v = rng.random(count), rng.random(count)
+    flip = u + v > 1
+    u[flip], v[flip] = 1 - u[flip], 1 - v[flip]
+    tri = np.asarray(mesh.triangles)[faces]
+    pts = tri[:, 0] + u[:, None] * (tri[:, 1] - tri[:, 0]) + v[:, None] * (tri[:, 2] - tri[:, 0])
+    return pts, np.asarray(mesh.face_normals)[faces]
+
+
+def _fk(hand: Hand, q_full: np.ndarray) -> np.ndarray:
+    with torch.no_grad():
+        return hand.kinematics.forward(torch.as_tensor(q_full, dtype=torch.float32)[None])[0].double().numpy()
+
+
+@lru_cache(maxsize=32)
+def _hand_info_cached(key: str, hand: Hand, contacts_per_link: int, palm_contacts: int,
+                      pen_points: int) -> HandInfo:
+    del key
+    return _build(hand, contacts_per_link, palm_contacts, pen_points)
+
+
+def hand_info(hand: Hand, contacts_per_link: int = 6, palm_contacts: int = 10, pen_points: int = 384) -> HandInfo:
+    """Cached HandInfo for a hand (built once per URDF)."""
+    return _hand_info_cached(hand.sha1, hand, contacts_per_link, palm_contacts, pen_points)
+
+
+def _build(hand: Hand, contacts_per_link: int, palm_contacts: int, pen_points: int) -> HandInfo:
+    tree, kin, names = hand.tree, hand.kinematics, hand.joint_names
+    dof_index = np.array([names.index(n) for n in hand.dof_names])
+    lo, hi = hand.lower[dof_index], hand.upper[dof_index]
+    rest = np.clip(0.0, lo, hi)
+    body_of = _body_of(hand)
+    link_idx = {n: i for i, n in enumerate(kin.link_names)}
+    surf = hand.surface
+
+    def full(q_dof: np.ndarray) -> np.ndarray:
+        q = np.zeros(len(names))
+        q[dof_index] = q_dof
+        return hand.expand_mimic(q)
+
+    def world_surface(T: np.ndarray) -> np.ndarray:
+        Tp = T[surf.link_index]
+        return np.einsum('nij,nj->ni', Tp[:, :3, :3], surf.points) + Tp[:, :3, 3]
+
+    fingers = [f for f in FINGER_ORDER if f in hand.mapping.fingers and hand.mapping.fingers[f]]
+    chain_bodies = {f: [body_of[tree.joints[j].child_link] for j in hand.mapping.fingers[f]] for f in fingers}
+
+    def tips(T: np.ndarray) -> np.ndarray:
+        pts = world_surface(T)
+        out = []
+        for f in fingers:
+            last = hand.mapping.fingers[f][-1]
+            sel = surf.body_index == body_of[tree.joints[last].child_link]
+            if not sel.any():
+                continue
+            jpos = (T[link_idx[tree.joints[last].parent_link]] @ tree.joints[last].origin)[:3, 3]
+            d = np.linalg.norm(pts[sel] - jpos, axis=1)
+            out.append(pts[sel][np.argmax(d)])
+        return np.array(out)
+
+    T_rest = _fk(hand, full(rest))
+    palm_body = body_of[hand.mapping.palm_link]
+    pts_rest = world_surface(T_rest)
+    palm_sel = surf.body_index == palm_body
+    palm_center = pts_rest[palm_sel].mean(0) if palm_sel.any() else T_rest[link_idx[hand.mapping.palm_link]][:3, 3]
+    far = np.where(hi - rest > 1.5 * (rest - lo), 1.0, np.where(rest - lo > 1.5 * (hi - rest), -1.0, 0.0))
+    half = rest + 0.5 * np.where(far > 0, hi - rest, np.where(far < 0, lo - rest, 0.0))
+    finger_bodies = {b for f in fingers for b in chain_bodies[f]}
+    finger_sel = np.isin(surf.body_index, list(finger_bodies))
+    grasp_center = world_surface(_fk(hand, full(half)))[finger_sel].mean(0)
+    # closing sign: the direction that brings the joint's subtree closer to the grasp centre
+    closing = np.ones(len(dof_index))
+    eps = 0.02
+    for k, d in enumerate(dof_index):
+        moved = {body_of[tree.joints[j].child_link] for j in tree.subtree_joints(names[d])}
+        for j in tree.subtree_joints(names[d]):
+            moved.update(body_of[ln] for ln in tree.body_links(tree.joints[j].child_link))
+        sel = np.isin(surf.body_index, list(moved))
+        dist = []
+        for s in (1.0, -1.0):
+            q = rest.copy()
+            q[k] += s * eps
+            dist.append(np.linalg.norm(world_surface(_fk(hand, full(q)))[sel] - grasp_center, axis=1).mean())
+        slope = (dist[0] - dist[1]) / (2 * eps)
+        if abs(slope) > 1e-4:
+            closing[k] = -np.sign(slope)
+        elif far[k] != 0:
+            closing[k] = far[k]
+
+    # contact candidates on the inner faces of the two most distal bodies of each finger, and the palm face
+    closing_full = {}
+    for k, d in enumerate(dof_index):
+        closing_full[names[d]] = closing[k]
+    for n in names:
+        if n not in closing_full:
+            src = tree.independent(n)
+            mult = tree.joints[n].mimic_multiplier
+            closing_full[n] = closing_full[src] * np.sign(mult or 1.0)
+    c_pts, c_nrm, c_link, c_grp = [], [], [], []
+    u_palm = grasp_center - palm_center
+    u_palm = u_palm / max(np.linalg.norm(u_palm), 1e-9)
+    for fi, f in enumerate(fingers):
+        chain = hand.mapping.fingers[f]
+        for jn in chain[-2:]:
+            j = tree.joints[jn]
+            Tj = T_rest[link_idx[j.parent_link]] @ j.origin
+            axis_w, origin_w = Tj[:3, :3] @ j.axis, Tj[:3, 3]
+            for ln in tree.body_links(j.child_link):
+                p, n = _sample_link(hand, ln, 400)
+                if not len(p):
+                    continue
+                Tl = T_rest[link_idx[ln]]
+                pw, nw = p @ Tl[:3, :3].T + Tl[:3, 3], n @ Tl[:3, :3].T
+                v = axis_w[None].repeat(len(p), 0) if j.type == 'prismatic' else np.cross(axis_w, pw - origin_w)
+                v = closing_full[jn] * v / np.maximum(np.linalg.norm(v, axis=1, keepdims=True), 1e-9)
+                inner = (nw * v).sum(1) > 0.5
+                if inner.sum() < 3:
+                    continue
+                pick = np.flatnonzero(inner)[_fps(p[inner], contacts_per_link)]
+                c_pts.append(p[pick])
+                c_nrm.append(n[pick])
+                c_link.append(np.full(len(pick), link_idx[ln]))
+                c_grp.append(np.full(len(pick), fi))
+    for ln in tree.body_links(hand.mapping.palm_link):
+        p, n = _sample_link(hand, ln, 600)
+        if not len(p):
+            continue
+        Tl = T_rest[link_idx[ln]]
+        inner = (n @ Tl[:3, :3].T @ u_palm) > 0.7
+        if inner.sum() < 3:
+            continue
+        pick = np.flatnonzero(inner)[_fps(p[inner], palm_contacts)]
+        c_pts.append(p[pick])
+        c_nrm.append(n[pick])
+        c_link.append(np.full(len(pick), link_idx[ln]))
+        c_grp.append(np.full(len(pick), len(fingers)))
+    contacts = PointSet(*(torch.as_tensor(np.concatenate(a), dtype=torch.float32) for a in (c_pts, c_nrm)),
+                        torch.as_tensor(np.concatenate(c_link), dtype=torch.long),
+                        torch.as_tensor(np.concatenate(c_grp), dtype=torch.long))
+    pick = np.sort(np.random.default_rng(0).choice(len(surf.points), min(pen_points, len(surf.points)), replace=False))
+    pen = PointSet(torch.as_tensor(surf.points[pick]), torch.as_tensor(surf.normals[pick]),
+                   torch.as_tensor(surf.link_index[pick]), torch.as_tensor(surf.body_index[pick]))
+    nb = int(surf.body_index.max()) + 1
+    nonadj = ~torch.eye(nb, dtype=torch.bool)
+    for a, b in hand.self_collision_pairs:
+        nonadj[a, b] = nonadj[b, a] = False
+    tip_pts = tips(T_rest)
+    length = float(np.linalg.norm(tip_pts - palm_center, axis=1).mean())
+    t = torch.float32
+    return HandInfo(hand, dof_index, torch.as_tensor(lo, dtype=t), torch.as_tensor(hi, dtype=t),
+                    torch.as_tensor(rest, dtype=t), torch.as_tensor(closing, dtype=t), fingers, contacts, pen,
+                    palm_center, grasp_center, length, nonadj)

@@ -1,0 +1,159 @@
+"""Batched grasp optimization: hundreds of candidates at once, Adam with annealed Langevin noise (DFC style).
+
+Initialisation puts the palm in front of the object from a random approach direction, at a random stand-off from
+the object's surface along that direction, with a random roll, fingers near their open rest posture plus jitter.
+Which fingers must touch is drawn per candidate (thumb always, others mostly, palm sometimes), which spreads the
+batch over precision and power grasps. After the last step, candidates are filtered by contact distance and
+penetration depth and ranked by energy, so the verifier only sees plausible ones.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+import torch
+
+from ..morphology.rotations import matrix_to_quaternion, rot6d_to_matrix
+from .energy import TERMS, EnergyWeights, GraspEnergy, ObjectField
+from .handinfo import HandInfo
+
+
+@dataclass
+class OptimizerConfig:
+    batch: int = 256
+    steps: int = 200
+    lr_t: float = 2e-3  # m per step (Adam step size)
+    lr_r: float = 2e-2
+    lr_q: float = 4e-2
+    noise: float = 0.3  # Langevin noise in units of each group's step size, annealed to 0 ...
+    noise_until: float = 0.5  # ... by this fraction of the steps
+    standoff: tuple[float, float] = (0.005, 0.04)  # palm centre to object surface at init (m)
+    tilt: float = 0.25  # rad std of the palm axis off the approach direction
+    flex: tuple[float, float] = (0.15, 0.45)  # initial flexion as a fraction of the closing range
+    jitter: float = 0.05  # joint jitter as a fraction of the range
+    finger_keep: float = 0.8  # probability that a non-thumb finger must touch
+    palm_contact: float = 0.25  # probability that the palm must touch
+    weights: EnergyWeights = field(default_factory=EnergyWeights)
+    # filters before verification
+    # filters before verification (measured: candidates with a required contact 1-2 cm away still pass about
+    # half the time, since the controller closes the fingers further; pybullet reads ~2 mm more depth than the
+    # sampled surface, so deeper starts are refused there anyway)
+    max_contact: float = 0.02
+    max_pen: float = 0.003
+    max_spen: float = 0.004
+
+
+@dataclass
+class Candidates:
+    """Optimized grasps in the object frame, best (lowest energy) first after `select`."""
+
+    position: np.ndarray  # (N, 3) root-link position
+    rotation: np.ndarray  # (N, 3, 3)
+    quaternion: np.ndarray  # (N, 4) x, y, z, w
+    joints: np.ndarray  # (N, J) URDF order, mimic filled in
+    energy: np.ndarray  # (N,)
+    terms: dict[str, np.ndarray]
+    contact: np.ndarray  # (N,) worst distance of a required contact (m)
+    pen_depth: np.ndarray  # (N,)
+    spen_depth: np.ndarray  # (N,)
+    seconds: float = 0.0
+
+    def __len__(self) -> int:
+        return len(self.energy)
+
+    def take(self, idx: np.ndarray) -> Candidates:
+        return Candidates(self.position[idx], self.rotation[idx], self.quaternion[idx], self.joints[idx],
+                          self.energy[idx], {k: v[idx] for k, v in self.terms.items()}, self.contact[idx],
+                          self.pen_depth[idx], self.spen_depth[idx], self.seconds)
+
+    def plausible(self, cfg: OptimizerConfig) -> np.ndarray:
+        return (self.contact < cfg.max_contact) & (self.pen_depth < cfg.max_pen) & (self.spen_depth < cfg.max_spen)
+
+    def select(self, cfg: OptimizerConfig) -> Candidates:
+        """Plausible candidates only, lowest energy first."""
+        idx = np.flatnonzero(self.plausible(cfg))
+        return self.take(idx[np.argsort(self.energy[idx], kind='stable')])
+
+
+def _frames(a: torch.Tensor, g: torch.Generator) -> torch.Tensor:
+    """(B, 3) unit vectors -> (B, 3, 3) rotations whose first column is `a`, random roll about it."""
+    r = torch.randn(a.shape, generator=g)
+    b1 = torch.nn.functional.normalize(r - (r * a).sum(-1, keepdim=True) * a, dim=-1)
+    return torch.stack([a, b1, torch.cross(a, b1, dim=-1)], -1)
+
+
+def initial_poses(info: HandInfo, field: ObjectField, n: int, cfg: OptimizerConfig,
+                  g: torch.Generator) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+    """Root translation (n, 3), rotation (n, 3, 3) and DoF angles (n, D) of the starting hands."""
+    d = torch.nn.functional.normalize(torch.randn(n, 3, generator=g), dim=-1)  # hand comes from the object's +d side
+    face = torch.nn.functional.normalize(-d + cfg.tilt * torch.randn(n, 3, generator=g), dim=-1)
+    a = torch.as_tensor(info.approach_axis, dtype=torch.float32)
+    hand_frame = _frames(a.expand(1, 3), g)[0]  # fixed frame in the hand with first column a
+    R = _frames(face, g) @ hand_frame.T  # R a = face
+    rel = field.points - field.center
+    support = (rel[None] * d[:, None]).sum(-1).max(-1).values  # (n,) object extent along d
+    lo, hi = cfg.standoff
+    gap = lo + (hi - lo) * torch.rand(n, generator=g)
+    palm_world = field.center + d * (support + gap)[:, None]
+    P = torch.as_tensor(info.palm_center, dtype=torch.float32)
+    t = palm_world - (R @ P)
+    close_lim = torch.where(info.closing > 0, info.upper, info.lower)
+    frac = cfg.flex[0] + (cfg.flex[1] - cfg.flex[0]) * torch.rand(n, len(info.rest), generator=g)
+    q = info.rest + frac * (close_lim - info.rest)
+    q = q + cfg.jitter * (info.upper - info.lower) * torch.randn(q.shape, generator=g)
+    q = torch.maximum(torch.minimum(q, info.upper), info.lower)
+    return t, R, q
+
+
+def contact_groups(info: HandInfo, n: int, cfg: OptimizerConfig, g: torch.Generator) -> torch.Tensor:
+    """(n, F+1) bool: which fingers (and the palm, last) each candidate must bring into contact."""
+    F = len(info.fingers)
+    keep = torch.rand(n, F, generator=g) < cfg.finger_keep
+    if 'thumb' in info.fingers:
+        keep[:, info.fingers.index('thumb')] = True
+    few = keep.sum(1) < min(2, F)
+    keep[few] = True
+    palm = (torch.rand(n, 1, generator=g) < cfg.palm_contact) & bool((info.contacts.group == F).any())
+    return torch.cat([keep, palm], 1)
+
+
+def optimize(info: HandInfo, field: ObjectField, n: int, seed: int, cfg: OptimizerConfig | None = None,
+             deadline: float | None = None) -> Candidates:
+    """Run `cfg.steps` of Adam (+ annealed noise) on n candidates; returns all of them, unfiltered."""
+    cfg = cfg or OptimizerConfig()
+    t0 = time.monotonic()
+    g = torch.Generator().manual_seed(int(seed))
+    energy = GraspEnergy(info, field, cfg.weights, seed=int(seed))
+    t, R, q = initial_poses(info, field, n, cfg, g)
+    groups = contact_groups(info, n, cfg, g)
+    r6 = torch.cat([R[..., 0], R[..., 1]], -1)
+    params = [t.clone().requires_grad_(), r6.clone().requires_grad_(), q.clone().requires_grad_()]
+    lrs = (cfg.lr_t, cfg.lr_r, cfg.lr_q)
+    opt = torch.optim.Adam([{'params': [p], 'lr': lr} for p, lr in zip(params, lrs)])
+    cut = max(int(cfg.noise_until * cfg.steps), 1)
+    for step in range(cfg.steps):
+        opt.zero_grad(set_to_none=True)
+        terms, _ = energy.terms(*params, groups)
+        energy.total(terms).sum().backward()
+        opt.step()
+        with torch.no_grad():
+            if step < cut and cfg.noise > 0:
+                scale = cfg.noise * (1 - step / cut)
+                for p, lr in zip(params, lrs):
+                    p.add_(torch.randn(p.shape, generator=g) * lr * scale)
+            params[2].copy_(torch.maximum(torch.minimum(params[2], info.upper), info.lower))
+        if deadline is not None and time.monotonic() > deadline:
+            break
+    with torch.no_grad():
+        terms, diag = energy.terms(*params, groups, exact=True)
+        total = energy.total(terms)
+        R = rot6d_to_matrix(params[1])
+        joints = info.full_joints(params[2])
+        quat = matrix_to_quaternion(R)
+    return Candidates(params[0].detach().numpy().astype(np.float64), R.numpy().astype(np.float64),
+                      quat.numpy().astype(np.float64), joints.numpy().astype(np.float64),
+                      total.numpy().astype(np.float64), {k: terms[k].numpy() for k in TERMS},
+                      diag['contact'].numpy(), diag['pen_depth'].numpy(), diag['spen_depth'].numpy(),
+                      time.monotonic() - t0)
