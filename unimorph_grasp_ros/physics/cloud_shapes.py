@@ -1,7 +1,8 @@
 """Collision shapes from an object point cloud (what the node receives): four candidates, measured against the mesh.
 
 - `hull`: one convex hull of all points. Cheapest; fills every concavity.
-- `clusters`: k-means clusters of the points, one convex hull each. Keeps coarse concavities, builds in milliseconds.
+- `clusters`: k-means clusters of the filled volume (the cloud's occupancy grid, closed and filled), one convex hull
+  each: a coarse convex decomposition that keeps large concavities, built in milliseconds.
 - `reconstruct`: occupancy grid -> closed, filled volume -> marching cubes surface -> convex parts (V-HACD where
   a piece is not convex). Closest to a mesh when the cloud covers the object; slowest to build.
 - `spheres`: a compound of spheres on a voxel-downsampled shell, pulled inward by their radius. Follows any shape,
@@ -43,35 +44,59 @@ def hull_shape(points: np.ndarray) -> list[np.ndarray]:
     return [limit_vertices(points)]
 
 
-def cluster_shape(points: np.ndarray, k: int = 8) -> list[np.ndarray]:
-    k = max(1, min(k, len(points) // 8))
-    _, label = kmeans2(points, farthest_points(points, k), iter=20, minit='matrix')
+def cluster_shape(points: np.ndarray, k: int = 8, cells: int = 24) -> list[np.ndarray]:
+    """Hulls of k clusters of the solid: clustering surface points alone would give flat patches with nothing
+    behind them, so interior cells join the points (a cluster then spans from the surface inward)."""
+    centres, _, _ = solid_cells(points, cells)
+    solid = np.concatenate([points, centres])
+    k = max(1, min(k, len(solid) // 8))
+    _, label = kmeans2(solid, farthest_points(solid, k), iter=20, minit='matrix')
     parts = []
     min_volume = 1e-4 * float(np.prod(np.ptp(points, axis=0)))
     for c in range(k):
-        p = points[label == c]
+        p = solid[label == c]
         if len(p) >= 4 and _solid(p, min_volume):  # a flat cluster: its neighbours cover it
             parts.append(limit_vertices(p))
     return parts or hull_shape(points)
 
 
 def _occupancy(points: np.ndarray, pitch: float) -> tuple[np.ndarray, np.ndarray]:
-    lo = points.min(0) - 2 * pitch
+    lo = points.min(0) - 3 * pitch
     idx = np.floor((points - lo) / pitch).astype(int)
-    grid = np.zeros(idx.max(0) + 3, dtype=bool)
+    grid = np.zeros(idx.max(0) + 4, dtype=bool)
     grid[tuple(idx.T)] = True
     return grid, lo
 
 
-def reconstruct_mesh(points: np.ndarray, cells: int = 32) -> trimesh.Trimesh:
-    """Watertight surface around the cloud: voxels with points, closed by one dilation, filled, eroded back."""
-    from skimage import measure
+def _solid_grid(points: np.ndarray, cells: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, float]:
+    """(solid, surface, lower corner, pitch): cells holding points, closed by two dilations, filled, eroded back.
+    Cells are at least 3 nearest-neighbour spacings wide, or a sparse cloud's shell leaks and nothing is filled."""
+    from scipy.spatial import cKDTree
 
-    pitch = float(np.max(np.ptp(points, axis=0))) / cells
+    sample = points[:: max(1, len(points) // 2000)]
+    spacing = float(np.median(cKDTree(points).query(sample, k=2)[0][:, 1]))
+    pitch = max(float(np.max(np.ptp(points, axis=0))) / cells, 3.0 * spacing)
     grid, lo = _occupancy(points, pitch)
     ball = ndimage.generate_binary_structure(3, 1)
-    solid = ndimage.binary_fill_holes(ndimage.binary_dilation(grid, ball, iterations=1))
-    solid = ndimage.binary_erosion(solid, ball, iterations=1) | grid
+    solid = ndimage.binary_fill_holes(ndimage.binary_dilation(grid, ball, iterations=2))
+    solid = ndimage.binary_erosion(solid, ball, iterations=2) | grid
+    return solid, grid, lo, pitch
+
+
+def solid_cells(points: np.ndarray, cells: int = 32) -> tuple[np.ndarray, np.ndarray, float]:
+    """Centres of the filled cells, their weights (1 inside, 0.5 on the surface, which the surface halves) and the
+    cell size: the object's volume as the cloud encloses it, for mass and inertia whatever the collision shape."""
+    solid, surface, lo, pitch = _solid_grid(points, cells)
+    idx = np.argwhere(solid)
+    weights = np.where(surface[tuple(idx.T)], 0.5, 1.0)
+    return (idx + 0.5) * pitch + lo, weights, pitch
+
+
+def reconstruct_mesh(points: np.ndarray, cells: int = 32) -> trimesh.Trimesh:
+    """Watertight surface around the cloud (marching cubes on the filled occupancy grid)."""
+    from skimage import measure
+
+    solid, _, lo, pitch = _solid_grid(points, cells)
     padded = np.pad(solid, 1).astype(np.float32)
     verts, faces, _, _ = measure.marching_cubes(padded, 0.5)
     verts = (verts - 1 + 0.5) * pitch + lo

@@ -18,12 +18,12 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-import pybullet as pb
 import torch
 from scipy.spatial.transform import Rotation
 
 from ..morphology.closing import closing_directions
 from ..morphology.hand import Hand
+from .bullet import pb
 from .config import VerifierConfig
 from .hand_parts import build_parts
 from .objects import SimObject

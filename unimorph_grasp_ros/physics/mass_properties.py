@@ -38,6 +38,15 @@ def _inside(points: np.ndarray, hulls: list[np.ndarray], spheres: np.ndarray | N
     return inside
 
 
+def cell_mass_properties(centres: np.ndarray, weights: np.ndarray, pitch: float) -> MassProperties:
+    """Mass properties of weighted grid cells (a point cloud's filled occupancy grid)."""
+    w = weights / weights.sum()
+    com = w @ centres
+    d = centres - com
+    second = (d * w[:, None]).T @ d + np.eye(3) * pitch ** 2 / 12
+    return MassProperties(float(weights.sum() * pitch ** 3), com, np.trace(second) * np.eye(3) - second)
+
+
 def mass_properties(hulls: list[np.ndarray], spheres: np.ndarray | None = None, cells: int = 40) -> MassProperties:
     """Exact for a single convex piece; otherwise integrate over the cells of a `cells`-per-longest-side grid
     that fall inside any piece (overlaps counted once)."""

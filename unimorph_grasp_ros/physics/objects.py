@@ -1,7 +1,8 @@
 """Objects to grasp, from a mesh file, a trimesh, or a point cloud, as the collision pieces pybullet will simulate.
 
 The object's frame is the frame of its mesh or cloud (no re-centring), so grasp poses given in that frame stay valid.
-Mass comes from density x the volume of the collision shape unless given.
+Mass comes from density x volume unless given: the volume of the mesh's collision pieces, or for a cloud the volume
+its filled occupancy grid encloses.
 """
 
 from __future__ import annotations
@@ -16,7 +17,7 @@ import trimesh
 
 from . import cloud_shapes
 from .decompose import convex_parts
-from .mass_properties import mass_properties
+from .mass_properties import cell_mass_properties, mass_properties
 
 MESH_SHAPES = ('convex_parts', 'hull')
 DEFAULT_CLOUD_SHAPE = 'clusters'
@@ -79,9 +80,9 @@ class SimObject:
 
 
 def _finish(hulls: list[np.ndarray], spheres: np.ndarray | None, source: str, shape: str, name: str,
-            mass: float | None, density: float | None, surface=None, points=None) -> SimObject:
+            mass: float | None, density: float | None, surface=None, points=None, props=None) -> SimObject:
     spheres = np.zeros((0, 4)) if spheres is None else np.asarray(spheres, dtype=float)
-    props = mass_properties(hulls, spheres)
+    props = props or mass_properties(hulls, spheres)
     if not props.volume > 0:
         raise ValueError('object collision shape has no volume')
     given = float(mass) if mass is not None else (density * props.volume if density is not None else None)
@@ -140,7 +141,9 @@ def object_from_points(points: np.ndarray, shape: str = DEFAULT_CLOUD_SHAPE, mas
         hulls, spheres = [], cloud_shapes.sphere_shape(pts)
     else:
         raise ValueError(f'unknown point-cloud collision shape {shape!r}; choose one of {cloud_shapes.CLOUD_SHAPES}')
-    return _finish(hulls, spheres, 'cloud', shape, name, mass, density, points=pts)
+    # mass from the volume the cloud encloses, the same for every collision shape (a sphere shell has none)
+    props = cell_mass_properties(*cloud_shapes.solid_cells(pts))
+    return _finish(hulls, spheres, 'cloud', shape, name, mass, density, points=pts, props=props)
 
 
 def make_object(source: str | os.PathLike | trimesh.Trimesh | np.ndarray, shape: str | None = None,

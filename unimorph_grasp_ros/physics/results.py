@@ -59,7 +59,8 @@ class RunRecord:
 
     @property
     def worst_displacement(self) -> float:
-        vals = [d for d in (self.grasp_displacement, *self.phase_displacements, self.displacement) if d is not None]
+        """Largest distance from the post-grasp position over the force phases (inf if none was reached)."""
+        vals = [d for d in (*self.phase_displacements, self.displacement) if d is not None]
         return max(vals) if vals else math.inf
 
 

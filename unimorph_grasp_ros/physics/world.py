@@ -14,8 +14,8 @@ import tempfile
 from dataclasses import dataclass
 
 import numpy as np
-import pybullet as pb
 
+from .bullet import pb, quiet
 from .config import VerifierConfig
 from .obj_io import write_obj_hulls
 from .objects import SimObject
@@ -73,8 +73,9 @@ class World:
         with open(path, 'w') as f:
             f.write(urdf)
         c, cfg = self.client, self.cfg
-        uid = pb.loadURDF(path, useFixedBase=True, flags=pb.URDF_MERGE_FIXED_LINKS | pb.URDF_USE_INERTIA_FROM_FILE,
-                         physicsClientId=c)
+        with quiet():
+            uid = pb.loadURDF(path, useFixedBase=True, flags=pb.URDF_MERGE_FIXED_LINKS | pb.URDF_USE_INERTIA_FROM_FILE,
+                              physicsClientId=c)
         names = {-1: base_name or ''}
         joints = {}
         for i in range(pb.getNumJoints(uid, physicsClientId=c)):

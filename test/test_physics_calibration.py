@@ -1,0 +1,134 @@
+"""Calibration of the simulation check: verdicts that must come out one way, for every embedded hand.
+
+A hand-built enveloping grasp of a 4 cm box must pass (both profiles); the same hand far away, or open around the
+object, must fail; a hand placed inside the object must be refused as penetrating; and a verdict must not depend
+on what ran before it, on the process that ran it, or on how many workers there are.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import trimesh
+from scipy.spatial.transform import Rotation
+
+from unimorph_grasp_ros.morphology import embedded_hands_dir, load_hand
+from unimorph_grasp_ros.morphology.closing import closing_directions
+from unimorph_grasp_ros.physics import GraspCandidate, Verifier, VerifierConfig, make_object
+from unimorph_grasp_ros.physics.grasp_builder import GraspBuilder
+
+HANDS = ('barrett_like', 'allegro_like', 'shadow_like')
+X = np.array([1.0, 0.0, 0.0])
+
+
+@pytest.fixture(scope='module')
+def box():
+    return make_object(trimesh.creation.box(extents=(0.04, 0.04, 0.04)))
+
+
+@pytest.fixture(scope='module')
+def cases(box):
+    """Per hand: the built grasp, the open hand around the box, the hand inside it, the hand far away."""
+    out = {}
+    for name in HANDS:
+        hand = load_hand(embedded_hands_dir() / f'{name}.urdf')
+        builder = GraspBuilder(hand, box)
+        grasp = builder.build(X)
+        assert grasp is not None, f'{name}: no grasp could be built'
+        wrist = builder.approach(X, standoff=0.005)
+        com_local = (np.linalg.inv(wrist) @ np.append(box.com, 1.0))[:3]
+        d = closing_directions(hand, builder.q_open, com_local)
+        fully_open = hand.expand_mimic(np.where(d > 0, hand.lower, np.where(d < 0, hand.upper, builder.q_open)))
+        quat = Rotation.from_matrix(wrist[:3, :3]).as_quat()
+        inside = builder.wrist_for(X, 0.0, 0.0)  # palm centre at the object's centre
+        builder.close()
+        out[name] = (hand, {
+            'built': grasp,
+            'open': GraspCandidate(wrist[:3, 3], quat, fully_open),
+            'inside': GraspCandidate(inside[:3, 3], Rotation.from_matrix(inside[:3, :3]).as_quat(), builder.q_open),
+            'far': GraspCandidate(grasp.position + (0.5, 0.0, 0.0), grasp.quaternion, grasp.joints),
+        })
+    return out
+
+
+@pytest.mark.parametrize('profile', ['paper', 'robust'])
+@pytest.mark.parametrize('name', HANDS)
+def test_calibration_verdicts(cases, box, name, profile):
+    hand, grasps = cases[name]
+    with Verifier(hand, box, VerifierConfig.from_profile(profile)) as v:
+        built, opened, inside, far = v.verify([grasps[k] for k in ('built', 'open', 'inside', 'far')])
+    assert built.success, f'{name}/{profile}: built grasp failed: {built.reason}'
+    assert built.displacement <= 0.02 and built.contacts > 0 and built.penetration <= 0.005
+    assert built.quality > 0
+    if profile == 'robust':
+        assert built.perturbation_success == (True,) * VerifierConfig.robust().perturbations
+    assert not opened.success and opened.status == 'failed'
+    assert inside.status == 'penetrating' and not inside.success and inside.penetration > 0.005
+    assert inside.penetration_links and inside.quality == 0.0
+    assert not far.success and far.contacts == 0 and far.early_exit
+
+
+def test_paper_and_robust_profiles_differ_where_the_issue_says():
+    p, r = VerifierConfig.paper(), VerifierConfig.robust()
+    assert (p.hand_friction, p.object_friction, p.force_scale, p.perturbations) == (3.0, 3.0, 0.5, 0)
+    assert r.hand_friction == 1.0 and r.force_is_weight and r.perturbations > 0
+    assert r.force_magnitude(0.1) == pytest.approx(0.981) and p.force_magnitude(0.1) == pytest.approx(0.05)
+    assert p.penetration_threshold == r.penetration_threshold == 0.005
+    with pytest.raises(ValueError):
+        VerifierConfig.from_profile('lenient')
+
+
+def _comparable(r) -> dict:
+    d = r.to_dict()
+    d.pop('seconds')
+    return d
+
+
+def test_same_input_same_result_whatever_ran_before(cases, box):
+    hand, grasps = cases['allegro_like']
+    a, b = grasps['built'], grasps['open']
+    with Verifier(hand, box, VerifierConfig.paper()) as v:
+        first = v.verify([a, b, a])
+        again = v.verify([b, a])
+    with Verifier(hand, box, VerifierConfig.paper()) as fresh:
+        new = fresh.verify([a])
+    assert _comparable(first[0]) == {**_comparable(first[2]), 'index': 0}
+    assert _comparable(again[1]) == {**_comparable(first[0]), 'index': 1}
+    assert _comparable(new[0]) == _comparable(first[0])
+
+
+def test_pool_gives_the_serial_results_and_honours_stop_after(cases, box):
+    hand, grasps = cases['barrett_like']
+    order = [grasps['built'], grasps['far'], grasps['built'], grasps['open'], grasps['built'], grasps['built']]
+    with Verifier(hand, box, VerifierConfig.paper()) as serial:
+        expect = serial.verify(order)
+        stopped = serial.verify(order, stop_after=2)
+    with Verifier(hand, box, VerifierConfig.paper(), workers=2) as pool:
+        got = pool.verify(order)
+        pooled_stop = pool.verify(order, stop_after=2)
+    assert [_comparable(r) for r in got] == [_comparable(r) for r in expect]
+    assert [r.status for r in stopped] == ['success', 'failed', 'success'] + ['unchecked'] * 3
+    assert [r.status for r in pooled_stop] == [r.status for r in stopped]
+
+
+def test_deadline_marks_the_rest_unchecked(cases, box):
+    import time
+
+    hand, grasps = cases['barrett_like']
+    with Verifier(hand, box, VerifierConfig.paper()) as v:
+        v.verify([grasps['far']])  # world built outside the timed part
+        t0 = time.monotonic()
+        res = v.verify([grasps['built']] * 20, deadline=t0 + 0.3)
+    elapsed = time.monotonic() - t0
+    assert res[-1].status == 'unchecked' and res[-1].reason == 'deadline'
+    assert elapsed < 1.5
+    statuses = [r.status for r in res]
+    first_unchecked = statuses.index('unchecked')
+    assert all(s == 'unchecked' for s in statuses[first_unchecked:])
+
+
+def test_candidate_with_wrong_joint_count_is_rejected(cases, box):
+    hand, grasps = cases['barrett_like']
+    g = grasps['built']
+    with Verifier(hand, box, VerifierConfig.paper()) as v, pytest.raises(ValueError):
+        v.verify([GraspCandidate(g.position, g.quaternion, g.joints[:-1])])

@@ -1,0 +1,89 @@
+"""Objects from meshes, trimesh objects and point clouds: collision pieces, volume, mass, file formats."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import trimesh
+
+from unimorph_grasp_ros.physics import make_object
+from unimorph_grasp_ros.physics.cloud_shapes import CLOUD_SHAPES
+from unimorph_grasp_ros.physics.objects import load_points
+
+BOX = (0.05, 0.04, 0.06)
+
+
+def _box_cloud(n: int = 3000) -> np.ndarray:
+    return trimesh.sample.sample_surface(trimesh.creation.box(extents=BOX), n, seed=3)[0]
+
+
+def test_box_mesh_mass_from_density_and_given_mass():
+    obj = make_object(trimesh.creation.box(extents=BOX))
+    vol = float(np.prod(BOX))
+    assert obj.volume == pytest.approx(vol, rel=1e-6)
+    np.testing.assert_allclose(obj.com, 0.0, atol=1e-9)
+    assert obj.mass(500.0) == pytest.approx(500.0 * vol)
+    assert obj.mass(500.0, override=0.2) == 0.2
+    assert make_object(trimesh.creation.box(extents=BOX), mass=0.3).mass(500.0) == 0.3
+    assert make_object(trimesh.creation.box(extents=BOX), density=1000.0).mass(500.0) == pytest.approx(1000 * vol)
+    # inertia of a solid box about its centre, per unit mass
+    expect = np.diag([BOX[1] ** 2 + BOX[2] ** 2, BOX[0] ** 2 + BOX[2] ** 2, BOX[0] ** 2 + BOX[1] ** 2]) / 12
+    np.testing.assert_allclose(obj.inertia_per_mass, expect, rtol=1e-6, atol=1e-12)
+
+
+def test_non_convex_mesh_keeps_its_gap_as_separate_pieces(tmp_path):
+    a = trimesh.creation.box(extents=(0.02, 0.02, 0.02))
+    b = a.copy()
+    b.apply_translation((0.06, 0.0, 0.0))
+    pair = trimesh.util.concatenate([a, b])
+    path = tmp_path / 'pair.obj'
+    pair.export(path)
+    obj = make_object(path)
+    assert obj.source == 'mesh' and len(obj.hulls) == 2
+    assert obj.volume == pytest.approx(2 * 0.02 ** 3, rel=0.05)  # not the hull of both (2x larger)
+    np.testing.assert_allclose(obj.com, (0.03, 0.0, 0.0), atol=1e-4)
+    hull = make_object(path, shape='hull')
+    assert len(hull.hulls) == 1 and hull.volume > 1.8 * obj.volume
+
+
+def test_overlapping_pieces_are_not_counted_twice():
+    a = trimesh.creation.box(extents=(0.04, 0.04, 0.04))
+    b = a.copy()
+    b.apply_translation((0.02, 0.0, 0.0))
+    obj = make_object(trimesh.util.concatenate([a, b]))
+    assert obj.volume == pytest.approx(0.06 * 0.04 * 0.04, rel=0.08)
+
+
+@pytest.mark.parametrize('shape', CLOUD_SHAPES)
+def test_cloud_shapes_approximate_the_box(shape):
+    obj = make_object(_box_cloud(), shape=shape)
+    assert obj.source == 'cloud' and obj.shape == shape
+    assert obj.volume == pytest.approx(float(np.prod(BOX)), rel=0.15)
+    np.testing.assert_allclose(obj.com, 0.0, atol=2e-3)
+    if obj.hulls:  # the pieces fill the box: its centre and a point near a face are inside one of them
+        from scipy.spatial import Delaunay
+        for p in ((0.0, 0.0, 0.0), (0.02, 0.0, 0.0)):
+            assert any(Delaunay(h).find_simplex(np.array([p])) >= 0 for h in obj.hulls), p
+    assert obj.extent == pytest.approx(max(BOX), rel=0.15)
+
+
+def test_cloud_shape_is_deterministic():
+    pts = _box_cloud()
+    a, b = make_object(pts, shape='clusters'), make_object(pts, shape='clusters')
+    assert a.key == b.key
+
+
+def test_cloud_files_and_errors(tmp_path):
+    pts = _box_cloud(500)
+    np.save(tmp_path / 'c.npy', pts)
+    np.savetxt(tmp_path / 'c.xyz', pts)
+    trimesh.PointCloud(pts).export(tmp_path / 'c.ply')
+    for name in ('c.npy', 'c.xyz', 'c.ply'):
+        np.testing.assert_allclose(load_points(tmp_path / name), pts, atol=1e-6)
+        assert make_object(tmp_path / name).source == 'cloud'
+    with pytest.raises(ValueError):
+        make_object(np.zeros((3, 3)))
+    with pytest.raises(FileNotFoundError):
+        make_object(tmp_path / 'missing.obj')
+    with pytest.raises(ValueError):
+        make_object(pts, shape='voxels')
