@@ -105,7 +105,7 @@ def plan(planner: Planner, hand: Hand, cloud: np.ndarray, num_grasps: int, num_s
     for g, r in zip(candidates, checks):
         if getattr(r, 'checked', True) and r.success:
             g.verified, g.displacement = True, float(r.displacement)
-            g.verifier_profile = verifier.config.name
+            g.verifier_profile = verifier.config.profile
             g.score = float(r.quality)
             result.grasps.append(g)
         if not getattr(r, 'checked', True):

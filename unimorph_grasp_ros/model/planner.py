@@ -1,0 +1,102 @@
+"""The diffusion planner: UniMorphGrasp samples behind the planner interface (planner name 'diffusion')."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from ..morphology import Hand
+from ..morphology.closing import closing_directions
+from ..morphology.rotations import matrix_to_quaternion
+from ..normals import estimate_normals
+from ..planner import PlannedGrasp, register_planner
+from .losses import HandSurface, LossWeights, physics_losses
+from .network import ModelConfig, MorphologyBatch, UniMorphGrasp
+from .pose import decode
+
+DEFAULT_CHECKPOINT = Path(__file__).resolve().parent.parent / 'checkpoints' / 'unimorph_v1.pt'
+OPEN_FRACTION = 0.25  # pre-grasp: this fraction of each joint's range further open than the grasp
+
+
+def load_model(path: str | Path | None = None) -> UniMorphGrasp:
+    """Weights exported by training/train.py (fp16 on disk, fp32 in memory)."""
+    path = Path(path) if path else DEFAULT_CHECKPOINT
+    if not path.is_file():
+        raise FileNotFoundError(f'no diffusion checkpoint at {path}: train one (unimorph-grasp train) or use '
+                                'the optimization planner')
+    ck = torch.load(path, map_location='cpu', weights_only=False)
+    model = UniMorphGrasp(ModelConfig(**ck['model_config']))
+    model.load_state_dict({k: v.float() if v.is_floating_point() else v for k, v in ck['model'].items()})
+    return model.eval()
+
+
+def pre_grasp(hand: Hand, joints: np.ndarray, target_root: np.ndarray | None = None) -> np.ndarray:
+    """Opened posture: each closing joint moved OPEN_FRACTION of its range toward its opening limit."""
+    dirs = closing_directions(hand, joints, target_root)
+    q = joints - dirs * OPEN_FRACTION * (hand.upper - hand.lower)
+    return hand.expand_mimic(np.clip(q, hand.lower, hand.upper))
+
+
+@register_planner('diffusion')
+class DiffusionPlanner:
+    """Samples n canonical poses for (hand, cloud), decodes them to the hand's joints, ranks by physics energy."""
+
+    def __init__(self, checkpoint: str | Path | None = None, steps: int = 20, guidance: float = 0.0,
+                 eta: float = 0.0):
+        self.model = load_model(checkpoint)
+        self.steps, self.guidance, self.eta = steps, guidance, eta
+        self._hand_cache: dict[str, tuple[MorphologyBatch, HandSurface]] = {}
+        self.weights = LossWeights()
+
+    def _hand(self, hand: Hand) -> tuple[MorphologyBatch, HandSurface]:
+        if hand.hand_id not in self._hand_cache:
+            self._hand_cache[hand.hand_id] = (MorphologyBatch.from_graph(hand.graph), HandSurface(hand))
+        return self._hand_cache[hand.hand_id]
+
+    def propose(self, hand: Hand, cloud: np.ndarray, num_samples: int, seed: int,
+                deadline: float | None = None) -> list[PlannedGrasp]:
+        morph, surf = self._hand(hand)
+        cloud = np.asarray(cloud, dtype=np.float64)
+        rng = np.random.default_rng(seed)
+        n_pts = self.model.config.num_points
+        sel = rng.choice(len(cloud), n_pts, replace=len(cloud) < n_pts)
+        centre = cloud[sel].mean(0)
+        pts = torch.as_tensor(cloud[sel] - centre, dtype=torch.float32)[None]
+        nrm = torch.as_tensor(estimate_normals(cloud[sel]), dtype=torch.float32)[None]
+        lo, hi, mask = morph.features[..., 3], morph.features[..., 4], morph.mask
+        guide = None
+        if self.guidance > 0:
+            def guide(x0, t):  # physics-guided sampling: step x0_hat down the SPF/ERF/SRF energy
+                x = x0.detach().requires_grad_(True)
+                p, R, q = decode(x, mask.expand(len(x), -1), lo.expand(len(x), -1), hi.expand(len(x), -1))
+                phys = physics_losses(surf.points(p, R, q), pts.expand(len(x), -1, -1),
+                                      nrm.expand(len(x), -1, -1), surf, self.weights)
+                e = (self.weights.spf * phys['spf'] + self.weights.erf * phys['erf']
+                     + self.weights.srf * phys['srf']).sum()
+                (g,) = torch.autograd.grad(e, x)
+                return -self.guidance * g
+        gen = torch.Generator().manual_seed(int(seed))
+        x0 = self.model.sample(morph, pts, nrm, num_samples, steps=self.steps, eta=self.eta, generator=gen,
+                               guidance=guide)
+        B = len(x0)
+        pos, R, q24 = decode(x0, mask.expand(B, -1), lo.expand(B, -1), hi.expand(B, -1))
+        with torch.no_grad():
+            phys = physics_losses(surf.points(pos, R, q24), pts.expand(B, -1, -1), nrm.expand(B, -1, -1), surf,
+                                  self.weights)
+        energy = (self.weights.spf * phys['spf'] + 10 * self.weights.erf * phys['erf']
+                  + self.weights.srf * phys['srf']).numpy()
+        joints = np.clip(hand.canonical_to_joints(q24.double().numpy()), hand.lower, hand.upper)
+        joints = hand.expand_mimic(joints)
+        quats = matrix_to_quaternion(R).double().numpy()
+        position = pos.double().numpy() + centre
+        # object centroid in each grasp's root frame, for the closing rule of the pre-grasp
+        Rn = R.double().numpy()
+        target = np.einsum('bji,bj->bi', Rn, centre - position)
+        opened = pre_grasp(hand, joints, target)
+        out = [PlannedGrasp(position[i], quats[i], joints[i], opened[i], score=-float(energy[i]),
+                            metrics={'spf': float(phys['spf'][i]), 'erf': float(phys['erf'][i]),
+                                     'srf': float(phys['srf'][i])}) for i in range(B)]
+        out.sort(key=lambda g: -g.score)
+        return out  # sampling takes well under a second: the deadline binds in verification
