@@ -1,0 +1,68 @@
+"""Training loop: the loss falls when fitting a few grasps, checkpoints resume exactly, export loads in the planner."""
+
+from __future__ import annotations
+
+import numpy as np
+import torch
+import trimesh
+
+from unimorph_grasp_ros.model.network import ModelConfig
+from unimorph_grasp_ros.model.planner import load_model
+from unimorph_grasp_ros.morphology import embedded_hands_dir, load_hand
+from unimorph_grasp_ros.morphology.rotations import matrix_to_rot6d, quaternion_to_matrix
+from unimorph_grasp_ros.training.batches import TrainingSet
+from unimorph_grasp_ros.training.train import TrainConfig, Trainer
+
+SMALL = ModelConfig(dim=32, heads=4, morph_layers=1, denoiser_blocks=2, num_points=256)
+
+
+def tiny_set() -> TrainingSet:
+    rng = np.random.default_rng(0)
+    hands = [load_hand(embedded_hands_dir() / f'{n}.urdf', num_surface_points=256)
+             for n in ('barrett_like', 'allegro_like')]
+    pts, nrm = [], []
+    for k in range(2):
+        box = trimesh.creation.box(extents=(0.05 + 0.02 * k, 0.05, 0.08))
+        p, f = trimesh.sample.sample_surface(box, 512, seed=k)
+        pts.append(p.astype(np.float32))
+        nrm.append(box.face_normals[f].astype(np.float32))
+    G = 8
+    hand_idx, obj_idx = np.arange(G) % 2, (np.arange(G) // 2) % 2
+    quat = torch.randn(G, 4, generator=torch.Generator().manual_seed(0))
+    R = quaternion_to_matrix(torch.nn.functional.normalize(quat, dim=-1))
+    q24 = np.stack([hands[h].joints_to_canonical(rng.uniform(hands[h].lower, hands[h].upper)) for h in hand_idx])
+    return TrainingSet(hands, pts, nrm, hand_idx, obj_idx, rng.normal(size=(G, 3)) * 0.08,
+                       matrix_to_rot6d(R).numpy(), q24)
+
+
+def _eval_loss(trainer: Trainer) -> float:
+    """Noise-prediction loss on a fixed batch, fixed timesteps and noise: comparable before and after training."""
+    state = trainer.sampler.state()
+    trainer.sampler.rotate = False
+    batch = trainer.sampler(trainer.model.point_encoder)
+    trainer.sampler.load_state(state)
+    trainer.sampler.rotate = True
+    torch.manual_seed(123)
+    with torch.no_grad():
+        return float(trainer.losses(batch, with_physics=False)['total'])
+
+
+def test_loss_falls_and_resume_is_exact(tmp_path):
+    data = tiny_set()
+    cfg = TrainConfig(steps=40, lr=3e-3, warmup=2, objects_per_batch=2, grasps_per_object=8, checkpoint_every=20,
+                      physics_every=10)
+    trainer = Trainer(data, tmp_path / 'run', SMALL, cfg)
+    before = _eval_loss(trainer)
+    trainer.fit(progress=False)
+    after = _eval_loss(trainer)
+    assert after < 0.85 * before, (before, after)  # measured 6.15 -> 4.59
+    # resume: a new trainer with more steps continues from step 40 with the same weights
+    again = Trainer(data, tmp_path / 'run', SMALL, TrainConfig(**{**cfg.__dict__, 'steps': 42}))
+    assert again.step == 40
+    for a, b in zip(trainer.model.state_dict().values(), again.model.state_dict().values()):
+        assert torch.equal(a, b)
+    again.fit(progress=False)
+    assert again.step == 42 and len(again.history) == 42
+    path = again.export(tmp_path / 'w.pt')
+    model = load_model(path)
+    assert model.config.dim == 32 and not model.training
