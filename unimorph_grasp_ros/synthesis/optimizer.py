@@ -36,6 +36,9 @@ class OptimizerConfig:
     finger_keep: float = 0.8  # probability that a non-thumb finger must touch
     palm_contact: float = 0.25  # probability that the palm must touch
     weights: EnergyWeights = field(default_factory=EnergyWeights)
+    # torch intra-op threads while optimizing (restored after): the ops are small, so one thread was as fast as
+    # two on an idle 2-core machine and ~10x cheaper in CPU time on a loaded one (OpenMP spin-waiting)
+    threads: int = 1
     # filters before verification
     # filters before verification (measured: candidates with a required contact 1-2 cm away still pass about
     # half the time, since the controller closes the fingers further; pybullet reads ~2 mm more depth than the
@@ -123,6 +126,17 @@ def optimize(info: HandInfo, field: ObjectField, n: int, seed: int, cfg: Optimiz
              deadline: float | None = None) -> Candidates:
     """Run `cfg.steps` of Adam (+ annealed noise) on n candidates; returns all of them, unfiltered."""
     cfg = cfg or OptimizerConfig()
+    threads = torch.get_num_threads()
+    if cfg.threads > 0:
+        torch.set_num_threads(cfg.threads)
+    try:
+        return _optimize(info, field, n, seed, cfg, deadline)
+    finally:
+        torch.set_num_threads(threads)
+
+
+def _optimize(info: HandInfo, field: ObjectField, n: int, seed: int, cfg: OptimizerConfig,
+              deadline: float | None) -> Candidates:
     t0 = time.monotonic()
     g = torch.Generator().manual_seed(int(seed))
     energy = GraspEnergy(info, field, cfg.weights, seed=int(seed))

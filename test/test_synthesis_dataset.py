@@ -1,0 +1,121 @@
+"""Dataset engine: object set and splits, shards + manifest, resume skips finished shards, loader shapes and masks."""
+
+from __future__ import annotations
+
+import json
+from types import SimpleNamespace
+
+import numpy as np
+import pytest
+import torch
+
+from unimorph_grasp_ros.cli import main as cli_main
+from unimorph_grasp_ros.morphology import NUM_SLOTS, load_hand
+from unimorph_grasp_ros.morphology.rotations import matrix_to_quaternion
+from unimorph_grasp_ros.synthesis import generate as gen
+from unimorph_grasp_ros.synthesis import objects as O
+from unimorph_grasp_ros.synthesis.dataset import GraspDataset, load_records, plan_shards, unpack_mask
+from unimorph_grasp_ros.synthesis.engine import EngineConfig, ObjectResult, _records
+from unimorph_grasp_ros.synthesis.optimizer import Candidates
+
+
+def test_object_set_and_fixed_splits():
+    objs = O.all_objects()
+    ids = [o.object_id for o in objs]
+    assert len(ids) == len(set(ids)) and not set(ids) & O.EXCLUDED
+    by_split = {s: [o for o in objs if o.split == s] for s in O.SPLITS}
+    assert len(by_split['train']) >= 800 and len(by_split['val']) >= 80 and len(by_split['test']) >= 80
+    # the split is a pure function of the id (pinned values: changing the rule would leak test objects)
+    assert {i: O.split_of(i) for i in ('ru_000', 'ru_003', 'ru_005', 'ru_008', 'ru_015')} == \
+        {'ru_000': 'train', 'ru_003': 'val', 'ru_005': 'val', 'ru_008': 'test', 'ru_015': 'test'}
+    assert {s: sum(O.split_of(i) == s for i in ids) for s in O.SPLITS} == {'train': 914, 'val': 110, 'test': 125}
+    for oid in ('ru_000', 'pb_duck', 'box_00', 'cyl_01', 'sph_02', 'cap_03'):
+        m = O.normalized_mesh(oid)
+        assert m.is_watertight
+        assert max(m.extents) == pytest.approx(1.0) and np.allclose(m.bounds.mean(0), 0.0, atol=1e-9)
+    a = O.sample_cloud(O.scaled_mesh('ru_000', 0.1), 256, seed=3)
+    b = O.sample_cloud(O.scaled_mesh('ru_000', 0.1), 256, seed=3)
+    np.testing.assert_array_equal(a[0], b[0])
+    assert a[0].shape == (256, 3) and np.allclose(np.linalg.norm(a[1], axis=1), 1.0, atol=1e-5)
+    assert O.scaled_mesh('ru_000', 0.1).extents.max() == pytest.approx(0.1)
+
+
+def _fake_synthesize(hand, object_id, seed, cfg=None, info=None, workers=1):
+    """Stands in for optimization + simulation: n random in-limit grasps with plausible metrics."""
+    rng = np.random.default_rng(abs(hash((hand.sha1, object_id))) % 2 ** 32)
+    n = 3 if object_id[-1] in '02468' else 0  # some objects yield nothing, as real ones do
+    R = torch.linalg.qr(torch.as_tensor(rng.normal(size=(n, 3, 3))))[0]
+    R = R * torch.sign(torch.linalg.det(R))[:, None, None]
+    joints = hand.expand_mimic(rng.uniform(hand.lower, hand.upper, size=(n, len(hand.joint_names))))
+    cands = Candidates(rng.normal(size=(n, 3)) * 0.1, R.numpy(), matrix_to_quaternion(R).numpy(), joints,
+                       rng.random(n), {}, rng.random(n) * 0.01, np.zeros(n), np.zeros(n))
+    results = [SimpleNamespace(displacement=0.01, quality=0.5, penetration=0.001, grasp_displacement=0.002,
+                               rotation_deg=3.0, contacts=5, seconds=0.1) for _ in range(n)]
+    return ObjectResult(object_id, 0.1, 16, 8, 6, n, 0.5, 0.5, _records(hand, object_id, 0.1, cands, results))
+
+
+@pytest.fixture()
+def fake_engine(monkeypatch):
+    monkeypatch.setattr(gen, 'synthesize_object', _fake_synthesize)
+
+
+def _run(root, sources, **kw):
+    cfg = gen.RunConfig(root, objects_per_hand=4, shard_size=2, workers=1, engine=EngineConfig(candidates=16))
+    return gen.generate(cfg, sources, progress=False, **kw)
+
+
+def test_generate_writes_shards_manifest_and_resume_skips_finished(tmp_path, fake_engine):
+    sources = gen.resolve_hands(['allegro_like', 'random:3'])
+    out = _run(tmp_path, sources, command='first')
+    shards = sorted((tmp_path / 'shards').glob('*/*.npz'))
+    assert len(shards) == 4  # 2 hands x 4 objects / 2 per shard
+    manifest = json.loads((tmp_path / 'manifest.json').read_text())
+    assert manifest['num_grasps'] == sum(manifest['per_hand'].values()) == out['manifest']['num_grasps'] > 0
+    assert len(load_records(tmp_path, split=None)['t']) == manifest['num_grasps']
+    for h in manifest['hands'].values():
+        assert load_hand((tmp_path / h['urdf']).read_text()).sha1 == h['sha1']
+    # resume: nothing to do; then one shard removed -> only that one is made again
+    stamps = {p: p.stat().st_mtime_ns for p in shards}
+    again = _run(tmp_path, sources)
+    assert sum(r['shards'] for r in again['run'].values()) == 0
+    shards[1].unlink()
+    again = _run(tmp_path, sources, command='second')
+    assert sum(r['shards'] for r in again['run'].values()) == 1 and shards[1].is_file()
+    assert all(p.stat().st_mtime_ns == stamps[p] for p in shards if p != shards[1])
+    cmds = json.loads((tmp_path / 'manifest.json').read_text())['commands']
+    assert [c['command'] for c in cmds] == ['first', 'second']
+    # resuming from the dataset's own hand copies plans the same shards
+    hands = [load_hand(s.urdf) for s in gen.dataset_hands(tmp_path)]
+    assert plan_shards(hands, 'train', 4, 2) == plan_shards([load_hand(s.urdf) for s in sources], 'train', 4, 2)
+    # other settings on the same folder are refused
+    with pytest.raises(ValueError):
+        gen.generate(gen.RunConfig(tmp_path, objects_per_hand=5, shard_size=2, workers=1), sources, progress=False)
+
+
+def test_loader_shapes_and_masks(tmp_path, fake_engine):
+    sources = gen.resolve_hands(['shadow_like', 'random:3'])
+    _run(tmp_path, sources)
+    ds = GraspDataset(tmp_path, split='train', num_points=128)
+    assert len(ds) > 0 and len(ds.hand_ids) == 2
+    item = ds[0]
+    assert item['pose'].shape == (33,) and item['pose'].dtype == torch.float32
+    assert item['mask'].shape == (NUM_SLOTS,) and item['mask'].dtype == torch.bool
+    assert item['points'].shape == (128, 3) and item['normals'].shape == (128, 3)
+    loader = torch.utils.data.DataLoader(ds, batch_size=4, shuffle=False)
+    batch = next(iter(loader))
+    assert batch['pose'].shape == (4, 33) and batch['mask'].shape == (4, NUM_SLOTS)
+    assert batch['hand'].dtype == torch.long
+    for i in range(len(ds)):
+        hand = ds.load_hand(int(ds.hand[i]))
+        mask = torch.as_tensor(hand.mapping.mask)
+        assert torch.equal(ds.mask[i], mask)
+        assert torch.all(ds.pose[i, 9:][~mask] == 0)  # inactive slots carry 0
+    bits = np.array([0b101, (1 << 24) - 1])
+    assert unpack_mask(bits)[0, :3].tolist() == [True, False, True] and unpack_mask(bits)[1].all()
+
+
+def test_cli_dry_run(tmp_path, capsys):
+    assert cli_main(['synthesize', '--hands', 'barrett_like', '--objects-per-hand', '3', '--shard-size', '2',
+                     '--out', str(tmp_path / 'ds'), '--dry-run']) == 0
+    assert '2 shards planned, 2 to do, 3 (hand, object) jobs' in capsys.readouterr().out
+    assert cli_main(['synthesize', '--hands', 'no_such_hand', '--out', str(tmp_path / 'x')]) == 2

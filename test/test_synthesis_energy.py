@@ -1,0 +1,166 @@
+"""Synthesis energy: the object field is a signed distance, every term decreases when optimized, hand analysis."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import torch
+import trimesh
+
+from unimorph_grasp_ros.morphology import embedded_hands_dir, load_hand
+from unimorph_grasp_ros.synthesis import GraspEnergy, ObjectField, OptimizerConfig, hand_info
+from unimorph_grasp_ros.synthesis.energy import force_closure
+from unimorph_grasp_ros.synthesis.optimizer import contact_groups, initial_poses
+
+BOX = (0.08, 0.06, 0.05)
+
+
+@pytest.fixture(autouse=True, scope='module')
+def one_thread():
+    """Small ops: one intra-op thread is faster than two on a shared 2-core machine (see OptimizerConfig)."""
+    n = torch.get_num_threads()
+    torch.set_num_threads(1)
+    yield
+    torch.set_num_threads(n)
+
+
+def _hand(name: str):
+    return load_hand(embedded_hands_dir() / f'{name}.urdf')
+
+
+@pytest.fixture(scope='module')
+def box_field() -> ObjectField:
+    mesh = trimesh.creation.box(extents=BOX)
+    pts, faces = trimesh.sample.sample_surface(mesh, 4000, seed=1)
+    return ObjectField.from_cloud(pts, mesh.face_normals[faces])
+
+
+def test_field_is_a_signed_distance(box_field):
+    mesh = trimesh.creation.box(extents=BOX)
+    rng = np.random.default_rng(0)
+    x = rng.uniform(-0.07, 0.07, size=(500, 3))
+    exact = -trimesh.proximity.signed_distance(mesh, x)  # trimesh: positive inside
+    got = box_field.distance(torch.as_tensor(x, dtype=torch.float32)).numpy()
+    near = np.abs(exact) < 0.02
+    assert np.all(np.sign(got[np.abs(exact) > 0.004]) == np.sign(exact[np.abs(exact) > 0.004]))
+    assert np.abs(got - exact)[near].max() < 0.004
+    # far beyond the grid the distance still grows toward the object
+    far = box_field.distance(torch.tensor([[0.5, 0.0, 0.0], [1.0, 0.0, 0.0]]))
+    assert 0.3 < far[0] < far[1]
+    n = box_field.normal(torch.tensor([[0.04, 0.0, 0.0], [0.0, 0.0, -0.025]])).numpy()
+    np.testing.assert_allclose(n, [[1, 0, 0], [0, 0, -1]], atol=0.1)
+
+
+def _descend(energy: GraspEnergy, params: list[torch.Tensor], groups: torch.Tensor, term: str, steps: int,
+             lr: tuple[float, float, float] = (2e-3, 2e-2, 4e-2)) -> tuple[dict, dict]:
+    """Adam on one raw term (or 'total', the weighted sum); returns every term's batch mean before and after."""
+    params = [p.clone().requires_grad_() for p in params]
+    opt = torch.optim.Adam([{'params': [p], 'lr': r} for p, r in zip(params, lr)])
+
+    def means() -> dict:
+        with torch.no_grad():
+            terms, _ = energy.terms(*params, groups, exact=True)
+            return {**{k: float(v.mean()) for k, v in terms.items()}, 'total': float(energy.total(terms).mean())}
+
+    first = means()
+    for _ in range(steps):
+        opt.zero_grad()
+        terms, _ = energy.terms(*params, groups)
+        (energy.total(terms) if term == 'total' else terms[term]).mean().backward()
+        opt.step()
+    return first, means()
+
+
+@pytest.fixture(scope='module')
+def allegro_setup(box_field):
+    info = hand_info(_hand('allegro_like'))
+    cfg = OptimizerConfig()
+    g = torch.Generator().manual_seed(0)
+    t, R, q = initial_poses(info, box_field, 12, cfg, g)
+    groups = contact_groups(info, 12, cfg, g)
+    r6 = torch.cat([R[..., 0], R[..., 1]], -1)
+    return info, GraspEnergy(info, box_field), [t, r6, q], groups
+
+
+def test_contact_distance_term_goes_down(allegro_setup):
+    info, energy, params, groups = allegro_setup
+    before, after = _descend(energy, params, groups, 'dis', 30)
+    assert after['dis'] < 0.5 * before['dis']
+
+
+def test_full_energy_goes_down(allegro_setup):
+    info, energy, params, groups = allegro_setup
+    before, after = _descend(energy, params, groups, 'total', 60)
+    assert after['total'] < 0.5 * before['total']
+    assert after['dis'] < 0.5 * before['dis']
+
+
+def test_force_closure_term():
+    c = torch.zeros(3)
+    # an antipodal pair of unit normal forces balances; two forces on the same side do not
+    pts = torch.tensor([[[1.0, 0, 0], [-1.0, 0, 0]], [[1.0, 0, 0], [1.0, 0.1, 0]]])
+    nrm = torch.nn.functional.normalize(pts, dim=-1)
+    e = force_closure(pts, nrm, torch.ones(2, 2), c, 1.0)
+    assert e[0] < 1e-9 and e[1] > 3.0
+    # contacts sliding on a sphere: descending the term spreads three of them into balance
+    ang = torch.tensor([[0.1, 0.2], [0.5, 0.1], [0.3, 0.6]], requires_grad=True)  # all on one side
+    opt = torch.optim.Adam([ang], lr=0.05)
+    values = []
+    for _ in range(150):
+        p = torch.stack([torch.cos(ang[:, 0]) * torch.cos(ang[:, 1]), torch.sin(ang[:, 0]) * torch.cos(ang[:, 1]),
+                         torch.sin(ang[:, 1])], -1)[None]
+        value = force_closure(p, p, torch.ones(1, 3), c, 1.0).sum()
+        values.append(value.item())
+        opt.zero_grad()
+        value.backward()
+        opt.step()
+    assert values[0] > 5.0 and values[-1] < 0.05
+
+
+def test_penetration_term_goes_down(allegro_setup, box_field):
+    info, energy, (t, r6, q), groups = allegro_setup
+    t_in = t + (box_field.center - t) * 0.5  # pull every wrist halfway into the box
+    before, after = _descend(energy, [t_in, r6, q], groups, 'pen', 40)
+    assert before['pen'] > 0.01
+    assert after['pen'] < 0.3 * before['pen']
+
+
+def test_self_penetration_term_goes_down(box_field):
+    info = hand_info(_hand('shadow_like'))
+    energy = GraspEnergy(info, box_field)
+    n = 6
+    close_lim = torch.where(info.closing > 0, info.upper, info.lower)
+    q = close_lim.expand(n, -1).clone()  # a full fist: fingertips into the palm and each other
+    t = torch.tensor([[0.5, 0.0, 0.0]]).expand(n, 3).clone()  # far from the object: only the hand matters
+    r6 = torch.tensor([[1.0, 0, 0, 0, 1, 0]]).expand(n, 6).clone()
+    groups = torch.zeros(n, len(info.fingers) + 1, dtype=torch.bool)
+    before, after = _descend(energy, [t, r6, q], groups, 'spen', 40)
+    assert before['spen'] > 0.0
+    assert after['spen'] < 0.5 * before['spen']
+
+
+def test_joint_limit_term_goes_down(allegro_setup):
+    info, energy, (t, r6, q), groups = allegro_setup
+    q_out = info.upper + 0.3 + 0.0 * q  # every joint 0.3 rad beyond its upper limit
+    before, after = _descend(energy, [t, r6, q_out], groups, 'joint', 30)
+    assert before['joint'] == pytest.approx(0.3 * len(info.rest), rel=1e-3)
+    assert after['joint'] < 0.2 * before['joint']
+
+
+@pytest.mark.parametrize('name', ['barrett_like', 'allegro_like', 'shadow_like'])
+def test_hand_info_is_derived_from_geometry(name):
+    hand = _hand(name)
+    info = hand_info(hand)
+    assert set(info.fingers) == {f for f, c in hand.mapping.fingers.items() if c}
+    groups = set(info.contacts.group.tolist())
+    assert groups == set(range(len(info.fingers) + 1))  # every finger and the palm have candidates
+    assert 0.05 < info.object_size() < 0.25
+    # closing a finger brings its contact candidates toward the grasp centre
+    q0 = info.rest[None]
+    q1 = (info.rest + 0.3 * (torch.where(info.closing > 0, info.upper, info.lower) - info.rest))[None]
+    d = []
+    for q in (q0, q1):
+        c, _ = info.contacts.world(hand.kinematics.forward(info.full_joints(q)))
+        fingers = info.contacts.group < len(info.fingers)
+        d.append(float((c[0, fingers] - torch.as_tensor(info.grasp_center, dtype=torch.float32)).norm(dim=-1).mean()))
+    assert d[1] < d[0]
