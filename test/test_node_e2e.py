@@ -40,7 +40,7 @@ HANDS = ['barrett_like', 'allegro_like', 'shadow_like']
 FAST_HAND = 'barrett_like'  # fewest joints: used where the hand does not matter
 FRAME = 'camera_depth_optical_frame'
 OBJECT_CENTER = np.array([0.42, -0.07, 0.55])  # the object is somewhere in the camera's frame, not at its origin
-NUM_GRASPS, NUM_SAMPLES = 2, 24
+NUM_GRASPS, NUM_SAMPLES = 2, 32
 SERVER_PARAMS = {'verifier.workers': 2, 'voxel_size': 0.0, 'timeout': 240.0, 'num_samples': NUM_SAMPLES}
 
 
@@ -221,7 +221,8 @@ def test_verified_grasps_for_each_embedded_hand(client, descriptions, cloud_file
         assert g['verified'] and g['verifier_profile'] == 'robust' and g['displacement'] <= 0.02
     scores = [g['score'] for g in out['grasps']]
     assert scores == sorted(scores, reverse=True)
-    again = reverify(path, np.load(cloud_file), out['grasps'])
+    sent = np.load(cloud_file).astype(np.float32).astype(np.float64)  # the cloud as it went over the wire (FLOAT32)
+    again = reverify(path, sent, out['grasps'])
     assert [r.success for r in again] == [True] * NUM_GRASPS, [r.reason for r in again]
     pub = client.send('outputs')
     assert pub['grasps']['n'] == NUM_GRASPS and pub['grasps']['hand_name'] == hand
@@ -265,10 +266,17 @@ def test_concurrent_request_gets_busy(client, cloud_file):
 
 
 def test_timeout_returns_what_was_found(client, cloud_file):
-    out = call(client, cloud=cloud_file, num_grasps=64, num_samples=256, verify=True, timeout=4.0)
+    """The deadline falls inside verification: sampling time is measured first (same seed, so the same candidates),
+    then the request gets that plus a few seconds, far too little to check 64 candidates for 64 grasps."""
+    probe = call(client, cloud=cloud_file, num_grasps=1, num_samples=64, verify=False, seed=3)
+    timeout = 1.3 * probe['time_total'] + 4.0
+    out = call(client, cloud=cloud_file, num_grasps=64, num_samples=64, verify=True, seed=3, timeout=timeout)
     assert out['status'] == TIMEOUT, out
-    assert out['time_total'] < 4.0 + 15.0, out['time_total']
-    assert len(out['grasps']) < 64 and all(g['verified'] for g in out['grasps'])
+    assert out['time_total'] < timeout + 10.0, (out['time_total'], timeout)
+    assert out['num_candidates'] > 0 and len(out['grasps']) < 64
+    assert all(g['verified'] for g in out['grasps'])
+    assert out['message'].startswith(f'timeout: {len(out["grasps"])} of 64 verified')
+    print(f'TIMEOUT after {out["time_total"]:.1f} s (limit {timeout:.1f} s) with {len(out["grasps"])} verified grasps')
 
 
 def test_streaming_publishes_results_for_new_clouds(client, cloud_file):

@@ -324,6 +324,10 @@ class GraspServer(Node):
         response.num_candidates, response.num_verified = int(result.num_candidates), int(result.num_verified)
         response.time_sampling, response.time_verification = result.time_sampling, result.time_verification
         response.time_total = time.monotonic() - t0
+        self.get_logger().info(
+            f'{ma.status_name(response.status)}: {response.message} [{hand.name}, {response.num_points} points, '
+            f'preprocess {response.time_preprocess:.2f} s, sampling {result.time_sampling:.2f} s, verification '
+            f'{result.time_verification:.2f} s, total {response.time_total:.2f} s]')
         self._publish_result(hand, result.grasps, response, header)
         return response
 
