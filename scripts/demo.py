@@ -58,6 +58,7 @@ def render(hand, points, grasps, out: Path, title: str) -> Path:
                 ax.set_title(f'#{i + 1} score {g.score:.3f}\n{"verified" if g.verified else "unverified"}, '
                              f'moved {1000 * g.displacement:.1f} mm', fontsize=9)
     fig.suptitle(title)
+    fig.subplots_adjust(left=0.0, right=1.0, bottom=0.0, top=0.9, wspace=0.0, hspace=0.02)
     out.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(out, dpi=90)
     plt.close(fig)
