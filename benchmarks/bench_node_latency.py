@@ -74,7 +74,7 @@ def main() -> int:
     exe = Path(get_package_prefix('unimorph_grasp_ros')) / 'lib' / 'unimorph_grasp_ros' / 'server'
     clouds = [sample_cloud(scaled_mesh(o, 0.08), args.points, seed=i)[0].astype(np.float64)
               for i, o in enumerate(objects)]
-    log_path = Path(args.out).with_suffix('.server.log')
+    log_path = REPO / 'out' / 'bench_node_latency.server.log'  # out/ is not committed
     log_path.parent.mkdir(parents=True, exist_ok=True)
     log = open(log_path, 'w')
     # voxel_size 0: the planner sees exactly the 2048 points sent (the default 2 mm grid would thin them)
