@@ -28,7 +28,7 @@ STRUCT = {PointField.INT8: 'b', PointField.UINT8: 'B', PointField.INT16: 'h', Po
           PointField.INT32: 'i', PointField.UINT32: 'I', PointField.FLOAT32: 'f', PointField.FLOAT64: 'd'}
 SIZE = {k: struct.calcsize(v) for k, v in STRUCT.items()}
 EXTRA_FIELDS = ['rgb', 'intensity', 'normal_x', 'normal_y', 'normal_z', 'ring', 'curvature']
-PROPS = settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+PROPS = settings(max_examples=60, deadline=None, database=None, suppress_health_check=[HealthCheck.too_slow])
 
 
 @st.composite
