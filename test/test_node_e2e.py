@@ -139,7 +139,8 @@ def test_server_executable_resolves_through_the_ament_index():
     assert 'server' in executables
     exe = server_executable()
     assert exe == lib / 'server' and os.access(exe, os.X_OK)
-    assert 'unimorph_grasp_ros.server' in exe.read_text() or 'server' in exe.read_text()
+    text = exe.read_text()  # the console-script wrapper of entry point `server = unimorph_grasp_ros.server:main`
+    assert "'console_scripts', 'server'" in text or 'unimorph_grasp_ros.server' in text, text[:400]
 
 
 def test_params_yaml_holds_the_declared_defaults():
