@@ -1,8 +1,8 @@
 """Calibration of the simulation check: verdicts that must come out one way, for every embedded hand.
 
-A hand-built enveloping grasp of a 4 cm box must pass (both profiles); the same hand far away, or open around the
-object, must fail; a hand placed inside the object must be refused as penetrating; and a verdict must not depend
-on what ran before it, on the process that ran it, or on how many workers there are.
+A hand-built enveloping grasp of a box sized to the hand must pass (both profiles); the same hand far away, or open
+around the object, must fail; a hand placed inside the object must be refused as penetrating; and a verdict must
+not depend on what ran before it, on the process that ran it, or on how many workers there are.
 """
 
 from __future__ import annotations
@@ -17,24 +17,27 @@ from unimorph_grasp_ros.morphology.closing import closing_directions
 from unimorph_grasp_ros.physics import GraspCandidate, Verifier, VerifierConfig, make_object
 from unimorph_grasp_ros.physics.grasp_builder import GraspBuilder
 
-HANDS = ('barrett_like', 'allegro_like', 'shadow_like')
+# box edge per hand: the three-finger hand spans wider, and closes one finger short on a 4 cm box
+HANDS = {'barrett_like': 0.05, 'allegro_like': 0.04, 'shadow_like': 0.04}
 X = np.array([1.0, 0.0, 0.0])
 
 
 @pytest.fixture(scope='module')
-def box():
-    return make_object(trimesh.creation.box(extents=(0.04, 0.04, 0.04)))
+def boxes():
+    return {name: make_object(trimesh.creation.box(extents=(edge,) * 3)) for name, edge in HANDS.items()}
 
 
 @pytest.fixture(scope='module')
-def cases(box):
+def cases(boxes):
     """Per hand: the built grasp, the open hand around the box, the hand inside it, the hand far away."""
     out = {}
     for name in HANDS:
+        box = boxes[name]
         hand = load_hand(embedded_hands_dir() / f'{name}.urdf')
         builder = GraspBuilder(hand, box)
         grasp = builder.build(X)
         assert grasp is not None, f'{name}: no grasp could be built'
+        assert builder.contact_score(grasp) >= 2, f'{name}: the built grasp touches with fewer than two fingers'
         wrist = builder.approach(X, standoff=0.005)
         com_local = (np.linalg.inv(wrist) @ np.append(box.com, 1.0))[:3]
         d = closing_directions(hand, builder.q_open, com_local)
@@ -53,8 +56,9 @@ def cases(box):
 
 @pytest.mark.parametrize('profile', ['paper', 'robust'])
 @pytest.mark.parametrize('name', HANDS)
-def test_calibration_verdicts(cases, box, name, profile):
+def test_calibration_verdicts(cases, boxes, name, profile):
     hand, grasps = cases[name]
+    box = boxes[name]
     with Verifier(hand, box, VerifierConfig.from_profile(profile)) as v:
         built, opened, inside, far = v.verify([grasps[k] for k in ('built', 'open', 'inside', 'far')])
     assert built.success, f'{name}/{profile}: built grasp failed: {built.reason}'
@@ -84,8 +88,9 @@ def _comparable(r) -> dict:
     return d
 
 
-def test_same_input_same_result_whatever_ran_before(cases, box):
+def test_same_input_same_result_whatever_ran_before(cases, boxes):
     hand, grasps = cases['allegro_like']
+    box = boxes['allegro_like']
     a, b = grasps['built'], grasps['open']
     with Verifier(hand, box, VerifierConfig.paper()) as v:
         first = v.verify([a, b, a])
@@ -97,8 +102,9 @@ def test_same_input_same_result_whatever_ran_before(cases, box):
     assert _comparable(new[0]) == _comparable(first[0])
 
 
-def test_pool_gives_the_serial_results_and_honours_stop_after(cases, box):
+def test_pool_gives_the_serial_results_and_honours_stop_after(cases, boxes):
     hand, grasps = cases['barrett_like']
+    box = boxes['barrett_like']
     order = [grasps['built'], grasps['far'], grasps['built'], grasps['open'], grasps['built'], grasps['built']]
     with Verifier(hand, box, VerifierConfig.paper()) as serial:
         expect = serial.verify(order)
@@ -111,10 +117,11 @@ def test_pool_gives_the_serial_results_and_honours_stop_after(cases, box):
     assert [r.status for r in pooled_stop] == [r.status for r in stopped]
 
 
-def test_deadline_marks_the_rest_unchecked(cases, box):
+def test_deadline_marks_the_rest_unchecked(cases, boxes):
     import time
 
     hand, grasps = cases['barrett_like']
+    box = boxes['barrett_like']
     with Verifier(hand, box, VerifierConfig.paper()) as v:
         v.verify([grasps['far']])  # world built outside the timed part
         t0 = time.monotonic()
@@ -127,8 +134,9 @@ def test_deadline_marks_the_rest_unchecked(cases, box):
     assert all(s == 'unchecked' for s in statuses[first_unchecked:])
 
 
-def test_candidate_with_wrong_joint_count_is_rejected(cases, box):
+def test_candidate_with_wrong_joint_count_is_rejected(cases, boxes):
     hand, grasps = cases['barrett_like']
+    box = boxes['barrett_like']
     g = grasps['built']
     with Verifier(hand, box, VerifierConfig.paper()) as v, pytest.raises(ValueError):
         v.verify([GraspCandidate(g.position, g.quaternion, g.joints[:-1])])

@@ -129,6 +129,8 @@ class GraspBuilder:
         self.world.reset_object()
         self.frame = frame or hand_frame(hand)
         self.q_open = open_pose(hand)
+        self._rel_cache: dict = {}
+        self._held_rows = np.array([hand.joint_names.index(j) for j in sorted(self.parts.held)], dtype=int)
 
     def close(self) -> None:
         self.world.close()
@@ -147,13 +149,22 @@ class GraspBuilder:
         T[:3, 3] = self.obj.com + d * distance - R @ self.frame.palm_centre
         return T
 
-    def _place(self, wrist: np.ndarray, q: np.ndarray) -> None:
-        from .tasks import make_tasks
+    def _rel_poses(self, q: np.ndarray) -> tuple[dict, dict]:
+        """Static-body and chain-base poses relative to the wrist; they depend only on the held joints, so FK runs
+        once per held configuration, not once per closing step."""
+        key = q[self._held_rows].tobytes()
+        if key not in self._rel_cache:
+            with torch.no_grad():
+                T = self.hand.kinematics.forward(torch.as_tensor(q[None], dtype=torch.float32))[0].double().numpy()
+            idx = self.hand.kinematics.link_index
+            self._rel_cache = {key: ({s.link: T[idx(s.link)] for s in self.parts.statics},
+                                     {c.root_joint: T[idx(c.parent_link)] for c in self.parts.chains})}
+        return self._rel_cache[key]
 
-        cand = GraspCandidate(wrist[:3, 3], Rotation.from_matrix(wrist[:3, :3]).as_quat(), q)
-        task = make_tasks(self.hand, self.parts, self.obj, [cand], self.cfg)[0]
-        self.world.set_hand({k: wrist @ v for k, v in task.static_rel.items()},
-                            {k: wrist @ v for k, v in task.chain_rel.items()}, q)
+    def _place(self, wrist: np.ndarray, q: np.ndarray) -> None:
+        static_rel, chain_rel = self._rel_poses(np.asarray(q, dtype=float))
+        self.world.set_hand({k: wrist @ v for k, v in static_rel.items()},
+                            {k: wrist @ v for k, v in chain_rel.items()}, q)
 
     def _distance(self, uid: int | None = None, link: int | None = None, reach: float = 1.0) -> float:
         w = self.world

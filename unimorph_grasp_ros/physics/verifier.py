@@ -48,6 +48,13 @@ class Verifier:
             self._pool = WorldPool(self.parts, self.config, self.workers)
         return self._pool
 
+    def start(self) -> None:
+        """Build the world (or start the workers) now rather than on the first verify call."""
+        if self.workers == 1:
+            self.world.set_object(self.obj)
+        else:
+            self.pool  # noqa: B018 (the property starts the pool)
+
     def set_object(self, obj: SimObject) -> None:
         """Check later candidates against `obj`; the hand stays loaded in every world (keep one Verifier per hand)."""
         self.obj = obj

@@ -1,0 +1,318 @@
+"""Benchmarks of the simulation check (docs/verifier.md quotes the numbers this writes).
+
+    python benchmarks/bench_verifier.py grasps      # build the grasp sets (cached in benchmarks/results/verifier/)
+    python benchmarks/bench_verifier.py agreement   # point-cloud collision shapes vs the mesh, on pybullet_data objects
+    python benchmarks/bench_verifier.py simplify    # fast settings vs unsimplified runs (verdict agreement)
+    python benchmarks/bench_verifier.py speed       # grasps per second per core and with the pool
+    python benchmarks/bench_verifier.py all
+
+Grasp sets: for every hand and object, enveloping grasps built from the six axis directions (GraspBuilder on the
+mesh, cached), each also with every free joint opened by 20 % of its range, so the set holds passes and failures.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import platform
+import re
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import trimesh
+
+REPO = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(REPO))
+
+from unimorph_grasp_ros.morphology import embedded_hands_dir, load_hand  # noqa: E402
+from unimorph_grasp_ros.physics import GraspCandidate, Verifier, VerifierConfig, make_object  # noqa: E402
+from unimorph_grasp_ros.physics.cloud_shapes import CLOUD_SHAPES  # noqa: E402
+from unimorph_grasp_ros.physics.grasp_builder import GraspBuilder  # noqa: E402
+from unimorph_grasp_ros.physics.grasps_io import candidate_from_dict, candidate_to_dict  # noqa: E402
+
+OUT = REPO / 'benchmarks' / 'results' / 'verifier'
+EMBEDDED = ('barrett_like', 'allegro_like', 'shadow_like')
+VENDOR = ('barrett_hand', 'allegro_hand', 'shadow_hand')
+DIRECTIONS = np.concatenate([np.eye(3), -np.eye(3)])
+CLOUD_POINTS = 2048
+
+
+# -- inputs -------------------------------------------------------------------------------------------------
+def pybullet_objects(count: int) -> list[tuple[str, trimesh.Trimesh]]:
+    """The first `count` graspable random_urdfs objects (every 7th folder, URDF scale applied, 4-12 cm)."""
+    import pybullet_data
+
+    root = Path(pybullet_data.getDataPath()) / 'random_urdfs'
+    out = []
+    for i in range(0, 1000, 7):
+        folder = root / f'{i:03d}'
+        urdf = (folder / f'{i:03d}.urdf').read_text()
+        scale = float(re.search(r'scale="([0-9.eE+-]+)', urdf).group(1))
+        mesh = trimesh.load(folder / f'{i:03d}.obj', force='mesh')
+        if not isinstance(mesh, trimesh.Trimesh) or len(mesh.faces) == 0:
+            continue
+        mesh.apply_scale(scale)
+        ext = np.sort(mesh.extents)
+        if ext[-1] < 0.04 or ext[-1] > 0.12 or ext[1] < 0.025:
+            continue
+        out.append((f'random_{i:03d}', mesh))
+        if len(out) == count:
+            break
+    return out
+
+
+def hand_path(name: str) -> Path | None:
+    if name in EMBEDDED:
+        return embedded_hands_dir() / f'{name}.urdf'
+    shared = Path(os.environ.get('UNIMORPH_SHARED_DIR', REPO.parent / 'shared')) / 'hands' / name / f'{name}.urdf'
+    return shared if shared.is_file() else None
+
+
+def cloud_of(mesh: trimesh.Trimesh, noise: float = 0.0, seed: int = 0) -> np.ndarray:
+    pts = trimesh.sample.sample_surface(mesh, CLOUD_POINTS, seed=seed)[0]
+    if noise:
+        pts = pts + np.random.default_rng(seed).normal(scale=noise, size=pts.shape)
+    return pts
+
+
+def built_grasps(hand, mesh_obj) -> list[GraspCandidate]:
+    builder = GraspBuilder(hand, mesh_obj)
+    try:
+        return [g for g in (builder.build(d) for d in DIRECTIONS) if g is not None]
+    finally:
+        builder.close()
+
+
+def with_opened(hand, grasps: list[GraspCandidate], fraction: float = 0.2) -> list[GraspCandidate]:
+    """Each grasp followed by a copy whose joints are `fraction` of their range back toward the open pose."""
+    from unimorph_grasp_ros.physics.grasp_builder import open_pose
+
+    q0 = open_pose(hand)
+    rng = np.minimum(hand.upper - hand.lower, np.pi)
+    out = []
+    for g in grasps:
+        step = np.clip(q0 - g.joints, -fraction * rng, fraction * rng)
+        out += [g, GraspCandidate(g.position, g.quaternion, hand.expand_mimic(g.joints + step))]
+    return out
+
+
+def load_or_build_grasps(hands: list[str], objects, rebuild: bool = False) -> dict:
+    """{hand: {object: [GraspCandidate]}}, cached as JSON per hand."""
+    sets = {}
+    for name in hands:
+        path = hand_path(name)
+        if path is None:
+            continue
+        hand = load_hand(path)
+        cache = OUT / 'grasps' / f'{name}.json'
+        data = json.loads(cache.read_text()) if cache.is_file() and not rebuild else {}
+        changed = False
+        for oname, mesh in objects:
+            if oname not in data:
+                t0 = time.perf_counter()
+                data[oname] = [candidate_to_dict(hand, g) for g in built_grasps(hand, make_object(mesh, name=oname))]
+                print(f'  {name} {oname}: {len(data[oname])} grasps in {time.perf_counter() - t0:.1f} s', flush=True)
+                changed = True
+        if changed:
+            cache.parent.mkdir(parents=True, exist_ok=True)
+            cache.write_text(json.dumps(data) + '\n')
+        sets[name] = (hand, {o: with_opened(hand, [candidate_from_dict(hand, d) for d in data[o]])
+                             for o, _ in objects if o in data})
+    return sets
+
+
+# -- measurements ---------------------------------------------------------------------------------------------
+_VERIFIERS: dict = {}
+
+
+def verdicts(hand, obj, grasps, config, workers: int) -> tuple[list[bool], float, float]:
+    """Success per grasp, CPU seconds (this process + its workers) and wall seconds for the batch.
+
+    One Verifier per (hand, config, workers) is kept and switched between objects, as the node does."""
+    key = (hand.sha1, repr(config), workers)
+    if key not in _VERIFIERS:
+        _VERIFIERS[key] = Verifier(hand, obj, config, workers=workers)
+        if workers > 1:
+            _VERIFIERS[key].start()  # workers start outside the timing
+    v = _VERIFIERS[key]
+    v.set_object(obj)
+    c0, w0 = _cpu(v), time.perf_counter()
+    res = v.verify(grasps)
+    return [r.success for r in res], _cpu(v) - c0, time.perf_counter() - w0
+
+
+def _cpu(v: Verifier) -> float:
+    """CPU time of this process plus the verifier's worker processes (read from /proc while they live)."""
+    t = os.times()
+    total = t.user + t.system
+    if v._pool is not None:
+        tick = os.sysconf('SC_CLK_TCK')
+        for pid in v._pool.executor._processes:
+            try:
+                fields = Path(f'/proc/{pid}/stat').read_text().rsplit(')', 1)[1].split()
+                total += (int(fields[11]) + int(fields[12])) / tick
+            except (OSError, IndexError, ValueError):
+                pass
+    return total
+
+
+def close_verifiers() -> None:
+    for v in _VERIFIERS.values():
+        v.close()
+    _VERIFIERS.clear()
+
+
+def _agree(a: list[bool], b: list[bool]) -> dict:
+    a, b = np.asarray(a), np.asarray(b)
+    return {'n': int(len(a)), 'agree': float((a == b).mean()) if len(a) else None, 'ref_pass': int(a.sum()),
+            'pass': int(b.sum()), 'false_pass': int((~a & b).sum()), 'false_fail': int((a & ~b).sum())}
+
+
+def run_agreement(args, objects) -> dict:
+    sets = load_or_build_grasps(list(args.hands), objects)
+    shapes = list(CLOUD_SHAPES) + ['clusters@noise1mm']
+    out = {'objects': [o for o, _ in objects], 'cloud_points': CLOUD_POINTS, 'profiles': {}}
+    for profile in args.profiles:
+        cfg = VerifierConfig.from_profile(profile)
+        ref_all, got = [], {s: [] for s in shapes}
+        build_s = {s: [] for s in shapes}
+        per_hand = {}
+        for name, (hand, by_obj) in sets.items():
+            h_ref, h_got = [], {s: [] for s in shapes}
+            for oname, mesh in objects:
+                grasps = by_obj.get(oname, [])
+                if not grasps:
+                    continue
+                ref, _, _ = verdicts(hand, make_object(mesh, name=oname), grasps, cfg, args.workers)
+                h_ref += ref
+                for s in shapes:
+                    base, _, noise = s.partition('@noise')
+                    pts = cloud_of(mesh, noise=float(noise.removesuffix('mm')) / 1000 if noise else 0.0)
+                    t0 = time.perf_counter()
+                    cobj = make_object(pts, shape=base, name=oname)
+                    build_s[s].append(time.perf_counter() - t0)
+                    h_got[s] += verdicts(hand, cobj, grasps, cfg, args.workers)[0]
+                print(f'  {profile} {name} {oname}: mesh {sum(ref)}/{len(ref)} pass; ' + ', '.join(
+                    f'{s} {np.mean(np.array(h_got[s][-len(ref):]) == np.array(ref)):.2f}' for s in shapes), flush=True)
+            per_hand[name] = {s: _agree(h_ref, h_got[s]) for s in shapes}
+            ref_all += h_ref
+            for s in shapes:
+                got[s] += h_got[s]
+        out['profiles'][profile] = {
+            'all': {s: _agree(ref_all, got[s]) for s in shapes}, 'per_hand': per_hand,
+            'build_seconds': {s: float(np.median(build_s[s])) if build_s[s] else None for s in shapes}}
+    return out
+
+
+SIMPLIFY_VARIANTS = {
+    'physics sub-steps 2 (Isaac reference 1/200 s)': dict(substeps=2),
+    'dt 1/240 s, no sub-steps': dict(time_step=1 / 240, substeps=1),
+    'hand collision meshes as in the URDF': dict(hand_hull_vertices=None),
+    'no early exit': dict(early_exit=False),
+}
+
+
+def run_simplify(args, objects) -> dict:
+    """Default (fast) settings vs each unsimplified variant, same grasps, mesh objects."""
+    hands = list(args.hands) + [h for h in VENDOR if hand_path(h) is not None]
+    sets = load_or_build_grasps(hands, objects)
+    out = {'objects': [o for o, _ in objects], 'profiles': {}}
+    for profile in args.profiles:
+        base = VerifierConfig.from_profile(profile)
+        res: dict = {k: {'ref': [], 'fast': [], 'cpu_ref': 0.0, 'cpu_fast': 0.0} for k in SIMPLIFY_VARIANTS}
+        res['object as one convex hull'] = {'ref': [], 'fast': [], 'cpu_ref': 0.0, 'cpu_fast': 0.0}
+        for name, (hand, by_obj) in sets.items():
+            for oname, mesh in objects:
+                grasps = by_obj.get(oname, [])
+                if not grasps:
+                    continue
+                obj = make_object(mesh, name=oname)
+                fast, cf, _ = verdicts(hand, obj, grasps, base, args.workers)
+                for label, change in SIMPLIFY_VARIANTS.items():
+                    if 'hull_vertices' in str(change) and name in EMBEDDED:
+                        continue  # embedded hands collide with primitives: nothing to simplify
+                    ref, cr, _ = verdicts(hand, obj, grasps, base.replace(**change), args.workers)
+                    r = res[label]
+                    r['ref'] += ref
+                    r['fast'] += fast
+                    r['cpu_ref'] += cr
+                    r['cpu_fast'] += cf
+                hull, ch, _ = verdicts(hand, make_object(mesh, shape='hull', name=oname), grasps, base, args.workers)
+                r = res['object as one convex hull']
+                r['ref'] += fast
+                r['fast'] += hull
+                r['cpu_ref'] += cf
+                r['cpu_fast'] += ch
+            print(f'  {profile} {name}: ' + ', '.join(f'{k}: {_agree(v["ref"], v["fast"])["agree"]}'
+                                                      for k, v in res.items() if v['ref']), flush=True)
+        out['profiles'][profile] = {k: {**_agree(v['ref'], v['fast']),
+                                        'speedup': v['cpu_ref'] / v['cpu_fast'] if v['cpu_fast'] else None}
+                                    for k, v in res.items()}
+    return out
+
+
+def run_speed(args, objects) -> dict:
+    """CPU seconds per grasp on one core, and wall-clock grasps/s with the pool, per hand, mesh and cloud."""
+    hands = list(args.hands) + [h for h in VENDOR if hand_path(h) is not None]
+    sets = load_or_build_grasps(hands, objects[:args.speed_objects])
+    out = {'objects': [o for o, _ in objects[:args.speed_objects]], 'workers': args.workers, 'rows': []}
+    for profile in args.profiles:
+        cfg = VerifierConfig.from_profile(profile)
+        for name, (hand, by_obj) in sets.items():
+            for source in ('mesh', 'cloud'):
+                n = passed = 0
+                cpu1 = wall1 = wallp = 0.0
+                for oname, mesh in objects[:args.speed_objects]:
+                    grasps = by_obj.get(oname, [])
+                    if not grasps:
+                        continue
+                    obj = make_object(mesh, name=oname) if source == 'mesh' else make_object(cloud_of(mesh))
+                    ok, c1, w1 = verdicts(hand, obj, grasps, cfg, 1)
+                    _, _, wp = verdicts(hand, obj, grasps, cfg, args.workers)
+                    n += len(grasps)
+                    passed += sum(ok)
+                    cpu1 += c1
+                    wall1 += w1
+                    wallp += wp
+                row = {'profile': profile, 'hand': name, 'object': source, 'grasps': n, 'passed': passed,
+                       'cpu_s_per_grasp': cpu1 / n, 'grasps_per_s_per_core': n / cpu1,
+                       'wall_grasps_per_s_1_worker': n / wall1,
+                       f'wall_grasps_per_s_{args.workers}_workers': n / wallp}
+                out['rows'].append(row)
+                print('  ' + json.dumps(row), flush=True)
+    return out
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(description=__doc__.split('\n')[0])
+    p.add_argument('what', choices=('grasps', 'agreement', 'simplify', 'speed', 'all'))
+    p.add_argument('--objects', type=int, default=20)
+    p.add_argument('--speed-objects', type=int, default=5)
+    p.add_argument('--hands', nargs='+', default=list(EMBEDDED))
+    p.add_argument('--profiles', nargs='+', default=['paper', 'robust'])
+    p.add_argument('--workers', type=int, default=2)
+    p.add_argument('--rebuild', action='store_true', help='rebuild cached grasp sets')
+    args = p.parse_args(argv)
+    objects = pybullet_objects(args.objects)
+    OUT.mkdir(parents=True, exist_ok=True)
+    meta = {'machine': platform.processor() or platform.machine(), 'cpus': os.cpu_count(),
+            'load_average_at_start': os.getloadavg(), 'date': time.strftime('%Y-%m-%d %H:%M')}
+    todo = ['agreement', 'simplify', 'speed'] if args.what == 'all' else [args.what]
+    if args.what == 'grasps':
+        load_or_build_grasps(list(args.hands) + [h for h in VENDOR if hand_path(h)], objects, args.rebuild)
+        return 0
+    for what in todo:
+        t0 = time.perf_counter()
+        result = {'agreement': run_agreement, 'simplify': run_simplify, 'speed': run_speed}[what](args, objects)
+        result['meta'] = {**meta, 'seconds': time.perf_counter() - t0, 'command': ' '.join(sys.argv)}
+        close_verifiers()
+        (OUT / f'{what}.json').write_text(json.dumps(result, indent=1) + '\n')
+        print(f'{what}: wrote {OUT / (what + ".json")} in {time.perf_counter() - t0:.0f} s', flush=True)
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())
