@@ -87,9 +87,15 @@ def test_generate_writes_shards_manifest_and_resume_skips_finished(tmp_path, fak
     # resuming from the dataset's own hand copies plans the same shards
     hands = [load_hand(s.urdf) for s in gen.dataset_hands(tmp_path)]
     assert plan_shards(hands, 'train', 4, 2) == plan_shards([load_hand(s.urdf) for s in sources], 'train', 4, 2)
-    # other settings on the same folder are refused
-    with pytest.raises(ValueError):
-        gen.generate(gen.RunConfig(tmp_path, objects_per_hand=5, shard_size=2, workers=1), sources, progress=False)
+    # other settings on the same folder are refused; growing it (more hands, more objects) keeps every shard
+    with pytest.raises(ValueError, match='shard_size'):
+        gen.generate(gen.RunConfig(tmp_path, objects_per_hand=4, shard_size=4, workers=1,
+                                   engine=EngineConfig(candidates=16)), sources, progress=False)
+    with pytest.raises(ValueError, match='start with the hands'):
+        _run(tmp_path, sources[1:])
+    grown = _run(tmp_path, sources + gen.resolve_hands(['random:4']))
+    assert sum(r['shards'] for r in grown['run'].values()) == 2
+    assert all(p.stat().st_mtime_ns == stamps[p] for p in shards if p != shards[1])
 
 
 def test_loader_shapes_and_masks(tmp_path, fake_engine):

@@ -113,6 +113,23 @@ def run_shard(root: Path, plan: ShardPlan, urdf: str, cfg: EngineConfig, seed: i
     return shard_meta(Path(root) / plan.relpath)
 
 
+def extension_error(old: dict, new: dict) -> str:
+    """Why `new` settings cannot continue a dataset made with `old` ('' if they can). A dataset may grow: more
+    hands appended to the list, or more objects per hand when the old count fills whole shards, because both
+    leave every existing shard's plan unchanged; anything else would mix incompatible shards."""
+    fixed = [k for k in old if k not in ('hands', 'objects_per_hand') and old[k] != new.get(k)]
+    if fixed:
+        return ', '.join(f'{k}: {old[k]!r} -> {new.get(k)!r}' for k in fixed)
+    if new['hands'][:len(old['hands'])] != old['hands']:
+        return 'the hand list must start with the hands of the dataset, in order'
+    if new['objects_per_hand'] != old['objects_per_hand']:
+        grows = 0 < old['objects_per_hand'] < new['objects_per_hand'] or new['objects_per_hand'] == 0
+        if not grows or old['objects_per_hand'] % old['shard_size']:
+            return (f'objects_per_hand {old["objects_per_hand"]} -> {new["objects_per_hand"]}: it may only grow, '
+                    'from a multiple of shard_size')
+    return ''
+
+
 def _new_stats() -> dict:
     return {'objects': 0, 'candidates': 0, 'verified': 0, 'shards': 0, 'worker_seconds': 0.0}
 
@@ -144,8 +161,9 @@ def generate(cfg: RunConfig, sources: list[HandSource], command: str = '', progr
                 'steps': cfg.engine.optimizer.steps,
                 'hands': [{'source': s.source, 'hand_id': h.hand_id} for h, s in zip(hands, sources)]}
     old = update_manifest(root)
-    if old.get('generator', settings) != settings:
-        raise ValueError(f'{root} was made with other settings ({old["generator"]}); use --resume, or another --out')
+    why = extension_error(old.get('generator', settings), settings)
+    if why:
+        raise ValueError(f'{root} was made with other settings ({why}); use --resume, or another --out')
     commands = list(old.get('commands', []))
     if command:
         commands.append({'command': command, 'code': _code_version(),
