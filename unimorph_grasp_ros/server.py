@@ -145,6 +145,7 @@ class GraspServer(Node):
         self._streamed_seq = 0
         self._verifier = None
         self._verifier_key: tuple | None = None
+        self._verifier_cloud = ''
         self._planners: dict[str, planning.Planner] = {}
         self._planner_for(self._p('planner'))  # fail at start-up on an unknown planner name
 
@@ -332,28 +333,36 @@ class GraspServer(Node):
         return response
 
     def _verifier_for(self, hand: Any, points: np.ndarray) -> Any:
-        """A physics.Verifier for (hand, object cloud, profile), kept while the same ones are asked for."""
+        """The physics.Verifier of this hand and profile, pointed at this cloud's object. One per hand: its worker
+        processes keep the hand loaded, and a new cloud only swaps the object (starting workers costs seconds)."""
         from .physics import Verifier, VerifierConfig, make_object
 
         profile, workers = self._p('verifier.profile'), self._p('verifier.workers') or (os.cpu_count() or 1)
-        key = (hand.sha1, hashlib.sha1(np.ascontiguousarray(points).tobytes()).hexdigest(), profile, workers)
+        key = (hand.sha1, profile, workers)
+        cloud_key = hashlib.sha1(np.ascontiguousarray(points).tobytes()).hexdigest()
         with self._state:
-            if self._verifier_key == key:
-                return self._verifier
-            self._drop_verifier()
-        verifier = Verifier(hand, make_object(points), VerifierConfig.from_profile(profile), workers=workers)
+            verifier = self._verifier if self._verifier_key == key else None
+            if verifier is None:
+                self._drop_verifier()
+            elif self._verifier_cloud == cloud_key:
+                return verifier
+        obj = make_object(points)
+        if verifier is not None:
+            verifier.set_object(obj)
+        else:
+            verifier = Verifier(hand, obj, VerifierConfig.from_profile(profile), workers=workers)
         with self._state:
             if self._closing.is_set():  # shutting down meanwhile: do not leave its workers behind
                 verifier.close()
                 raise RuntimeError('node is shutting down')
-            self._verifier, self._verifier_key = verifier, key
+            self._verifier, self._verifier_key, self._verifier_cloud = verifier, key, cloud_key
         return verifier
 
     def _drop_verifier(self) -> None:
         """Close the cached verifier (its worker processes); caller holds self._state."""
         if self._verifier is not None and hasattr(self._verifier, 'close'):
             self._verifier.close()
-        self._verifier, self._verifier_key = None, None
+        self._verifier, self._verifier_key, self._verifier_cloud = None, None, ''
 
     def _publish_result(self, hand: Any, grasps: list, response: GenerateGrasps.Response, header: Header) -> None:
         self._grasps_pub.publish(GraspArray(header=header, hand_name=hand.name, grasps=response.grasps))
