@@ -4,6 +4,7 @@
     python benchmarks/bench_verifier.py agreement   # point-cloud collision shapes vs the mesh, on pybullet_data objects
     python benchmarks/bench_verifier.py simplify    # fast settings vs unsimplified runs (verdict agreement)
     python benchmarks/bench_verifier.py speed       # grasps per second per core and with the pool
+    python benchmarks/bench_verifier.py calibration # built box grasps per hand (embedded and vendor hands)
     python benchmarks/bench_verifier.py all
 
 Grasp sets: for every hand and object, enveloping grasps built from the six axis directions (GraspBuilder on the
@@ -208,7 +209,7 @@ def run_agreement(args, objects) -> dict:
 
 
 SIMPLIFY_VARIANTS = {
-    'physics sub-steps 2 (Isaac reference 1/200 s)': dict(substeps=2),
+    'one 10 ms physics step per control period (substeps=1)': dict(substeps=1),
     'dt 1/240 s, no sub-steps': dict(time_step=1 / 240, substeps=1),
     'hand collision meshes as in the URDF': dict(hand_hull_vertices=None),
     'no early exit': dict(early_exit=False),
@@ -216,7 +217,8 @@ SIMPLIFY_VARIANTS = {
 
 
 def run_simplify(args, objects) -> dict:
-    """Default (fast) settings vs each unsimplified variant, same grasps, mesh objects."""
+    """Default settings vs each variant (unsimplified, or faster), same grasps, mesh objects; `cpu_ratio` is the
+    variant's CPU time over the default's."""
     hands = list(args.hands) + [h for h in VENDOR if hand_path(h) is not None]
     sets = load_or_build_grasps(hands, objects)
     out = {'objects': [o for o, _ in objects], 'profiles': {}}
@@ -242,14 +244,14 @@ def run_simplify(args, objects) -> dict:
                     r['cpu_fast'] += cf
                 hull, ch, _ = verdicts(hand, make_object(mesh, shape='hull', name=oname), grasps, base, args.workers)
                 r = res['object as one convex hull']
-                r['ref'] += fast
-                r['fast'] += hull
-                r['cpu_ref'] += cf
-                r['cpu_fast'] += ch
+                r['ref'] += hull
+                r['fast'] += fast
+                r['cpu_ref'] += ch
+                r['cpu_fast'] += cf
             print(f'  {profile} {name}: ' + ', '.join(f'{k}: {_agree(v["ref"], v["fast"])["agree"]}'
                                                       for k, v in res.items() if v['ref']), flush=True)
         out['profiles'][profile] = {k: {**_agree(v['ref'], v['fast']),
-                                        'speedup': v['cpu_ref'] / v['cpu_fast'] if v['cpu_fast'] else None}
+                                        'cpu_ratio': v['cpu_ref'] / v['cpu_fast'] if v['cpu_fast'] else None}
                                     for k, v in res.items()}
     return out
 
@@ -286,9 +288,30 @@ def run_speed(args, objects) -> dict:
     return out
 
 
+def run_calibration(args, objects) -> dict:
+    """Built grasps of boxes (4 and 5 cm, four approach directions) per hand: how many pass in each profile."""
+    hands = list(args.hands) + [h for h in VENDOR if hand_path(h) is not None]
+    rows = []
+    for name in hands:
+        hand = load_hand(hand_path(name))
+        for edge in (0.04, 0.05):
+            box = make_object(trimesh.creation.box(extents=(edge,) * 3))
+            builder = GraspBuilder(hand, box)
+            grasps = [g for g in (builder.build(d) for d in DIRECTIONS[[0, 1, 2, 3]]) if g is not None]
+            scores = [builder.contact_score(g) for g in grasps]
+            builder.close()
+            row = {'hand': name, 'box_cm': edge * 100, 'built': len(grasps), 'fingers_touching': scores}
+            for profile in args.profiles:
+                ok, _, _ = verdicts(hand, box, grasps, VerifierConfig.from_profile(profile), 1)
+                row[profile] = int(sum(ok))
+            rows.append(row)
+            print('  ' + json.dumps(row), flush=True)
+    return {'rows': rows}
+
+
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__.split('\n')[0])
-    p.add_argument('what', choices=('grasps', 'agreement', 'simplify', 'speed', 'all'))
+    p.add_argument('what', choices=('grasps', 'agreement', 'simplify', 'speed', 'calibration', 'all'))
     p.add_argument('--objects', type=int, default=20)
     p.add_argument('--speed-objects', type=int, default=5)
     p.add_argument('--hands', nargs='+', default=list(EMBEDDED))
@@ -300,13 +323,14 @@ def main(argv: list[str] | None = None) -> int:
     OUT.mkdir(parents=True, exist_ok=True)
     meta = {'machine': platform.processor() or platform.machine(), 'cpus': os.cpu_count(),
             'load_average_at_start': os.getloadavg(), 'date': time.strftime('%Y-%m-%d %H:%M')}
-    todo = ['agreement', 'simplify', 'speed'] if args.what == 'all' else [args.what]
+    todo = ['calibration', 'agreement', 'simplify', 'speed'] if args.what == 'all' else [args.what]
     if args.what == 'grasps':
         load_or_build_grasps(list(args.hands) + [h for h in VENDOR if hand_path(h)], objects, args.rebuild)
         return 0
     for what in todo:
         t0 = time.perf_counter()
-        result = {'agreement': run_agreement, 'simplify': run_simplify, 'speed': run_speed}[what](args, objects)
+        result = {'agreement': run_agreement, 'simplify': run_simplify, 'speed': run_speed,
+                  'calibration': run_calibration}[what](args, objects)
         result['meta'] = {**meta, 'seconds': time.perf_counter() - t0, 'command': ' '.join(sys.argv)}
         close_verifiers()
         (OUT / f'{what}.json').write_text(json.dumps(result, indent=1) + '\n')

@@ -35,7 +35,7 @@ class VerifierConfig:
     gravity: float = 0.0
     # timing
     time_step: float = 0.01  # control period (s)
-    substeps: int = 1  # physics sub-steps per control period (Isaac used 2; verdicts agree, docs/verifier.md)
+    substeps: int = 2  # physics sub-steps per control period: 5 ms steps as the reference's 2 PhysX sub-steps
     solver_iterations: int = 8  # reference: 8 position iterations
     grasp_duration: float = 1.0
     force_duration: float = 1.0  # per direction, six directions, no reset in between
