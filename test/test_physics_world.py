@@ -1,0 +1,87 @@
+"""The simulated hand matches the hand model: split into static part + finger chains without moving any link,
+light inertials that pybullet actually uses, held joints frozen, object frame kept."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import torch
+import trimesh
+from scipy.spatial.transform import Rotation
+
+from unimorph_grasp_ros.morphology import embedded_hands_dir, load_hand
+from unimorph_grasp_ros.physics import VerifierConfig, make_object
+from unimorph_grasp_ros.physics.bullet import pb
+from unimorph_grasp_ros.physics.hand_parts import build_parts
+from unimorph_grasp_ros.physics.world import World
+
+
+@pytest.mark.parametrize('name', ['shadow_like', 'barrett_like'])
+def test_split_world_reproduces_forward_kinematics(name):
+    hand = load_hand(embedded_hands_dir() / f'{name}.urdf')
+    cfg = VerifierConfig.paper()
+    parts = build_parts(hand, cfg)
+    chained = [j for c in parts.chains for j in c.joints]
+    assert sorted(chained + sorted(parts.held)) == sorted(hand.joint_names)  # every joint once
+    assert len(parts.chains) == len(hand.mapping.fingers)
+    obj = make_object(trimesh.creation.box(extents=(0.03, 0.03, 0.03)))
+    world = World(parts, cfg, obj)
+    world.reset_object()
+    rng = np.random.default_rng(0)
+    q = hand.expand_mimic(rng.uniform(hand.lower, hand.upper))
+    wrist = np.eye(4)
+    wrist[:3, :3] = Rotation.from_rotvec((0.3, -0.2, 0.5)).as_matrix()
+    wrist[:3, 3] = (0.1, -0.05, 0.2)
+    with torch.no_grad():
+        T = hand.kinematics.forward(torch.as_tensor(q[None], dtype=torch.float32))[0].double().numpy()
+    idx = hand.kinematics.link_index
+    world.set_hand({s.link: wrist @ T[idx(s.link)] for s in parts.statics},
+                   {c.root_joint: wrist @ T[idx(c.parent_link)] for c in parts.chains}, q)
+    checked = 0
+    for body in world.chains.values():
+        for i, link in body.link_names.items():
+            if i < 0:
+                continue
+            pos, quat = pb.getLinkState(body.uid, i, computeForwardKinematics=True, physicsClientId=world.client)[4:6]
+            expect = wrist @ T[idx(link)]
+            np.testing.assert_allclose(pos, expect[:3, 3], atol=1e-5, err_msg=link)
+            np.testing.assert_allclose(Rotation.from_quat(quat).as_matrix(), expect[:3, :3], atol=1e-4, err_msg=link)
+            mass, _, inertia = pb.getDynamicsInfo(body.uid, i, physicsClientId=world.client)[:3]
+            assert cfg.hand_link_min_mass - 1e-9 <= mass <= cfg.hand_link_max_mass + 1e-9
+            assert min(inertia) >= cfg.hand_link_min_inertia * (1 - 1e-6)
+            checked += 1
+    assert checked >= len(chained)
+    np.testing.assert_allclose(world.joint_positions()[[hand.joint_names.index(j) for j in chained]],
+                               q[[hand.joint_names.index(j) for j in chained]], atol=1e-9)
+    world.close()
+
+
+def test_object_frame_is_kept_with_an_offset_centre_of_mass():
+    mesh = trimesh.creation.box(extents=(0.02, 0.03, 0.04))
+    mesh.apply_translation((0.1, -0.02, 0.05))
+    obj = make_object(mesh)
+    hand = load_hand(embedded_hands_dir() / 'barrett_like.urdf')
+    cfg = VerifierConfig.paper()
+    world = World(build_parts(hand, cfg), cfg, obj)
+    world.reset_object()
+    pos, quat = world.object_pose()
+    np.testing.assert_allclose(pos, 0.0, atol=1e-9)
+    np.testing.assert_allclose(np.abs(quat), (0, 0, 0, 1), atol=1e-9)
+    np.testing.assert_allclose(world.object_position(), (0.1, -0.02, 0.05), atol=1e-6)
+    assert world.mass == pytest.approx(500 * 0.02 * 0.03 * 0.04)
+    # nothing touches, nothing moves: gravity is off
+    for _ in range(50):
+        world.step()
+    np.testing.assert_allclose(world.object_position(), (0.1, -0.02, 0.05), atol=1e-9)
+    world.close()
+
+
+def test_vendor_mesh_hulls_are_thinned(tmp_path):
+    from conftest import shared_hand
+
+    hand = load_hand(shared_hand('shadow_hand'))
+    parts = build_parts(hand, VerifierConfig.paper())
+    assert parts.meshes and all(len(h) <= 32 for _, hulls in parts.meshes for h in hulls)
+    assert all('hull_' in c.urdf or '<mesh' not in c.urdf for c in parts.chains)
+    unsimplified = build_parts(hand, VerifierConfig.paper(hand_hull_vertices=None))
+    assert not unsimplified.meshes
