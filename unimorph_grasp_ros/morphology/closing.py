@@ -1,7 +1,8 @@
 """Closing direction of every joint, derived from the hand's geometry (no per-hand annotation).
 
 Rule (used by the grasp controller of the simulation check): a joint closes toward the limit for which a small
-move brings its child links (everything the joint moves, mimic followers included) closer to a target point:
+move brings its child links (everything the joint moves, mimic followers included) closer to a target point
+(the sign of the derivative of their surface points' mean distance, from one forward-kinematics pass):
 the object's centroid when a grasp is checked, the hand's own grasp centre otherwise. Joints that move several
 fingers at once (wrist joints above the palm, a palm joint carrying two fingers) are held (direction 0), and so
 is a joint whose move barely changes that distance. A dict override {joint: +1 | -1 | 0 | 'upper' | 'lower' |
@@ -19,7 +20,6 @@ from .hand import Hand
 
 # Below this many metres of mean distance change per radian (or per metre for prismatic joints) a joint is held.
 MIN_EFFECT = 2e-3
-EPS = 1e-2
 _WORDS = {'upper': 1, 'close_upper': 1, 'lower': -1, 'close_lower': -1, 'hold': 0, 'held': 0}
 
 
@@ -71,6 +71,50 @@ def _mimic_sign(hand: Hand, name: str) -> float:
     return sign
 
 
+def _distance_slopes(hand: Hand, q: np.ndarray, target: np.ndarray, dofs: list[str]) -> np.ndarray:
+    """d/dq_d of the mean distance from the points a dof moves to the target, (B, D), from one FK per grasp:
+    a point p on a link below revolute joint j moves with a_j x (p - o_j) per radian (a_j along p for prismatic),
+    scaled by the mimic multiplier for joints that follow the dof."""
+    tree, kin = hand.tree, hand.kinematics
+    with torch.no_grad():
+        poses = kin.forward(torch.as_tensor(q, dtype=torch.float32))
+        pts = hand.surface.world(poses)[0].double().numpy()  # (B, N, 3)
+    poses = poses.double().numpy()
+    u = pts - target[:, None, :]
+    u /= np.maximum(np.linalg.norm(u, axis=-1, keepdims=True), 1e-12)
+    link_of_point = hand.surface.link_index
+    out = np.zeros((q.shape[0], len(dofs)))
+    for k, dof in enumerate(dofs):
+        sel = np.isin(link_of_point, _moved_links(hand, dof))
+        if not sel.any():
+            continue
+        vel = np.zeros((q.shape[0], int(sel.sum()), 3))
+        for j in (n for n in tree.joints if tree.independent(n) == dof):
+            info = tree.joints[j]
+            below = [kin.link_index(ln) for sub in tree.subtree_joints(j)
+                     for ln in tree.body_links(tree.joints[sub].child_link) if ln in kin.link_names]
+            mask = np.isin(link_of_point[sel], below)
+            T = poses[:, kin.link_index(info.child_link)]  # the joint frame moves with the child link
+            axis = np.einsum('bij,j->bi', T[:, :3, :3], info.axis)
+            gain = _mimic_gain(hand, j)
+            if info.type == 'prismatic':
+                v = np.broadcast_to(axis[:, None, :], vel.shape)
+            else:
+                v = np.cross(axis[:, None, :], pts[:, sel] - T[:, None, :3, 3])
+            vel += gain * v * mask[None, :, None]
+        out[:, k] = np.einsum('bni,bni->bn', u[:, sel], vel).mean(-1)
+    return out
+
+
+def _mimic_gain(hand: Hand, name: str) -> float:
+    """How far `name` turns per unit of its independent master (product of multipliers along the chain)."""
+    gain, cur = 1.0, name
+    while hand.tree.joints[cur].is_mimic:
+        gain *= hand.tree.joints[cur].mimic_multiplier
+        cur = hand.tree.joints[cur].mimic_of
+    return gain
+
+
 def _parse_override(value) -> int:
     if isinstance(value, str):
         if value.lower() not in _WORDS:
@@ -81,8 +125,7 @@ def _parse_override(value) -> int:
 
 
 def closing_directions(hand: Hand, q: np.ndarray | None = None, target: np.ndarray | None = None,
-                       override: Mapping[str, object] | None = None, min_effect: float = MIN_EFFECT,
-                       eps: float = EPS) -> np.ndarray:
+                       override: Mapping[str, object] | None = None, min_effect: float = MIN_EFFECT) -> np.ndarray:
     """Per-joint closing direction (+1 toward the upper limit, -1 toward the lower, 0 held), shape (J,) or (B, J).
 
     q: joints in `hand.joint_names` order, (J,) or (B, J); mid-range when omitted. target: point(s) in the hand's
@@ -101,25 +144,9 @@ def closing_directions(hand: Hand, q: np.ndarray | None = None, target: np.ndarr
     dofs = [n for n in hand.dof_names if n not in held]
     dirs = np.zeros((B, J))
     if dofs:
-        rows = np.array([names.index(d) for d in dofs])
-        D = len(dofs)
-        # configurations: for each grasp, each dof moved by +eps and -eps (then mimic joints refilled)
-        base = np.repeat(qb[:, None, None, :], D, axis=1).repeat(2, axis=2)  # (B, D, 2, J)
-        base[:, np.arange(D), 0, rows] += eps
-        base[:, np.arange(D), 1, rows] -= eps
-        qq = hand.expand_mimic(base.reshape(-1, J))
-        with torch.no_grad():
-            poses = hand.kinematics.forward(torch.as_tensor(qq, dtype=torch.float32))
-            pts, _ = hand.surface.world(poses)  # (B*D*2, N, 3)
-        pts = pts.double().numpy().reshape(B, D, 2, -1, 3)
-        link_of_point = hand.surface.link_index
-        for k, dof in enumerate(dofs):
-            sel = np.isin(link_of_point, _moved_links(hand, dof))
-            if not sel.any():
-                continue
-            dist = np.linalg.norm(pts[:, k][:, :, sel] - tgt[:, None, None, :], axis=-1).mean(-1)  # (B, 2)
-            slope = (dist[:, 0] - dist[:, 1]) / (2 * eps)
-            dirs[:, rows[k]] = np.where(np.abs(slope) >= min_effect, -np.sign(slope), 0.0)
+        slope = _distance_slopes(hand, qb, tgt, dofs)  # (B, D) d(mean distance)/dq
+        rows = [names.index(d) for d in dofs]
+        dirs[:, rows] = np.where(np.abs(slope) >= min_effect, -np.sign(slope), 0.0)
     for name, value in (override or {}).items():
         if name not in names:
             raise KeyError(f'closing override names joint {name!r}, which hand {hand.name!r} does not have')
