@@ -27,8 +27,8 @@ METRICS = ('displacement', 'quality', 'penetration', 'grasp_displacement', 'rota
 
 @dataclass
 class EngineConfig:
-    candidates: int = 128  # optimized per (hand, object)
-    grasps_per_object: int = 32  # verified grasps kept per (hand, object); verification stops there
+    candidates: int = 48  # optimized per (hand, object): about enough to reach grasps_per_object at ~35 % yield
+    grasps_per_object: int = 16  # verified grasps kept per (hand, object); verification stops there
     cloud_points: int = 4096  # object surface sample the energy is built from
     profile: str = 'paper'  # verifier profile that decides acceptance
     robust_metric: bool = False  # also run the `robust` profile on accepted grasps (5x the simulation cost)

@@ -23,7 +23,7 @@ from .handinfo import HandInfo
 @dataclass
 class OptimizerConfig:
     batch: int = 256
-    steps: int = 200
+    steps: int = 150  # verified grasps per candidate (Allegro-like, 4 objects): 64 / 85 / 87 at 100 / 150 / 200
     lr_t: float = 2e-3  # m per step (Adam step size)
     lr_r: float = 2e-2
     lr_q: float = 4e-2

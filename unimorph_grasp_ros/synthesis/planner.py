@@ -36,7 +36,7 @@ def cloud_points_normals(cloud: np.ndarray, max_points: int, seed: int) -> tuple
 class OptimizationPlanner:
     """Batched energy optimization per request; no learned weights, so it works for any hand at once."""
 
-    def __init__(self, steps: int = 200, max_cloud_points: int = 2048, config: OptimizerConfig | None = None):
+    def __init__(self, steps: int = 150, max_cloud_points: int = 2048, config: OptimizerConfig | None = None):
         self.config = config or OptimizerConfig(steps=steps)
         self.max_cloud_points = max_cloud_points
 
