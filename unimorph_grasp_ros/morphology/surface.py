@@ -31,7 +31,7 @@ class SurfacePoints:
         return pts, nrm
 
 
-def _sample(mesh, count: int, seed: int) -> tuple[np.ndarray, np.ndarray]:
+def sample_mesh_surface(mesh, count: int, seed: int) -> tuple[np.ndarray, np.ndarray]:
     """Area-weighted uniform sample of a mesh surface, seeded so the same hand gives the same points."""
     rng = np.random.default_rng(seed)
     areas = np.asarray(mesh.area_faces, dtype=float)
@@ -64,7 +64,7 @@ def sample_surface(tree: HandTree, link_names: list[str], total: int = 1024, min
         if c <= 0:
             continue
         seed = int(hashlib.sha1(name.encode()).hexdigest()[:8], 16)
-        p, n = _sample(meshes[name], int(c), seed)
+        p, n = sample_mesh_surface(meshes[name], int(c), seed)
         pts.append(p)
         nrm.append(n)
         lid.append(np.full(int(c), link_names.index(name)))

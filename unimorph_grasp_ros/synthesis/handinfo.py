@@ -11,6 +11,7 @@
 
 from __future__ import annotations
 
+import hashlib
 from dataclasses import dataclass
 from functools import lru_cache
 
@@ -19,6 +20,7 @@ import torch
 
 from ..morphology import Hand
 from ..morphology.geometry import link_mesh
+from ..morphology.surface import sample_mesh_surface
 
 FINGER_ORDER = ('thumb', 'index', 'middle', 'ring', 'pinky')
 
@@ -99,15 +101,8 @@ def _sample_link(hand: Hand, link: str, count: int) -> tuple[np.ndarray, np.ndar
     mesh = link_mesh(hand.tree.model.link_map[link])
     if mesh is None or mesh.area <= 0:
         return np.zeros((0, 3)), np.zeros((0, 3))
-    rng = np.random.default_rng(abs(hash(link)) % (2 ** 32))
-    areas = np.asarray(mesh.area_faces)
-    faces = rng.choice(len(areas), size=count, p=areas / areas.sum())
-    u, v = rng.random(count), rng.random(count)
-    flip = u + v > 1
-    u[flip], v[flip] = 1 - u[flip], 1 - v[flip]
-    tri = np.asarray(mesh.triangles)[faces]
-    pts = tri[:, 0] + u[:, None] * (tri[:, 1] - tri[:, 0]) + v[:, None] * (tri[:, 2] - tri[:, 0])
-    return pts, np.asarray(mesh.face_normals)[faces]
+    # seeded by the link name's digest: Python's str hash changes from process to process
+    return sample_mesh_surface(mesh, count, int(hashlib.sha1(link.encode()).hexdigest()[:8], 16))
 
 
 def _fk(hand: Hand, q_full: np.ndarray) -> np.ndarray:
