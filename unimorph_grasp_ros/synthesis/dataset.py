@@ -164,6 +164,7 @@ def load_records(root: str | os.PathLike, split: str | None = 'train', hands: li
     manifest = json.loads((root / 'manifest.json').read_text())
     hand_ids = sorted(manifest['per_hand']) if hands is None else list(hands)
     cols: dict[str, list[np.ndarray]] = {}
+    hands_loaded: dict[str, Hand] = {}
     for entry in manifest['shards']:
         if entry['hand_id'] not in hand_ids or entry['num_grasps'] == 0:
             continue
@@ -174,7 +175,10 @@ def load_records(root: str | os.PathLike, split: str | None = 'train', hands: li
                 if k not in ('meta', 'joints'):
                     cols.setdefault(k, []).append(z[k][keep])
             if remap:
-                hand = load_hand((root / 'hands' / f'{entry["hand_id"]}.urdf').read_text())
+                hid = entry['hand_id']
+                if hid not in hands_loaded:  # once per call: more hands than load_hand's cache holds
+                    hands_loaded[hid] = load_hand((root / 'hands' / f'{hid}.urdf').read_text())
+                hand = hands_loaded[hid]
                 cols['angles'][-1] = np.asarray(hand.joints_to_canonical(z['joints'][keep]), dtype=np.float32)
                 bits = int(sum(1 << i for i, m in enumerate(hand.mapping.mask) if m))
                 cols['mask_bits'][-1] = np.full(int(keep.sum()), bits, dtype=np.int64)
