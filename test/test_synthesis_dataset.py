@@ -42,7 +42,7 @@ def test_object_set_and_fixed_splits():
 
 def _fake_synthesize(hand, object_id, seed, cfg=None, info=None, workers=1):
     """Stands in for optimization + simulation: n random in-limit grasps with plausible metrics."""
-    rng = np.random.default_rng(abs(hash((hand.sha1, object_id))) % 2 ** 32)
+    rng = np.random.default_rng([int(hand.sha1[:8], 16), sum(map(ord, object_id))])
     n = 3 if object_id[-1] in '02468' else 0  # some objects yield nothing, as real ones do
     R = torch.linalg.qr(torch.as_tensor(rng.normal(size=(n, 3, 3))))[0]
     R = R * torch.sign(torch.linalg.det(R))[:, None, None]
