@@ -96,8 +96,8 @@ class EnergyWeights:
     pen: float = 300.0
     spen: float = 100.0
     joint: float = 10.0
-    # m of clearance asked of hand points (see `penetration`): verified grasps per candidate, measured on
-    # 4 objects x 3 hands, were 91 / 114 / 87 for 2.5 / 3.5 / 5 mm
+    # m of clearance asked of hand points (see `penetration`); verified grasps of 64 candidates per object at
+    # 2.5 / 3.5 / 5 mm: Shadow-like + a random hand on 3 objects 91 / 114 / 87, Allegro-like on 4 objects 85 / 99 / 99
     pen_margin: float = 0.0035
 
 
