@@ -12,6 +12,8 @@ import contextlib
 import multiprocessing as mp
 import os
 import sys
+import threading
+import time
 from concurrent.futures import Future, ProcessPoolExecutor
 
 from .config import VerifierConfig
@@ -25,8 +27,21 @@ _WORLD: World | None = None
 _GENERATION = None
 
 
+def _exit_with_parent() -> None:
+    """A worker whose parent was killed (not closed) would wait on its queue forever holding ~160 MB (seen: 62
+    orphans after killed test runs): a daemon thread leaves when the parent is gone."""
+    parent = os.getppid()
+
+    def watch() -> None:
+        while os.getppid() == parent:
+            time.sleep(1.0)
+        os._exit(0)
+    threading.Thread(target=watch, name='exit-with-parent', daemon=True).start()
+
+
 def _init_worker(parts: HandParts, cfg: VerifierConfig, generation) -> None:
     global _WORLD, _GENERATION
+    _exit_with_parent()
     os.environ.setdefault('OMP_NUM_THREADS', '1')
     _WORLD = World(parts, cfg)
     _GENERATION = generation
