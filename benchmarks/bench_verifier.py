@@ -6,6 +6,7 @@
     python benchmarks/bench_verifier.py speed       # grasps per second per core and with the pool
     python benchmarks/bench_verifier.py calibration # built box grasps per hand (embedded and vendor hands)
     python benchmarks/bench_verifier.py all
+    python benchmarks/bench_verifier.py report      # markdown tables from the result files
 
 Grasp sets: for every hand and object, enveloping grasps built from the six axis directions (GraspBuilder on the
 mesh, cached), each also with every free joint opened by 20 % of its range, so the set holds passes and failures.
@@ -213,6 +214,8 @@ SIMPLIFY_VARIANTS = {
     'dt 1/240 s, no sub-steps': dict(time_step=1 / 240, substeps=1),
     'hand collision meshes as in the URDF': dict(hand_hull_vertices=None),
     'no early exit': dict(early_exit=False),
+    'no skipping of settled phases': dict(skip_settled=False),
+    'neither shortcut (full 7 s every run)': dict(early_exit=False, skip_settled=False),
 }
 
 
@@ -309,9 +312,70 @@ def run_calibration(args, objects) -> dict:
     return {'rows': rows}
 
 
+def _pct(x) -> str:
+    return '-' if x is None else f'{100 * x:.1f} %'
+
+
+def report() -> str:
+    """Markdown tables from the result files (what docs/verifier.md shows)."""
+    lines = []
+    f = OUT / 'speed.json'
+    if f.is_file():
+        d = json.loads(f.read_text())
+        w = d['workers']
+        lines += [f'### Speed ({len(d["objects"])} objects, {d["meta"]["date"]}, load average at start '
+                  f'{d["meta"]["load_average_at_start"][0]:.1f} on {d["meta"]["cpus"]} cores)', '',
+                  f'| profile | hand | object | grasps (passed) | CPU s / grasp | grasps/s per core | '
+                  f'wall grasps/s, 1 worker | wall grasps/s, {w} workers |', '|---|---|---|---|---|---|---|---|']
+        for r in d['rows']:
+            lines.append(f'| {r["profile"]} | {r["hand"]} | {r["object"]} | {r["grasps"]} ({r["passed"]}) | '
+                         f'{r["cpu_s_per_grasp"]:.3f} | {r["grasps_per_s_per_core"]:.1f} | '
+                         f'{r["wall_grasps_per_s_1_worker"]:.1f} | {r[f"wall_grasps_per_s_{w}_workers"]:.1f} |')
+        lines.append('')
+    f = OUT / 'agreement.json'
+    if f.is_file():
+        d = json.loads(f.read_text())
+        for profile, res in d['profiles'].items():
+            shapes = list(res['all'])
+            lines += [f'### Point cloud vs mesh verdicts, `{profile}` profile ({len(d["objects"])} pybullet_data '
+                      f'objects, {d["cloud_points"]}-point surface clouds)', '',
+                      '| collision shape | agreement | mesh passes | cloud passes | false pass | false fail | '
+                      'build s |', '|---|---|---|---|---|---|---|']
+            for sname in shapes:
+                a = res['all'][sname]
+                b = res['build_seconds'][sname]
+                lines.append(f'| {sname} | {_pct(a["agree"])} ({a["n"]}) | {a["ref_pass"]} | {a["pass"]} | '
+                             f'{a["false_pass"]} | {a["false_fail"]} | {b:.2f} |')
+            lines += ['', '| hand | ' + ' | '.join(shapes) + ' |', '|---' * (len(shapes) + 1) + '|']
+            for hand, per in res['per_hand'].items():
+                lines.append(f'| {hand} | ' + ' | '.join(_pct(per[s_]['agree']) for s_ in shapes) + ' |')
+            lines.append('')
+    f = OUT / 'simplify.json'
+    if f.is_file():
+        d = json.loads(f.read_text())
+        for profile, res in d['profiles'].items():
+            lines += [f'### Default settings vs variants, `{profile}` profile ({len(d["objects"])} objects, all hands)',
+                      '', '| variant | agreement with the default | default passes | variant passes | '
+                      'CPU time variant / default |', '|---|---|---|---|---|']
+            for k, a in res.items():
+                ratio = '-' if a.get('cpu_ratio') is None else f'{a["cpu_ratio"]:.2f}'
+                lines.append(f'| {k} | {_pct(a["agree"])} ({a["n"]}) | {a["pass"]} | {a["ref_pass"]} | {ratio} |')
+            lines.append('')
+    f = OUT / 'calibration.json'
+    if f.is_file():
+        d = json.loads(f.read_text())
+        lines += ['### Built box grasps (four approach directions) that pass', '',
+                  '| hand | box | fingers touching when built | paper | robust |', '|---|---|---|---|---|']
+        for r in d['rows']:
+            lines.append(f'| {r["hand"]} | {r["box_cm"]:.0f} cm | {r["fingers_touching"]} | {r["paper"]}/{r["built"]} '
+                         f'| {r["robust"]}/{r["built"]} |')
+        lines.append('')
+    return '\n'.join(lines)
+
+
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__.split('\n')[0])
-    p.add_argument('what', choices=('grasps', 'agreement', 'simplify', 'speed', 'calibration', 'all'))
+    p.add_argument('what', choices=('grasps', 'agreement', 'simplify', 'speed', 'calibration', 'all', 'report'))
     p.add_argument('--objects', type=int, default=20)
     p.add_argument('--speed-objects', type=int, default=5)
     p.add_argument('--hands', nargs='+', default=list(EMBEDDED))
@@ -319,6 +383,9 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument('--workers', type=int, default=2)
     p.add_argument('--rebuild', action='store_true', help='rebuild cached grasp sets')
     args = p.parse_args(argv)
+    if args.what == 'report':
+        print(report())
+        return 0
     objects = pybullet_objects(args.objects)
     OUT.mkdir(parents=True, exist_ok=True)
     meta = {'machine': platform.processor() or platform.machine(), 'cpus': os.cpu_count(),

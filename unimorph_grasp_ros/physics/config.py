@@ -36,6 +36,7 @@ class VerifierConfig:
     # timing
     time_step: float = 0.01  # control period (s)
     substeps: int = 2  # physics sub-steps per control period: 5 ms steps as the reference's 2 PhysX sub-steps
+    force_substeps: int | None = None  # sub-steps during the force phases (None: `substeps`)
     solver_iterations: int = 8  # reference: 8 position iterations
     grasp_duration: float = 1.0
     force_duration: float = 1.0  # per direction, six directions, no reset in between
@@ -62,6 +63,11 @@ class VerifierConfig:
     early_exit: bool = True
     early_exit_distance: float = 0.05
     early_exit_check_every: int = 10  # control periods between checks
+    # settled force phase: object and joints at rest this long -> the phase's remaining time is skipped
+    skip_settled: bool = True
+    settle_speed: float = 5e-4  # m/s (object; angular limit = settle_speed / 5 cm)
+    settle_joint_speed: float = 0.01  # rad/s
+    settle_periods: int = 10
     # robustness: k re-runs with the wrist perturbed; all must pass
     perturbations: int = 0
     perturb_translation: float = 0.001
@@ -72,10 +78,14 @@ class VerifierConfig:
     def physics_dt(self) -> float:
         return self.time_step / self.substeps
 
-    @property
-    def position_gain(self) -> float:
-        """pybullet positionGain: per physics step the motor removes this fraction of the joint error."""
-        return min(1.0, self.physics_dt / self.drive_time_constant)
+    def phase_substeps(self, forces: bool) -> int:
+        return self.force_substeps if (forces and self.force_substeps) else self.substeps
+
+    def position_gain(self, substeps: int | None = None) -> float:
+        """pybullet positionGain: per physics step the motor removes this fraction of the joint error, so that
+        the error decays with `drive_time_constant` whatever the step."""
+        dt = self.time_step / (substeps or self.substeps)
+        return min(1.0, dt / self.drive_time_constant)
 
     @property
     def grasp_steps(self) -> int:

@@ -6,7 +6,10 @@
 3. Apply |F| along +x, +y, +z, -x, -y, -z, `force_duration` each, without reset in between.
 4. Success when the object ends within `success_threshold` of where it was after step 2.
 A run stops early (a failure) once the object is free of the hand and `early_exit_distance` away: nothing can
-bring it back, so the remaining seconds would only confirm the verdict.
+bring it back, so the remaining seconds would only confirm the verdict. With `skip_settled`, the squeeze and each
+force phase end early once object and fingers have been at rest for `settle_periods`: under constant targets and a
+constant force a static grasp stays static, so the rest of the phase would change nothing measurable (agreement
+with full runs: docs/verifier.md).
 """
 
 from __future__ import annotations
@@ -84,6 +87,7 @@ def run_once(world: World, task: SimTask, wrist: np.ndarray, check_penetration: 
     if check_penetration and depth > cfg.penetration_threshold:
         return RunRecord('penetrating', depth, tuple(links), seconds=time.perf_counter() - t0,
                          reason=f'starts {depth * 1000:.1f} mm inside the object')
+    world.set_substeps(cfg.phase_substeps(forces=False), task.q_inner)
     world.set_joints(task.q_outer)
     world.drive(task.q_inner)
     start = world.object_position()
@@ -100,12 +104,18 @@ def run_once(world: World, task: SimTask, wrist: np.ndarray, check_penetration: 
         return float(np.linalg.norm(world.object_position() - ref)) > cfg.early_exit_distance and not world.in_contact()
 
     rec = RunRecord('failed', depth, tuple(links))
+    still, grasp_steps = 0, cfg.grasp_steps
     for s in range(1, cfg.grasp_steps + 1):
         world.step()
+        if cfg.skip_settled:
+            still = still + 1 if world.at_rest(cfg.settle_speed, cfg.settle_joint_speed) else 0
+            if still >= cfg.settle_periods:
+                grasp_steps = s
+                break
         if checkpoint(s, start):
             rec.early_exit, rec.reason = True, 'object lost during the squeeze'
             rec.grasp_displacement = float(np.linalg.norm(world.object_position() - start))
-            rec.seconds = time.perf_counter() - t0
+            rec.seconds, rec.steps = time.perf_counter() - t0, s
             return rec
     contacts = world.contacts()
     rec.contacts = len(contacts)
@@ -117,16 +127,24 @@ def run_once(world: World, task: SimTask, wrist: np.ndarray, check_penetration: 
     ref_rot = Rotation.from_quat(quat)
     rec.grasp_displacement = float(np.linalg.norm(ref - start))
     magnitude = cfg.force_magnitude(world.mass)
+    world.set_substeps(cfg.phase_substeps(forces=True), task.q_inner)
     phases: list[float | None] = [None] * 6
+    steps = grasp_steps
     for k, direction in enumerate(FORCE_DIRECTIONS):
         force = direction * magnitude
+        still = 0
         for s in range(1, cfg.force_steps + 1):
             world.step(force)
+            steps += 1
+            if cfg.skip_settled:
+                still = still + 1 if world.at_rest(cfg.settle_speed, cfg.settle_joint_speed) else 0
+                if still >= cfg.settle_periods:
+                    break
             if checkpoint(s, ref):
                 phases[k] = float(np.linalg.norm(world.object_position() - ref))
                 rec.phase_displacements, rec.displacement = tuple(phases), phases[k]
                 rec.early_exit, rec.reason = True, f'object lost during the {"+-"[k // 3]}{"xyz"[k % 3]} force'
-                rec.seconds = time.perf_counter() - t0
+                rec.seconds, rec.steps = time.perf_counter() - t0, steps
                 return rec
         phases[k] = float(np.linalg.norm(world.object_position() - ref))
     rec.phase_displacements = tuple(phases)
@@ -136,7 +154,7 @@ def run_once(world: World, task: SimTask, wrist: np.ndarray, check_penetration: 
         rec.status = 'success'
     else:
         rec.reason = f'object moved {rec.displacement * 100:.1f} cm'
-    rec.seconds = time.perf_counter() - t0
+    rec.seconds, rec.steps = time.perf_counter() - t0, steps
     return rec
 
 

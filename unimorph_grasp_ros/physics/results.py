@@ -55,6 +55,7 @@ class RunRecord:
     grasp_joints: tuple[float, ...] = ()  # joint positions at the end of the squeeze
     object_pose: tuple[float, ...] = ()  # object (x, y, z, qx, qy, qz, qw) at the end of the squeeze
     seconds: float = 0.0
+    steps: int = 0  # control periods simulated (a cost measure free of machine load)
     reason: str = ''
 
     @property

@@ -61,6 +61,7 @@ class World:
         self.hand_uids = {b.uid for b in (*self.statics.values(), *self.chains.values())}
         self.link_name = {(b.uid, i): n for b in (*self.statics.values(), *self.chains.values())
                           for i, n in b.link_names.items()}
+        self.substeps = cfg.substeps
         self.object_uid: int | None = None
         self.object_key: str | None = None
         self._shapes: dict[str, tuple] = {}
@@ -176,13 +177,21 @@ class World:
             pb.setJointMotorControlArray(uid, idx, pb.POSITION_CONTROL,
                                          targetPositions=[float(target[k]) for _, k in rows],
                                          targetVelocities=[0.0] * len(rows), forces=[forces[k] for _, k in rows],
-                                         positionGains=[cfg.position_gain] * len(rows),
+                                         positionGains=[cfg.position_gain(self.substeps)] * len(rows),
                                          velocityGains=[1.0] * len(rows), physicsClientId=c)
+
+    def set_substeps(self, substeps: int, target: np.ndarray) -> None:
+        """Change the physics step (time_step / substeps) mid-run; motor gains follow so the drive keeps its
+        time constant."""
+        if substeps != self.substeps:
+            self.substeps = substeps
+            pb.setPhysicsEngineParameter(fixedTimeStep=self.cfg.time_step / substeps, physicsClientId=self.client)
+            self.drive(target)
 
     def step(self, force: np.ndarray | None = None) -> None:
         """One control period: `substeps` physics steps, the external force applied at the COM in each."""
         c = self.client
-        for _ in range(self.cfg.substeps):
+        for _ in range(self.substeps):
             if force is not None:
                 pb.applyExternalForce(self.object_uid, -1, force.tolist(), self.object_position().tolist(),
                                       pb.WORLD_FRAME, physicsClientId=c)
@@ -213,6 +222,19 @@ class World:
             if pt[2] in self.hand_uids:
                 out.append((self.link_name.get((pt[2], pt[4]), '?'), float(pt[9])))
         return out
+
+    def at_rest(self, speed: float, joint_speed: float) -> bool:
+        """Object slower than `speed` (m/s, and `speed` / 0.05 m in rad/s) and every joint slower than
+        `joint_speed` (rad/s)."""
+        c = self.client
+        lin, ang = pb.getBaseVelocity(self.object_uid, physicsClientId=c)
+        if np.dot(lin, lin) > speed * speed or np.dot(ang, ang) > (speed / 0.05) ** 2:
+            return False
+        for body in self.chains.values():
+            idx = list(body.joint_index.values())
+            if idx and max(abs(s[1]) for s in pb.getJointStates(body.uid, idx, physicsClientId=c)) > joint_speed:
+                return False
+        return True
 
     def in_contact(self) -> bool:
         return any(pt[2] in self.hand_uids
