@@ -140,3 +140,17 @@ def test_candidate_with_wrong_joint_count_is_rejected(cases, boxes):
     g = grasps['built']
     with Verifier(hand, box, VerifierConfig.paper()) as v, pytest.raises(ValueError):
         v.verify([GraspCandidate(g.position, g.quaternion, g.joints[:-1])])
+
+
+def test_shortcuts_keep_the_verdict(cases, boxes):
+    """Early exit and skipping settled phases only save time: same verdicts as the full 7 s runs."""
+    hand, grasps = cases['shadow_like']
+    box = boxes['shadow_like']
+    order = [grasps[k] for k in ('built', 'open', 'far')]
+    with Verifier(hand, box, VerifierConfig.paper()) as fast:
+        short = fast.verify(order)
+    with Verifier(hand, box, VerifierConfig.paper(early_exit=False, skip_settled=False)) as full:
+        long = full.verify(order)
+    assert [r.success for r in short] == [r.success for r in long] == [True, False, False]
+    assert abs(short[0].displacement - long[0].displacement) < 1e-3
+    assert sum(r.runs[0].steps for r in short) < 0.7 * sum(r.runs[0].steps for r in long)
