@@ -61,13 +61,13 @@ class VerifierConfig:
     penetration_threshold: float = 0.005  # a hand starting deeper than this inside the object is never verified
     # early exit (clear failure): object free of the hand and this far from its post-grasp position
     early_exit: bool = True
-    early_exit_distance: float = 0.05
-    early_exit_check_every: int = 10  # control periods between checks
+    early_exit_distance: float = 0.03  # success threshold + 1 cm
+    early_exit_check_every: int = 5  # control periods between checks
     # settled force phase: object and joints at rest this long -> the phase's remaining time is skipped
     skip_settled: bool = True
     settle_speed: float = 5e-4  # m/s (object; angular limit = settle_speed / 5 cm)
     settle_joint_speed: float = 0.01  # rad/s
-    settle_periods: int = 10
+    settle_periods: int = 5
     # robustness: k re-runs with the wrist perturbed; all must pass
     perturbations: int = 0
     perturb_translation: float = 0.001
