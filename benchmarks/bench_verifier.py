@@ -174,38 +174,46 @@ def _agree(a: list[bool], b: list[bool]) -> dict:
 
 
 def run_agreement(args, objects) -> dict:
+    """Verdicts on each cloud collision shape vs the mesh, same grasps; cloud objects built once per object."""
     sets = load_or_build_grasps(list(args.hands), objects)
     shapes = list(CLOUD_SHAPES) + ['clusters@noise1mm']
-    out = {'objects': [o for o, _ in objects], 'cloud_points': CLOUD_POINTS, 'profiles': {}}
+    clouds, build_s = {}, {s: [] for s in shapes}
+    for oname, mesh in objects:
+        for s in shapes:
+            base, _, noise = s.partition('@noise')
+            pts = cloud_of(mesh, noise=float(noise.removesuffix('mm')) / 1000 if noise else 0.0)
+            t0 = time.perf_counter()
+            clouds[oname, s] = make_object(pts, shape=base, name=oname)
+            build_s[s].append(time.perf_counter() - t0)
+    out = {'objects': [o for o, _ in objects], 'cloud_points': CLOUD_POINTS, 'profiles': {},
+           'build_seconds': {s: float(np.median(v)) for s, v in build_s.items()}}
     for profile in args.profiles:
         cfg = VerifierConfig.from_profile(profile)
         ref_all, got = [], {s: [] for s in shapes}
-        build_s = {s: [] for s in shapes}
-        per_hand = {}
+        per_hand, floor = {}, {'ref': [], 'got': []}
         for name, (hand, by_obj) in sets.items():
             h_ref, h_got = [], {s: [] for s in shapes}
             for oname, mesh in objects:
                 grasps = by_obj.get(oname, [])
                 if not grasps:
                     continue
-                ref, _, _ = verdicts(hand, make_object(mesh, name=oname), grasps, cfg, args.workers)
+                mesh_obj = make_object(mesh, name=oname)
+                ref, _, _ = verdicts(hand, mesh_obj, grasps, cfg, args.workers)
                 h_ref += ref
+                # the protocol's own noise: the same mesh with 1/240 s steps instead of 2 x 5 ms
+                floor['ref'] += ref
+                floor['got'] += verdicts(hand, mesh_obj, grasps, cfg.replace(time_step=1 / 240, substeps=1),
+                                         args.workers)[0]
                 for s in shapes:
-                    base, _, noise = s.partition('@noise')
-                    pts = cloud_of(mesh, noise=float(noise.removesuffix('mm')) / 1000 if noise else 0.0)
-                    t0 = time.perf_counter()
-                    cobj = make_object(pts, shape=base, name=oname)
-                    build_s[s].append(time.perf_counter() - t0)
-                    h_got[s] += verdicts(hand, cobj, grasps, cfg, args.workers)[0]
+                    h_got[s] += verdicts(hand, clouds[oname, s], grasps, cfg, args.workers)[0]
                 print(f'  {profile} {name} {oname}: mesh {sum(ref)}/{len(ref)} pass; ' + ', '.join(
                     f'{s} {np.mean(np.array(h_got[s][-len(ref):]) == np.array(ref)):.2f}' for s in shapes), flush=True)
             per_hand[name] = {s: _agree(h_ref, h_got[s]) for s in shapes}
             ref_all += h_ref
             for s in shapes:
                 got[s] += h_got[s]
-        out['profiles'][profile] = {
-            'all': {s: _agree(ref_all, got[s]) for s in shapes}, 'per_hand': per_hand,
-            'build_seconds': {s: float(np.median(build_s[s])) if build_s[s] else None for s in shapes}}
+        out['profiles'][profile] = {'all': {s: _agree(ref_all, got[s]) for s in shapes}, 'per_hand': per_hand,
+                                    'noise_floor_dt_1_240': _agree(floor['ref'], floor['got'])}
     return out
 
 
@@ -343,10 +351,13 @@ def report() -> str:
                       'build s |', '|---|---|---|---|---|---|---|']
             for sname in shapes:
                 a = res['all'][sname]
-                b = res['build_seconds'][sname]
+                b = d['build_seconds'][sname]
                 lines.append(f'| {sname} | {_pct(a["agree"])} ({a["n"]}) | {a["ref_pass"]} | {a["pass"]} | '
                              f'{a["false_pass"]} | {a["false_fail"]} | {b:.2f} |')
-            lines += ['', '| hand | ' + ' | '.join(shapes) + ' |', '|---' * (len(shapes) + 1) + '|']
+            fl = res['noise_floor_dt_1_240']
+            lines += ['', f'Same mesh, 1/240 s physics steps instead of 2 x 5 ms (the protocol\'s own noise floor): '
+                          f'{_pct(fl["agree"])} of {fl["n"]} verdicts agree.', '',
+                      '| hand | ' + ' | '.join(shapes) + ' |', '|---' * (len(shapes) + 1) + '|']
             for hand, per in res['per_hand'].items():
                 lines.append(f'| {hand} | ' + ' | '.join(_pct(per[s_]['agree']) for s_ in shapes) + ' |')
             lines.append('')

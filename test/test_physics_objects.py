@@ -60,10 +60,13 @@ def test_cloud_shapes_approximate_the_box(shape):
     assert obj.source == 'cloud' and obj.shape == shape
     assert obj.volume == pytest.approx(float(np.prod(BOX)), rel=0.15)
     np.testing.assert_allclose(obj.com, 0.0, atol=2e-3)
-    if obj.hulls:  # the pieces fill the box: its centre and a point near a face are inside one of them
+    if shape != 'spheres':  # hull pieces fill the box (not a hollow shell); the sphere compound is a shell
         from scipy.spatial import Delaunay
-        for p in ((0.0, 0.0, 0.0), (0.02, 0.0, 0.0)):
-            assert any(Delaunay(h).find_simplex(np.array([p])) >= 0 for h in obj.hulls), p
+        inner = np.random.default_rng(0).uniform(-0.45, 0.45, size=(400, 3)) * np.array(BOX)
+        covered = np.zeros(len(inner), dtype=bool)
+        for h in obj.hulls:
+            covered |= Delaunay(h).find_simplex(inner) >= 0
+        assert covered.mean() > 0.85
     assert obj.extent == pytest.approx(max(BOX), rel=0.15)
 
 

@@ -44,7 +44,7 @@ def hull_shape(points: np.ndarray) -> list[np.ndarray]:
     return [limit_vertices(points)]
 
 
-def cluster_shape(points: np.ndarray, k: int = 8, cells: int = 24) -> list[np.ndarray]:
+def cluster_shape(points: np.ndarray, k: int = 16, cells: int = 24) -> list[np.ndarray]:
     """Hulls of k clusters of the solid: clustering surface points alone would give flat patches with nothing
     behind them, so interior cells join the points (a cluster then spans from the surface inward)."""
     centres, _, _ = solid_cells(points, cells)

@@ -82,6 +82,9 @@ class SimObject:
 def _finish(hulls: list[np.ndarray], spheres: np.ndarray | None, source: str, shape: str, name: str,
             mass: float | None, density: float | None, surface=None, points=None, props=None) -> SimObject:
     spheres = np.zeros((0, 4)) if spheres is None else np.asarray(spheres, dtype=float)
+    hulls = [h for h in hulls if _solid_piece(h)]  # qhull rejects flat pieces, and they hold nothing
+    if not hulls and not len(spheres):
+        raise ValueError(f'{name}: no solid collision piece could be built')
     props = props or mass_properties(hulls, spheres)
     if not props.volume > 0:
         raise ValueError('object collision shape has no volume')
@@ -90,6 +93,15 @@ def _finish(hulls: list[np.ndarray], spheres: np.ndarray | None, source: str, sh
         raise ValueError(f'object mass must be positive (got {given})')
     return SimObject(hulls, spheres, props.volume, props.com, props.inertia_per_mass, given, source, shape, name,
                      surface, points)
+
+
+def _solid_piece(verts: np.ndarray) -> bool:
+    from scipy.spatial import ConvexHull
+
+    try:
+        return len(verts) >= 4 and ConvexHull(verts).volume > 1e-12
+    except Exception:  # QhullError on flat or degenerate sets
+        return False
 
 
 def load_points(path: str | os.PathLike) -> np.ndarray:

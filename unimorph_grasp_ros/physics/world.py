@@ -118,20 +118,16 @@ class World:
         evals, evecs = np.linalg.eigh(obj.inertia_per_mass)
         if np.linalg.det(evecs) < 0:
             evecs[:, 0] = -evecs[:, 0]
-        shapes = []
-        if obj.hulls:
-            with tempfile.TemporaryDirectory(prefix='unimorph_object_') as tmp:
-                path = os.path.join(tmp, 'object.obj')
-                write_obj_hulls(path, obj.hulls)
-                shapes.append(pb.createCollisionShape(pb.GEOM_MESH, fileName=path, physicsClientId=c))
-        if len(obj.spheres):
-            n = len(obj.spheres)
-            shapes.append(pb.createCollisionShapeArray([pb.GEOM_SPHERE] * n, radii=obj.spheres[:, 3].tolist(),
-                                                       collisionFramePositions=obj.spheres[:, :3].tolist(),
-                                                       physicsClientId=c))
-        if len(shapes) != 1:
-            raise ValueError('object must be made of convex pieces or of spheres, not both or neither')
-        return shapes[0], com, Rotation.from_matrix(evecs).as_quat(), np.maximum(evals, 1e-12)
+        # spheres become 12-vertex hulls: pybullet's createCollisionShapeArray keeps only the first 16 children
+        # (measured: a 500-sphere compound collided with 16 of them), a Wavefront file has no such limit
+        pieces = list(obj.hulls) + [sphere_hull(centre, r) for centre, r in zip(obj.spheres[:, :3], obj.spheres[:, 3])]
+        if not pieces:
+            raise ValueError('object has no collision pieces')
+        with tempfile.TemporaryDirectory(prefix='unimorph_object_') as tmp:
+            path = os.path.join(tmp, 'object.obj')
+            write_obj_hulls(path, pieces)
+            shape = pb.createCollisionShape(pb.GEOM_MESH, fileName=path, physicsClientId=c)
+        return shape, com, Rotation.from_matrix(evecs).as_quat(), np.maximum(evals, 1e-12)
 
     # -- per run ---------------------------------------------------------------------------------------
     def reset_object(self) -> None:
@@ -261,6 +257,20 @@ class World:
             self.close()
         except Exception:  # interpreter shutdown
             pass
+
+
+_ICOSAHEDRON = None
+
+
+def sphere_hull(centre: np.ndarray, radius: float) -> np.ndarray:
+    """Icosahedron vertices whose mean of in- and circumradius is `radius`."""
+    global _ICOSAHEDRON
+    if _ICOSAHEDRON is None:
+        import trimesh
+
+        v = np.asarray(trimesh.creation.icosahedron().vertices)
+        _ICOSAHEDRON = v / np.linalg.norm(v, axis=1, keepdims=True) / (0.5 * (1 + 0.7947))
+    return centre + radius * _ICOSAHEDRON
 
 
 def _set_pose(uid: int, T: np.ndarray, client: int) -> None:
