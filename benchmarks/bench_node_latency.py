@@ -15,7 +15,6 @@ import argparse
 import json
 import os
 import platform
-import random
 import signal
 import subprocess
 import sys
@@ -26,15 +25,8 @@ import numpy as np
 
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO))
-PROFILE = REPO / 'config' / 'fastdds_localhost.xml'
 
-
-def isolate_dds() -> int:
-    domain = random.SystemRandom().randint(110, 199)
-    os.environ.update({'ROS_DOMAIN_ID': str(domain), 'ROS_AUTOMATIC_DISCOVERY_RANGE': 'LOCALHOST',
-                       'FASTRTPS_DEFAULT_PROFILES_FILE': str(PROFILE), 'FASTDDS_DEFAULT_PROFILES_FILE': str(PROFILE)})
-    os.environ.setdefault('RMW_IMPLEMENTATION', 'rmw_fastrtps_cpp')
-    return domain
+from unimorph_grasp_ros.local_dds import isolate_dds  # noqa: E402
 
 
 def percentile(xs: list[float], q: float) -> float:

@@ -10,8 +10,6 @@ best grasps per hand to out/. DDS stays on loopback on a random domain of its ow
 from __future__ import annotations
 
 import argparse
-import os
-import random
 import signal
 import subprocess
 import sys
@@ -20,16 +18,8 @@ from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO))
-PROFILE = REPO / 'config' / 'fastdds_localhost.xml'
 
-
-def isolate_dds() -> int:
-    """Loopback-only discovery on a fresh random domain (inherited by the server process)."""
-    domain = random.SystemRandom().randint(110, 199)
-    os.environ.update({'ROS_DOMAIN_ID': str(domain), 'ROS_AUTOMATIC_DISCOVERY_RANGE': 'LOCALHOST',
-                       'FASTRTPS_DEFAULT_PROFILES_FILE': str(PROFILE), 'FASTDDS_DEFAULT_PROFILES_FILE': str(PROFILE)})
-    os.environ.setdefault('RMW_IMPLEMENTATION', 'rmw_fastrtps_cpp')
-    return domain
+from unimorph_grasp_ros.local_dds import isolate_dds  # noqa: E402
 
 
 def render(hand, points, grasps, out: Path, title: str) -> Path:

@@ -9,7 +9,6 @@ from __future__ import annotations
 import json
 import os
 import queue
-import random
 import signal
 import subprocess
 import sys
@@ -19,25 +18,16 @@ from pathlib import Path
 
 import pytest
 
+from unimorph_grasp_ros.local_dds import isolated_ros_env, random_domain
+
 REPO = Path(__file__).resolve().parents[1]
 TOOLS = REPO / 'test' / 'ros_tools.py'
-PROFILE = REPO / 'config' / 'fastdds_localhost.xml'
-
-
-def isolated_ros_env(domain_id: int) -> dict[str, str]:
-    """Environment variables that keep DDS on loopback and on one domain."""
-    return {'ROS_DOMAIN_ID': str(domain_id), 'ROS_AUTOMATIC_DISCOVERY_RANGE': 'LOCALHOST',
-            'FASTRTPS_DEFAULT_PROFILES_FILE': str(PROFILE), 'FASTDDS_DEFAULT_PROFILES_FILE': str(PROFILE),
-            'RMW_IMPLEMENTATION': os.environ.get('RMW_IMPLEMENTATION', 'rmw_fastrtps_cpp')}
 
 
 @pytest.fixture(scope='module')
 def ros_domain():
     """A fresh random ROS_DOMAIN_ID (and loopback-only DDS) for this test module and every process it starts."""
-    current = os.environ.get('ROS_DOMAIN_ID')
-    domain = random.SystemRandom().randint(1, 101)
-    while str(domain) == current:
-        domain = random.SystemRandom().randint(1, 101)
+    domain = random_domain(1, 101, avoid=os.environ.get('ROS_DOMAIN_ID'))
     with pytest.MonkeyPatch.context() as mp:
         for k, v in isolated_ros_env(domain).items():
             mp.setenv(k, v)
