@@ -1,0 +1,213 @@
+"""Evaluation of the planners (the paper's tables, on this project's hands and objects).
+
+    python benchmarks/eval_planners.py run --planners optimization diffusion   # resumable: cells are cached
+    python benchmarks/eval_planners.py report                                   # markdown + PNG from the results
+
+For every (planner, hand, test-split object) cell: the planner proposes `--samples` grasps from a seeded
+2048-point surface cloud of the object (no verification inside the planner), and every proposal is then checked
+in pybullet against the object's true mesh with the `paper` and the `robust` profile. Reported per planner and
+hand: success rate (passed / proposed), diversity (std of each joint over the passing grasps, averaged over the
+hand's joints, rad) and seconds of planner time per proposal and per verified grasp.
+
+Hands: the three embedded hands (seen in training) and random morphologies drawn with seeds the dataset never
+used (`--unseen`, default random_hand 1000-1004): cross-embodiment generalisation, the paper's headline claim.
+Objects come from the test split of synthesis.objects, which neither training nor synthesis touched.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+REPO = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(REPO))
+
+OUT = REPO / 'benchmarks' / 'results' / 'eval'
+EMBEDDED = ('barrett_like', 'allegro_like', 'shadow_like')
+CLOUD_POINTS = 2048
+
+
+def hands(unseen: list[int], seen: tuple[str, ...] = EMBEDDED) -> list[tuple[str, str, str]]:
+    """(label, group, URDF text) of the evaluated hands."""
+    from unimorph_grasp_ros.morphology import embedded_hands_dir
+    from unimorph_grasp_ros.morphology.random_hand import random_hand
+
+    out = [(h, 'seen', (embedded_hands_dir() / f'{h}.urdf').read_text()) for h in seen]
+    return out + [(f'random_hand_{s}', 'unseen', random_hand(s)) for s in unseen]
+
+
+def evaluate_cell(planner, hand, object_id: str, samples: int, seed: int, workers: int) -> dict:
+    """Propose `samples` grasps of one object, verify each with both profiles on the mesh."""
+    from unimorph_grasp_ros.physics import GraspCandidate, Verifier, VerifierConfig, make_object
+    from unimorph_grasp_ros.synthesis.handinfo import hand_info
+    from unimorph_grasp_ros.synthesis.objects import object_scale, sample_cloud, scaled_mesh
+
+    scale = object_scale(object_id, hand_info(hand).object_size())
+    mesh = scaled_mesh(object_id, scale)
+    cloud = sample_cloud(mesh, CLOUD_POINTS, seed)[0].astype(np.float64)
+    t0 = time.perf_counter()
+    proposals = planner.propose(hand, cloud, samples, seed)[:samples]
+    plan_s = time.perf_counter() - t0
+    cands = [GraspCandidate(g.position, g.quaternion, g.joints) for g in proposals]
+    cell = {'object': object_id, 'scale': scale, 'proposed': len(cands), 'plan_seconds': plan_s,
+            'joints': [np.asarray(g.joints, dtype=float).round(5).tolist() for g in proposals]}
+    obj = make_object(mesh, name=object_id)
+    for profile in ('paper', 'robust'):
+        with Verifier(hand, obj, VerifierConfig.from_profile(profile), workers=workers) as ver:
+            res = ver.verify(cands)
+        cell[profile] = [bool(r.success) for r in res]
+        cell[f'{profile}_displacement'] = [None if r.displacement is None else round(float(r.displacement), 5)
+                                           for r in res]  # None: refused before simulation (penetrating)
+        cell[f'{profile}_status'] = [r.status for r in res]
+    return cell
+
+
+def run(args) -> int:
+    import torch
+
+    from unimorph_grasp_ros.morphology import load_hand
+    from unimorph_grasp_ros.planner import make_planner
+    from unimorph_grasp_ros.synthesis.objects import objects_in_split
+
+    torch.set_num_threads(args.threads)
+    OUT.mkdir(parents=True, exist_ok=True)
+    path = Path(args.out) if args.out else OUT / 'planners.json'
+    data = json.loads(path.read_text()) if path.is_file() else {'cells': {}}
+    data['config'] = {'samples': args.samples, 'objects': args.objects, 'seed': args.seed, 'cloud_points': CLOUD_POINTS,
+                      'unseen': args.unseen, 'command': ' '.join(sys.argv)}
+    split = [o.object_id for o in objects_in_split('test')]
+    test_objects = split[:: max(len(split) // args.objects, 1)][: args.objects]  # spread over the set's kinds
+    todo = [(p, h, o) for p in args.planners for h in hands(args.unseen, tuple(args.seen)) for o in test_objects]
+    done = sum(f'{p}|{h[0]}|{o}' in data['cells'] for p, h, o in todo)
+    print(f'{len(todo)} cells, {done} cached', flush=True)
+    planners = {p: make_planner(p) for p in args.planners}
+    t_start = time.monotonic()
+    for i, (pname, (label, group, urdf), object_id) in enumerate(todo):
+        key = f'{pname}|{label}|{object_id}'
+        if key in data['cells']:
+            continue
+        hand = load_hand(urdf)
+        cell = evaluate_cell(planners[pname], hand, object_id, args.samples, args.seed + i, args.workers)
+        cell.update(planner=pname, hand=label, group=group)
+        data['cells'][key] = cell
+        path.write_text(json.dumps(data) + '\n')  # after every cell: a killed run resumes here
+        done += 1
+        el = time.monotonic() - t_start
+        print(f'[{done}/{len(todo)}] {pname:>12} {label:>16} {object_id:>14}: paper {sum(cell["paper"])}/'
+              f'{cell["proposed"]}, robust {sum(cell["robust"])}/{cell["proposed"]}, plan {cell["plan_seconds"]:.1f} s'
+              f' ({el / 60:.1f} min)', flush=True)
+    data['meta'] = {'cpus': os.cpu_count(), 'load_average_end': os.getloadavg(),
+                    'date': time.strftime('%Y-%m-%d %H:%M')}
+    path.write_text(json.dumps(data) + '\n')
+    print(report(path))
+    return 0
+
+
+def summarize(data: dict) -> list[dict]:
+    """One row per (planner, hand): success rates, diversity, time."""
+    rows: dict[tuple[str, str], dict] = {}
+    for cell in data['cells'].values():
+        r = rows.setdefault((cell['planner'], cell['hand']), {
+            'planner': cell['planner'], 'hand': cell['hand'], 'group': cell['group'], 'objects': 0, 'proposed': 0,
+            'paper': 0, 'robust': 0, 'plan_seconds': 0.0, 'passing_joints': []})
+        r['objects'] += 1
+        r['proposed'] += cell['proposed']
+        r['paper'] += sum(cell['paper'])
+        r['robust'] += sum(cell['robust'])
+        r['plan_seconds'] += cell['plan_seconds']
+        r['passing_joints'] += [q for q, ok in zip(cell['joints'], cell['paper']) if ok]
+    out = []
+    for r in rows.values():
+        q = np.asarray(r.pop('passing_joints'))
+        r['diversity_rad'] = float(q.std(0).mean()) if len(q) > 1 else None
+        r['paper_rate'] = r['paper'] / max(r['proposed'], 1)
+        r['robust_rate'] = r['robust'] / max(r['proposed'], 1)
+        r['s_per_proposal'] = r['plan_seconds'] / max(r['proposed'], 1)
+        r['s_per_verified'] = r['plan_seconds'] / r['paper'] if r['paper'] else None
+        out.append(r)
+    return sorted(out, key=lambda r: (r['group'] != 'seen', r['hand'], r['planner']))
+
+
+def report(path: Path = OUT / 'planners.json') -> str:
+    if not path.is_file():
+        return 'no results yet: python benchmarks/eval_planners.py run'
+    data = json.loads(path.read_text())
+    rows = summarize(data)
+    c = data['config']
+    lines = [f'### Planners on test objects ({c["samples"]} proposals per object, {CLOUD_POINTS}-point clouds, '
+             f'verified on the true mesh)', '',
+             '| hand | group | planner | objects | success paper | success robust | diversity (rad) | '
+             's / proposal | planner s / verified grasp |', '|---|---|---|---|---|---|---|---|---|']
+    for r in rows:
+        div = '-' if r['diversity_rad'] is None else f'{r["diversity_rad"]:.3f}'
+        spv = '-' if r['s_per_verified'] is None else f'{r["s_per_verified"]:.2f}'
+        lines.append(f'| {r["hand"]} | {r["group"]} | {r["planner"]} | {r["objects"]} | '
+                     f'{100 * r["paper_rate"]:.1f} % ({r["paper"]}/{r["proposed"]}) | '
+                     f'{100 * r["robust_rate"]:.1f} % ({r["robust"]}) | {div} | {r["s_per_proposal"]:.3f} | {spv} |')
+    for group in ('seen', 'unseen'):
+        for planner in sorted({r['planner'] for r in rows}):
+            sel = [r for r in rows if r['group'] == group and r['planner'] == planner]
+            if sel:
+                n = sum(r['proposed'] for r in sel)
+                lines.append(f'| **all {group}** | | {planner} | | {100 * sum(r["paper"] for r in sel) / n:.1f} % | '
+                             f'{100 * sum(r["robust"] for r in sel) / n:.1f} % | | | |')
+    png = path.with_suffix('.png')
+    plot(rows, png)
+    lines += ['', f'Plot: `{png.name}` next to the results file.']
+    return '\n'.join(lines)
+
+
+def plot(rows: list[dict], out: Path) -> None:
+    """Grouped bars: success rate per hand, one bar per planner and profile."""
+    import matplotlib
+
+    matplotlib.use('Agg')
+    import matplotlib.pyplot as plt
+
+    hands_ = list(dict.fromkeys(r['hand'] for r in rows))
+    planners = sorted({r['planner'] for r in rows})
+    bars = [(p, prof) for p in planners for prof in ('paper', 'robust')]
+    fig, ax = plt.subplots(figsize=(1.2 * len(hands_) + 3, 4))
+    width = 0.8 / len(bars)
+    for j, (p, prof) in enumerate(bars):
+        vals = [next((100 * r[f'{prof}_rate'] for r in rows if r['hand'] == h and r['planner'] == p), 0)
+                for h in hands_]
+        ax.bar(np.arange(len(hands_)) + (j - (len(bars) - 1) / 2) * width, vals, width, label=f'{p} ({prof})',
+               hatch='' if prof == 'paper' else '//', color=f'C{planners.index(p)}',
+               alpha=1 if prof == 'paper' else 0.6)
+    ax.set_xticks(np.arange(len(hands_)), hands_, rotation=30, ha='right')
+    ax.set_ylabel('verified / proposed (%)')
+    ax.set_title('Grasp success on test objects (pybullet, true mesh)')
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(description=__doc__.split('\n')[0])
+    p.add_argument('what', choices=('run', 'report'))
+    p.add_argument('--planners', nargs='+', default=['optimization', 'diffusion'])
+    p.add_argument('--objects', type=int, default=10, help='N objects spread over the test split')
+    p.add_argument('--samples', type=int, default=16, help='proposals per object')
+    p.add_argument('--unseen', type=int, nargs='*', default=list(range(1000, 1005)), help='random_hand seeds')
+    p.add_argument('--seen', nargs='*', default=list(EMBEDDED), help='embedded hands')
+    p.add_argument('--out', default=None, help='results file (default benchmarks/results/eval/planners.json)')
+    p.add_argument('--workers', type=int, default=2)
+    p.add_argument('--threads', type=int, default=os.cpu_count() or 1)
+    p.add_argument('--seed', type=int, default=0)
+    args = p.parse_args(argv)
+    if args.what == 'report':
+        print(report(Path(args.out) if args.out else OUT / 'planners.json'))
+        return 0
+    return run(args)
+
+
+if __name__ == '__main__':
+    sys.exit(main())
