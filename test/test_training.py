@@ -66,3 +66,20 @@ def test_loss_falls_and_resume_is_exact(tmp_path):
     path = again.export(tmp_path / 'w.pt')
     model = load_model(path)
     assert model.config.dim == 32 and not model.training
+
+
+def test_cached_point_indices_match_fresh_ones_on_rotated_clouds():
+    """The sampler caches FPS/kNN indices per object; a batch's random rotation must not change them."""
+    from unimorph_grasp_ros.model.point_transformer import PointTransformerEncoder
+    from unimorph_grasp_ros.training.batches import ObjectGroupedSampler
+
+    sampler = ObjectGroupedSampler(tiny_set(), objects_per_batch=2, grasps_per_object=3, num_points=256, seed=1)
+    encoder = PointTransformerEncoder(dim=32)
+    for _ in range(3):  # second and third batches come from the cache
+        batch = sampler(encoder)
+        fresh = encoder.indices(batch.points)
+        for field in ('nbr', 'centres', 'groups'):
+            for cached, new in zip(getattr(batch.point_idx, field), getattr(fresh, field)):
+                assert cached.shape == new.shape
+                # kNN ties may order differently after rotation: compare neighbour sets
+                assert (cached.sort(-1).values == new.sort(-1).values).float().mean() > 0.99

@@ -16,6 +16,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument('--objects-per-batch', type=int, default=16)
     p.add_argument('--grasps-per-object', type=int, default=8)
     p.add_argument('--lr', type=float, default=3e-4)
+    p.add_argument('--physics-every', type=int, default=1, help='physics losses every k steps (they cost FK)')
     p.add_argument('--dim', type=int, default=128)
     p.add_argument('--seed', type=int, default=0)
     p.add_argument('--min-quality', type=float, default=0.0, help='drop grasps with verifier quality below this')
@@ -38,7 +39,8 @@ def run(args: argparse.Namespace) -> int:
         return 2
     print(f'{len(data)} grasps, {len(data.hands)} hands, {len(data.object_points)} object clouds', file=sys.stderr)
     cfg = TrainConfig(steps=args.steps, lr=args.lr, objects_per_batch=args.objects_per_batch,
-                      grasps_per_object=args.grasps_per_object, seed=args.seed)
+                      grasps_per_object=args.grasps_per_object, seed=args.seed,
+                      physics_every=args.physics_every)
     trainer = Trainer(data, args.out, ModelConfig(dim=args.dim), cfg)
     trainer.fit(progress=not args.no_progress)
     if args.export:

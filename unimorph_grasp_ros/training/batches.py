@@ -70,6 +70,7 @@ class ObjectGroupedSampler:
             c = p[sel].mean(0)
             self.clouds.append((torch.as_tensor(p[sel] - c, dtype=torch.float32),
                                 torch.as_tensor(n[sel], dtype=torch.float32), c))
+        self._indices: dict[int, PointIndices] = {}
 
     def state(self) -> dict:
         return {'rng': self.rng.bit_generator.state}
@@ -100,4 +101,17 @@ class ObjectGroupedSampler:
         lo, hi = morph.features[..., 3], morph.features[..., 4]
         q24 = torch.as_tensor(d.q24[rows], dtype=torch.float32)
         x0 = encode(pos, R, q24, morph.mask, lo, hi)
-        return Batch(morph, x0, morph.mask, hidx, g, pts, nrm, encoder.indices(pts))
+        return Batch(morph, x0, morph.mask, hidx, g, pts, nrm, self.indices(encoder, objs))
+
+    def indices(self, encoder: PointTransformerEncoder, objs: np.ndarray) -> PointIndices:
+        """FPS/kNN indices of the objects' clouds, computed once per object: they depend on distances only, so the
+        random rotation of a batch leaves them unchanged (FPS starts at the point farthest from the centroid)."""
+        for o in objs:
+            if int(o) not in self._indices:
+                self._indices[int(o)] = encoder.indices(self.clouds[o][0][None])
+        per = [self._indices[int(o)] for o in objs]
+
+        def stacked(field: str) -> list[torch.Tensor]:
+            return [torch.cat(level) for level in zip(*(getattr(p, field) for p in per))]
+
+        return PointIndices(stacked('nbr'), stacked('centres'), stacked('groups'))
