@@ -176,7 +176,7 @@ def _agree(a: list[bool], b: list[bool]) -> dict:
 def run_agreement(args, objects) -> dict:
     """Verdicts on each cloud collision shape vs the mesh, same grasps; cloud objects built once per object."""
     sets = load_or_build_grasps(list(args.hands), objects)
-    shapes = list(CLOUD_SHAPES) + ['clusters@noise1mm']
+    shapes = args.shapes or list(CLOUD_SHAPES) + ['clusters@noise1mm']
     clouds, build_s = {}, {s: [] for s in shapes}
     for oname, mesh in objects:
         for s in shapes:
@@ -215,6 +215,20 @@ def run_agreement(args, objects) -> dict:
         out['profiles'][profile] = {'all': {s: _agree(ref_all, got[s]) for s in shapes}, 'per_hand': per_hand,
                                     'noise_floor_dt_1_240': _agree(floor['ref'], floor['got'])}
     return out
+
+
+def merge_agreement(path: Path, new: dict) -> dict:
+    """Profiles measured now replace their earlier entries; other profiles of an earlier run on the same objects
+    stay, so a long study can run one profile at a time."""
+    if not path.is_file():
+        return new
+    old = json.loads(path.read_text())
+    if old.get('objects') != new['objects'] or old.get('cloud_points') != new['cloud_points']:
+        return new
+    runs = old.get('runs', [old.get('meta', {})])
+    return {**old, 'profiles': {**old['profiles'], **new['profiles']},
+            'build_seconds': {**old['build_seconds'], **new['build_seconds']}, 'runs': [*runs, new['meta']],
+            'meta': new['meta']}
 
 
 SIMPLIFY_VARIANTS = {
@@ -392,6 +406,9 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument('--hands', nargs='+', default=list(EMBEDDED))
     p.add_argument('--profiles', nargs='+', default=['paper', 'robust'])
     p.add_argument('--workers', type=int, default=2)
+    p.add_argument('--shapes', nargs='+', default=None,
+                   help='agreement: cloud shapes to measure (default all + clusters@noise1mm); results are merged '
+                        'into an existing agreement.json per profile')
     p.add_argument('--rebuild', action='store_true', help='rebuild cached grasp sets')
     args = p.parse_args(argv)
     if args.what == 'report':
@@ -411,6 +428,8 @@ def main(argv: list[str] | None = None) -> int:
                   'calibration': run_calibration}[what](args, objects)
         result['meta'] = {**meta, 'seconds': time.perf_counter() - t0, 'command': ' '.join(sys.argv)}
         close_verifiers()
+        if what == 'agreement':
+            result = merge_agreement(OUT / 'agreement.json', result)
         (OUT / f'{what}.json').write_text(json.dumps(result, indent=1) + '\n')
         print(f'{what}: wrote {OUT / (what + ".json")} in {time.perf_counter() - t0:.0f} s', flush=True)
     return 0

@@ -54,6 +54,15 @@ def test_overlapping_pieces_are_not_counted_twice():
     assert obj.volume == pytest.approx(0.06 * 0.04 * 0.04, rel=0.08)
 
 
+def _covered(hulls: list[np.ndarray], pts: np.ndarray) -> float:
+    from scipy.spatial import Delaunay
+
+    inside = np.zeros(len(pts), dtype=bool)
+    for h in hulls:
+        inside |= Delaunay(h).find_simplex(pts) >= 0
+    return float(inside.mean())
+
+
 @pytest.mark.parametrize('shape', CLOUD_SHAPES)
 def test_cloud_shapes_approximate_the_box(shape):
     obj = make_object(_box_cloud(), shape=shape)
@@ -61,12 +70,15 @@ def test_cloud_shapes_approximate_the_box(shape):
     assert obj.volume == pytest.approx(float(np.prod(BOX)), rel=0.15)
     np.testing.assert_allclose(obj.com, 0.0, atol=2e-3)
     if shape != 'spheres':  # hull pieces fill the box (not a hollow shell); the sphere compound is a shell
-        from scipy.spatial import Delaunay
-        inner = np.random.default_rng(0).uniform(-0.45, 0.45, size=(400, 3)) * np.array(BOX)
-        covered = np.zeros(len(inner), dtype=bool)
-        for h in obj.hulls:
-            covered |= Delaunay(h).find_simplex(inner) >= 0
-        assert covered.mean() > 0.85
+        rng = np.random.default_rng(0)
+        inner = rng.uniform(-0.45, 0.45, size=(400, 3)) * np.array(BOX)
+        # what fingers touch: points 1-4 mm under the faces must be inside a piece (no seams to wedge into)
+        shell = rng.uniform(-0.5, 0.5, size=(2000, 3)) * np.array(BOX)
+        axis, side = rng.integers(0, 3, len(shell)), rng.choice([-1.0, 1.0], len(shell))
+        depth = rng.uniform(0.001, 0.004, len(shell))
+        shell[np.arange(len(shell)), axis] = side * (np.array(BOX)[axis] / 2 - depth)
+        assert _covered(obj.hulls, shell) > 0.85
+        assert _covered(obj.hulls, inner) > 0.7
     assert obj.extent == pytest.approx(max(BOX), rel=0.15)
 
 
@@ -90,3 +102,18 @@ def test_cloud_files_and_errors(tmp_path):
         make_object(tmp_path / 'missing.obj')
     with pytest.raises(ValueError):
         make_object(pts, shape='voxels')
+
+
+def test_behind_surface_keeps_inner_cells_and_drops_outer_ones():
+    """Cells the occupancy closing put in front of the surface (in a concavity) must not join a cluster hull."""
+    from unimorph_grasp_ros.physics.cloud_shapes import behind_surface
+
+    pts = _box_cloud()
+    half = np.array(BOX) / 2
+    rng = np.random.default_rng(1)
+    inner = rng.uniform(-0.6, 0.6, size=(200, 3)) * half
+    outer = rng.uniform(-0.6, 0.6, size=(200, 3)) * half
+    outer[:, 2] = half[2] + 0.003  # 3 mm above the top face
+    kept = behind_surface(pts, np.concatenate([inner, outer]), pitch=0.003)
+    assert len(kept) == len(inner)
+    np.testing.assert_array_equal(kept, inner)

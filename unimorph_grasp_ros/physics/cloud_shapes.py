@@ -1,8 +1,8 @@
 """Collision shapes from an object point cloud (what the node receives): four candidates, measured against the mesh.
 
 - `hull`: one convex hull of all points. Cheapest; fills every concavity.
-- `clusters`: k-means clusters of the filled volume (the cloud's occupancy grid, closed and filled), one convex hull
-  each: a coarse convex decomposition that keeps large concavities, built in milliseconds.
+- `clusters`: k-means clusters of the cloud's points plus the grid cells behind its surface, one convex hull each: a
+  coarse convex decomposition that keeps concavities, built in tens of milliseconds.
 - `reconstruct`: occupancy grid -> closed, filled volume -> marching cubes surface -> convex parts (V-HACD where
   a piece is not convex). Closest to a mesh when the cloud covers the object; slowest to build.
 - `spheres`: a compound of spheres on a voxel-downsampled shell, pulled inward by their radius. Follows any shape,
@@ -44,11 +44,16 @@ def hull_shape(points: np.ndarray) -> list[np.ndarray]:
     return [limit_vertices(points)]
 
 
-def cluster_shape(points: np.ndarray, k: int = 16, cells: int = 24) -> list[np.ndarray]:
+def cluster_shape(points: np.ndarray, k: int = 32, cells: int = 24) -> list[np.ndarray]:
     """Hulls of k clusters of the solid: clustering surface points alone would give flat patches with nothing
-    behind them, so interior cells join the points (a cluster then spans from the surface inward)."""
-    centres, _, _ = solid_cells(points, cells)
-    solid = np.concatenate([points, centres])
+    behind them, so interior cells join the points (a cluster then spans from the surface inward).
+
+    Interior cells are the filled cells that lie behind the surface: the grid's closing also fills concavities
+    up to a few cells wide, and hulls reaching into those cells stood 2-6 mm proud of the true surface (98th
+    percentile), so a cell joins only if it is on the inner side of its nearest points' tangent planes. 32
+    clusters (not 16) halve the concavities a single hull bridges; measured in docs/verifier.md."""
+    centres, weights, pitch = solid_cells(points, cells)
+    solid = np.concatenate([points, behind_surface(points, centres[weights == 1.0], pitch)])
     k = max(1, min(k, len(solid) // 8))
     _, label = kmeans2(solid, farthest_points(solid, k), iter=20, minit='matrix')
     parts = []
@@ -58,6 +63,22 @@ def cluster_shape(points: np.ndarray, k: int = 16, cells: int = 24) -> list[np.n
         if len(p) >= 4 and _solid(p, min_volume):  # a flat cluster: its neighbours cover it
             parts.append(limit_vertices(p))
     return parts or hull_shape(points)
+
+
+def behind_surface(points: np.ndarray, cells: np.ndarray, pitch: float, k: int = 8) -> np.ndarray:
+    """The cells whose mean signed distance to their k nearest points' tangent planes (outward normals) is
+    below -pitch / 4: inside the object, not in a concavity the occupancy closing filled."""
+    from scipy.spatial import cKDTree
+
+    from ..normals import estimate_normals
+
+    if len(cells) == 0:
+        return cells
+    normals = estimate_normals(points).astype(np.float64)
+    _, idx = cKDTree(points).query(cells, k=min(k, len(points)))
+    idx = idx.reshape(len(cells), -1)
+    plane = np.einsum('mki,mki->mk', cells[:, None] - points[idx], normals[idx]).mean(1)
+    return cells[plane < -0.25 * pitch]
 
 
 def _occupancy(points: np.ndarray, pitch: float) -> tuple[np.ndarray, np.ndarray]:
