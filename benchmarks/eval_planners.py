@@ -42,9 +42,24 @@ def hands(unseen: list[int], seen: tuple[str, ...] = EMBEDDED) -> list[tuple[str
     return out + [(f'random_hand_{s}', 'unseen', random_hand(s)) for s in unseen]
 
 
+_VERIFIERS: dict = {}
+
+
+def verifier(hand, obj, profile: str, workers: int):
+    """One Verifier per (hand, profile) for the whole run, switched between objects: its worker processes and
+    hand worlds start once, as in the node."""
+    from unimorph_grasp_ros.physics import Verifier, VerifierConfig
+
+    key = (hand.sha1, profile, workers)
+    if key not in _VERIFIERS:
+        _VERIFIERS[key] = Verifier(hand, obj, VerifierConfig.from_profile(profile), workers=workers)
+    _VERIFIERS[key].set_object(obj)
+    return _VERIFIERS[key]
+
+
 def evaluate_cell(planner, hand, object_id: str, samples: int, seed: int, workers: int) -> dict:
     """Propose `samples` grasps of one object, verify each with both profiles on the mesh."""
-    from unimorph_grasp_ros.physics import GraspCandidate, Verifier, VerifierConfig, make_object
+    from unimorph_grasp_ros.physics import GraspCandidate, make_object
     from unimorph_grasp_ros.synthesis.handinfo import hand_info
     from unimorph_grasp_ros.synthesis.objects import object_scale, sample_cloud, scaled_mesh
 
@@ -59,8 +74,7 @@ def evaluate_cell(planner, hand, object_id: str, samples: int, seed: int, worker
             'joints': [np.asarray(g.joints, dtype=float).round(5).tolist() for g in proposals]}
     obj = make_object(mesh, name=object_id)
     for profile in ('paper', 'robust'):
-        with Verifier(hand, obj, VerifierConfig.from_profile(profile), workers=workers) as ver:
-            res = ver.verify(cands)
+        res = verifier(hand, obj, profile, workers).verify(cands)
         cell[profile] = [bool(r.success) for r in res]
         cell[f'{profile}_displacement'] = [None if r.displacement is None else round(float(r.displacement), 5)
                                            for r in res]  # None: refused before simulation (penetrating)
@@ -102,6 +116,9 @@ def run(args) -> int:
         print(f'[{done}/{len(todo)}] {pname:>12} {label:>16} {object_id:>14}: paper {sum(cell["paper"])}/'
               f'{cell["proposed"]}, robust {sum(cell["robust"])}/{cell["proposed"]}, plan {cell["plan_seconds"]:.1f} s'
               f' ({el / 60:.1f} min)', flush=True)
+    for v in _VERIFIERS.values():
+        v.close()
+    _VERIFIERS.clear()
     data['meta'] = {'cpus': os.cpu_count(), 'load_average_end': os.getloadavg(),
                     'date': time.strftime('%Y-%m-%d %H:%M')}
     path.write_text(json.dumps(data) + '\n')

@@ -1,9 +1,9 @@
 """Loopback-only DDS settings for processes this project starts (demo, benchmarks, tests).
 
 Nodes started with these variables discover only peers on this machine, on one ROS_DOMAIN_ID, over the
-Fast DDS profile in config/fastdds_localhost.xml (UDP on 127.0.0.1 and shared memory), so a demo or a test run
-never talks to, or hears, another robot on the network. No rclpy import: the variables must be set before a
-ROS process starts.
+Fast DDS profile in config/fastdds_localhost.xml (UDPv4 on 127.0.0.1 only, built-in transports off), so a demo
+or a test run never talks to, or hears, another robot on the network. No rclpy import: the variables must be set
+before a ROS process starts.
 """
 
 from __future__ import annotations
