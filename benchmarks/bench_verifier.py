@@ -131,7 +131,13 @@ _VERIFIERS: dict = {}
 
 
 def verdicts(hand, obj, grasps, config, workers: int) -> tuple[list[bool], float, float]:
-    """Success per grasp, CPU seconds (this process + its workers) and wall seconds for the batch.
+    """Success per grasp, CPU seconds (this process + its workers) and wall seconds for the batch."""
+    res, cpu, wall = results_of(hand, obj, grasps, config, workers)
+    return [r.success for r in res], cpu, wall
+
+
+def results_of(hand, obj, grasps, config, workers: int) -> tuple[list, float, float]:
+    """VerificationResults, CPU seconds (this process + its workers) and wall seconds for the batch.
 
     One Verifier per (hand, config, workers) is kept and switched between objects, as the node does."""
     key = (hand.sha1, repr(config), workers)
@@ -143,7 +149,7 @@ def verdicts(hand, obj, grasps, config, workers: int) -> tuple[list[bool], float
     v.set_object(obj)
     c0, w0 = _cpu(v), time.perf_counter()
     res = v.verify(grasps)
-    return [r.success for r in res], _cpu(v) - c0, time.perf_counter() - w0
+    return res, _cpu(v) - c0, time.perf_counter() - w0
 
 
 def _cpu(v: Verifier) -> float:
@@ -173,8 +179,18 @@ def _agree(a: list[bool], b: list[bool]) -> dict:
             'pass': int(b.sum()), 'false_pass': int((~a & b).sum()), 'false_fail': int((a & ~b).sum())}
 
 
+def _record(r) -> list:
+    """[success, status, penetration mm, final displacement mm, perturbed runs passed]: enough to see why two
+    verdicts differ without re-running."""
+    mm = None if r.displacement is None else round(1000 * r.displacement, 2)
+    return [bool(r.success), r.status, round(1000 * r.penetration, 2), mm, int(sum(r.perturbation_success))]
+
+
 def run_agreement(args, objects) -> dict:
-    """Verdicts on each cloud collision shape vs the mesh, same grasps; cloud objects built once per object."""
+    """Verdicts on each cloud collision shape vs the mesh, same grasps; cloud objects built once per object.
+
+    Each (profile, hand, object) cell is saved to `<result>.partial.json` as it finishes, so an interrupted study
+    resumes where it stopped (same objects, shapes and code)."""
     sets = load_or_build_grasps(list(args.hands), objects)
     shapes = args.shapes or list(CLOUD_SHAPES) + ['clusters@noise1mm']
     clouds, build_s = {}, {s: [] for s in shapes}
@@ -185,8 +201,10 @@ def run_agreement(args, objects) -> dict:
             t0 = time.perf_counter()
             clouds[oname, s] = make_object(pts, shape=base, name=oname)
             build_s[s].append(time.perf_counter() - t0)
+    partial_path = OUT / f'{args.result}.partial.json'
+    partial = json.loads(partial_path.read_text()) if partial_path.is_file() else {}
     out = {'objects': [o for o, _ in objects], 'cloud_points': CLOUD_POINTS, 'profiles': {},
-           'build_seconds': {s: float(np.median(v)) for s, v in build_s.items()}}
+           'build_seconds': {s: float(np.median(v)) for s, v in build_s.items()}, 'grasps': {}}
     for profile in args.profiles:
         cfg = VerifierConfig.from_profile(profile)
         ref_all, got = [], {s: [] for s in shapes}
@@ -197,15 +215,26 @@ def run_agreement(args, objects) -> dict:
                 grasps = by_obj.get(oname, [])
                 if not grasps:
                     continue
-                mesh_obj = make_object(mesh, name=oname)
-                ref, _, _ = verdicts(hand, mesh_obj, grasps, cfg, args.workers)
+                key = f'{profile}|{name}|{oname}|{",".join(shapes)}'
+                if key not in partial:
+                    mesh_obj = make_object(mesh, name=oname)
+                    cell = {'mesh': [_record(r) for r in results_of(hand, mesh_obj, grasps, cfg, args.workers)[0]]}
+                    # the protocol's own noise: the same mesh with 1/240 s steps instead of 2 x 5 ms
+                    cell['dt_1_240'] = verdicts(hand, mesh_obj, grasps, cfg.replace(time_step=1 / 240, substeps=1),
+                                                args.workers)[0]
+                    for s in shapes:
+                        cell[s] = [_record(r) for r in results_of(hand, clouds[oname, s], grasps, cfg,
+                                                                    args.workers)[0]]
+                    partial[key] = cell
+                    partial_path.write_text(json.dumps(partial) + '\n')
+                cell = partial[key]
+                ref = [c[0] for c in cell['mesh']]
                 h_ref += ref
-                # the protocol's own noise: the same mesh with 1/240 s steps instead of 2 x 5 ms
                 floor['ref'] += ref
-                floor['got'] += verdicts(hand, mesh_obj, grasps, cfg.replace(time_step=1 / 240, substeps=1),
-                                         args.workers)[0]
+                floor['got'] += cell['dt_1_240']
                 for s in shapes:
-                    h_got[s] += verdicts(hand, clouds[oname, s], grasps, cfg, args.workers)[0]
+                    h_got[s] += [c[0] for c in cell[s]]
+                out['grasps'][f'{profile}|{name}|{oname}'] = {k: v for k, v in cell.items() if k != 'dt_1_240'}
                 print(f'  {profile} {name} {oname}: mesh {sum(ref)}/{len(ref)} pass; ' + ', '.join(
                     f'{s} {np.mean(np.array(h_got[s][-len(ref):]) == np.array(ref)):.2f}' for s in shapes), flush=True)
             per_hand[name] = {s: _agree(h_ref, h_got[s]) for s in shapes}
@@ -226,7 +255,9 @@ def merge_agreement(path: Path, new: dict) -> dict:
     if old.get('objects') != new['objects'] or old.get('cloud_points') != new['cloud_points']:
         return new
     runs = old.get('runs', [old.get('meta', {})])
-    return {**old, 'profiles': {**old['profiles'], **new['profiles']},
+    side = path.with_suffix('.grasps.json')
+    grasps = {**(json.loads(side.read_text()) if side.is_file() else {}), **new['grasps']}
+    return {**old, 'profiles': {**old['profiles'], **new['profiles']}, 'grasps': grasps,
             'build_seconds': {**old['build_seconds'], **new['build_seconds']}, 'runs': [*runs, new['meta']],
             'meta': new['meta']}
 
@@ -354,8 +385,9 @@ def report() -> str:
                          f'{r["cpu_s_per_grasp"]:.3f} | {r["grasps_per_s_per_core"]:.1f} | '
                          f'{r["wall_grasps_per_s_1_worker"]:.1f} | {r[f"wall_grasps_per_s_{w}_workers"]:.1f} |')
         lines.append('')
-    f = OUT / 'agreement.json'
-    if f.is_file():
+    for f in sorted(OUT.glob('agreement*.json')):
+        if f.name.endswith(('.partial.json', '.grasps.json')):
+            continue
         d = json.loads(f.read_text())
         for profile, res in d['profiles'].items():
             shapes = list(res['all'])
@@ -408,7 +440,9 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument('--workers', type=int, default=2)
     p.add_argument('--shapes', nargs='+', default=None,
                    help='agreement: cloud shapes to measure (default all + clusters@noise1mm); results are merged '
-                        'into an existing agreement.json per profile')
+                        'into an existing result file per profile')
+    p.add_argument('--result', default='agreement',
+                   help='agreement: result file name under benchmarks/results/verifier/ (without .json)')
     p.add_argument('--rebuild', action='store_true', help='rebuild cached grasp sets')
     args = p.parse_args(argv)
     if args.what == 'report':
@@ -428,10 +462,14 @@ def main(argv: list[str] | None = None) -> int:
                   'calibration': run_calibration}[what](args, objects)
         result['meta'] = {**meta, 'seconds': time.perf_counter() - t0, 'command': ' '.join(sys.argv)}
         close_verifiers()
+        name = args.result if what == 'agreement' else what
         if what == 'agreement':
-            result = merge_agreement(OUT / 'agreement.json', result)
-        (OUT / f'{what}.json').write_text(json.dumps(result, indent=1) + '\n')
-        print(f'{what}: wrote {OUT / (what + ".json")} in {time.perf_counter() - t0:.0f} s', flush=True)
+            result = merge_agreement(OUT / f'{name}.json', result)
+            # per-grasp records (why verdicts differ) go to a compact side file
+            (OUT / f'{name}.grasps.json').write_text(json.dumps(result.pop('grasps')) + '\n')
+        (OUT / f'{name}.json').write_text(json.dumps(result, indent=1) + '\n')
+        (OUT / f'{name}.partial.json').unlink(missing_ok=True)
+        print(f'{what}: wrote {OUT / (name + ".json")} in {time.perf_counter() - t0:.0f} s', flush=True)
     return 0
 
 
