@@ -164,3 +164,20 @@ def test_hand_info_is_derived_from_geometry(name):
         fingers = info.contacts.group < len(info.fingers)
         d.append(float((c[0, fingers] - torch.as_tensor(info.grasp_center, dtype=torch.float32)).norm(dim=-1).mean()))
     assert d[1] < d[0]
+
+
+def test_optimize_starts_from_given_hands(box_field):
+    """`init` replaces the random start (the diffusion planner refines its samples this way)."""
+    from unimorph_grasp_ros.synthesis.optimizer import optimize
+
+    info = hand_info(_hand('allegro_like'))
+    cfg = OptimizerConfig(steps=0)
+    t, R, q = initial_poses(info, box_field, 6, cfg, torch.Generator().manual_seed(3))
+    same = optimize(info, box_field, 6, 0, cfg, init=(t, R, q))
+    np.testing.assert_allclose(same.position, t.numpy(), atol=1e-6)
+    np.testing.assert_allclose(same.rotation, R.numpy(), atol=1e-6)
+    np.testing.assert_allclose(same.joints[:, info.dof_index], q.numpy(), atol=1e-6)
+    refined = optimize(info, box_field, 6, 0, OptimizerConfig(steps=60, noise=0.0), init=(t, R, q))
+    assert refined.energy.mean() < 0.5 * same.energy.mean()
+    with pytest.raises(ValueError, match='init shapes'):
+        optimize(info, box_field, 5, 0, cfg, init=(t, R, q))

@@ -83,3 +83,30 @@ def test_cached_point_indices_match_fresh_ones_on_rotated_clouds():
                 assert cached.shape == new.shape
                 # kNN ties may order differently after rotation: compare neighbour sets
                 assert (cached.sort(-1).values == new.sort(-1).values).float().mean() > 0.99
+
+
+def test_diffusion_planner_ranks_touching_grasps_first_and_refines(tmp_path):
+    """Ranking: SPF is 0 for a hand far from the object, so the contact gap must order proposals; refinement runs
+    the grasp energy from the samples and returns the optimization planner's fields."""
+    from unimorph_grasp_ros.model.planner import DiffusionPlanner, contact_gap
+
+    obj = torch.rand(1, 200, 3) * 0.05
+    touching = obj[:, :16] + 0.002
+    far = obj[:, :16] + 0.3
+    gap = contact_gap(torch.cat([touching, far]), obj.expand(2, -1, -1))
+    assert gap[0] < 0.004 < 0.25 < gap[1]
+
+    trainer = Trainer(tiny_set(), tmp_path / 'run', SMALL, TrainConfig(steps=1, objects_per_batch=2,
+                                                                       grasps_per_object=2))
+    path = trainer.export(tmp_path / 'w.pt')
+    hand = load_hand(embedded_hands_dir() / 'barrett_like.urdf', num_surface_points=256)
+    cloud = trimesh.sample.sample_surface(trimesh.creation.box(extents=(0.06, 0.05, 0.08)), 512, seed=0)[0]
+    plain = DiffusionPlanner(checkpoint=path, steps=4).propose(hand, cloud, 6, seed=0)
+    gaps = [g.metrics['gap'] for g in plain]
+    assert len(plain) == 6 and all(np.isfinite(gaps))
+    scores = [g.score for g in plain]
+    assert scores == sorted(scores, reverse=True) and all(-s >= gp for s, gp in zip(scores, gaps))
+    refined = DiffusionPlanner(checkpoint=path, steps=4, refine_steps=5).propose(hand, cloud, 6, seed=0)
+    assert len(refined) == 6 and {'energy', 'plausible'} <= set(refined[0].metrics)
+    for g in refined:
+        assert np.all(g.joints >= hand.lower - 1e-6) and np.all(g.joints <= hand.upper + 1e-6)

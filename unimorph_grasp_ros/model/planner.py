@@ -12,6 +12,10 @@ from ..morphology.closing import closing_directions
 from ..morphology.rotations import matrix_to_quaternion
 from ..normals import estimate_normals
 from ..planner import PlannedGrasp, register_planner
+from ..synthesis.energy import ObjectField
+from ..synthesis.handinfo import hand_info
+from ..synthesis.optimizer import OptimizerConfig, optimize
+from ..synthesis.planner import cloud_points_normals, planned_grasps
 from .losses import HandSurface, LossWeights, physics_losses
 from .network import ModelConfig, MorphologyBatch, UniMorphGrasp
 from .pose import decode
@@ -39,14 +43,25 @@ def pre_grasp(hand: Hand, joints: np.ndarray, target_root: np.ndarray | None = N
     return hand.expand_mimic(np.clip(q, hand.lower, hand.upper))
 
 
+def contact_gap(hand_pts: torch.Tensor, obj_pts: torch.Tensor, k: int = 8) -> torch.Tensor:
+    """(B,) mean distance of the k hand points closest to the object cloud (m): how far the grasp is from touching."""
+    dmin = torch.cdist(hand_pts, obj_pts).min(-1).values
+    return dmin.topk(min(k, dmin.shape[1]), dim=-1, largest=False).values.mean(-1)
+
+
 @register_planner('diffusion')
 class DiffusionPlanner:
-    """Samples n canonical poses for (hand, cloud), decodes them to the hand's joints, ranks by physics energy."""
+    """Samples n canonical poses for (hand, cloud), decodes them to the hand's joints, ranks by physics energy.
+
+    `refine_steps` > 0 continues each sample with that many steps of the optimization planner's grasp energy
+    (noise-free): the learned prior supplies the starting hands that the baseline otherwise draws at random."""
 
     def __init__(self, checkpoint: str | Path | None = None, steps: int = 20, guidance: float = 0.0,
-                 eta: float = 0.0):
+                 eta: float = 0.0, refine_steps: int = 0, max_cloud_points: int = 2048):
         self.model = load_model(checkpoint)
         self.steps, self.guidance, self.eta = steps, guidance, eta
+        self.refine = OptimizerConfig(steps=int(refine_steps), noise=0.0) if refine_steps > 0 else None
+        self.max_cloud_points = max_cloud_points
         self._hand_cache: dict[str, tuple[MorphologyBatch, HandSurface]] = {}
         self.weights = LossWeights()
 
@@ -83,9 +98,11 @@ class DiffusionPlanner:
         B = len(x0)
         pos, R, q24 = decode(x0, mask.expand(B, -1), lo.expand(B, -1), hi.expand(B, -1))
         with torch.no_grad():
-            phys = physics_losses(surf.points(pos, R, q24), pts.expand(B, -1, -1), nrm.expand(B, -1, -1), surf,
-                                  self.weights)
-        energy = (self.weights.spf * phys['spf'] + 10 * self.weights.erf * phys['erf']
+            hand_pts = surf.points(pos, R, q24)
+            phys = physics_losses(hand_pts, pts.expand(B, -1, -1), nrm.expand(B, -1, -1), surf, self.weights)
+            gap = contact_gap(hand_pts, pts.expand(B, -1, -1))
+        # SPF alone is 0 for a hand nowhere near the object (no point within its threshold): rank by the gap first
+        energy = (gap + self.weights.spf * phys['spf'] + 10 * self.weights.erf * phys['erf']
                   + self.weights.srf * phys['srf']).numpy()
         joints = np.clip(hand.canonical_to_joints(q24.double().numpy()), hand.lower, hand.upper)
         joints = hand.expand_mimic(joints)
@@ -94,9 +111,20 @@ class DiffusionPlanner:
         # object centroid in each grasp's root frame, for the closing rule of the pre-grasp
         Rn = R.double().numpy()
         target = np.einsum('bji,bj->bi', Rn, centre - position)
+        if self.refine is not None:
+            return self._refined(hand, cloud, position, Rn, joints, seed, deadline)
         opened = pre_grasp(hand, joints, target)
         out = [PlannedGrasp(position[i], quats[i], joints[i], opened[i], score=-float(energy[i]),
-                            metrics={'spf': float(phys['spf'][i]), 'erf': float(phys['erf'][i]),
-                                     'srf': float(phys['srf'][i])}) for i in range(B)]
+                            metrics={'gap': float(gap[i]), 'spf': float(phys['spf'][i]),
+                                     'erf': float(phys['erf'][i]), 'srf': float(phys['srf'][i])}) for i in range(B)]
         out.sort(key=lambda g: -g.score)
         return out  # sampling takes well under a second: the deadline binds in verification
+
+    def _refined(self, hand: Hand, cloud: np.ndarray, position: np.ndarray, R: np.ndarray, joints: np.ndarray,
+                 seed: int, deadline: float | None) -> list[PlannedGrasp]:
+        info = hand_info(hand)
+        pts, normals = cloud_points_normals(cloud, self.max_cloud_points, seed)
+        field = ObjectField.from_cloud(pts, normals)
+        init = (torch.as_tensor(position), torch.as_tensor(R), torch.as_tensor(joints[:, info.dof_index]))
+        cands = optimize(info, field, len(position), seed, self.refine, deadline=deadline, init=init)
+        return planned_grasps(info, cands, self.refine)

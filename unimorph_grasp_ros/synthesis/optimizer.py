@@ -122,25 +122,37 @@ def contact_groups(info: HandInfo, n: int, cfg: OptimizerConfig, g: torch.Genera
     return torch.cat([keep, palm], 1)
 
 
+Init = tuple[torch.Tensor, torch.Tensor, torch.Tensor]  # root translation (n, 3), rotation (n, 3, 3), DoFs (n, D)
+
+
 def optimize(info: HandInfo, field: ObjectField, n: int, seed: int, cfg: OptimizerConfig | None = None,
-             deadline: float | None = None) -> Candidates:
-    """Run `cfg.steps` of Adam (+ annealed noise) on n candidates; returns all of them, unfiltered."""
+             deadline: float | None = None, init: Init | None = None) -> Candidates:
+    """Run `cfg.steps` of Adam (+ annealed noise) on n candidates; returns all of them, unfiltered.
+
+    `init` replaces the random starting hands (the diffusion planner refines its samples this way)."""
     cfg = cfg or OptimizerConfig()
     threads = torch.get_num_threads()
     if cfg.threads > 0:
         torch.set_num_threads(cfg.threads)
     try:
-        return _optimize(info, field, n, seed, cfg, deadline)
+        return _optimize(info, field, n, seed, cfg, deadline, init)
     finally:
         torch.set_num_threads(threads)
 
 
 def _optimize(info: HandInfo, field: ObjectField, n: int, seed: int, cfg: OptimizerConfig,
-              deadline: float | None) -> Candidates:
+              deadline: float | None, init: Init | None) -> Candidates:
     t0 = time.monotonic()
     g = torch.Generator().manual_seed(int(seed))
     energy = GraspEnergy(info, field, cfg.weights, seed=int(seed))
-    t, R, q = initial_poses(info, field, n, cfg, g)
+    if init is None:
+        t, R, q = initial_poses(info, field, n, cfg, g)
+    else:
+        t, R, q = (torch.as_tensor(x, dtype=torch.float32) for x in init)
+        if len(t) != n or R.shape != (n, 3, 3) or q.shape != (n, len(info.rest)):
+            raise ValueError(f'init shapes {tuple(t.shape)}, {tuple(R.shape)}, {tuple(q.shape)} do not match '
+                             f'{n} candidates with {len(info.rest)} DoFs')
+        q = torch.maximum(torch.minimum(q, info.upper), info.lower)
     groups = contact_groups(info, n, cfg, g)
     r6 = torch.cat([R[..., 0], R[..., 1]], -1)
     params = [t.clone().requires_grad_(), r6.clone().requires_grad_(), q.clone().requires_grad_()]

@@ -14,8 +14,8 @@ from ..morphology import Hand
 from ..normals import estimate_normals
 from ..planner import PlannedGrasp, register_planner
 from .energy import ObjectField
-from .handinfo import hand_info
-from .optimizer import OptimizerConfig, optimize
+from .handinfo import HandInfo, hand_info
+from .optimizer import Candidates, OptimizerConfig, optimize
 
 OPEN_FRACTION = 0.25  # pre-grasp: this fraction of each joint's range further open than the grasp
 
@@ -46,18 +46,23 @@ class OptimizationPlanner:
         pts, normals = cloud_points_normals(cloud, self.max_cloud_points, seed)
         field = ObjectField.from_cloud(pts, normals)
         cands = optimize(info, field, max(int(num_samples), 1), seed, self.config, deadline=deadline)
-        plausible = cands.plausible(self.config)
-        order = np.lexsort((cands.energy, ~plausible))  # plausible first, then by energy
-        q_dof = torch.as_tensor(cands.joints[:, info.dof_index], dtype=torch.float32)
-        opened = q_dof - OPEN_FRACTION * (info.upper - info.lower) * info.closing
-        opened = torch.maximum(torch.minimum(opened, info.upper), info.lower)
-        pre = info.full_joints(opened).numpy().astype(np.float64)
-        out = []
-        for i in order:
-            out.append(PlannedGrasp(
-                position=cands.position[i], quaternion=cands.quaternion[i], joints=cands.joints[i],
-                pre_grasp=pre[i], score=-float(cands.energy[i]),
-                metrics={'energy': float(cands.energy[i]), 'contact_distance': float(cands.contact[i]),
-                         'penetration_estimate': float(cands.pen_depth[i]), 'plausible': bool(plausible[i]),
-                         **{f'E_{k}': float(v[i]) for k, v in cands.terms.items()}}))
-        return out
+        return planned_grasps(info, cands, self.config)
+
+
+def planned_grasps(info: HandInfo, cands: Candidates, cfg: OptimizerConfig) -> list[PlannedGrasp]:
+    """Optimized candidates as planner output: plausible ones first, each group by energy, with pre-grasps."""
+    plausible = cands.plausible(cfg)
+    order = np.lexsort((cands.energy, ~plausible))  # plausible first, then by energy
+    q_dof = torch.as_tensor(cands.joints[:, info.dof_index], dtype=torch.float32)
+    opened = q_dof - OPEN_FRACTION * (info.upper - info.lower) * info.closing
+    opened = torch.maximum(torch.minimum(opened, info.upper), info.lower)
+    pre = info.full_joints(opened).numpy().astype(np.float64)
+    out = []
+    for i in order:
+        out.append(PlannedGrasp(
+            position=cands.position[i], quaternion=cands.quaternion[i], joints=cands.joints[i],
+            pre_grasp=pre[i], score=-float(cands.energy[i]),
+            metrics={'energy': float(cands.energy[i]), 'contact_distance': float(cands.contact[i]),
+                     'penetration_estimate': float(cands.pen_depth[i]), 'plausible': bool(plausible[i]),
+                     **{f'E_{k}': float(v[i]) for k, v in cands.terms.items()}}))
+    return out
