@@ -393,12 +393,13 @@ def report() -> str:
             shapes = list(res['all'])
             lines += [f'### Point cloud vs mesh verdicts, `{profile}` profile ({len(d["objects"])} pybullet_data '
                       f'objects, {d["cloud_points"]}-point surface clouds)', '',
-                      '| collision shape | agreement | mesh passes | cloud passes | false pass | false fail | '
-                      'build s |', '|---|---|---|---|---|---|---|']
+                      '| collision shape | agreement ± 1 s.e. (grasps) | mesh passes | cloud passes | false pass | '
+                      'false fail | build s |', '|---|---|---|---|---|---|---|']
             for sname in shapes:
                 a = res['all'][sname]
                 b = d['build_seconds'][sname]
-                lines.append(f'| {sname} | {_pct(a["agree"])} ({a["n"]}) | {a["ref_pass"]} | {a["pass"]} | '
+                se = 100 * (a['agree'] * (1 - a['agree']) / a['n']) ** 0.5 if a['n'] else 0.0
+                lines.append(f'| {sname} | {_pct(a["agree"])} ± {se:.1f} ({a["n"]}) | {a["ref_pass"]} | {a["pass"]} | '
                              f'{a["false_pass"]} | {a["false_fail"]} | {b:.2f} |')
             fl = res['noise_floor_dt_1_240']
             lines += ['', f'Same mesh, 1/240 s physics steps instead of 2 x 5 ms (the protocol\'s own noise floor): '

@@ -82,6 +82,22 @@ def evaluate_cell(planner, hand, object_id: str, samples: int, seed: int, worker
     return cell
 
 
+def planner_spec(spec: str) -> tuple[str, dict]:
+    """'name' or 'name:key=value,key=value' (e.g. 'diffusion:refine_steps=50') -> (name, constructor kwargs)."""
+    name, _, opts = spec.partition(':')
+    kwargs = {}
+    for item in filter(None, opts.split(',')):
+        key, _, value = item.partition('=')
+        for cast in (int, float):
+            try:
+                value = cast(value)
+                break
+            except ValueError:
+                pass
+        kwargs[key] = value
+    return name, kwargs
+
+
 def run(args) -> int:
     import torch
 
@@ -100,14 +116,16 @@ def run(args) -> int:
     todo = [(p, h, o) for p in args.planners for h in hands(args.unseen, tuple(args.seen)) for o in test_objects]
     done = sum(f'{p}|{h[0]}|{o}' in data['cells'] for p, h, o in todo)
     print(f'{len(todo)} cells, {done} cached', flush=True)
-    planners = {p: make_planner(p) for p in args.planners}
+    planners = {p: make_planner(*planner_spec(p)) for p in args.planners}
+    pairs = len(todo) // max(len(args.planners), 1)  # (hand, object) cells per planner
     t_start = time.monotonic()
     for i, (pname, (label, group, urdf), object_id) in enumerate(todo):
         key = f'{pname}|{label}|{object_id}'
         if key in data['cells']:
             continue
         hand = load_hand(urdf)
-        cell = evaluate_cell(planners[pname], hand, object_id, args.samples, args.seed + i, args.workers)
+        # the seed (and so the cloud) depends on the (hand, object) pair only: every planner sees the same clouds
+        cell = evaluate_cell(planners[pname], hand, object_id, args.samples, args.seed + i % pairs, args.workers)
         cell.update(planner=pname, hand=label, group=group)
         data['cells'][key] = cell
         path.write_text(json.dumps(data) + '\n')  # after every cell: a killed run resumes here
@@ -210,7 +228,8 @@ def plot(rows: list[dict], out: Path) -> None:
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__.split('\n')[0])
     p.add_argument('what', choices=('run', 'report'))
-    p.add_argument('--planners', nargs='+', default=['optimization', 'diffusion'])
+    p.add_argument('--planners', nargs='+', default=['optimization', 'diffusion'],
+                   help="planner names, optionally with constructor arguments: 'diffusion:refine_steps=50'")
     p.add_argument('--objects', type=int, default=10, help='N objects spread over the test split')
     p.add_argument('--samples', type=int, default=16, help='proposals per object')
     p.add_argument('--unseen', type=int, nargs='*', default=list(range(1000, 1005)), help='random_hand seeds')
