@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
+import pytest
 import torch
 import trimesh
 
@@ -106,6 +107,9 @@ def test_diffusion_planner_ranks_touching_grasps_first_and_refines(tmp_path):
     assert len(plain) == 6 and all(np.isfinite(gaps))
     scores = [g.score for g in plain]
     assert scores == sorted(scores, reverse=True) and all(-s >= gp for s, gp in zip(scores, gaps))
+    if not torch.cuda.is_available():  # the node's `device` parameter: a clear error, not a silent CPU fallback
+        with pytest.raises(ValueError, match='no CUDA device'):
+            DiffusionPlanner(checkpoint=path, device='cuda')
     refined = DiffusionPlanner(checkpoint=path, steps=4, refine_steps=5).propose(hand, cloud, 6, seed=0)
     assert len(refined) == 6 and {'energy', 'plausible'} <= set(refined[0].metrics)
     for g in refined:

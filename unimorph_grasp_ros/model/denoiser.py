@@ -14,7 +14,7 @@ from ..morphology.canonical import NUM_SLOTS, POSE_DIM
 def timestep_embedding(t: torch.Tensor, dim: int, max_period: float = 10000.0) -> torch.Tensor:
     """Sinusoidal embedding of integer timesteps (B,) -> (B, dim)."""
     half = dim // 2
-    freqs = torch.exp(-math.log(max_period) * torch.arange(half, dtype=torch.float32) / half)
+    freqs = torch.exp(-math.log(max_period) * torch.arange(half, dtype=torch.float32, device=t.device) / half)
     args = t.float()[:, None] * freqs[None]
     return torch.cat([torch.cos(args), torch.sin(args)], dim=-1)
 
@@ -60,7 +60,8 @@ class CrossAttention(nn.Module):
         bias = None
         if key_mask is not None:
             km = key_mask if key_mask.shape[0] == B else key_mask.expand(B, -1)
-            bias = torch.zeros(km.shape, dtype=q.dtype).masked_fill(~km, float('-inf'))[:, None, None, :]
+            bias = torch.zeros(km.shape, dtype=q.dtype, device=q.device).masked_fill(~km, float('-inf'))
+            bias = bias[:, None, None, :]
         out = nn.functional.scaled_dot_product_attention(q, k, v, attn_mask=bias)
         return h + self.proj(out.reshape(B, D))
 

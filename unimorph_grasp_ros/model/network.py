@@ -43,6 +43,10 @@ class MorphologyBatch:
         return cls(t(graph.features, torch.float32), t(graph.spatial, torch.long), t(graph.parent, torch.long),
                    t(graph.child, torch.long), t(graph.mask, torch.bool))
 
+    def to(self, device) -> MorphologyBatch:
+        return MorphologyBatch(*(getattr(self, f).to(device) for f in ('features', 'spatial', 'parent', 'child',
+                                                                        'mask')))
+
     def index(self, idx) -> MorphologyBatch:
         return MorphologyBatch(*(getattr(self, f)[idx] for f in ('features', 'spatial', 'parent', 'child', 'mask')))
 

@@ -57,22 +57,27 @@ class DiffusionPlanner:
     (noise-free): the learned prior supplies the starting hands that the baseline otherwise draws at random."""
 
     def __init__(self, checkpoint: str | Path | None = None, steps: int = 20, guidance: float = 0.0,
-                 eta: float = 0.0, refine_steps: int = 0, max_cloud_points: int = 2048):
-        self.model = load_model(checkpoint)
+                 eta: float = 0.0, refine_steps: int = 0, max_cloud_points: int = 2048, device: str = 'cpu'):
+        self.device = torch.device(device)
+        if self.device.type == 'cuda' and not torch.cuda.is_available():
+            raise ValueError(f'device {device!r} requested but torch sees no CUDA device: use device "cpu"')
+        # the network runs on `device`; decoding, FK, ranking, guidance and refinement stay on the CPU
+        self.model = load_model(checkpoint).to(self.device)
         self.steps, self.guidance, self.eta = steps, guidance, eta
         self.refine = OptimizerConfig(steps=int(refine_steps), noise=0.0) if refine_steps > 0 else None
         self.max_cloud_points = max_cloud_points
-        self._hand_cache: dict[str, tuple[MorphologyBatch, HandSurface]] = {}
+        self._hand_cache: dict[str, tuple[MorphologyBatch, HandSurface, MorphologyBatch]] = {}
         self.weights = LossWeights()
 
-    def _hand(self, hand: Hand) -> tuple[MorphologyBatch, HandSurface]:
+    def _hand(self, hand: Hand) -> tuple[MorphologyBatch, HandSurface, MorphologyBatch]:
         if hand.hand_id not in self._hand_cache:
-            self._hand_cache[hand.hand_id] = (MorphologyBatch.from_graph(hand.graph), HandSurface(hand))
+            morph = MorphologyBatch.from_graph(hand.graph)
+            self._hand_cache[hand.hand_id] = (morph, HandSurface(hand), morph.to(self.device))
         return self._hand_cache[hand.hand_id]
 
     def propose(self, hand: Hand, cloud: np.ndarray, num_samples: int, seed: int,
                 deadline: float | None = None) -> list[PlannedGrasp]:
-        morph, surf = self._hand(hand)
+        morph, surf, morph_dev = self._hand(hand)
         cloud = np.asarray(cloud, dtype=np.float64)
         rng = np.random.default_rng(seed)
         n_pts = self.model.config.num_points
@@ -92,9 +97,11 @@ class DiffusionPlanner:
                      + self.weights.srf * phys['srf']).sum()
                 (g,) = torch.autograd.grad(e, x)
                 return -self.guidance * g
-        gen = torch.Generator().manual_seed(int(seed))
-        x0 = self.model.sample(morph, pts, nrm, num_samples, steps=self.steps, eta=self.eta, generator=gen,
-                               guidance=guide)
+        dev = self.device
+        gen = torch.Generator(device=dev).manual_seed(int(seed))
+        guide_dev = None if guide is None else (lambda x0, t: guide(x0.cpu(), t.cpu()).to(dev))
+        x0 = self.model.sample(morph_dev, pts.to(dev), nrm.to(dev), num_samples, steps=self.steps, eta=self.eta,
+                               generator=gen, guidance=guide_dev).cpu()
         B = len(x0)
         pos, R, q24 = decode(x0, mask.expand(B, -1), lo.expand(B, -1), hi.expand(B, -1))
         with torch.no_grad():

@@ -18,10 +18,10 @@ def farthest_point_sample(xyz: torch.Tensor, m: int) -> torch.Tensor:
     """(B, N, 3) -> (B, m) indices; deterministic start at the point farthest from the centroid."""
     B, N, _ = xyz.shape
     m = min(m, N)
-    idx = torch.zeros(B, m, dtype=torch.long)
-    dist = torch.full((B, N), float('inf'))
+    idx = torch.zeros(B, m, dtype=torch.long, device=xyz.device)
+    dist = torch.full((B, N), float('inf'), device=xyz.device)
     far = (xyz - xyz.mean(1, keepdim=True)).norm(dim=-1).argmax(-1)
-    ar = torch.arange(B)
+    ar = torch.arange(B, device=xyz.device)
     for i in range(m):
         idx[:, i] = far
         d = (xyz - xyz[ar, far][:, None]).square().sum(-1)

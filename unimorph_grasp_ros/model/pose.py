@@ -38,4 +38,4 @@ def decode(x0: torch.Tensor, mask: torch.Tensor, lower: torch.Tensor,
 
 def pose_mask(mask: torch.Tensor) -> torch.Tensor:
     """Which of the 33 entries of x0 are real (translation and rotation always; angles where active)."""
-    return torch.cat([torch.ones(*mask.shape[:-1], 9, dtype=torch.bool), mask.bool()], dim=-1)
+    return torch.cat([torch.ones(*mask.shape[:-1], 9, dtype=torch.bool, device=mask.device), mask.bool()], dim=-1)

@@ -52,10 +52,11 @@ class NoiseSchedule:
         `eps_fn(x_t, t)` predicts noise; `guidance(x0_hat, t)` optionally returns a correction added to x0_hat
         (physics-guided sampling: minus a step along the gradient of the physics energy).
         """
-        x = torch.randn(shape, generator=generator)
+        device = generator.device if generator is not None else None
+        x = torch.randn(shape, generator=generator, device=device)
         ts = self.ddim_timesteps(steps or self.T)
         for i, t in enumerate(ts):
-            tt = torch.full((shape[0],), t, dtype=torch.long)
+            tt = torch.full((shape[0],), t, dtype=torch.long, device=device)
             eps = eps_fn(x, tt)
             ab = self.alpha_bar[t - 1]
             x0 = (x - (1 - ab).sqrt() * eps) / ab.sqrt()
@@ -69,6 +70,6 @@ class NoiseSchedule:
                 return x0
             ab_prev = self.alpha_bar[ts[i + 1] - 1]
             sigma = eta * ((1 - ab_prev) / (1 - ab) * (1 - ab / ab_prev)).sqrt()
-            noise = torch.randn(shape, generator=generator) if eta > 0 else 0.0
+            noise = torch.randn(shape, generator=generator, device=device) if eta > 0 else 0.0
             x = ab_prev.sqrt() * x0 + (1 - ab_prev - sigma ** 2).clamp(min=0).sqrt() * eps + sigma * noise
         return x
