@@ -102,7 +102,7 @@ def test_diffusion_planner_ranks_touching_grasps_first_and_refines(tmp_path):
     path = trainer.export(tmp_path / 'w.pt')
     hand = load_hand(embedded_hands_dir() / 'barrett_like.urdf', num_surface_points=256)
     cloud = trimesh.sample.sample_surface(trimesh.creation.box(extents=(0.06, 0.05, 0.08)), 512, seed=0)[0]
-    plain = DiffusionPlanner(checkpoint=path, steps=4).propose(hand, cloud, 6, seed=0)
+    plain = DiffusionPlanner(checkpoint=path, steps=4, refine_steps=0).propose(hand, cloud, 6, seed=0)
     gaps = [g.metrics['gap'] for g in plain]
     assert len(plain) == 6 and all(np.isfinite(gaps))
     scores = [g.score for g in plain]

@@ -54,10 +54,12 @@ class DiffusionPlanner:
     """Samples n canonical poses for (hand, cloud), decodes them to the hand's joints, ranks by physics energy.
 
     `refine_steps` > 0 continues each sample with that many steps of the optimization planner's grasp energy
-    (noise-free): the learned prior supplies the starting hands that the baseline otherwise draws at random."""
+    (noise-free): the learned prior supplies the starting hands that the baseline otherwise draws at random.
+    Default 150: pure sampling (0, the paper's method) verified 1.7 % of proposals with the shipped checkpoint
+    (6000 CPU training steps), refined 31.9 % (docs/evaluation.md)."""
 
     def __init__(self, checkpoint: str | Path | None = None, steps: int = 20, guidance: float = 0.0,
-                 eta: float = 0.0, refine_steps: int = 0, max_cloud_points: int = 2048, device: str = 'cpu'):
+                 eta: float = 0.0, refine_steps: int = 150, max_cloud_points: int = 2048, device: str = 'cpu'):
         self.device = torch.device(device)
         if self.device.type == 'cuda' and not torch.cuda.is_available():
             raise ValueError(f'device {device!r} requested but torch sees no CUDA device: use device "cpu"')
