@@ -88,6 +88,15 @@ def test_cloud_shape_is_deterministic():
     assert a.key == b.key
 
 
+def test_cluster_count_is_selectable():
+    pts = _box_cloud()
+    few, default = make_object(pts, shape='clusters:4'), make_object(pts, shape='clusters')
+    assert 1 <= len(few.hulls) <= 4 < len(default.hulls) <= 32
+    assert abs(few.volume - default.volume) < 1e-12  # mass comes from the cloud's cells, not the hulls
+    with pytest.raises(ValueError, match='positive integer'):
+        make_object(pts, shape='clusters:x')
+
+
 def test_cloud_files_and_errors(tmp_path):
     pts = _box_cloud(500)
     np.save(tmp_path / 'c.npy', pts)

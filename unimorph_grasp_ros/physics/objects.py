@@ -145,8 +145,11 @@ def object_from_points(points: np.ndarray, shape: str = DEFAULT_CLOUD_SHAPE, mas
     pts = cloud_shapes.clean_points(points)
     if shape == 'hull':
         hulls, spheres = cloud_shapes.hull_shape(pts), None
-    elif shape == 'clusters':
-        hulls, spheres = cloud_shapes.cluster_shape(pts), None
+    elif shape == 'clusters' or shape.startswith('clusters:'):  # 'clusters:K' sets the cluster count
+        k = shape.partition(':')[2]
+        if k and not (k.isdigit() and int(k) > 0):
+            raise ValueError(f'cloud shape {shape!r}: the cluster count after ":" must be a positive integer')
+        hulls, spheres = cloud_shapes.cluster_shape(pts, **({'k': int(k)} if k else {})), None
     elif shape == 'reconstruct':
         hulls, spheres = cloud_shapes.reconstruct_shape(pts), None
     elif shape == 'spheres':
