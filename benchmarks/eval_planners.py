@@ -116,7 +116,8 @@ def run(args) -> int:
     todo = [(p, h, o) for p in args.planners for h in hands(args.unseen, tuple(args.seen)) for o in test_objects]
     done = sum(f'{p}|{h[0]}|{o}' in data['cells'] for p, h, o in todo)
     print(f'{len(todo)} cells, {done} cached', flush=True)
-    planners = {p: make_planner(planner_spec(p)[0], **planner_spec(p)[1]) for p in args.planners}
+    specs = {p: planner_spec(p) for p in args.planners}
+    planners = {p: make_planner(name, **kwargs) for p, (name, kwargs) in specs.items()}
     pairs = len(todo) // max(len(args.planners), 1)  # (hand, object) cells per planner
     t_start = time.monotonic()
     for i, (pname, (label, group, urdf), object_id) in enumerate(todo):

@@ -106,6 +106,12 @@ class DiffusionPlanner:
                                generator=gen, guidance=guide_dev).cpu()
         B = len(x0)
         pos, R, q24 = decode(x0, mask.expand(B, -1), lo.expand(B, -1), hi.expand(B, -1))
+        joints = np.clip(hand.canonical_to_joints(q24.double().numpy()), hand.lower, hand.upper)
+        joints = hand.expand_mimic(joints)
+        position = pos.double().numpy() + centre
+        Rn = R.double().numpy()
+        if self.refine is not None:  # the refinement ranks by its own energy: skip the ranking below
+            return self._refined(hand, cloud, position, Rn, joints, seed, deadline)
         with torch.no_grad():
             hand_pts = surf.points(pos, R, q24)
             phys = physics_losses(hand_pts, pts.expand(B, -1, -1), nrm.expand(B, -1, -1), surf, self.weights)
@@ -113,15 +119,9 @@ class DiffusionPlanner:
         # SPF alone is 0 for a hand nowhere near the object (no point within its threshold): rank by the gap first
         energy = (gap + self.weights.spf * phys['spf'] + 10 * self.weights.erf * phys['erf']
                   + self.weights.srf * phys['srf']).numpy()
-        joints = np.clip(hand.canonical_to_joints(q24.double().numpy()), hand.lower, hand.upper)
-        joints = hand.expand_mimic(joints)
         quats = matrix_to_quaternion(R).double().numpy()
-        position = pos.double().numpy() + centre
         # object centroid in each grasp's root frame, for the closing rule of the pre-grasp
-        Rn = R.double().numpy()
         target = np.einsum('bji,bj->bi', Rn, centre - position)
-        if self.refine is not None:
-            return self._refined(hand, cloud, position, Rn, joints, seed, deadline)
         opened = pre_grasp(hand, joints, target)
         out = [PlannedGrasp(position[i], quats[i], joints[i], opened[i], score=-float(energy[i]),
                             metrics={'gap': float(gap[i]), 'spf': float(phys['spf'][i]),
