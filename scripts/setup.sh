@@ -30,7 +30,7 @@ done
 
 # colcon build of the interfaces (ament_cmake) and the package (ament_python, symlinked for development).
 SRC_HASH=$(cat package.xml setup.py setup.cfg unimorph_grasp_interfaces/CMakeLists.txt unimorph_grasp_interfaces/package.xml \
-  unimorph_grasp_interfaces/msg/* unimorph_grasp_interfaces/srv/* | sha1sum | cut -d' ' -f1)
+  unimorph_grasp_interfaces/msg/* unimorph_grasp_interfaces/srv/* unimorph_grasp_interfaces/action/* | sha1sum | cut -d' ' -f1)
 if [ "$(cat install/.build_stamp 2>/dev/null)" != "$SRC_HASH" ] || [ ! -x install/unimorph_grasp_ros/lib/unimorph_grasp_ros/server ]; then
   echo "[setup] colcon build (interfaces + package)"
   mkdir -p build

@@ -3,7 +3,7 @@
 <package format="3">
   <name>unimorph_grasp_interfaces</name>
   <version>0.1.0</version>
-  <description>Messages and services of unimorph_grasp_ros: verified dexterous grasps for any hand.</description>
+  <description>Messages, services and actions of unimorph_grasp_ros: verified dexterous grasps for any hand.</description>
   <maintainer email="maintainers@unimorph-grasp.dev">unimorph_grasp_ros maintainers</maintainer>
   <license>Apache-2.0</license>
 
@@ -12,6 +12,8 @@
   <depend>std_msgs</depend>
   <depend>sensor_msgs</depend>
   <depend>geometry_msgs</depend>
+  <depend>trajectory_msgs</depend>
+  <depend>action_msgs</depend>
   <depend>builtin_interfaces</depend>
   <exec_depend>rosidl_default_runtime</exec_depend>
   <member_of_group>rosidl_interface_packages</member_of_group>
