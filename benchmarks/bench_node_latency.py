@@ -34,7 +34,7 @@ def percentile(xs: list[float], q: float) -> float:
 
 
 def main() -> int:
-    from unimorph_grasp_ros.planner import available_planners
+    from unimorph_grasp_ros.planning import available_planners
 
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument('--planners', nargs='+', default=None, help='default: every registered planner that loads')

@@ -102,7 +102,7 @@ def run(args) -> int:
     import torch
 
     from unimorph_grasp_ros.morphology import load_hand
-    from unimorph_grasp_ros.planner import make_planner
+    from unimorph_grasp_ros.planning import make_planner
     from unimorph_grasp_ros.synthesis.objects import objects_in_split
 
     torch.set_num_threads(args.threads)

@@ -1,6 +1,6 @@
 """Planned grasps -> ROS messages (Grasp, GraspArray, JointState, Pose, PoseArray, MarkerArray) and back.
 
-A grasp here is anything with the fields of `unimorph_grasp_ros.planner.PlannedGrasp` (position, quaternion xyzw,
+A grasp here is anything with the fields of `unimorph_grasp_ros.planning.PlannedGrasp` (position, quaternion xyzw,
 joints, pre_grasp, score, verified, displacement, verifier_profile); the functions never hold state, so the node,
 the demo and the tests all build identical messages.
 """

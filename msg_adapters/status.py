@@ -25,7 +25,7 @@ def status_name(code: int) -> str:
 
 def status_for_error(exc: BaseException) -> tuple[int, str]:
     """Status for an exception raised while preparing or planning a request."""
-    from unimorph_grasp_ros.cloud import InvalidCloudError
+    from unimorph_grasp_ros.clouds.preprocess import InvalidCloudError
     from unimorph_grasp_ros.morphology import HandModelError, UnsupportedHandError
 
     from .pointcloud import CloudFormatError

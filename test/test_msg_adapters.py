@@ -19,9 +19,9 @@ from visualization_msgs.msg import Marker
 
 import msg_adapters as ma
 from unimorph_grasp_interfaces.srv import GenerateGrasps
-from unimorph_grasp_ros.cloud import InvalidCloudError
+from unimorph_grasp_ros.clouds.preprocess import InvalidCloudError
 from unimorph_grasp_ros.morphology import MalformedURDFError, UnsupportedHandError
-from unimorph_grasp_ros.planner import PlannedGrasp, PlanResult
+from unimorph_grasp_ros.planning import PlannedGrasp, PlanResult
 
 R = GenerateGrasps.Response
 STRUCT = {PointField.INT8: 'b', PointField.UINT8: 'B', PointField.INT16: 'h', PointField.UINT16: 'H',

@@ -24,9 +24,9 @@ def _planner_missing() -> str:
     """The e2e tests need the default planner and the verifier; say which is missing rather than fail obscurely."""
     import importlib.util
 
-    from unimorph_grasp_ros.planner import available_planners
+    from unimorph_grasp_ros.planning import available_planners
     if 'optimization' not in available_planners():
-        return "planner 'optimization' is not registered (unimorph_grasp_ros/synthesis/planner.py missing)"
+        return "planner 'optimization' is not registered (unimorph_grasp_ros/planning/optimization.py missing)"
     if importlib.util.find_spec('unimorph_grasp_ros.physics.verifier') is None:
         return 'unimorph_grasp_ros.physics is missing'
     return ''

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from unimorph_grasp_ros.morphology import embedded_hands_dir, load_hand
-from unimorph_grasp_ros.planner import available_planners, make_planner, plan
+from unimorph_grasp_ros.planning import available_planners, make_planner, plan
 from unimorph_grasp_ros.synthesis import EngineConfig, OptimizerConfig, synthesize_object
 from unimorph_grasp_ros.synthesis.objects import sample_cloud, scaled_mesh
 

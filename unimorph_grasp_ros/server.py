@@ -1,7 +1,7 @@
 """The `unimorph_grasp` node: robot_description + object cloud in, verified grasps out.
 
-Thin on purpose: messages are converted by msg_adapters, clouds cleaned by unimorph_grasp_ros.cloud, grasps planned
-and verified by unimorph_grasp_ros.planner. What lives here is ROS plumbing: parameters, QoS, threads, publishing.
+Thin on purpose: messages are converted by msg_adapters, clouds cleaned by unimorph_grasp_ros.clouds, grasps planned
+and verified by unimorph_grasp_ros.planning. What lives here is ROS plumbing: parameters, QoS, threads, publishing.
 
 Threading: a MultiThreadedExecutor with separate callback groups, so planning (service or streaming) occupies one
 worker thread while robot_description, clouds and further service calls are still served. One plan runs at a time;
@@ -37,8 +37,8 @@ import msg_adapters as ma
 from unimorph_grasp_interfaces.msg import GraspArray
 from unimorph_grasp_interfaces.srv import GenerateGrasps
 
-from . import planner as planning
-from .cloud import CloudConfig, preprocess
+from . import planning
+from .clouds.preprocess import CloudConfig, preprocess
 from .morphology import HandModelError, MalformedURDFError, load_hand, load_override
 from .morphology.mapping import find_override
 
@@ -62,7 +62,7 @@ PARAMETERS: list[ParamSpec] = [
     ParamSpec('robot_description_topic', 'robot_description', 'URDF topic (std_msgs/String, transient local)',
               read_only=True),
     ParamSpec('cloud_topic', 'object_cloud', 'object point cloud topic (sensor_msgs/PointCloud2)', read_only=True),
-    ParamSpec('planner', 'optimization', 'default planner name (see planner.available_planners())'),
+    ParamSpec('planner', 'optimization', 'default planner name (see planning.available_planners())'),
     ParamSpec('num_grasps', 5, 'grasps returned when a request says 0', (1, 256)),
     ParamSpec('num_samples', 64, 'candidates sampled when a request says 0', (1, 8192)),
     ParamSpec('verify', True, 'streaming mode: verify grasps in pybullet (requests carry their own flag)'),
@@ -388,10 +388,10 @@ class GraspServer(Node):
 
 def _constructor_params(name: str) -> set[str]:
     """Keyword names a registered planner's constructor accepts (device/checkpoint only go to those that take them)."""
-    planning.available_planners()
-    cls = planning._REGISTRY.get(name)
-    if cls is None:
-        return set()
+    try:
+        cls = planning.planner_class(name)
+    except ValueError:
+        return set()  # make_planner then says which names exist
     params = inspect.signature(cls).parameters.values()
     if any(p.kind is inspect.Parameter.VAR_KEYWORD for p in params):
         return {'device', 'checkpoint'}

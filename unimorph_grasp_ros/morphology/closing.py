@@ -20,6 +20,7 @@ from .hand import Hand
 
 # Below this many metres of mean distance change per radian (or per metre for prismatic joints) a joint is held.
 MIN_EFFECT = 2e-3
+MAX_SPAN = np.pi  # a continuous joint's 2 pi range would make "25 % more open" a half turn
 _WORDS = {'upper': 1, 'close_upper': 1, 'lower': -1, 'close_lower': -1, 'hold': 0, 'held': 0}
 
 
@@ -156,3 +157,16 @@ def closing_directions(hand: Hand, q: np.ndarray | None = None, target: np.ndarr
         if tree.joints[n].is_mimic and n not in (override or {}):
             dirs[:, i] = dirs[:, names.index(tree.independent(n))] * _mimic_sign(hand, n)
     return dirs[0] if single else dirs
+
+
+def joint_span(hand: Hand) -> np.ndarray:
+    """(J,) range of each joint that fractions of "more open" / "further closed" refer to (at most MAX_SPAN)."""
+    return np.minimum(hand.upper - hand.lower, MAX_SPAN)
+
+
+def move_along(hand: Hand, q: np.ndarray, directions: np.ndarray, fraction: float) -> np.ndarray:
+    """q moved `fraction` of each joint's span along `directions` (negative: toward opening), clipped to the
+    limits, mimic joints refilled from their masters. The verifier's outer and inner poses and the planners'
+    pre-grasp are this one rule."""
+    moved = np.clip(q + fraction * joint_span(hand) * directions, hand.lower, hand.upper)
+    return hand.expand_mimic(moved)

@@ -9,7 +9,7 @@ from __future__ import annotations
 import numpy as np
 import torch
 
-from ..morphology.closing import closing_directions
+from ..morphology.closing import closing_directions, move_along
 from ..morphology.hand import Hand
 from .config import VerifierConfig
 from .hand_parts import HandParts
@@ -17,15 +17,10 @@ from .objects import SimObject
 from .protocol import SimTask, perturbation_set
 from .results import GraspCandidate
 
-MAX_RANGE = np.pi  # a continuous joint's 2 pi range would make "25 % more open" a half turn
-
 
 def outer_inner(hand: Hand, q: np.ndarray, closing: np.ndarray, cfg: VerifierConfig) -> tuple[np.ndarray, np.ndarray]:
-    """Outer pose `open_fraction` of each joint's range more open, target `close_fraction` further closed."""
-    rng = np.minimum(hand.upper - hand.lower, MAX_RANGE)
-    outer = np.clip(q - cfg.open_fraction * rng * closing, hand.lower, hand.upper)
-    inner = np.clip(q + cfg.close_fraction * rng * closing, hand.lower, hand.upper)
-    return hand.expand_mimic(outer), hand.expand_mimic(inner)
+    """Outer pose `open_fraction` of each joint's span more open, target `close_fraction` further closed."""
+    return move_along(hand, q, closing, -cfg.open_fraction), move_along(hand, q, closing, cfg.close_fraction)
 
 
 def make_tasks(hand: Hand, parts: HandParts, obj: SimObject, candidates: list[GraspCandidate],

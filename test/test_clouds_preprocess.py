@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation
 
-from unimorph_grasp_ros.cloud import (
+from unimorph_grasp_ros.clouds.preprocess import (
     CloudConfig,
     InvalidCloudError,
     crop_box,

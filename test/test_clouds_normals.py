@@ -3,7 +3,7 @@
 import numpy as np
 import trimesh
 
-from unimorph_grasp_ros.normals import estimate_normals
+from unimorph_grasp_ros.clouds.normals import estimate_normals
 
 
 def test_sphere_and_box_normals_point_outward():

@@ -1,4 +1,4 @@
-"""The optimization planner (name 'optimization'): the DFC-style baseline behind the node's planner interface.
+"""The optimization planner (name 'optimization'): the DFC-style grasp energy of `synthesis`, per request.
 
 It works from what the node has, a point cloud in the cloud's frame: normals are estimated when the cloud has
 only xyz, the signed-distance grid is built from points + normals, and the candidates come back in that frame,
@@ -8,16 +8,15 @@ plausible ones first, each ordered by energy. `plan()` then verifies them.
 from __future__ import annotations
 
 import numpy as np
-import torch
 
+from ..clouds.normals import estimate_normals
 from ..morphology import Hand
-from ..normals import estimate_normals
-from ..planner import PlannedGrasp, register_planner
-from .energy import ObjectField
-from .handinfo import HandInfo, hand_info
-from .optimizer import Candidates, OptimizerConfig, optimize
-
-OPEN_FRACTION = 0.25  # pre-grasp: this fraction of each joint's range further open than the grasp
+from ..synthesis.energy import ObjectField
+from ..synthesis.handinfo import hand_info
+from ..synthesis.optimizer import Candidates, OptimizerConfig, optimize
+from .interface import PlannedGrasp
+from .pregrasp import object_in_root_frames, pre_grasp
+from .registry import register_planner
 
 
 def cloud_points_normals(cloud: np.ndarray, max_points: int, seed: int) -> tuple[np.ndarray, np.ndarray]:
@@ -46,17 +45,15 @@ class OptimizationPlanner:
         pts, normals = cloud_points_normals(cloud, self.max_cloud_points, seed)
         field = ObjectField.from_cloud(pts, normals)
         cands = optimize(info, field, max(int(num_samples), 1), seed, self.config, deadline=deadline)
-        return planned_grasps(info, cands, self.config)
+        return planned_grasps(hand, cands, self.config, pts.mean(0))
 
 
-def planned_grasps(info: HandInfo, cands: Candidates, cfg: OptimizerConfig) -> list[PlannedGrasp]:
-    """Optimized candidates as planner output: plausible ones first, each group by energy, with pre-grasps."""
+def planned_grasps(hand: Hand, cands: Candidates, cfg: OptimizerConfig, centre: np.ndarray) -> list[PlannedGrasp]:
+    """Optimized candidates as planner output: plausible ones first, each group by energy, with pre-grasps
+    (`centre`: the object's centroid in the cloud frame)."""
     plausible = cands.plausible(cfg)
     order = np.lexsort((cands.energy, ~plausible))  # plausible first, then by energy
-    q_dof = torch.as_tensor(cands.joints[:, info.dof_index], dtype=torch.float32)
-    opened = q_dof - OPEN_FRACTION * (info.upper - info.lower) * info.closing
-    opened = torch.maximum(torch.minimum(opened, info.upper), info.lower)
-    pre = info.full_joints(opened).numpy().astype(np.float64)
+    pre = pre_grasp(hand, cands.joints, object_in_root_frames(cands.position, cands.rotation, centre))
     out = []
     for i in order:
         out.append(PlannedGrasp(

@@ -1,0 +1,49 @@
+"""What every planner returns and promises: `PlannedGrasp`, `PlanResult` and the `Planner` protocol."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Protocol
+
+import numpy as np
+
+from ..morphology import Hand
+
+
+@dataclass
+class PlannedGrasp:
+    """One grasp in the cloud's frame: wrist (root link) pose and the hand's joints in URDF order."""
+
+    position: np.ndarray  # (3,)
+    quaternion: np.ndarray  # (4,) x, y, z, w
+    joints: np.ndarray  # (J,) hand.joint_names order, mimic joints filled in
+    pre_grasp: np.ndarray  # (J,) opened posture to approach with (planning.pregrasp)
+    score: float = 0.0  # higher is better
+    verified: bool = False
+    displacement: float = float('nan')
+    verifier_profile: str = ''
+    metrics: dict = field(default_factory=dict)
+
+
+@dataclass
+class PlanResult:
+    """What `plan` hands the node: the grasps, best first, and where the time went."""
+
+    grasps: list[PlannedGrasp]  # best first
+    num_candidates: int = 0
+    num_verified: int = 0
+    timed_out: bool = False
+    time_sampling: float = 0.0
+    time_verification: float = 0.0
+    message: str = ''
+
+
+class Planner(Protocol):
+    """Anything that can propose grasp candidates for a hand and an object cloud."""
+
+    name: str
+
+    def propose(self, hand: Hand, cloud: np.ndarray, num_samples: int, seed: int,
+                deadline: float | None = None) -> list[PlannedGrasp]:
+        """Return up to `num_samples` candidates, best first by the planner's own score."""
+        ...
