@@ -10,7 +10,6 @@ from unimorph_grasp_ros.clouds.preprocess import (
     CloudConfig,
     InvalidCloudError,
     crop_box,
-    farthest_point_indices,
     finite_points,
     limit_points,
     preprocess,
@@ -57,16 +56,6 @@ def test_voxel_downsample_one_centroid_per_cell():
         members = pts[(keys == k).all(axis=1)]
         np.testing.assert_allclose(c, members.mean(axis=0), atol=1e-12)
     assert voxel_downsample(pts, 0.0) is pts
-
-
-def test_farthest_point_sampling_covers_better_than_random():
-    rng = np.random.default_rng(1)
-    # dense cluster plus a sparse far part: random sampling misses the far part, FPS must not
-    pts = np.vstack([rng.normal(0, 0.01, (5000, 3)), rng.uniform(0.5, 0.6, (20, 3))])
-    idx = farthest_point_indices(pts, 64, np.random.default_rng(0))
-    assert len(np.unique(idx)) == 64
-    assert (pts[idx][:, 0] > 0.4).sum() >= 10
-    np.testing.assert_array_equal(idx, farthest_point_indices(pts, 64, np.random.default_rng(0)))  # seeded
 
 
 def test_limit_points_budget():

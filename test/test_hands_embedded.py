@@ -97,9 +97,8 @@ def test_barrett_like_is_coupled_like_the_bh8():
     # opposite senses: at the same spread angle F1 and F2 stay mirror images across x = 0
     assert np.allclose(j['f1_spread'].axis, -j['f2_spread'].axis)
     q = hand.joints_from_dict({'f1_spread': 1.2, 'f2_spread': 1.2, 'f1_prox': 0.5, 'f2_prox': 0.5, 'f3_prox': 0.5})
-    m = hand.tree.model
-    m.update_cfg(dict(zip(hand.joint_names, q)))
-    t1, t2 = (m.get_transform(f'{f}_tip', 'palm')[:3, 3] for f in ('f1', 'f2'))
+    poses = hand.tree.link_poses(dict(zip(hand.joint_names, q)))
+    t1, t2 = ((np.linalg.inv(poses['palm']) @ poses[f'{f}_tip'])[:3, 3] for f in ('f1', 'f2'))
     assert np.allclose(t1 * [-1, 1, 1], t2, atol=1e-9)
 
 
@@ -113,9 +112,9 @@ def test_palm_sizes_follow_the_spec_sheets():
 
 
 def _tip(hand, chain, q, frame):
-    m = hand.tree.model
-    m.update_cfg(dict(zip(hand.joint_names, q)))
-    return m.get_transform(hand.tree.body_links(hand.tree.joints[chain[-1]].child_link)[-1], frame)[:3, 3]
+    poses = hand.tree.link_poses(dict(zip(hand.joint_names, q)))
+    tip = hand.tree.body_links(hand.tree.joints[chain[-1]].child_link)[-1]
+    return (np.linalg.inv(poses[frame]) @ poses[tip])[:3, 3]
 
 
 # A 4-10 cm object sits here (palm frame): in front of the palm, or above the Barrett palm.

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 import torch
 import yourdfpy
-from conftest import SHARED_HANDS, shared_hand
+from conftest import SHARED_HANDS, fresh_urdf_model, shared_hand
 
 from unimorph_grasp_ros.morphology import (
     SLOT_NAMES,
@@ -75,7 +75,7 @@ def _fk_check(hand, n=8, seed=0):
     q_dof = rng.uniform(hand.lower, hand.upper, size=(n, len(hand.joint_names)))
     q = hand.expand_mimic(q_dof)
     T = hand.kinematics.forward(torch.as_tensor(q, dtype=torch.float64)).double().numpy()
-    model = hand.urdf.model
+    model = fresh_urdf_model(hand)
     for b in range(n):
         model.update_cfg({name: q[b, i] for i, name in enumerate(hand.joint_names)
                           if not hand.tree.joints[name].is_mimic})

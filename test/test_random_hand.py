@@ -117,20 +117,23 @@ def test_morphologies_vary(hands, loaded):
     assert len(palms) == len(SEEDS)
 
 
+def _palm_y(hand, values: dict, link: str) -> float:
+    """y of `link` in the palm frame with the independent joints at `values`."""
+    poses = hand.tree.link_poses(values)
+    return float((np.linalg.inv(poses['palm']) @ poses[link])[1, 3])
+
+
 def test_flexion_closes_toward_the_palm_front(hands, loaded):
     """From the straight pose, a small flexion of a non-thumb finger moves its tip to the palm side (-y)."""
     for seed, (_, fingers) in hands.items():
         hand = loaded[seed]
-        m = hand.tree.model
-        base = {n: float(np.clip(0.0, j.lower, j.upper)) for n, j in hand.tree.joints.items()}
+        base = hand.tree.zero_configuration()
         for finger, chain in fingers.items():
             if finger == 'thumb':
                 continue
             tip = hand.tree.body_links(hand.tree.joints[chain[-1]].child_link)[-1]
-            m.update_cfg(base)
-            y0 = m.get_transform(tip, 'palm')[1, 3]
+            y0 = _palm_y(hand, base, tip)
             for joint in chain:
                 if joint.endswith('_j0'):
                     continue
-                m.update_cfg({**base, joint: 0.1})
-                assert m.get_transform(tip, 'palm')[1, 3] < y0, (seed, joint)
+                assert _palm_y(hand, {**base, joint: 0.1}, tip) < y0, (seed, joint)

@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import torch
-from conftest import shared_hand
+from conftest import fresh_urdf_model, shared_hand
 from lxml import etree
 
 from unimorph_grasp_ros.morphology import FINGER_RANGES, SLOT_NAMES, embedded_hands_dir, load_hand
@@ -16,7 +16,6 @@ from unimorph_grasp_ros.morphology.variants import (
     MAPPING_TAG,
     finger_frame,
     fingertip,
-    load_variant,
     mapping_override,
     remove_fingers,
     replace_finger,
@@ -33,30 +32,23 @@ def slots(hand, finger: str) -> list[str | None]:
     return [hand.mapping.slot_joint[i] for i in FINGER_RANGES[finger]]
 
 
-def _zero(hand) -> None:
-    t = hand.tree
-    t.model.update_cfg({n: float(np.clip(0.0, j.lower, j.upper)) for n, j in t.joints.items() if not j.is_mimic})
-
-
 def joint_positions(hand, chain: list[str]) -> np.ndarray:
-    _zero(hand)
     t = hand.tree
-    return np.array([(t.model.get_transform(t.joints[j].parent_link, t.root_link) @ t.joints[j].origin)[:3, 3]
-                     for j in chain])
+    poses = t.link_poses()
+    return np.array([(poses[t.joints[j].parent_link] @ t.joints[j].origin)[:3, 3] for j in chain])
 
 
 def tip_link_position(hand, finger: str) -> np.ndarray:
-    _zero(hand)
     t = hand.tree
     last = hand.mapping.fingers[finger][-1]
-    return t.model.get_transform(t.body_links(t.joints[last].child_link)[-1], t.root_link)[:3, 3]
+    return t.link_poses()[t.body_links(t.joints[last].child_link)[-1]][:3, 3]
 
 
 # -- remove ----------------------------------------------------------------------------------------------------
 def test_shadow_like_without_middle_keeps_the_other_slots():
     hand = embedded('shadow_like')
     text = remove_fingers(hand, ['middle'])
-    variant = load_variant(text)
+    variant = load_hand(text)
     assert variant.name == 'shadow_like__no_middle'
     for finger in ('index', 'ring', 'pinky', 'thumb', 'wrist'):
         assert slots(variant, finger) == slots(hand, finger)
@@ -72,7 +64,7 @@ def test_shadow_like_without_middle_keeps_the_other_slots():
 
 def test_remove_drops_an_unused_mount_and_dangling_mimic():
     hand = embedded('barrett_like')
-    variant = load_variant(remove_fingers(hand, ['thumb']))
+    variant = load_hand(remove_fingers(hand, ['thumb']))
     links = set(variant.tree.model.link_map)
     assert not {n for n in links if n.startswith('f3_')}  # f3_mount went with the finger
     assert slots(variant, 'thumb') == [None] * 5
@@ -98,7 +90,7 @@ def test_scale_changes_link_lengths_by_the_factor(name, finger, factor):
     before = joint_positions(hand, chain)
     tip_before = tip_link_position(hand, finger)
     others = {f: tip_link_position(hand, f) for f in hand.mapping.fingers if f != finger}
-    variant = load_variant(scale_fingers(hand, {finger: factor}))
+    variant = load_hand(scale_fingers(hand, {finger: factor}))
     assert variant.name == f'{name}__{finger}_x{factor:g}'
     after = joint_positions(variant, chain)
     assert np.allclose(after[0], before[0], atol=1e-9)  # the base stays where it was mounted
@@ -136,7 +128,7 @@ def test_scale_rejects_bad_factors():
 ])
 def test_replace_finger_maps_with_the_donor_joints(target, finger, donor, donor_finger):
     hand, donor_hand = embedded(target), embedded(donor)
-    variant = load_variant(replace_finger(hand, finger, donor_hand, donor_finger))
+    variant = load_hand(replace_finger(hand, finger, donor_hand, donor_finger))
     assert variant.name == f'{target}__{finger}_from_{donor}_{donor_finger}'
     donor_dofs = [j for j in donor_hand.mapping.fingers[donor_finger] if not donor_hand.tree.joints[j].is_mimic]
     got = [j for j in slots(variant, finger) if j is not None]
@@ -153,20 +145,19 @@ def test_replace_finger_maps_with_the_donor_joints(target, finger, donor, donor_
 
 def test_replacing_a_finger_by_itself_reproduces_the_hand():
     hand = embedded('shadow_like')
-    variant = load_variant(replace_finger(hand, 'pinky', hand, 'pinky'))
+    variant = load_hand(replace_finger(hand, 'pinky', hand, 'pinky'))
     rename = {n: (f'pinky__shadow_like__{n}' if n.startswith('lf_') else n) for n in
               [*hand.joint_names, *hand.tree.model.link_map]}
     q = np.random.default_rng(1).uniform(hand.lower, hand.upper)
-    hand.tree.model.update_cfg(dict(zip(hand.joint_names, q)))
-    variant.tree.model.update_cfg({rename[n]: v for n, v in zip(hand.joint_names, q)})
+    before = hand.tree.link_poses(dict(zip(hand.joint_names, q)))
+    after = variant.tree.link_poses({rename[n]: v for n, v in zip(hand.joint_names, q)})
     for link in hand.tree.model.link_map:
-        assert np.allclose(hand.tree.model.get_transform(link, 'forearm'),
-                           variant.tree.model.get_transform(rename[link], 'forearm'), atol=1e-9), link
+        assert np.allclose(before[link], after[rename[link]], atol=1e-9), link
 
 
 def test_replace_keeps_mimic_couplings_and_checks_slot_room():
     barrett, shadow = embedded('barrett_like'), embedded('shadow_like')
-    variant = load_variant(replace_finger(shadow, 'ring', barrett, 'index'))
+    variant = load_hand(replace_finger(shadow, 'ring', barrett, 'index'))
     j = variant.tree.joints['ring__barrett_like__f1_dist']
     assert j.mimic_of == 'ring__barrett_like__f1_prox' and j.mimic_multiplier == pytest.approx(1 / 3)
     with pytest.raises(ValueError, match='independent joints'):
@@ -175,14 +166,14 @@ def test_replace_keeps_mimic_couplings_and_checks_slot_room():
 
 def test_variant_fk_matches_yourdfpy_and_loads_in_pybullet(tmp_path):
     import pybullet as p
-    variant = load_variant(replace_finger(embedded('shadow_like'), 'index', embedded('allegro_like'), 'index'))
+    variant = load_hand(replace_finger(embedded('shadow_like'), 'index', embedded('allegro_like'), 'index'))
     q = np.random.default_rng(2).uniform(variant.lower, variant.upper)
     q = variant.expand_mimic(q)
     poses = variant.kinematics.forward(torch.as_tensor(q[None]))
-    variant.tree.model.update_cfg({n: v for n, v in zip(variant.joint_names, q) if n in variant.dof_names})
+    model = fresh_urdf_model(variant)
+    model.update_cfg({n: v for n, v in zip(variant.joint_names, q) if n in variant.dof_names})
     for k, link in enumerate(variant.kinematics.link_names):
-        assert np.allclose(poses[0, k].numpy(), variant.tree.model.get_transform(link, variant.tree.root_link),
-                           atol=1e-5)
+        assert np.allclose(poses[0, k].numpy(), model.get_transform(link, variant.tree.root_link), atol=1e-5)
     path = tmp_path / 'variant.urdf'
     path.write_text(variant.xml)
     cid = p.connect(p.DIRECT)
@@ -194,12 +185,12 @@ def test_variant_fk_matches_yourdfpy_and_loads_in_pybullet(tmp_path):
 
 def test_chained_variants_keep_the_carried_mapping():
     hand = embedded('shadow_like')
-    no_mid = load_variant(remove_fingers(hand, ['middle']))
-    longer = load_variant(scale_fingers(no_mid, {'ring': 1.5}))
+    no_mid = load_hand(remove_fingers(hand, ['middle']))
+    longer = load_hand(scale_fingers(no_mid, {'ring': 1.5}))
     assert longer.name == 'shadow_like__no_middle__ring_x1.5'
     assert slots(longer, 'middle') == [None] * 4 and slots(longer, 'ring') == slots(hand, 'ring')
     assert mapping_override(strip_mapping(remove_fingers(hand, ['ring']))) is None
-    assert load_variant(strip_mapping(scale_fingers(hand, {'index': 1.1}))).mapping.slot_joint == \
+    assert load_hand(strip_mapping(scale_fingers(hand, {'index': 1.1}))).mapping.slot_joint == \
         hand.mapping.slot_joint  # no element: automatic mapping
 
 
@@ -219,7 +210,7 @@ def test_vendor_hand_variants_map(name):
     removed = 'middle' if 'middle' in fingers else fingers[-1]
     text = remove_fingers(hand, [removed])
     _meshes_absolute(text)
-    variant = load_variant(text)
+    variant = load_hand(text)
     assert slots(variant, removed) == [None] * len(FINGER_RANGES[removed])
     for f in fingers:
         if f != removed:
@@ -229,7 +220,7 @@ def test_vendor_hand_variants_map(name):
     before = joint_positions(hand, chain)
     tip = fingertip(hand, 'index')
     for factor in (1.5, 0.8):
-        scaled = load_variant(scale_fingers(hand, {'index': factor}))
+        scaled = load_hand(scale_fingers(hand, {'index': factor}))
         assert scaled.mapping.slot_joint == hand.mapping.slot_joint
         after = joint_positions(scaled, chain)
         assert np.allclose(np.linalg.norm(np.diff(after, axis=0), axis=1),
@@ -237,11 +228,11 @@ def test_vendor_hand_variants_map(name):
         assert np.linalg.norm(fingertip(scaled, 'index') - after[0]) == pytest.approx(
             factor * np.linalg.norm(tip - before[0]), abs=1e-6)
 
-    grafted = load_variant(replace_finger(hand, 'index', embedded('shadow_like'), 'index'))
+    grafted = load_hand(replace_finger(hand, 'index', embedded('shadow_like'), 'index'))
     assert [j for j in slots(grafted, 'index') if j] == [f'index__shadow_like__ff_j{k}' for k in (4, 3, 2, 1)]
     donor_text = replace_finger(embedded('allegro_like'), 'index', hand, 'index')
     _meshes_absolute(donor_text)
-    donated = load_variant(donor_text)
+    donated = load_hand(donor_text)
     assert len([j for j in slots(donated, 'index') if j]) == len(
         [j for j in chain if not hand.tree.joints[j].is_mimic])
     assert np.allclose(finger_frame(donated, 'index'), finger_frame(embedded('allegro_like'), 'index'), atol=1e-6)

@@ -11,6 +11,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from .sampling import farthest_point_indices
+
 
 class InvalidCloudError(ValueError):
     """The cloud has too few usable points to plan on (empty, all NaN/inf, or everything cropped away)."""
@@ -130,27 +132,13 @@ def voxel_downsample(points: np.ndarray, voxel: float) -> np.ndarray:
     return out / counts[:, None]
 
 
-def farthest_point_indices(points: np.ndarray, k: int, rng: np.random.Generator) -> np.ndarray:
-    """Indices of k points chosen by farthest-point sampling (covers the shape, unlike a random subset)."""
-    n = points.shape[0]
-    if k >= n:
-        return np.arange(n)
-    idx = np.empty(k, dtype=np.int64)
-    idx[0] = int(rng.integers(n))
-    dist = np.sum((points - points[idx[0]]) ** 2, axis=1)
-    for i in range(1, k):
-        idx[i] = int(np.argmax(dist))
-        dist = np.minimum(dist, np.sum((points - points[idx[i]]) ** 2, axis=1))
-    return idx
-
-
 def limit_points(points: np.ndarray, max_points: int, rng: np.random.Generator) -> np.ndarray:
     """At most `max_points` points: a random pre-thinning to 4x the budget (speed), then farthest-point sampling."""
     if max_points <= 0 or points.shape[0] <= max_points:
         return points
     if points.shape[0] > 4 * max_points:
         points = points[np.sort(rng.choice(points.shape[0], 4 * max_points, replace=False))]
-    return points[np.sort(farthest_point_indices(points, max_points, rng))]
+    return points[np.sort(farthest_point_indices(points, max_points, start=int(rng.integers(len(points)))))]
 
 
 def preprocess(points: np.ndarray, config: CloudConfig, seed: int = 0) -> CloudResult:

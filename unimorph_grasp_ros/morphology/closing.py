@@ -64,12 +64,8 @@ def grasp_centre(hand: Hand) -> np.ndarray:
 
 
 def _mimic_sign(hand: Hand, name: str) -> float:
-    """Sign of the product of multipliers along a mimic chain: whether the follower turns with its master."""
-    sign, cur = 1.0, name
-    while hand.tree.joints[cur].is_mimic:
-        sign *= np.sign(hand.tree.joints[cur].mimic_multiplier) or 1.0
-        cur = hand.tree.joints[cur].mimic_of
-    return sign
+    """Whether a follower turns with its master (+1) or against it (-1): the sign of its chained multiplier."""
+    return float(np.sign(hand.tree.mimic_source(name)[1])) or 1.0
 
 
 def _distance_slopes(hand: Hand, q: np.ndarray, target: np.ndarray, dofs: list[str]) -> np.ndarray:
@@ -97,7 +93,7 @@ def _distance_slopes(hand: Hand, q: np.ndarray, target: np.ndarray, dofs: list[s
             mask = np.isin(link_of_point[sel], below)
             T = poses[:, kin.link_index(info.child_link)]  # the joint frame moves with the child link
             axis = np.einsum('bij,j->bi', T[:, :3, :3], info.axis)
-            gain = _mimic_gain(hand, j)
+            gain = tree.mimic_source(j)[1]  # how far j turns per unit of the dof
             if info.type == 'prismatic':
                 v = np.broadcast_to(axis[:, None, :], vel.shape)
             else:
@@ -105,15 +101,6 @@ def _distance_slopes(hand: Hand, q: np.ndarray, target: np.ndarray, dofs: list[s
             vel += gain * v * mask[None, :, None]
         out[:, k] = np.einsum('bni,bni->bn', u[:, sel], vel).mean(-1)
     return out
-
-
-def _mimic_gain(hand: Hand, name: str) -> float:
-    """How far `name` turns per unit of its independent master (product of multipliers along the chain)."""
-    gain, cur = 1.0, name
-    while hand.tree.joints[cur].is_mimic:
-        gain *= hand.tree.joints[cur].mimic_multiplier
-        cur = hand.tree.joints[cur].mimic_of
-    return gain
 
 
 def _parse_override(value) -> int:

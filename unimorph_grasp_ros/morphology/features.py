@@ -27,34 +27,21 @@ class MorphologyGraph:
     loss_weights: np.ndarray  # (24,) float32: w_i = sqrt((c_i+1)/G), geometric mean 1 over active slots
 
 
-def _body_root(tree: HandTree, link: str) -> str:
-    """The link at the top of the rigid body that contains `link`."""
-    cur = link
-    while cur in tree.link_parent_joint and tree.link_parent_joint[cur].type not in ('revolute', 'continuous',
-                                                                                     'prismatic'):
-        cur = tree.link_parent_joint[cur].parent
-    return cur
-
-
-def _body_bbox(tree: HandTree, link: str) -> np.ndarray:
+def _body_bbox(tree: HandTree, poses: dict[str, np.ndarray], link: str) -> np.ndarray:
     """Extents of the axis-aligned box around the rigid body that starts at `link`, in `link`'s frame."""
     model = tree.model
     pts = []
-    base_inv = np.linalg.inv(model.get_transform(link, tree.root_link))
+    base_inv = np.linalg.inv(poses[link])
     for ln in tree.body_links(link):
         mesh = link_mesh(model.link_map[ln])
         if mesh is None:
             continue
-        T = base_inv @ model.get_transform(ln, tree.root_link)
-        pts.append(trimesh_points(mesh) @ T[:3, :3].T + T[:3, 3])
+        T = base_inv @ poses[ln]
+        pts.append(np.asarray(mesh.vertices, dtype=float) @ T[:3, :3].T + T[:3, 3])
     if not pts:
         return np.zeros(3)
     allp = np.concatenate(pts)
     return allp.max(0) - allp.min(0)
-
-
-def trimesh_points(mesh) -> np.ndarray:
-    return np.asarray(mesh.vertices, dtype=float)
 
 
 def _slot_parent(tree: HandTree, mapping: CanonicalMapping) -> list[int | None]:
@@ -82,8 +69,7 @@ def kinematic_tree_weights(descendants: np.ndarray, mask: np.ndarray) -> np.ndar
 
 def build_graph(tree: HandTree, mapping: CanonicalMapping) -> MorphologyGraph:
     """Compute features and graph matrices once per hand (cached by the caller with the URDF hash)."""
-    model = tree.model
-    model.update_cfg({n: float(np.clip(0.0, j.lower, j.upper)) for n, j in tree.joints.items() if not j.is_mimic})
+    poses = tree.link_poses()  # zero configuration
     mask = mapping.mask
     feats = np.zeros((NUM_SLOTS, FEATURE_DIM), dtype=np.float32)
     for s, joint in enumerate(mapping.slot_joint):
@@ -91,10 +77,8 @@ def build_graph(tree: HandTree, mapping: CanonicalMapping) -> MorphologyGraph:
             continue
         j = tree.joints[joint]
         # joint frame relative to the rigid body it is mounted on (fixed joints folded in)
-        parent_root = _body_root(tree, j.parent_link)
-        T = np.linalg.inv(model.get_transform(parent_root, tree.root_link)) @ model.get_transform(
-            j.parent_link, tree.root_link) @ j.origin
-        feats[s, 0:3] = _body_bbox(tree, j.child_link)
+        T = np.linalg.inv(poses[tree.body_root(j.parent_link)]) @ poses[j.parent_link] @ j.origin
+        feats[s, 0:3] = _body_bbox(tree, poses, j.child_link)
         feats[s, 3:5] = (j.lower, j.upper)
         feats[s, 5:8] = T[:3, 3]
         feats[s, 8:11] = T[:3, :3] @ j.axis

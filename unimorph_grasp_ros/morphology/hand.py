@@ -36,15 +36,10 @@ class Hand:
         self.lower = np.array([j[n].lower for n in self.joint_names])
         self.upper = np.array([j[n].upper for n in self.joint_names])
         # q_full = q_full[src] * mult + offset for mimic rows (mimic-of-mimic resolved to the independent joint)
-        self._src = np.arange(len(self.joint_names))
-        self._mult = np.ones(len(self.joint_names))
-        self._off = np.zeros(len(self.joint_names))
-        for i, n in enumerate(self.joint_names):
-            m, o, cur = 1.0, 0.0, n
-            while j[cur].is_mimic:
-                m, o = m * j[cur].mimic_multiplier, o * j[cur].mimic_multiplier + j[cur].mimic_offset
-                cur = j[cur].mimic_of
-            self._src[i], self._mult[i], self._off[i] = self.joint_names.index(cur), m, o
+        sources = [self.tree.mimic_source(n) for n in self.joint_names]
+        self._src = np.array([self.joint_names.index(src) for src, _, _ in sources])
+        self._mult = np.array([m for _, m, _ in sources])
+        self._off = np.array([o for _, _, o in sources])
         self._slot_rows = np.array([self.joint_names.index(s) if s else -1 for s in self.mapping.slot_joint])
 
     # -- identity ---------------------------------------------------------------------------------------
@@ -116,6 +111,10 @@ class Hand:
         out = np.zeros(shape)
         out[..., active] = np.asarray(q, dtype=float)[..., self._slot_rows[active]]
         return out
+
+    def zero_joints(self) -> np.ndarray:
+        """(J,) the zero configuration (HandTree.zero_configuration) as a joint vector, mimic joints filled in."""
+        return self.joints_from_dict(self.tree.zero_configuration())
 
     def joints_from_dict(self, values: dict[str, float], default: float | None = None) -> np.ndarray:
         """Joint vector in URDF order from {name: angle}; mimic joints may be omitted (they are recomputed)."""

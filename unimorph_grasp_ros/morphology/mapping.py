@@ -43,21 +43,14 @@ class CanonicalMapping:
         return dict(zip(SLOT_NAMES, self.slot_joint))
 
 
-def _zero_pose_positions(tree: HandTree) -> dict[str, np.ndarray]:
-    """Joint-frame origins of every actuated joint at the in-limits configuration nearest zero, root frame."""
-    model = tree.model
-    cfg = {n: float(np.clip(0.0, j.lower, j.upper)) for n, j in tree.joints.items() if not j.is_mimic}
-    model.update_cfg(cfg)
-    out = {}
-    for name, j in tree.joints.items():
-        out[name] = (model.get_transform(j.parent_link, tree.root_link) @ j.origin)[:3, 3]
-    return out
+def _joint_positions(tree: HandTree, poses: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+    """Joint-frame origins of every actuated joint, root frame, for link `poses` (HandTree.link_poses)."""
+    return {name: (poses[j.parent_link] @ j.origin)[:3, 3] for name, j in tree.joints.items()}
 
 
-def _tip_position(tree: HandTree, chain: list[str]) -> np.ndarray:
+def _tip_position(tree: HandTree, poses: dict[str, np.ndarray], chain: list[str]) -> np.ndarray:
     last = tree.joints[chain[-1]].child_link
-    deepest = tree.body_links(last)[-1]
-    return tree.model.get_transform(deepest, tree.root_link)[:3, 3]
+    return poses[tree.body_links(last)[-1]][:3, 3]
 
 
 def _find_palm(tree: HandTree) -> tuple[str, list[str], list[str]]:
@@ -111,19 +104,15 @@ def _closing_vector(tree: HandTree, chain: list[str]) -> np.ndarray:
     Fingers curl toward the palm in parallel; an opposed thumb curls toward the fingers, so its vector points the
     other way. Near-symmetric joints (abduction, |lower + upper| small) are left at rest: their side is arbitrary.
     """
-    model = tree.model
-    base = {n: float(np.clip(0.0, j.lower, j.upper)) for n, j in tree.joints.items() if not j.is_mimic}
-    model.update_cfg(base)
-    tip0 = _tip_position(tree, chain)
+    base = tree.zero_configuration()
+    tip0 = _tip_position(tree, tree.link_poses(base), chain)
     closed = dict(base)
     for name in _dofs(tree, chain):
         j = tree.joints[name]
         if abs(j.upper + j.lower) < 0.2 * (j.upper - j.lower):
             continue
         closed[name] = 0.5 * (j.upper if abs(j.upper) >= abs(j.lower) else j.lower)
-    model.update_cfg(closed)
-    v = _tip_position(tree, chain) - tip0
-    model.update_cfg(base)
+    v = _tip_position(tree, tree.link_poses(closed), chain) - tip0
     n = np.linalg.norm(v)
     return v / n if n > 1e-9 else v
 
@@ -170,9 +159,10 @@ def _order_fingers(others: list[int], bases: np.ndarray, tips: np.ndarray, thumb
 
 
 def _assign_fingers(tree: HandTree, chains: list[list[str]]) -> dict[str, list[str]]:
-    pos = _zero_pose_positions(tree)
+    poses = tree.link_poses()  # zero configuration
+    pos = _joint_positions(tree, poses)
     bases = np.array([pos[c[0]] for c in chains])
-    tips = np.array([_tip_position(tree, c) for c in chains])
+    tips = np.array([_tip_position(tree, poses, c) for c in chains])
     n = len(chains)
     if n > 5:
         raise UnsupportedHandError(f'{n} fingers found; the canonical layout has at most 5 (thumb + 4)')

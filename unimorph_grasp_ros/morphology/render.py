@@ -78,7 +78,7 @@ def set_equal(ax, pts: np.ndarray) -> None:
 def render_hand(hand: Hand, out: str | Path, q: np.ndarray | None = None) -> Path:
     """PNG of the hand in two views, links coloured by canonical finger, with a legend."""
     if q is None:
-        q = hand.expand_mimic(np.clip(0.0, hand.lower, hand.upper))
+        q = hand.zero_joints()
     fig = plt.figure(figsize=(10, 5))
     for k, (elev, azim) in enumerate([(20, -60), (70, 30)]):
         ax = fig.add_subplot(1, 2, k + 1, projection='3d')

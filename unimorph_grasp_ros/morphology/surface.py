@@ -55,10 +55,7 @@ def sample_surface(tree: HandTree, link_names: list[str], total: int = 1024, min
     spare = max(total - min_per_link * len(names), 0)
     counts = min_per_link + np.floor(spare * area / area.sum()).astype(int)
     counts[np.argmax(area)] += total - counts.sum()  # exact total
-    body_of = {}
-    for b, root in enumerate(_body_roots(tree)):
-        for ln in tree.body_links(root):
-            body_of[ln] = b
+    body_of = tree.link_body
     pts, nrm, lid, bid = [], [], [], []
     for name, c in zip(names, counts):
         if c <= 0:
@@ -73,18 +70,9 @@ def sample_surface(tree: HandTree, link_names: list[str], total: int = 1024, min
                          np.concatenate(lid).astype(np.int64), np.concatenate(bid).astype(np.int64))
 
 
-def _body_roots(tree: HandTree) -> list[str]:
-    """Top link of each rigid body: the root, and every child of an actuated joint."""
-    return [tree.root_link] + [j.child_link for j in tree.joints.values()]
-
-
 def adjacent_body_pairs(tree: HandTree) -> set[tuple[int, int]]:
     """Body pairs joined by one actuated joint: always touching, so self-collision checks skip them."""
-    roots = _body_roots(tree)
-    index = {}
-    for b, r in enumerate(roots):
-        for ln in tree.body_links(r):
-            index[ln] = b
+    index = tree.link_body
     pairs = set()
     for j in tree.joints.values():
         a, b = index[j.parent_link], index[j.child_link]

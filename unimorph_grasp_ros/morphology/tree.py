@@ -1,13 +1,19 @@
 """Kinematic tree of a hand: actuated joints, mimic couplings, rigid bodies (links fused by fixed joints).
 
-Everything downstream (mapping, features, FK) works on this view rather than on raw URDF elements.
+Everything downstream (mapping, features, FK, physics) works on this view rather than on raw URDF elements, and
+takes each of these facts from here: which joint types move, how a mimic joint follows its independent joint,
+the numbering of rigid bodies, the zero configuration, and link poses at a configuration (computed here, so
+nobody has to set the shared yourdfpy model's configuration).
 """
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass, field
+from functools import cached_property
 
 import numpy as np
+import trimesh.transformations as tra
 import yourdfpy
 
 ACTUATED_TYPES = ('revolute', 'continuous', 'prismatic')
@@ -118,13 +124,63 @@ class HandTree:
             stack += reversed(self.joints[cur].children)
         return out
 
-    def independent(self, name: str) -> str:
-        """The independent joint that drives `name` (itself unless mimic)."""
-        seen = set()
-        while self.joints[name].is_mimic:
-            if name in seen:
+    def mimic_source(self, name: str) -> tuple[str, float, float]:
+        """(independent joint, multiplier, offset) with q[name] = multiplier * q[independent] + offset, composed
+        along a mimic-of-mimic chain (itself, 1, 0 for an independent joint)."""
+        mult, off, cur, seen = 1.0, 0.0, name, set()
+        while self.joints[cur].is_mimic:
+            if cur in seen:
                 from .errors import MalformedURDFError
                 raise MalformedURDFError(f'mimic loop through joint {name!r}')
-            seen.add(name)
-            name = self.joints[name].mimic_of
-        return name
+            seen.add(cur)
+            j = self.joints[cur]
+            mult, off = mult * j.mimic_multiplier, mult * j.mimic_offset + off
+            cur = j.mimic_of
+        return cur, mult, off
+
+    def independent(self, name: str) -> str:
+        """The independent joint that drives `name` (itself unless mimic)."""
+        return self.mimic_source(name)[0]
+
+    # -- rigid bodies ---------------------------------------------------------------------------------
+    @cached_property
+    def body_roots(self) -> list[str]:
+        """Top link of each rigid body, in body-index order: the root, then the child of every actuated joint."""
+        return [self.root_link] + [j.child_link for j in self.joints.values()]
+
+    @cached_property
+    def link_body(self) -> dict[str, int]:
+        """Link name -> rigid-body index (the numbering of SurfacePoints.body_index and self-collision pairs)."""
+        return {ln: b for b, root in enumerate(self.body_roots) for ln in self.body_links(root)}
+
+    def body_root(self, link: str) -> str:
+        """The link at the top of the rigid body that contains `link`."""
+        return self.body_roots[self.link_body[link]]
+
+    # -- configurations ---------------------------------------------------------------------------------
+    def zero_configuration(self) -> dict[str, float]:
+        """Every independent joint at the in-limit value nearest zero (the flat hand of the common hands)."""
+        return {n: float(np.clip(0.0, j.lower, j.upper)) for n, j in self.joints.items() if not j.is_mimic}
+
+    def link_poses(self, values: Mapping[str, float] | None = None) -> dict[str, np.ndarray]:
+        """Root-frame 4x4 pose of every link with the independent joints at `values` (default: the zero
+        configuration) and mimic joints following them; the shared URDF model is not touched."""
+        values = self.zero_configuration() if values is None else values
+        poses = {self.root_link: np.eye(4)}
+        stack = [self.root_link]
+        while stack:
+            parent = stack.pop()
+            for j in self.link_child_joints[parent]:
+                poses[j.child] = poses[parent] @ self._joint_transform(j, values)
+                stack.append(j.child)
+        return poses
+
+    def _joint_transform(self, joint: yourdfpy.Joint, values: Mapping[str, float]) -> np.ndarray:
+        origin = np.eye(4) if joint.origin is None else np.asarray(joint.origin, dtype=float)
+        if joint.type not in ACTUATED_TYPES:  # fixed, and floating / planar held at their origin
+            return origin
+        src, mult, off = self.mimic_source(joint.name)
+        q = mult * float(values[src]) + off
+        if joint.type == 'prismatic':
+            return origin @ tra.translation_matrix(q * np.asarray(joint.axis, dtype=float))
+        return origin @ tra.rotation_matrix(q, joint.axis)

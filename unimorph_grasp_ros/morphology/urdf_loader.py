@@ -17,8 +17,8 @@ import yourdfpy
 from lxml import etree
 
 from .errors import MalformedURDFError, MeshNotFoundError
+from .tree import ACTUATED_TYPES
 
-_ACTUATED = ('revolute', 'continuous', 'prismatic')
 #: URDF extension element with a hand's canonical mapping (written by morphology/variants.py); stripped on load.
 MAPPING_TAG = 'unimorph_mapping'
 
@@ -108,7 +108,7 @@ def _validate(root: etree._Element) -> None:
         if c in children:
             raise MalformedURDFError(f'link {c!r} has two parent joints ({children[c]!r}, {name!r})')
         children[c] = name
-        if jtype not in (*_ACTUATED, 'fixed', 'floating', 'planar'):
+        if jtype not in (*ACTUATED_TYPES, 'fixed', 'floating', 'planar'):
             raise MalformedURDFError(f'joint {name!r} has unknown type {jtype!r}')
         if jtype in ('revolute', 'prismatic'):
             lim = j.find('limit')

@@ -4,12 +4,11 @@ Each function edits the hand's URDF XML (mesh paths already absolute, so the res
 returns URDF text. The canonical mapping of the source hand is carried into the variant as a
 `<unimorph_mapping>` element, because geometry alone can mislead the automatic mapping: without its middle
 finger a Shadow hand's ring finger would be read as the middle one (fingers are assigned in order across the
-palm). `load_variant` loads a variant with that mapping; other URDF tools ignore the element.
+palm). `load_hand` reads that element (so a variant loads with its mapping); other URDF tools ignore it.
 """
 
 from __future__ import annotations
 
-import os
 from collections import defaultdict
 from collections.abc import Iterable
 
@@ -18,7 +17,7 @@ from lxml import etree
 
 from .canonical import FINGER_RANGES
 from .geometry import link_mesh
-from .hand import Hand, load_hand
+from .hand import Hand
 from .hand_builder import matrix_rpy, num, vec
 from .urdf_loader import MAPPING_TAG, read_embedded_mapping
 
@@ -105,12 +104,6 @@ def strip_mapping(urdf: str) -> str:
     for el in root.findall(MAPPING_TAG):
         root.remove(el)
     return _text(root)
-
-
-def load_variant(urdf: str, mesh_search_paths: list[str | os.PathLike] | None = None,
-                 num_surface_points: int = 1024) -> Hand:
-    """Load a variant: load_hand itself reads the mapping the variant carries (named here for readability)."""
-    return load_hand(urdf, mesh_search_paths, num_surface_points=num_surface_points)
 
 
 def _check_fingers(hand: Hand, fingers: Iterable[str]) -> None:
@@ -209,11 +202,6 @@ def scale_fingers(hand: Hand, factors: dict[str, float]) -> str:
 
 
 # -- replace ---------------------------------------------------------------------------------------------------
-def _zero(hand: Hand) -> None:
-    t = hand.tree
-    t.model.update_cfg({n: float(np.clip(0.0, j.lower, j.upper)) for n, j in t.joints.items() if not j.is_mimic})
-
-
 def _unit(v: np.ndarray) -> np.ndarray:
     return v / np.linalg.norm(v)
 
@@ -221,12 +209,12 @@ def _unit(v: np.ndarray) -> np.ndarray:
 def fingertip(hand: Hand, finger: str) -> np.ndarray:
     """Root-frame point of the finger's distal body farthest from its base, at the zero pose."""
     t = hand.tree
-    _zero(hand)
+    poses = t.link_poses()  # zero configuration
     chain = hand.mapping.fingers[finger]
-    base = t.model.get_transform(t.joints[chain[0]].child_link, t.root_link)[:3, 3]
+    base = poses[t.joints[chain[0]].child_link][:3, 3]
     pts = []
     for ln in t.body_links(t.joints[chain[-1]].child_link):
-        T = t.model.get_transform(ln, t.root_link)
+        T = poses[ln]
         mesh = link_mesh(t.model.link_map[ln])
         pts.append(T[:3, 3][None])
         if mesh is not None:
@@ -240,12 +228,13 @@ def finger_frame(hand: Hand, finger: str) -> np.ndarray:
     +y the way its distal joint closes (the side of the larger joint range), x = y cross z."""
     t = hand.tree
     chain = hand.mapping.fingers[finger]
-    tip = fingertip(hand, finger)  # sets the zero pose
+    poses = t.link_poses()  # zero configuration
+    tip = fingertip(hand, finger)
     base = t.joints[chain[0]]
-    origin = (t.model.get_transform(base.parent_link, t.root_link) @ base.origin)[:3, 3]
+    origin = (poses[base.parent_link] @ base.origin)[:3, 3]
     z = _unit(tip - origin)
     last = t.joints[chain[-1]]
-    T_last = t.model.get_transform(last.parent_link, t.root_link) @ last.origin
+    T_last = poses[last.parent_link] @ last.origin
     sign = 1.0 if abs(last.upper) >= abs(last.lower) else -1.0
     closing = sign * np.cross(T_last[:3, :3] @ last.axis, tip - T_last[:3, 3])
     y = closing - (closing @ z) * z
@@ -289,9 +278,9 @@ def replace_finger(hand: Hand, finger: str, donor_hand: Hand, donor_finger: str)
     t_base = hand.tree.joints[hand.mapping.fingers[finger][0]]
     d_base = donor_hand.tree.joints[donor_chain[0]]
     F_t = finger_frame(hand, finger)
-    T_root_pt = hand.tree.model.get_transform(t_base.parent_link, hand.tree.root_link)
+    T_root_pt = hand.tree.link_poses()[t_base.parent_link]
     F_d = finger_frame(donor_hand, donor_finger)
-    T_root_pd = donor_hand.tree.model.get_transform(d_base.parent_link, donor_hand.tree.root_link)
+    T_root_pd = donor_hand.tree.link_poses()[d_base.parent_link]
     origin = np.linalg.inv(T_root_pt) @ F_t @ np.linalg.inv(F_d) @ T_root_pd @ d_base.origin
 
     root = _parse(hand)
@@ -338,5 +327,5 @@ def replace_finger(hand: Hand, finger: str, donor_hand: Hand, donor_finger: str)
     return _text(root)
 
 
-__all__ = ['MAPPING_TAG', 'finger_frame', 'fingertip', 'load_variant', 'mapping_override', 'remove_fingers',
+__all__ = ['MAPPING_TAG', 'finger_frame', 'fingertip', 'mapping_override', 'remove_fingers',
            'replace_finger', 'scale_fingers', 'strip_mapping']

@@ -6,17 +6,15 @@ from __future__ import annotations
 import numpy as np
 from scipy.spatial import ConvexHull
 
+from ..clouds.sampling import farthest_point_indices
+
 MAX_HULL_VERTICES = 64  # V-HACD's default cap per piece
 
 
 def farthest_points(points: np.ndarray, k: int) -> np.ndarray:
-    """k points spread by farthest-point sampling from a deterministic start (same input, same output)."""
-    idx = [int(np.argmin(points @ np.array([1.0, 1e-3, 1e-6])))]
-    dist = np.linalg.norm(points - points[idx[0]], axis=1)
-    for _ in range(1, min(k, len(points))):
-        idx.append(int(np.argmax(dist)))
-        dist = np.minimum(dist, np.linalg.norm(points - points[idx[-1]], axis=1))
-    return points[idx]
+    """k points spread by farthest-point sampling from the lowest point in x (then y, z): no seed needed."""
+    start = int(np.argmin(points @ np.array([1.0, 1e-3, 1e-6])))
+    return points[farthest_point_indices(points, k, start)]
 
 
 def limit_vertices(verts: np.ndarray, cap: int = MAX_HULL_VERTICES) -> np.ndarray:

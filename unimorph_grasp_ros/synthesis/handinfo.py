@@ -18,6 +18,7 @@ from functools import lru_cache
 import numpy as np
 import torch
 
+from ..clouds.sampling import farthest_point_indices
 from ..morphology import Hand
 from ..morphology.geometry import link_mesh
 from ..morphology.surface import sample_mesh_surface
@@ -74,27 +75,9 @@ class HandInfo:
         return float(np.clip(0.8 * self.length, 0.05, 0.25))
 
 
-def _body_of(hand: Hand) -> dict[str, int]:
-    """Link name -> rigid-body index, the same numbering as Hand.surface.body_index."""
-    tree = hand.tree
-    roots = [tree.root_link] + [j.child_link for j in tree.joints.values()]
-    out = {}
-    for b, r in enumerate(roots):
-        for ln in tree.body_links(r):
-            out[ln] = b
-    return out
-
-
-def _fps(points: np.ndarray, k: int, seed: int = 0) -> np.ndarray:
-    """Farthest-point sampling indices: spread a few candidates over a face instead of clustering them."""
-    if len(points) <= k:
-        return np.arange(len(points))
-    idx = [int(np.random.default_rng(seed).integers(len(points)))]
-    d = np.linalg.norm(points - points[idx[0]], axis=1)
-    for _ in range(k - 1):
-        idx.append(int(np.argmax(d)))
-        d = np.minimum(d, np.linalg.norm(points - points[idx[-1]], axis=1))
-    return np.array(idx)
+def _spread(points: np.ndarray, k: int) -> np.ndarray:
+    """k indices spread over a face by farthest-point sampling (a fixed seeded start), instead of clustered."""
+    return farthest_point_indices(points, k, start=int(np.random.default_rng(0).integers(len(points))))
 
 
 def _sample_link(hand: Hand, link: str, count: int) -> tuple[np.ndarray, np.ndarray]:
@@ -126,8 +109,8 @@ def _build(hand: Hand, contacts_per_link: int, palm_contacts: int, pen_points: i
     tree, kin, names = hand.tree, hand.kinematics, hand.joint_names
     dof_index = np.array([names.index(n) for n in hand.dof_names])
     lo, hi = hand.lower[dof_index], hand.upper[dof_index]
-    rest = np.clip(0.0, lo, hi)
-    body_of = _body_of(hand)
+    rest = hand.zero_joints()[dof_index]
+    body_of = tree.link_body
     link_idx = {n: i for i, n in enumerate(kin.link_names)}
     surf = hand.surface
 
@@ -186,13 +169,10 @@ def _build(hand: Hand, contacts_per_link: int, palm_contacts: int, pen_points: i
             closing[k] = far[k]
 
     # contact candidates on the inner faces of the two most distal bodies of each finger, and the palm face
-    closing_full = {}
-    for k, d in enumerate(dof_index):
-        closing_full[names[d]] = closing[k]
+    closing_full = {names[d]: closing[k] for k, d in enumerate(dof_index)}
     for n in names:
-        if n not in closing_full:
-            src = tree.independent(n)
-            mult = tree.joints[n].mimic_multiplier
+        if n not in closing_full:  # a mimic joint closes with its independent joint, or against it
+            src, mult, _ = tree.mimic_source(n)
             closing_full[n] = closing_full[src] * np.sign(mult or 1.0)
     c_pts, c_nrm, c_link, c_grp = [], [], [], []
     u_palm = grasp_center - palm_center
@@ -214,7 +194,7 @@ def _build(hand: Hand, contacts_per_link: int, palm_contacts: int, pen_points: i
                 inner = (nw * v).sum(1) > 0.5
                 if inner.sum() < 3:
                     continue
-                pick = np.flatnonzero(inner)[_fps(p[inner], contacts_per_link)]
+                pick = np.flatnonzero(inner)[_spread(p[inner], contacts_per_link)]
                 c_pts.append(p[pick])
                 c_nrm.append(n[pick])
                 c_link.append(np.full(len(pick), link_idx[ln]))
@@ -227,7 +207,7 @@ def _build(hand: Hand, contacts_per_link: int, palm_contacts: int, pen_points: i
         inner = (n @ Tl[:3, :3].T @ u_palm) > 0.7
         if inner.sum() < 3:
             continue
-        pick = np.flatnonzero(inner)[_fps(p[inner], palm_contacts)]
+        pick = np.flatnonzero(inner)[_spread(p[inner], palm_contacts)]
         c_pts.append(p[pick])
         c_nrm.append(n[pick])
         c_link.append(np.full(len(pick), link_idx[ln]))
