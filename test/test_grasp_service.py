@@ -1,0 +1,327 @@
+"""The grasp service core without DDS or physics: request rules, status codes, the anytime loop, cancellation, the
+planning slot and verifier lifetime. Planner and verifier are stand-ins here (to isolate the loop's logic);
+test_grasp_service_real.py runs the same core with the real planner and pybullet."""
+
+from __future__ import annotations
+
+import math
+import threading
+import time
+from dataclasses import dataclass
+
+import numpy as np
+import pytest
+
+from unimorph_grasp_ros.clouds.preprocess import CloudConfig
+from unimorph_grasp_ros.deadline import Deadline
+from unimorph_grasp_ros.grasp_service import GraspRequest, InvalidRequest, Settings, Status
+from unimorph_grasp_ros.grasp_service.anytime import search
+from unimorph_grasp_ros.grasp_service.request import resolve, round_seed
+from unimorph_grasp_ros.grasp_service.verifiers import VerifierCache
+from unimorph_grasp_ros.planning import PlannedGrasp
+
+PLANNERS, PROFILES = ['diffusion', 'optimization'], ('paper', 'robust')
+
+
+# -- request rules -------------------------------------------------------------------------------------------------
+
+def test_zeros_take_the_node_defaults():
+    p = resolve(GraspRequest(), Settings(), PLANNERS, PROFILES)
+    assert (p.num_grasps, p.num_samples, p.timeout, p.planner, p.verifier_profile) == (5, 64, 60.0, 'optimization',
+                                                                                      'robust')
+    assert p.notes == ()
+
+
+def test_sizes_are_clamped_into_the_parameter_ranges_with_a_note():
+    p = resolve(GraspRequest(num_grasps=1000, num_samples=100_000, timeout=1e6), Settings(), PLANNERS, PROFILES)
+    assert (p.num_grasps, p.num_samples, p.timeout) == (256, 8192, 3600.0)
+    assert len(p.notes) == 3 and 'num_grasps 1000 clamped to 256 (allowed 1 .. 256)' in p.notes
+
+
+@pytest.mark.parametrize('request_, match', [
+    (GraspRequest(planner='magic'), "unknown planner 'magic'; available: diffusion, optimization"),
+    (GraspRequest(verifier_profile='lenient'), "unknown verifier profile 'lenient'"),
+    (GraspRequest(timeout=-1.0), 'timeout must be a finite'),
+    (GraspRequest(timeout=math.nan), 'timeout must be a finite'),
+    (GraspRequest(timeout=math.inf), 'timeout must be a finite'),
+])
+def test_unusable_requests_are_refused_with_the_reason(request_, match):
+    with pytest.raises(InvalidRequest, match=match):
+        resolve(request_, Settings(), PLANNERS, PROFILES)
+
+
+def test_round_seeds_differ_and_start_with_the_request_seed():
+    seeds = [round_seed(7, k) for k in range(50)]
+    assert seeds[0] == 7 and len(set(seeds)) == 50 and all(0 <= s < 2**31 for s in seeds)
+
+
+def test_status_codes_match_the_interfaces():
+    from unimorph_grasp_interfaces.action import PlanGrasps
+    from unimorph_grasp_interfaces.srv import GenerateGrasps
+
+    for s in Status:
+        assert getattr(PlanGrasps.Result, s.name) == s.value
+        if s is not Status.CANCELED:  # the service cannot be cancelled
+            assert getattr(GenerateGrasps.Response, s.name) == s.value
+
+
+# -- the anytime loop ------------------------------------------------------------------------------------------------
+
+class FakePlanner:
+    """Proposes `num_samples` candidates; candidate i of round r passes if (r, i) is in `passing`."""
+
+    name = 'fake'
+
+    def __init__(self, passing: set[tuple[int, int]], seconds: float = 0.0):
+        self.passing, self.seconds, self.seeds, self.deadlines = passing, seconds, [], []
+
+    def propose(self, hand, cloud, num_samples, seed, deadline=None):
+        self.seeds.append(seed)
+        self.deadlines.append(deadline)
+        r = len(self.seeds) - 1
+        end = time.monotonic() + self.seconds
+        while time.monotonic() < end:  # a planner honouring its deadline between steps
+            if deadline is not None and time.monotonic() > deadline:
+                break
+            time.sleep(0.01)
+        return [PlannedGrasp(np.zeros(3), np.array([0, 0, 0, 1.0]), np.zeros(2), np.zeros(2), score=-i,
+                             metrics={'round': r, 'i': i, 'pass': (r, i) in self.passing})
+                for i in range(num_samples)]
+
+
+@dataclass
+class _Verdict:
+    index: int
+    success: bool
+    checked: bool = True
+    displacement: float = 0.001
+    quality: float = 0.5
+
+
+class FakeVerifier:
+    """Passes the candidates the planner marked; `seconds` per candidate, honouring deadlines between them."""
+
+    class config:  # noqa: N801  (the attribute the loop reads)
+        profile = 'robust'
+
+    def __init__(self, planner: FakePlanner, seconds: float = 0.0):
+        self.planner, self.seconds, self.batches = planner, seconds, []
+
+    def verify(self, candidates, stop_after=None, deadline=None, on_result=None):
+        self.batches.append(len(candidates))
+        out, passed = [], 0
+        metrics = self._metrics
+        for i in range(len(candidates)):
+            if (stop_after is not None and passed >= stop_after) or (deadline is not None
+                                                                     and time.monotonic() >= deadline):
+                out.append(_Verdict(i, False, checked=False))
+                continue
+            time.sleep(self.seconds)
+            v = _Verdict(i, metrics[i]['pass'], quality=0.9 - 0.01 * i)
+            passed += v.success
+            out.append(v)
+            if on_result is not None:
+                on_result(v)
+        return out
+
+    @property
+    def _metrics(self):
+        return self.planner.last_metrics
+
+
+class RecordingPlanner(FakePlanner):
+    def propose(self, *a, **kw):
+        out = super().propose(*a, **kw)
+        self.last_metrics = [g.metrics for g in out]
+        return out
+
+
+def _run(planner, verifier, num_grasps=3, num_samples=4, deadline=None, max_rounds=0, progress=None):
+    return search(planner, None, np.zeros((10, 3)), num_grasps, num_samples, seed=11, verifier=verifier,
+                  deadline=deadline, max_rounds=max_rounds, progress=progress)
+
+
+def test_rounds_continue_until_enough_passed_with_fresh_seeds():
+    planner = RecordingPlanner({(0, 1), (1, 3), (2, 0), (2, 2)})  # one per round, and a spare in round 3
+    seen = []
+    res = _run(planner, FakeVerifier(planner), progress=seen.append)
+    assert res.stop == 'complete' and res.rounds == 3 and len(res.grasps) == 3
+    assert planner.seeds == [round_seed(11, k) for k in range(3)] and len(set(planner.seeds)) == 3
+    assert all(g.verified and g.verifier_profile == 'robust' for g in res.grasps)
+    assert [g.metrics['round'] for g in res.grasps] == [2, 0, 1]  # best quality first across rounds
+    assert res.num_candidates == 12 and res.num_verified == 3
+    assert {p.stage for p in seen} == {'proposing', 'verifying'} and max(p.num_verified for p in seen) == 3
+
+
+def test_a_round_that_passes_more_than_needed_stops_at_the_count():
+    planner = RecordingPlanner({(0, i) for i in range(4)})
+    verifier = FakeVerifier(planner)
+    res = _run(planner, verifier, num_grasps=2)
+    assert res.rounds == 1 and len(res.grasps) == 2 and res.num_checked == 2
+
+
+def test_the_deadline_ends_the_search_with_what_passed():
+    planner = RecordingPlanner({(0, 0)})
+    res = _run(planner, FakeVerifier(planner, seconds=0.02), deadline=Deadline.after(0.5))
+    assert res.stop == 'deadline' and len(res.grasps) == 1 and res.rounds >= 2
+
+
+def test_a_cancel_ends_the_search_within_a_check():
+    planner = RecordingPlanner({(0, 0)}, seconds=0.05)
+    deadline = Deadline.after(60)
+    threading.Timer(0.3, deadline.cancel).start()
+    t0 = time.monotonic()
+    res = _run(planner, FakeVerifier(planner, seconds=0.05), deadline=deadline)
+    assert time.monotonic() - t0 < 1.0
+    assert res.stop == 'cancelled' and [g.metrics['i'] for g in res.grasps] == [0]
+
+
+def test_round_limit_and_an_empty_round_stop_the_search():
+    planner = RecordingPlanner(set())
+    assert _run(planner, FakeVerifier(planner), max_rounds=2).stop == 'max_rounds'
+    assert _run(planner, FakeVerifier(planner), num_samples=0).stop == 'exhausted'
+
+
+def test_unverified_search_takes_the_planner_ranking():
+    planner = RecordingPlanner(set())
+    res = _run(planner, None, num_grasps=2, num_samples=5)
+    assert res.rounds == 1 and [g.metrics['i'] for g in res.grasps] == [0, 1] and res.num_verified == 0
+
+
+def test_a_lazy_verifier_is_started_only_when_a_round_needs_it():
+    planner = RecordingPlanner({(0, 0), (0, 1), (0, 2)})
+    calls = []
+
+    def start():
+        calls.append(time.monotonic())
+        return FakeVerifier(planner)
+    res = _run(planner, start)
+    assert len(calls) == 1 and len(res.grasps) == 3 and res.verifier is not None
+    assert _run(planner, lambda: None, deadline=Deadline.after(60)).stop == 'deadline'
+
+
+# -- deadline ----------------------------------------------------------------------------------------------------------
+
+def test_a_cancelled_deadline_compares_as_passed_and_pickles_as_its_time():
+    import pickle
+
+    d = Deadline.after(100)
+    assert not time.monotonic() > d and not d.passed() and d.remaining() > 99
+    d.cancel()
+    assert time.monotonic() > d and time.monotonic() >= d and d.passed() and d.remaining() == 0.0
+    copy = pickle.loads(pickle.dumps(d))
+    assert type(copy) is float and copy > time.monotonic() + 99
+
+
+# -- verifier lifetime -----------------------------------------------------------------------------------------------
+
+@dataclass
+class _Hand:
+    sha1: str
+
+
+class _V:
+    def __init__(self, key):
+        self.key, self.closed = key, False
+
+    def close(self):
+        self.closed = True
+
+
+def _cache(started: list, delay: float = 0.0) -> VerifierCache:
+    def factory(hand, profile, workers):
+        time.sleep(delay)
+        v = _V((hand.sha1, profile, workers))
+        started.append(v)
+        return v
+    return VerifierCache(factory)
+
+
+def test_a_new_hand_never_closes_the_verifier_a_request_holds():
+    started: list[_V] = []
+    cache = _cache(started)
+    lease = cache.lease(_Hand('a'), 'robust', 2)
+    cache.retire_except('b')  # a URDF update arrives mid-request
+    new = cache.lease(_Hand('b'), 'robust', 2)
+    assert not lease.verifier.closed and new.verifier is not lease.verifier
+    lease.release()
+    assert lease.verifier.closed and not new.verifier.closed
+    new.release()
+    assert not new.verifier.closed  # the current one stays warm for the next request
+    again = cache.lease(_Hand('b'), 'robust', 2)
+    assert again.verifier is new.verifier and len(started) == 2
+    again.release()
+    cache.close()
+    assert all(v.closed for v in started) and cache.live == 0
+
+
+def test_a_profile_change_retires_the_idle_verifier():
+    started: list[_V] = []
+    cache = _cache(started)
+    cache.lease(_Hand('a'), 'robust', 2).release()
+    cache.lease(_Hand('a'), 'paper', 2).release()
+    assert started[0].closed and not started[1].closed and cache.live == 1
+    cache.close()
+
+
+def test_waiting_for_a_starting_verifier_can_be_cancelled():
+    started: list[_V] = []
+    cache = _cache(started, delay=1.0)
+    deadline = Deadline.after(60)
+    threading.Timer(0.2, deadline.cancel).start()
+    t0 = time.monotonic()
+    assert cache.lease(_Hand('a'), 'robust', 2, deadline) is None
+    assert time.monotonic() - t0 < 0.6
+    cache.close()
+    time.sleep(1.2)  # the start finishes after close: the verifier is closed then, not leaked
+    assert started and started[0].closed and cache.live == 0
+
+
+def test_a_failed_start_is_reported_and_retried_next_time():
+    calls = []
+
+    def factory(hand, profile, workers):
+        calls.append(1)
+        if len(calls) == 1:
+            raise RuntimeError('no pybullet today')
+        return _V(hand.sha1)
+    cache = VerifierCache(factory)
+    with pytest.raises(RuntimeError, match='no pybullet'):
+        cache.lease(_Hand('a'), 'robust', 2)
+    cache.lease(_Hand('a'), 'robust', 2).release()
+    assert len(calls) == 2
+    cache.close()
+
+
+# -- the service slot and statuses without a hand -------------------------------------------------------------------
+
+def test_one_plan_at_a_time_and_answers_without_a_hand():
+    from unimorph_grasp_ros.grasp_service import GraspService
+
+    svc = GraspService(lambda name: RecordingPlanner(set()))
+    job = svc.begin()
+    assert job is not None and svc.begin() is None and svc.busy
+    out = svc.plan(job, GraspRequest(cloud=np.zeros((50, 3))), Settings())
+    assert out.status == Status.NO_HAND and 'robot_description' in out.message and not out.planned
+    job.end()
+    assert not svc.busy and svc.begin() is not None
+    bad = svc.set_description('<robot name="x"><link name="a"/>', _options())
+    assert not bad.loaded and bad.error_type == 'MalformedURDFError'
+    svc.close()
+
+
+def _options():
+    from unimorph_grasp_ros.grasp_service import HandOptions
+    return HandOptions()
+
+
+def test_settings_defaults_match_the_node_parameters():
+    from unimorph_grasp_ros.server import PARAMETERS
+
+    params = {p.name: p for p in PARAMETERS}
+    s = Settings()
+    assert (s.num_grasps, s.num_samples, s.timeout, s.planner, s.verifier_profile) == (
+        params['num_grasps'].default, params['num_samples'].default, params['timeout'].default,
+        params['planner'].default, params['verifier.profile'].default)
+    assert s.num_grasps_range == params['num_grasps'].range and s.timeout_range == params['timeout'].range
+    assert isinstance(s.cloud, CloudConfig)

@@ -1,0 +1,84 @@
+"""A deadline that a cancel can move to "now": how a cancelled request reaches code that only knows deadlines.
+
+Planners (`propose(..., deadline)`), the optimizer and the verifier already stop when `time.monotonic()` passes
+their deadline. A `Deadline` is a float (time.monotonic() seconds) whose comparisons answer "passed" once
+`cancel()` was called, so each of them honours a cancel at its next deadline check with no change to its
+signature: a new planner that checks `time.monotonic() > deadline` between steps is cancellable for free.
+
+Rules for code that receives a deadline (see planning.interface.Planner):
+- compare it with the current time, `time.monotonic() > deadline` (or `>=`), at least every few hundred ms;
+- never copy it into a plain float (`float(deadline)`, arithmetic like `deadline - now`): the copy cannot see a
+  cancel. Python asks the subclass first when a float is compared with it, which is what makes this work.
+A Deadline pickles as a plain float: worker processes get the time, and a cancel reaches them another way (the
+verifier withdraws their tasks).
+"""
+
+from __future__ import annotations
+
+import math
+import threading
+import time
+
+
+class Deadline(float):
+    """time.monotonic() seconds, or +inf for none; compares as already passed once cancelled."""
+
+    _event: threading.Event
+
+    def __new__(cls, at: float = math.inf) -> Deadline:
+        self = super().__new__(cls, at)
+        self._event = threading.Event()
+        return self
+
+    @classmethod
+    def after(cls, seconds: float) -> Deadline:
+        return cls(time.monotonic() + seconds)
+
+    # -- cancel -----------------------------------------------------------------------------------------------
+    def cancel(self) -> None:
+        self._event.set()
+
+    @property
+    def cancelled(self) -> bool:
+        return self._event.is_set()
+
+    def passed(self) -> bool:
+        """Cancelled, or the time has come."""
+        return self._event.is_set() or time.monotonic() >= float(self)
+
+    def remaining(self) -> float:
+        """Seconds left (0 once passed or cancelled)."""
+        return 0.0 if self._event.is_set() else max(0.0, float(self) - time.monotonic())
+
+    def wait(self, seconds: float) -> bool:
+        """Sleep up to `seconds`, waking at once on a cancel; True if cancelled."""
+        return self._event.wait(max(0.0, min(seconds, self.remaining())))
+
+    # -- comparisons: a cancelled deadline lies in the past ------------------------------------------------------
+    def _value(self) -> float:
+        return -math.inf if self._event.is_set() else float(self)
+
+    def __lt__(self, other: object) -> bool:
+        return self._value() < other  # type: ignore[operator]
+
+    def __le__(self, other: object) -> bool:
+        return self._value() <= other  # type: ignore[operator]
+
+    def __gt__(self, other: object) -> bool:
+        return self._value() > other  # type: ignore[operator]
+
+    def __ge__(self, other: object) -> bool:
+        return self._value() >= other  # type: ignore[operator]
+
+    def __eq__(self, other: object) -> bool:
+        return self is other
+
+    def __hash__(self) -> int:
+        return id(self)
+
+    def __reduce__(self):
+        return float, (float(self),)
+
+    def __repr__(self) -> str:
+        state = 'cancelled' if self.cancelled else f'in {float(self) - time.monotonic():.3f} s'
+        return f'Deadline({state})'

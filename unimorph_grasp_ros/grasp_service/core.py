@@ -1,0 +1,339 @@
+"""GraspService: everything between the node and the planners, with no ROS in it.
+
+The node translates messages and callbacks; this object owns the rest: the hand in service (and why the last
+description was rejected), planners by name, verifier lifetime (verifiers.VerifierCache), request validation,
+the anytime search, cancellation and the outcome with its status. One plan runs at a time (`begin` hands out the
+slot, None when taken: the node answers BUSY); the slot's Job carries the cancel.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import itertools
+import threading
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..clouds.preprocess import InvalidCloudError, preprocess
+from ..deadline import Deadline
+from ..morphology import HandModelError, MalformedURDFError, UnsupportedHandError
+from ..planning import Planner, available_planners
+from .anytime import Progress, SearchResult, search
+from .executable import ExecutableGrasp, make_executable
+from .hands import HandEntry, HandOptions, check_options, description_sha1, load_entry
+from .request import GraspRequest, InvalidRequest, Plan, Settings, Status, resolve
+from .verifiers import VerifierCache, default_factory
+
+PREPROCESSING = 'preprocessing'
+
+
+@dataclass
+class HandStatus:
+    """What became of the last robot_description (the node publishes it latched)."""
+
+    loaded: bool
+    sha1: str
+    entry: HandEntry | None = None  # the hand in service afterwards (the kept one on rejection)
+    error: str = ''
+    error_type: str = ''
+
+
+@dataclass
+class Feedback:
+    stage: str
+    round: int
+    num_candidates: int
+    num_checked: int
+    num_verified: int
+    elapsed: float
+    best: list[ExecutableGrasp]
+
+
+@dataclass
+class Outcome:
+    status: Status
+    message: str
+    grasps: list[ExecutableGrasp] = field(default_factory=list)
+    entry: HandEntry | None = None
+    num_points: int = 0
+    num_candidates: int = 0
+    num_checked: int = 0
+    num_verified: int = 0
+    rounds: int = 0
+    time_preprocess: float = 0.0
+    time_sampling: float = 0.0
+    time_verification: float = 0.0
+    time_total: float = 0.0
+    planned: bool = False  # the search ran (the node publishes results only then)
+
+
+class Job:
+    """The one-plan-at-a-time slot, held from `begin` to `end`; `cancel()` may come from any thread."""
+
+    def __init__(self, service: GraspService):
+        self._service = service
+        self._lock = threading.Lock()
+        self._cancelled = False
+        self.deadline: Deadline | None = None
+
+    def cancel(self) -> None:
+        with self._lock:
+            self._cancelled = True
+            if self.deadline is not None:
+                self.deadline.cancel()
+
+    @property
+    def cancelled(self) -> bool:
+        return self._cancelled
+
+    def _arm(self, seconds: float, t0: float) -> Deadline:
+        with self._lock:
+            self.deadline = Deadline(t0 + seconds)
+            if self._cancelled:
+                self.deadline.cancel()
+            return self.deadline
+
+    def end(self) -> None:
+        self._service._end(self)
+
+    def __enter__(self) -> Job:
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.end()
+
+
+class GraspService:
+    def __init__(self, planner_factory: Callable[[str], Planner], verifier_factory=default_factory):
+        self._make_planner = planner_factory
+        self._planners: dict[str, Planner] = {}
+        self._verifiers = VerifierCache(verifier_factory)
+        self._state = threading.Lock()
+        self._slot = threading.Lock()
+        self._job: Job | None = None
+        self._entry: HandEntry | None = None
+        self._entry_text: str | None = None
+        self._error: BaseException | None = None
+        self._seen: tuple[str, str] | None = None  # (description sha1, options key) last processed
+        self._requests = itertools.count(1)
+
+    # -- hands ----------------------------------------------------------------------------------------------------
+    def set_description(self, urdf_text: str, options: HandOptions, warm: tuple[str, int] | None = None) -> HandStatus:
+        """Load the hand from a robot_description (a repeat of the one in service costs nothing); a rejected one
+        leaves the previous hand in service. `warm` = (profile, workers) starts that verifier right away."""
+        sha1 = description_sha1(urdf_text)
+        with self._state:
+            entry = self._entry
+            if entry is not None and self._seen == (sha1, options.key()) and self._entry_text == urdf_text:
+                self._error = None
+                return HandStatus(True, sha1, entry)
+        try:
+            new = load_entry(urdf_text, options)
+        except Exception as exc:  # noqa: BLE001  anything wrong with a description must not stop the node
+            err = exc if isinstance(exc, HandModelError) else MalformedURDFError(f'{type(exc).__name__}: {exc}')
+            with self._state:
+                self._error, kept = err, self._entry
+            return HandStatus(False, sha1, kept, str(err), type(err).__name__)
+        with self._state:
+            self._entry, self._entry_text, self._error = new, urdf_text, None
+            self._seen = (sha1, options.key())
+        self._verifiers.retire_except(new.hand.sha1)
+        if warm is not None:
+            self._verifiers.warm(new.hand, *warm)
+        return HandStatus(True, sha1, new)
+
+    def reload(self, options: HandOptions, warm: tuple[str, int] | None = None) -> HandStatus | None:
+        """Apply new hand options to the description in service (None if there is none)."""
+        with self._state:
+            text = self._entry_text
+        return None if text is None else self.set_description(text, options, warm)
+
+    def check_options(self, options: HandOptions) -> str:
+        """Why `options` would not work with the description in service ('' if they would)."""
+        with self._state:
+            text = self._entry_text
+        return check_options(text, options)
+
+    @property
+    def entry(self) -> HandEntry | None:
+        with self._state:
+            return self._entry
+
+    # -- planners ----------------------------------------------------------------------------------------------
+    def planner(self, name: str) -> Planner:
+        with self._state:
+            if name not in self._planners:
+                self._planners[name] = self._make_planner(name)
+            return self._planners[name]
+
+    # -- the slot ------------------------------------------------------------------------------------------------
+    def begin(self) -> Job | None:
+        """The planning slot, or None if a plan runs (BUSY). Hold it with `with job:` or call job.end()."""
+        if not self._slot.acquire(blocking=False):
+            return None
+        job = Job(self)
+        self._job = job
+        return job
+
+    def _end(self, job: Job) -> None:
+        if self._job is job:
+            self._job = None
+            self._slot.release()
+
+    @property
+    def busy(self) -> bool:
+        return self._slot.locked()
+
+    def cancel_running(self) -> None:
+        job = self._job
+        if job is not None:
+            job.cancel()
+
+    # -- planning ---------------------------------------------------------------------------------------------------
+    def plan(self, job: Job, request: GraspRequest, settings: Settings,
+             feedback: Callable[[Feedback], None] | None = None) -> Outcome:
+        """Run one request in the caller's thread; never raises for bad input or a failing planner."""
+        t0 = time.monotonic()
+        request_id = str(next(self._requests))
+        with self._state:
+            entry, error = self._entry, self._error
+        out = self._prepare(request, settings, entry, error)
+        if isinstance(out, Outcome):
+            out.time_total = time.monotonic() - t0
+            return out
+        plan = out
+        deadline = job._arm(plan.timeout, t0)
+
+        def report(stage: str, p: Progress | None = None, best: list[ExecutableGrasp] | None = None) -> None:
+            if feedback is not None:
+                feedback(Feedback(stage, p.round if p else 0, p.num_candidates if p else 0,
+                                  p.num_checked if p else 0, p.num_verified if p else 0,
+                                  time.monotonic() - t0, best or []))
+
+        report(PREPROCESSING)
+        result = Outcome(Status.FAILED, '', entry=entry)
+        leases: list = []  # the verifier lent to this request (given back in `finally`)
+        try:
+            try:
+                points = request.cloud() if callable(request.cloud) else request.cloud
+                prepared = preprocess(np.asarray(points, dtype=np.float64).reshape(-1, 3), settings.cloud,
+                                      seed=plan.seed).points
+            except (ValueError, InvalidCloudError) as exc:
+                return self._finish(result, Status.INVALID_CLOUD, f'invalid cloud: {exc}', t0)
+            result.num_points = int(len(prepared))
+            planner = self.planner(plan.planner)
+            centre = prepared.mean(0)
+
+            def lease_verifier():
+                """Called by the search before its first verification: the workers start meanwhile."""
+                lease = self._verifiers.lease(entry.hand, plan.verifier_profile, settings.verifier_workers, deadline)
+                if lease is None:
+                    return None
+                leases.append(lease)
+                cloud_key = hashlib.sha1(np.ascontiguousarray(prepared).tobytes()).hexdigest()
+                lease.set_object(cloud_key, lambda: _make_object(prepared))
+                return lease.verifier
+
+            if plan.verify:  # start (or keep warming) the verifier now; the first round proposes meanwhile
+                self._verifiers.warm(entry.hand, plan.verifier_profile, settings.verifier_workers)
+            result.time_preprocess = time.monotonic() - t0
+
+            def progress(p: Progress) -> None:
+                verifier = leases[0].verifier if leases else None
+                best = make_executable(entry, p.best, centre, request_id, settings.approach_distance,
+                                       settings.retreat_distance, verifier) if p.best else []
+                report(p.stage, p, best)
+
+            search_result = search(planner, entry.hand, prepared, plan.num_grasps, plan.num_samples, plan.seed,
+                                   verifier=lease_verifier if plan.verify else None, deadline=deadline,
+                                   max_rounds=settings.max_rounds, progress=progress if feedback else None)
+            result.grasps = make_executable(entry, search_result.grasps, centre, request_id,
+                                            settings.approach_distance, settings.retreat_distance,
+                                            search_result.verifier)
+        except Exception as exc:  # noqa: BLE001  a failing planner or verifier is a status, not a crash
+            return self._finish(result, Status.FAILED, f'planning failed: {type(exc).__name__}: {exc}', t0)
+        finally:
+            for lease in leases:
+                lease.release()
+        self._account(result, search_result)
+        status, message = _status(search_result, plan)
+        if plan.notes:
+            message += ' (' + '; '.join(plan.notes) + ')'
+        if error is not None:
+            message += f' (note: the last robot_description was rejected, kept {entry.hand.name!r}: {error})'
+        result.planned = True
+        return self._finish(result, status, message, t0)
+
+    def _prepare(self, request: GraspRequest, settings: Settings, entry: HandEntry | None,
+                 error: BaseException | None) -> Plan | Outcome:
+        """The request resolved, or the Outcome that answers it without planning."""
+        if entry is None:
+            if isinstance(error, UnsupportedHandError):
+                return Outcome(Status.UNSUPPORTED_HAND, f'robot_description cannot be mapped: {error}')
+            if error is not None:
+                return Outcome(Status.NO_HAND, f'no usable hand: robot_description rejected: {error}')
+            return Outcome(Status.NO_HAND, 'no hand yet: waiting for a URDF on robot_description')
+        try:
+            plan = resolve(request, settings, available_planners(), verifier_profiles())
+        except InvalidRequest as exc:
+            return Outcome(Status.INVALID_REQUEST, f'invalid request: {exc}', entry=entry)
+        if request.cloud is None:
+            return Outcome(Status.NO_CLOUD, f'no cloud: none in the request and none received on '
+                                            f'{settings.cloud_topic!r}', entry=entry)
+        return plan
+
+    @staticmethod
+    def _account(result: Outcome, s: SearchResult) -> None:
+        result.num_candidates, result.num_checked, result.num_verified = s.num_candidates, s.num_checked, s.num_verified
+        result.rounds, result.time_sampling, result.time_verification = s.rounds, s.time_sampling, s.time_verification
+
+    @staticmethod
+    def _finish(result: Outcome, status: Status, message: str, t0: float) -> Outcome:
+        result.status, result.message, result.time_total = status, message, time.monotonic() - t0
+        return result
+
+    def close(self) -> None:
+        """Cancel a running plan and close every verifier (worker processes) once nobody uses it."""
+        self.cancel_running()
+        self._verifiers.close()
+
+    @property
+    def verifiers(self) -> VerifierCache:
+        return self._verifiers
+
+
+def verifier_profiles() -> tuple[str, ...]:
+    """The verifier's profile names (physics keeps them as PROFILES beside VerifierConfig)."""
+    import inspect
+
+    from ..physics import VerifierConfig
+
+    return tuple(inspect.getmodule(VerifierConfig).PROFILES)
+
+
+def _make_object(points: np.ndarray):
+    from ..physics import make_object
+
+    return make_object(points)
+
+
+def _status(s: SearchResult, plan: Plan) -> tuple[Status, str]:
+    """Status and message of a finished search."""
+    n, want = len(s.grasps), plan.num_grasps
+    what = 'verified grasps' if plan.verify else 'grasps (unverified)'
+    found = (f'{n} of {want} {what} from {s.num_candidates} candidates in {s.rounds} '
+             f'round{"" if s.rounds == 1 else "s"}')
+    if s.stop == 'cancelled':
+        return Status.CANCELED, f'canceled: {found}'
+    if n >= want:
+        return Status.SUCCESS, found
+    if s.stop == 'deadline':
+        return Status.TIMEOUT, f'timeout: {found}'
+    if n == 0:
+        why = 'no candidate passed the force test' if plan.verify else 'the planner proposed no candidate'
+        return Status.FAILED, f'{why} ({found})'
+    why = 'round limit (anytime.max_rounds) reached' if s.stop == 'max_rounds' else 'the planner proposed nothing more'
+    return Status.SUCCESS, f'{found}; {why}'

@@ -1,0 +1,125 @@
+"""A grasp request, the node's settings at the time it arrives, and the rules that turn both into one plan.
+
+Status codes live here (ROS-free) with the same numbers as GenerateGrasps / PlanGrasps (a test keeps them
+equal), so the core decides the outcome and the node only copies the number into a message.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from enum import IntEnum
+
+import numpy as np
+
+from ..clouds.preprocess import CloudConfig
+
+
+class Status(IntEnum):
+    SUCCESS = 0
+    NO_HAND = 1
+    NO_CLOUD = 2
+    INVALID_CLOUD = 3
+    UNSUPPORTED_HAND = 4
+    TIMEOUT = 5
+    BUSY = 6
+    FAILED = 7
+    INVALID_REQUEST = 8
+    CANCELED = 9  # action only
+
+
+class InvalidRequest(ValueError):
+    """A request the node cannot run as asked (unknown planner or profile, unusable value)."""
+
+
+CloudSource = np.ndarray | Callable[[], np.ndarray] | None
+
+
+@dataclass
+class GraspRequest:
+    """What a caller asks for; 0 / '' mean "the node's parameter". `cloud` is (N, 3) points in the cloud's frame,
+    or a callable that decodes them (so decoding counts against the deadline and its errors become
+    INVALID_CLOUD), or None when the caller has no cloud at all (NO_CLOUD)."""
+
+    cloud: CloudSource = None
+    num_grasps: int = 0
+    num_samples: int = 0
+    timeout: float = 0.0
+    seed: int = 0
+    verify: bool = True
+    planner: str = ''
+    verifier_profile: str = ''
+
+
+@dataclass(frozen=True)
+class Settings:
+    """The node's parameters when a request arrives (read per request, so `ros2 param set` applies to the next)."""
+
+    num_grasps: int = 5
+    num_samples: int = 64
+    timeout: float = 60.0
+    seed: int = 0
+    planner: str = 'optimization'
+    verifier_profile: str = 'robust'
+    verifier_workers: int = 1
+    num_grasps_range: tuple[int, int] = (1, 256)
+    num_samples_range: tuple[int, int] = (1, 8192)
+    timeout_range: tuple[float, float] = (0.01, 3600.0)
+    max_rounds: int = 0  # 0 = until num_grasps passed or the deadline
+    cloud: CloudConfig = field(default_factory=CloudConfig)
+    approach_distance: tuple[float, float] = (0.10, 0.05)  # desired, min [m]
+    retreat_distance: tuple[float, float] = (0.10, 0.05)
+    cloud_topic: str = 'object_cloud'  # named in NO_CLOUD messages
+
+
+@dataclass(frozen=True)
+class Plan:
+    """A request resolved against the settings: every value usable, `notes` saying what was clamped."""
+
+    num_grasps: int
+    num_samples: int
+    timeout: float
+    seed: int
+    verify: bool
+    planner: str
+    verifier_profile: str
+    notes: tuple[str, ...] = ()
+
+
+def _clamp(name: str, value: float, lo: float, hi: float, notes: list[str]) -> float:
+    if value < lo or value > hi:
+        clamped = min(max(value, lo), hi)
+        notes.append(f'{name} {value:g} clamped to {clamped:g} (allowed {lo:g} .. {hi:g})')
+        return clamped
+    return value
+
+
+def resolve(request: GraspRequest, settings: Settings, planners: list[str], profiles: tuple[str, ...]) -> Plan:
+    """Defaults for zeros, sizes clamped into the parameter ranges (noted), InvalidRequest for the rest."""
+    notes: list[str] = []
+    planner = request.planner or settings.planner
+    if planner not in planners:
+        raise InvalidRequest(f'unknown planner {planner!r}; available: {", ".join(planners) or "none"}')
+    profile = request.verifier_profile or settings.verifier_profile
+    if profile not in profiles:
+        raise InvalidRequest(f'unknown verifier profile {profile!r}; choose one of {", ".join(profiles)}')
+    timeout = float(request.timeout)
+    if not math.isfinite(timeout) or timeout < 0:
+        raise InvalidRequest(f'timeout must be a finite number of seconds >= 0 (0 = default), got {timeout}')
+    timeout = _clamp('timeout', timeout or settings.timeout, *settings.timeout_range, notes)
+    for name in ('num_grasps', 'num_samples', 'seed'):
+        value = getattr(request, name)
+        if int(value) < 0:
+            raise InvalidRequest(f'{name} must be >= 0, got {value}')
+    num_grasps = int(_clamp('num_grasps', int(request.num_grasps) or settings.num_grasps,
+                            *settings.num_grasps_range, notes))
+    num_samples = int(_clamp('num_samples', int(request.num_samples) or settings.num_samples,
+                             *settings.num_samples_range, notes))
+    return Plan(num_grasps, num_samples, timeout, int(request.seed) or settings.seed, bool(request.verify),
+                planner, profile, tuple(notes))
+
+
+def round_seed(seed: int, round_index: int) -> int:
+    """Seed of round `round_index` (0-based): the request's own seed first, then well-spread distinct ones."""
+    return int((seed + round_index * 1_000_003) % (2**31 - 1)) if round_index else int(seed)
