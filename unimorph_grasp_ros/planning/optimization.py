@@ -7,6 +7,8 @@ plausible ones first, each ordered by energy. `plan()` then verifies them.
 
 from __future__ import annotations
 
+import hashlib
+
 import numpy as np
 
 from ..clouds.normals import estimate_normals
@@ -31,6 +33,20 @@ def cloud_points_normals(cloud: np.ndarray, max_points: int, seed: int) -> tuple
     return pts, normals
 
 
+_FIELD_CACHE: dict[str, ObjectField] = {}
+
+
+def object_field(points: np.ndarray, normals: np.ndarray) -> ObjectField:
+    """The object's distance field, built once per cloud (about 1 s): the node's anytime search proposes
+    several rounds on the same cloud, and the field is only read. The last two clouds are kept."""
+    key = hashlib.sha1(np.ascontiguousarray(points).tobytes() + np.ascontiguousarray(normals).tobytes()).hexdigest()
+    if key not in _FIELD_CACHE:
+        while len(_FIELD_CACHE) >= 2:
+            _FIELD_CACHE.pop(next(iter(_FIELD_CACHE)))
+        _FIELD_CACHE[key] = ObjectField.from_cloud(points, normals)
+    return _FIELD_CACHE[key]
+
+
 @register_planner('optimization')
 class OptimizationPlanner:
     """Batched energy optimization per request; no learned weights, so it works for any hand at once."""
@@ -43,7 +59,7 @@ class OptimizationPlanner:
                 deadline: float | None = None) -> list[PlannedGrasp]:
         info = hand_info(hand)
         pts, normals = cloud_points_normals(cloud, self.max_cloud_points, seed)
-        field = ObjectField.from_cloud(pts, normals)
+        field = object_field(pts, normals)
         cands = optimize(info, field, max(int(num_samples), 1), seed, self.config, deadline=deadline)
         return planned_grasps(hand, cands, self.config, pts.mean(0))
 
