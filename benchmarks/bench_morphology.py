@@ -14,6 +14,7 @@ from pathlib import Path
 
 import numpy as np
 import torch
+from startup import SHARED_HANDS
 
 from unimorph_grasp_ros.morphology import embedded_hands_dir
 from unimorph_grasp_ros.morphology.features import build_graph
@@ -21,14 +22,9 @@ from unimorph_grasp_ros.morphology.mapping import map_hand
 from unimorph_grasp_ros.morphology.tree import HandTree
 from unimorph_grasp_ros.morphology.urdf_loader import load_urdf
 
-REPO = Path(__file__).resolve().parents[1]
-
 
 def hand_files() -> list[Path]:
-    files = sorted(embedded_hands_dir().glob('*.urdf'))
-    shared = Path(os.environ.get('UNIMORPH_SHARED_DIR', REPO.parent / 'shared')) / 'hands'
-    files += sorted(shared.glob('*/*.urdf'))
-    return files
+    return sorted(embedded_hands_dir().glob('*.urdf')) + sorted(SHARED_HANDS.glob('*/*.urdf'))
 
 
 def timeit(fn, repeat: int) -> float:

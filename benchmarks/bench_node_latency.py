@@ -22,11 +22,9 @@ import time
 from pathlib import Path
 
 import numpy as np
+from startup import EMBEDDED_HANDS, REPO, RESULTS
 
-REPO = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(REPO))
-
-from unimorph_grasp_ros.local_dds import isolate_dds  # noqa: E402
+from unimorph_grasp_ros.local_dds import isolate_dds
 
 
 def percentile(xs: list[float], q: float) -> float:
@@ -38,14 +36,14 @@ def main() -> int:
 
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument('--planners', nargs='+', default=None, help='default: every registered planner that loads')
-    ap.add_argument('--hands', nargs='+', default=['barrett_like', 'allegro_like', 'shadow_like'])
+    ap.add_argument('--hands', nargs='+', default=list(EMBEDDED_HANDS))
     ap.add_argument('--repeats', type=int, default=5)
     ap.add_argument('--num-grasps', type=int, default=5)
     ap.add_argument('--num-samples', type=int, default=64)
     ap.add_argument('--points', type=int, default=2048)
     ap.add_argument('--workers', type=int, default=0, help='verifier.workers of the node (0 = one per core)')
     ap.add_argument('--timeout', type=float, default=300.0)
-    ap.add_argument('--out', default=str(REPO / 'benchmarks' / 'results' / 'node_latency.json'))
+    ap.add_argument('--out', default=str(RESULTS / 'node_latency.json'))
     args = ap.parse_args()
     planners = args.planners or available_planners()
     isolate_dds()
@@ -59,7 +57,7 @@ def main() -> int:
     import msg_adapters as ma
     from unimorph_grasp_interfaces.srv import GenerateGrasps
     from unimorph_grasp_ros.morphology import embedded_hands_dir
-    from unimorph_grasp_ros.synthesis.objects import objects_in_split, sample_cloud, scaled_mesh
+    from unimorph_grasp_ros.synthesis.catalog import objects_in_split, sample_cloud, scaled_mesh
 
     test_objects = [o.object_id for o in objects_in_split('test')]
     objects = [test_objects[i % len(test_objects)] for i in range(args.repeats)]

@@ -21,17 +21,15 @@ import time
 from pathlib import Path
 
 import numpy as np
+from startup import EMBEDDED_HANDS, RESULTS
 
-REPO = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(REPO))
+from unimorph_grasp_ros.morphology import load_hand
+from unimorph_grasp_ros.synthesis import generate as gen
+from unimorph_grasp_ros.synthesis.dataset import shard_meta
+from unimorph_grasp_ros.synthesis.engine import EngineConfig
+from unimorph_grasp_ros.synthesis.optimizer import OptimizerConfig
 
-from unimorph_grasp_ros.morphology import load_hand  # noqa: E402
-from unimorph_grasp_ros.synthesis import generate as gen  # noqa: E402
-from unimorph_grasp_ros.synthesis.dataset import shard_meta  # noqa: E402
-from unimorph_grasp_ros.synthesis.engine import EngineConfig  # noqa: E402
-from unimorph_grasp_ros.synthesis.optimizer import OptimizerConfig  # noqa: E402
-
-OUT = REPO / 'benchmarks' / 'results' / 'synthesis'
+OUT = RESULTS / 'synthesis'
 
 
 def diversity(root: Path, hand_id: str) -> dict:
@@ -118,7 +116,7 @@ def main() -> int:
     p = argparse.ArgumentParser(description=__doc__.split('\n')[0])
     sub = p.add_subparsers(dest='mode', required=True)
     r = sub.add_parser('run')
-    r.add_argument('--hands', nargs='+', default=['barrett_like', 'allegro_like', 'shadow_like', 'random:0'])
+    r.add_argument('--hands', nargs='+', default=[*EMBEDDED_HANDS, 'random:0'])
     r.add_argument('--objects', type=int, default=8)
     r.add_argument('--candidates', type=int, default=48)
     r.add_argument('--grasps-per-object', type=int, default=16)

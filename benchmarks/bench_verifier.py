@@ -25,18 +25,15 @@ from pathlib import Path
 
 import numpy as np
 import trimesh
+from startup import EMBEDDED_HANDS, RESULTS, VerifierCache, hand_path
 
-REPO = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(REPO))
+from unimorph_grasp_ros.morphology import load_hand
+from unimorph_grasp_ros.morphology.closing import joint_span
+from unimorph_grasp_ros.physics import GraspCandidate, Verifier, VerifierConfig, make_object
+from unimorph_grasp_ros.physics.grasps_io import candidate_from_dict, candidate_to_dict
+from unimorph_grasp_ros.physics.shapes.from_cloud import CLOUD_SHAPES
 
-from unimorph_grasp_ros.morphology import embedded_hands_dir, load_hand  # noqa: E402
-from unimorph_grasp_ros.physics import GraspCandidate, Verifier, VerifierConfig, make_object  # noqa: E402
-from unimorph_grasp_ros.physics.cloud_shapes import CLOUD_SHAPES  # noqa: E402
-from unimorph_grasp_ros.physics.grasp_builder import GraspBuilder  # noqa: E402
-from unimorph_grasp_ros.physics.grasps_io import candidate_from_dict, candidate_to_dict  # noqa: E402
-
-OUT = REPO / 'benchmarks' / 'results' / 'verifier'
-EMBEDDED = ('barrett_like', 'allegro_like', 'shadow_like')
+OUT = RESULTS / 'verifier'
 VENDOR = ('barrett_hand', 'allegro_hand', 'shadow_hand')
 DIRECTIONS = np.concatenate([np.eye(3), -np.eye(3)])
 CLOUD_POINTS = 2048
@@ -66,13 +63,6 @@ def pybullet_objects(count: int) -> list[tuple[str, trimesh.Trimesh]]:
     return out
 
 
-def hand_path(name: str) -> Path | None:
-    if name in EMBEDDED:
-        return embedded_hands_dir() / f'{name}.urdf'
-    shared = Path(os.environ.get('UNIMORPH_SHARED_DIR', REPO.parent / 'shared')) / 'hands' / name / f'{name}.urdf'
-    return shared if shared.is_file() else None
-
-
 def cloud_of(mesh: trimesh.Trimesh, noise: float = 0.0, seed: int = 0) -> np.ndarray:
     pts = trimesh.sample.sample_surface(mesh, CLOUD_POINTS, seed=seed)[0]
     if noise:
@@ -81,6 +71,8 @@ def cloud_of(mesh: trimesh.Trimesh, noise: float = 0.0, seed: int = 0) -> np.nda
 
 
 def built_grasps(hand, mesh_obj) -> list[GraspCandidate]:
+    from calibration_grasps import GraspBuilder  # test/calibration_grasps.py; startup puts test/ on sys.path
+
     builder = GraspBuilder(hand, mesh_obj)
     try:
         return [g for g in (builder.build(d) for d in DIRECTIONS) if g is not None]
@@ -90,10 +82,8 @@ def built_grasps(hand, mesh_obj) -> list[GraspCandidate]:
 
 def with_opened(hand, grasps: list[GraspCandidate], fraction: float = 0.2) -> list[GraspCandidate]:
     """Each grasp followed by a copy whose joints are `fraction` of their range back toward the open pose."""
-    from unimorph_grasp_ros.physics.grasp_builder import open_pose
-
-    q0 = open_pose(hand)
-    rng = np.minimum(hand.upper - hand.lower, np.pi)
+    q0 = hand.zero_joints()
+    rng = joint_span(hand)
     out = []
     for g in grasps:
         step = np.clip(q0 - g.joints, -fraction * rng, fraction * rng)
@@ -127,7 +117,7 @@ def load_or_build_grasps(hands: list[str], objects, rebuild: bool = False) -> di
 
 
 # -- measurements ---------------------------------------------------------------------------------------------
-_VERIFIERS: dict = {}
+VERIFIERS = VerifierCache()
 
 
 def verdicts(hand, obj, grasps, config, workers: int) -> tuple[list[bool], float, float]:
@@ -140,13 +130,7 @@ def results_of(hand, obj, grasps, config, workers: int) -> tuple[list, float, fl
     """VerificationResults, CPU seconds (this process + its workers) and wall seconds for the batch.
 
     One Verifier per (hand, config, workers) is kept and switched between objects, as the node does."""
-    key = (hand.sha1, repr(config), workers)
-    if key not in _VERIFIERS:
-        _VERIFIERS[key] = Verifier(hand, obj, config, workers=workers)
-        if workers > 1:
-            _VERIFIERS[key].start()  # workers start outside the timing
-    v = _VERIFIERS[key]
-    v.set_object(obj)
+    v = VERIFIERS.get(hand, obj, config, workers)
     c0, w0 = _cpu(v), time.perf_counter()
     res = v.verify(grasps)
     return res, _cpu(v) - c0, time.perf_counter() - w0
@@ -165,12 +149,6 @@ def _cpu(v: Verifier) -> float:
             except (OSError, IndexError, ValueError):
                 pass
     return total
-
-
-def close_verifiers() -> None:
-    for v in _VERIFIERS.values():
-        v.close()
-    _VERIFIERS.clear()
 
 
 def _agree(a: list[bool], b: list[bool]) -> dict:
@@ -290,7 +268,7 @@ def run_simplify(args, objects) -> dict:
                 obj = make_object(mesh, name=oname)
                 fast, cf, _ = verdicts(hand, obj, grasps, base, args.workers)
                 for label, change in SIMPLIFY_VARIANTS.items():
-                    if 'hull_vertices' in str(change) and name in EMBEDDED:
+                    if 'hull_vertices' in str(change) and name in EMBEDDED_HANDS:
                         continue  # embedded hands collide with primitives: nothing to simplify
                     ref, cr, _ = verdicts(hand, obj, grasps, base.replace(**change), args.workers)
                     r = res[label]
@@ -346,6 +324,8 @@ def run_speed(args, objects) -> dict:
 
 def run_calibration(args, objects) -> dict:
     """Built grasps of boxes (4 and 5 cm, four approach directions) per hand: how many pass in each profile."""
+    from calibration_grasps import GraspBuilder
+
     hands = list(args.hands) + [h for h in VENDOR if hand_path(h) is not None]
     rows = []
     for name in hands:
@@ -436,7 +416,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument('what', choices=('grasps', 'agreement', 'simplify', 'speed', 'calibration', 'all', 'report'))
     p.add_argument('--objects', type=int, default=20)
     p.add_argument('--speed-objects', type=int, default=5)
-    p.add_argument('--hands', nargs='+', default=list(EMBEDDED))
+    p.add_argument('--hands', nargs='+', default=list(EMBEDDED_HANDS))
     p.add_argument('--profiles', nargs='+', default=['paper', 'robust'])
     p.add_argument('--workers', type=int, default=2)
     p.add_argument('--shapes', nargs='+', default=None,
@@ -462,7 +442,7 @@ def main(argv: list[str] | None = None) -> int:
         result = {'agreement': run_agreement, 'simplify': run_simplify, 'speed': run_speed,
                   'calibration': run_calibration}[what](args, objects)
         result['meta'] = {**meta, 'seconds': time.perf_counter() - t0, 'command': ' '.join(sys.argv)}
-        close_verifiers()
+        VERIFIERS.close()
         name = args.result if what == 'agreement' else what
         if what == 'agreement':
             result = merge_agreement(OUT / f'{name}.json', result)

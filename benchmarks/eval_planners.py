@@ -11,7 +11,7 @@ hand's joints, rad) and seconds of planner time per proposal and per verified gr
 
 Hands: the three embedded hands (seen in training) and random morphologies drawn with seeds the dataset never
 used (`--unseen`, default random_hand 1000-1004): cross-embodiment generalisation, the paper's headline claim.
-Objects come from the test split of synthesis.objects, which neither training nor synthesis touched.
+Objects come from the test split of synthesis.catalog, which neither training nor synthesis touched.
 """
 
 from __future__ import annotations
@@ -24,44 +24,26 @@ import time
 from pathlib import Path
 
 import numpy as np
+from startup import EMBEDDED_HANDS, RESULTS, VerifierCache, hand_path
 
-REPO = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(REPO))
-
-OUT = REPO / 'benchmarks' / 'results' / 'eval'
-EMBEDDED = ('barrett_like', 'allegro_like', 'shadow_like')
+OUT = RESULTS / 'eval'
 CLOUD_POINTS = 2048
+VERIFIERS = VerifierCache()
 
 
-def hands(unseen: list[int], seen: tuple[str, ...] = EMBEDDED) -> list[tuple[str, str, str]]:
+def hands(unseen: list[int], seen: tuple[str, ...] = EMBEDDED_HANDS) -> list[tuple[str, str, str]]:
     """(label, group, URDF text) of the evaluated hands."""
-    from unimorph_grasp_ros.morphology import embedded_hands_dir
     from unimorph_grasp_ros.morphology.random_hand import random_hand
 
-    out = [(h, 'seen', (embedded_hands_dir() / f'{h}.urdf').read_text()) for h in seen]
+    out = [(h, 'seen', hand_path(h).read_text()) for h in seen]
     return out + [(f'random_hand_{s}', 'unseen', random_hand(s)) for s in unseen]
-
-
-_VERIFIERS: dict = {}
-
-
-def verifier(hand, obj, profile: str, workers: int):
-    """One Verifier per (hand, profile) for the whole run, switched between objects: its worker processes and
-    hand worlds start once, as in the node."""
-    from unimorph_grasp_ros.physics import Verifier, VerifierConfig
-
-    key = (hand.sha1, profile, workers)
-    if key not in _VERIFIERS:
-        _VERIFIERS[key] = Verifier(hand, obj, VerifierConfig.from_profile(profile), workers=workers)
-    _VERIFIERS[key].set_object(obj)
-    return _VERIFIERS[key]
 
 
 def evaluate_cell(planner, hand, object_id: str, samples: int, seed: int, workers: int) -> dict:
     """Propose `samples` grasps of one object, verify each with both profiles on the mesh."""
-    from unimorph_grasp_ros.physics import GraspCandidate, make_object
+    from unimorph_grasp_ros.physics import GraspCandidate, VerifierConfig, make_object
+    from unimorph_grasp_ros.synthesis.catalog import object_scale, sample_cloud, scaled_mesh
     from unimorph_grasp_ros.synthesis.handinfo import hand_info
-    from unimorph_grasp_ros.synthesis.objects import object_scale, sample_cloud, scaled_mesh
 
     scale = object_scale(object_id, hand_info(hand).object_size())
     mesh = scaled_mesh(object_id, scale)
@@ -74,7 +56,7 @@ def evaluate_cell(planner, hand, object_id: str, samples: int, seed: int, worker
             'joints': [np.asarray(g.joints, dtype=float).round(5).tolist() for g in proposals]}
     obj = make_object(mesh, name=object_id)
     for profile in ('paper', 'robust'):
-        res = verifier(hand, obj, profile, workers).verify(cands)
+        res = VERIFIERS.get(hand, obj, VerifierConfig.from_profile(profile), workers).verify(cands)
         cell[profile] = [bool(r.success) for r in res]
         cell[f'{profile}_displacement'] = [None if r.displacement is None else round(float(r.displacement), 5)
                                            for r in res]  # None: refused before simulation (penetrating)
@@ -103,7 +85,7 @@ def run(args) -> int:
 
     from unimorph_grasp_ros.morphology import load_hand
     from unimorph_grasp_ros.planning import make_planner
-    from unimorph_grasp_ros.synthesis.objects import objects_in_split
+    from unimorph_grasp_ros.synthesis.catalog import objects_in_split
 
     torch.set_num_threads(args.threads)
     OUT.mkdir(parents=True, exist_ok=True)
@@ -135,9 +117,7 @@ def run(args) -> int:
         print(f'[{done}/{len(todo)}] {pname:>12} {label:>16} {object_id:>14}: paper {sum(cell["paper"])}/'
               f'{cell["proposed"]}, robust {sum(cell["robust"])}/{cell["proposed"]}, plan {cell["plan_seconds"]:.1f} s'
               f' ({el / 60:.1f} min)', flush=True)
-    for v in _VERIFIERS.values():
-        v.close()
-    _VERIFIERS.clear()
+    VERIFIERS.close()
     data['meta'] = {'cpus': os.cpu_count(), 'load_average_end': os.getloadavg(),
                     'date': time.strftime('%Y-%m-%d %H:%M')}
     path.write_text(json.dumps(data) + '\n')
@@ -234,7 +214,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument('--objects', type=int, default=10, help='N objects spread over the test split')
     p.add_argument('--samples', type=int, default=16, help='proposals per object')
     p.add_argument('--unseen', type=int, nargs='*', default=list(range(1000, 1005)), help='random_hand seeds')
-    p.add_argument('--seen', nargs='*', default=list(EMBEDDED), help='embedded hands')
+    p.add_argument('--seen', nargs='*', default=list(EMBEDDED_HANDS), help='embedded hands')
     p.add_argument('--out', default=None, help='results file (default benchmarks/results/eval/planners.json)')
     p.add_argument('--workers', type=int, default=2)
     p.add_argument('--threads', type=int, default=os.cpu_count() or 1)

@@ -15,7 +15,7 @@ from .grasps import (
     to_pose_array,
     unit_quaternion,
 )
-from .pointcloud import (
+from .pointcloud2 import (
     DATATYPES,
     CloudFormatError,
     array_to_pointcloud2,

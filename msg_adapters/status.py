@@ -28,7 +28,7 @@ def status_for_error(exc: BaseException) -> tuple[int, str]:
     from unimorph_grasp_ros.clouds.preprocess import InvalidCloudError
     from unimorph_grasp_ros.morphology import HandModelError, UnsupportedHandError
 
-    from .pointcloud import CloudFormatError
+    from .pointcloud2 import CloudFormatError
 
     if isinstance(exc, (CloudFormatError, InvalidCloudError)):
         return R.INVALID_CLOUD, f'invalid cloud: {exc}'

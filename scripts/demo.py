@@ -31,7 +31,7 @@ def render(hand, points, grasps, out: Path, title: str) -> Path:
     import matplotlib.pyplot as plt
     from scipy.spatial.transform import Rotation
 
-    from unimorph_grasp_ros.morphology.render import draw_hand, set_equal
+    from unimorph_grasp_ros.morphology.render_hand import draw_hand, set_equal
 
     n = len(grasps)
     fig = plt.figure(figsize=(4.2 * n, 8))
@@ -58,7 +58,7 @@ def render(hand, points, grasps, out: Path, title: str) -> Path:
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument('--hands', nargs='+', default=['allegro_like', 'barrett_like', 'shadow_like'])
-    ap.add_argument('--object', default='pb_duck', help='object id of synthesis.objects (pybullet_data)')
+    ap.add_argument('--object', default='pb_duck', help='object id of synthesis.catalog (pybullet_data)')
     ap.add_argument('--size', type=float, default=0.08, help='largest extent of the object [m]')
     ap.add_argument('--num-grasps', type=int, default=3)
     ap.add_argument('--num-samples', type=int, default=32)
@@ -78,7 +78,7 @@ def main() -> int:
     import msg_adapters as ma
     from unimorph_grasp_interfaces.srv import GenerateGrasps
     from unimorph_grasp_ros.morphology import embedded_hands_dir, load_hand
-    from unimorph_grasp_ros.synthesis.objects import sample_cloud, scaled_mesh
+    from unimorph_grasp_ros.synthesis.catalog import sample_cloud, scaled_mesh
 
     exe = Path(get_package_prefix('unimorph_grasp_ros')) / 'lib' / 'unimorph_grasp_ros' / 'server'
     print(f'[demo] ROS_DOMAIN_ID={domain} (loopback only); starting {exe}')

@@ -1,7 +1,8 @@
-"""Hand-built enveloping grasps for any hand: place the palm against the object, close the fingers until contact.
+"""Calibration grasps for the verifier's tests and benchmarks: hand-built enveloping grasps for any hand.
 
-Used to calibrate the verifier (a grasp that must pass) and to make grasp sets for benchmarks, without a learned
-model. Everything is derived from the hand's geometry:
+The palm goes against the object and the fingers close until contact; used for grasps that must pass
+(test_physics_calibration, test_physics_cli) and for the grasp sets of benchmarks/bench_verifier.py, without a
+learned model. Everything is derived from the hand's geometry: Everything is derived from the hand's geometry:
 - open pose: every joint at the in-limit value nearest zero (URDF zero is the flat hand for the common hands);
 - approach axis (root frame): candidates are the direction from the palm centre toward where the closing fingers
   gather (centroid of the finger links with every joint half-way closed) and the six root axes; each is tried on a
@@ -21,14 +22,14 @@ import numpy as np
 import torch
 from scipy.spatial.transform import Rotation
 
-from ..morphology.closing import closing_directions
-from ..morphology.hand import Hand
-from .bullet import pb
-from .config import VerifierConfig
-from .hand_parts import build_parts
-from .objects import SimObject
-from .results import GraspCandidate
-from .world import World
+from unimorph_grasp_ros.morphology.closing import closing_directions, joint_span, move_along
+from unimorph_grasp_ros.morphology.hand import Hand
+from unimorph_grasp_ros.physics.parts_builder import build_parts
+from unimorph_grasp_ros.physics.shapes.sim_object import SimObject, make_object
+from unimorph_grasp_ros.physics.sim.config import VerifierConfig
+from unimorph_grasp_ros.physics.sim.results import GraspCandidate
+from unimorph_grasp_ros.physics.sim.world import World
+from unimorph_grasp_ros.physics.task_builder import relative_poses
 
 
 @dataclass(frozen=True)
@@ -38,10 +39,6 @@ class HandFrame:
     palm_centre: np.ndarray
     approach: np.ndarray  # unit: from the palm toward the grasped object
     up: np.ndarray  # unit, orthogonal to approach: toward the open fingers
-
-
-def open_pose(hand: Hand) -> np.ndarray:
-    return hand.expand_mimic(np.clip(0.0, hand.lower, hand.upper))
 
 
 def _points(hand: Hand, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -58,7 +55,7 @@ def _finger_links(hand: Hand) -> dict[str, str]:
 
 def candidate_frames(hand: Hand) -> list[HandFrame]:
     """Approach axes to try: the finger-gathering direction first, then the six root axes."""
-    q0 = open_pose(hand)
+    q0 = hand.zero_joints()
     pts0, link = _points(hand, q0)
     palm_links = {hand.kinematics.link_index(n) for n in hand.tree.body_links(hand.mapping.palm_link)}
     finger_links = {hand.kinematics.link_index(ln) for chain in hand.mapping.fingers.values() for j in chain
@@ -66,8 +63,7 @@ def candidate_frames(hand: Hand) -> list[HandFrame]:
     in_palm, in_finger = np.isin(link, list(palm_links)), np.isin(link, list(finger_links))
     palm = pts0[in_palm].mean(0) if in_palm.any() else pts0.mean(0)
     dirs = closing_directions(hand, q0)
-    rng = np.minimum(hand.upper - hand.lower, np.pi)
-    q_half = hand.expand_mimic(np.clip(q0 + 0.5 * rng * dirs, hand.lower, hand.upper))
+    q_half = move_along(hand, q0, dirs, 0.5)
     pts1, _ = _points(hand, q_half)
     approach = pts1[in_finger].mean(0) - palm
     approach /= np.linalg.norm(approach)
@@ -90,9 +86,7 @@ def hand_frame(hand: Hand) -> HandFrame:
         return _FRAME_CACHE[hand.sha1]
     import trimesh
 
-    from .objects import make_object
-
-    q0 = open_pose(hand)
+    q0 = hand.zero_joints()
     pts, _ = _points(hand, q0)
     size = float(np.max(np.ptp(pts[np.isin(hand.surface.link_index, [hand.kinematics.link_index(n) for n in
                                                                         _finger_links(hand)])], axis=0)))
@@ -128,7 +122,7 @@ class GraspBuilder:
         self.world = World(self.parts, self.cfg, obj)
         self.world.reset_object()
         self.frame = frame or hand_frame(hand)
-        self.q_open = open_pose(hand)
+        self.q_open = hand.zero_joints()
         self._rel_cache: dict = {}
         self._held_rows = np.array([hand.joint_names.index(j) for j in sorted(self.parts.held)], dtype=int)
 
@@ -154,27 +148,14 @@ class GraspBuilder:
         once per held configuration, not once per closing step."""
         key = q[self._held_rows].tobytes()
         if key not in self._rel_cache:
-            with torch.no_grad():
-                T = self.hand.kinematics.forward(torch.as_tensor(q[None], dtype=torch.float32))[0].double().numpy()
-            idx = self.hand.kinematics.link_index
-            self._rel_cache = {key: ({s.link: T[idx(s.link)] for s in self.parts.statics},
-                                     {c.root_joint: T[idx(c.parent_link)] for c in self.parts.chains})}
+            self._rel_cache = {key: relative_poses(self.hand, self.parts, q[None])[0]}
         return self._rel_cache[key]
 
     def _place(self, wrist: np.ndarray, q: np.ndarray) -> None:
-        static_rel, chain_rel = self._rel_poses(np.asarray(q, dtype=float))
-        self.world.set_hand({k: wrist @ v for k, v in static_rel.items()},
-                            {k: wrist @ v for k, v in chain_rel.items()}, q)
+        self.world.place_hand(wrist, *self._rel_poses(np.asarray(q, dtype=float)), q)
 
     def _distance(self, uid: int | None = None, link: int | None = None, reach: float = 1.0) -> float:
-        w = self.world
-        pb.performCollisionDetection(physicsClientId=w.client)
-        best = reach
-        for u in ([uid] if uid is not None else w.hand_uids):
-            kw = {} if link is None else {'linkIndexA': link}
-            for pt in pb.getClosestPoints(u, w.object_uid, reach, physicsClientId=w.client, **kw):
-                best = min(best, pt[8])
-        return best
+        return min([reach, *(d for _, d in self.world.closest_points(reach, uid, link))])
 
     def approach(self, direction: np.ndarray, roll: float = 0.0, standoff: float = 0.002,
                  q: np.ndarray | None = None) -> np.ndarray | None:
@@ -201,7 +182,7 @@ class GraspBuilder:
         names = hand.joint_names
         free = {n for n, d in zip(names, dirs) if d != 0 and not hand.tree.joints[n].is_mimic}
         free -= set(self.parts.held)
-        rng = np.minimum(hand.upper - hand.lower, np.pi)
+        rng = joint_span(hand)
         q = self.q_open.copy()
         self._place(wrist, q)
         # links each joint moves, as (body uid, link index) pairs in the world
@@ -244,13 +225,7 @@ class GraspBuilder:
     def touching(self, grasp: GraspCandidate, tol: float = 1e-3) -> set[str]:
         """URDF links within `tol` of the object at `grasp`."""
         self._place(grasp.matrix(), grasp.joints)
-        w = self.world
-        pb.performCollisionDetection(physicsClientId=w.client)
-        out = set()
-        for uid in w.hand_uids:
-            for pt in pb.getClosestPoints(uid, w.object_uid, tol, physicsClientId=w.client):
-                out.add(w.link_name.get((uid, pt[3]), '?'))
-        return out
+        return {name for name, _ in self.world.closest_points(tol)}
 
     def contact_score(self, grasp: GraspCandidate) -> float:
         """Distinct fingers touching, plus a half for the palm (rigid part) touching."""

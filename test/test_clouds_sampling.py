@@ -32,7 +32,7 @@ def test_asking_for_all_points_returns_every_index():
 
 
 def test_hull_thinning_uses_the_shared_sampler():
-    from unimorph_grasp_ros.physics.hulls import farthest_points
+    from unimorph_grasp_ros.physics.shapes.hulls import farthest_points
 
     pts = np.random.default_rng(3).normal(size=(200, 3))
     start = int(np.argmin(pts @ np.array([1.0, 1e-3, 1e-6])))

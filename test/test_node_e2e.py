@@ -62,7 +62,7 @@ def logs(tmp_path_factory) -> Path:
 @pytest.fixture(scope='module')
 def cloud_file(logs) -> Path:
     """2048 surface points of pybullet_data's duck, 8 cm long, placed at OBJECT_CENTER in the camera frame."""
-    from unimorph_grasp_ros.synthesis.objects import sample_cloud, scaled_mesh
+    from unimorph_grasp_ros.synthesis.catalog import sample_cloud, scaled_mesh
 
     pts, _ = sample_cloud(scaled_mesh('pb_duck', 0.08), 2048, seed=0)
     path = logs / 'duck.npy'

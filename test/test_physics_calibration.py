@@ -10,12 +10,12 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import trimesh
+from calibration_grasps import GraspBuilder
 from scipy.spatial.transform import Rotation
 
 from unimorph_grasp_ros.morphology import embedded_hands_dir, load_hand
 from unimorph_grasp_ros.morphology.closing import closing_directions
 from unimorph_grasp_ros.physics import GraspCandidate, Verifier, VerifierConfig, make_object
-from unimorph_grasp_ros.physics.grasp_builder import GraspBuilder
 
 # box edge per hand: the three-finger hand spans wider, and closes one finger short on a 4 cm box
 HANDS = {'barrett_like': 0.05, 'allegro_like': 0.04, 'shadow_like': 0.04}

@@ -7,8 +7,8 @@ import pytest
 import trimesh
 
 from unimorph_grasp_ros.physics import make_object
-from unimorph_grasp_ros.physics.cloud_shapes import CLOUD_SHAPES
-from unimorph_grasp_ros.physics.objects import load_points
+from unimorph_grasp_ros.physics.shapes.from_cloud import CLOUD_SHAPES
+from unimorph_grasp_ros.physics.shapes.sim_object import load_points
 
 BOX = (0.05, 0.04, 0.06)
 
@@ -115,7 +115,7 @@ def test_cloud_files_and_errors(tmp_path):
 
 def test_behind_surface_keeps_inner_cells_and_drops_outer_ones():
     """Cells the occupancy closing put in front of the surface (in a concavity) must not join a cluster hull."""
-    from unimorph_grasp_ros.physics.cloud_shapes import behind_surface
+    from unimorph_grasp_ros.physics.shapes.from_cloud import behind_surface
 
     pts = _box_cloud()
     half = np.array(BOX) / 2

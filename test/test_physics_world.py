@@ -11,9 +11,9 @@ from scipy.spatial.transform import Rotation
 
 from unimorph_grasp_ros.morphology import embedded_hands_dir, load_hand
 from unimorph_grasp_ros.physics import VerifierConfig, make_object
-from unimorph_grasp_ros.physics.bullet import pb
-from unimorph_grasp_ros.physics.hand_parts import build_parts
-from unimorph_grasp_ros.physics.world import World
+from unimorph_grasp_ros.physics.parts_builder import build_parts
+from unimorph_grasp_ros.physics.sim.bullet import pb
+from unimorph_grasp_ros.physics.sim.world import World
 
 
 @pytest.mark.parametrize('name', ['shadow_like', 'barrett_like'])
@@ -35,8 +35,8 @@ def test_split_world_reproduces_forward_kinematics(name):
     with torch.no_grad():
         T = hand.kinematics.forward(torch.as_tensor(q[None], dtype=torch.float32))[0].double().numpy()
     idx = hand.kinematics.link_index
-    world.set_hand({s.link: wrist @ T[idx(s.link)] for s in parts.statics},
-                   {c.root_joint: wrist @ T[idx(c.parent_link)] for c in parts.chains}, q)
+    world.place_hand(wrist, {s.link: T[idx(s.link)] for s in parts.statics},
+                     {c.root_joint: T[idx(c.parent_link)] for c in parts.chains}, q)
     checked = 0
     for body in world.chains.values():
         for i, link in body.link_names.items():

@@ -12,9 +12,9 @@ import torch
 from unimorph_grasp_ros.cli import main as cli_main
 from unimorph_grasp_ros.morphology import NUM_SLOTS, load_hand
 from unimorph_grasp_ros.morphology.rotations import matrix_to_quaternion
+from unimorph_grasp_ros.synthesis import catalog as O
 from unimorph_grasp_ros.synthesis import generate as gen
-from unimorph_grasp_ros.synthesis import objects as O
-from unimorph_grasp_ros.synthesis.dataset import GraspDataset, load_records, plan_shards, unpack_mask
+from unimorph_grasp_ros.synthesis.dataset import load_records, plan_shards, unpack_mask
 from unimorph_grasp_ros.synthesis.engine import EngineConfig, ObjectResult, _records
 from unimorph_grasp_ros.synthesis.optimizer import Candidates
 
@@ -98,24 +98,18 @@ def test_generate_writes_shards_manifest_and_resume_skips_finished(tmp_path, fak
     assert all(p.stat().st_mtime_ns == stamps[p] for p in shards if p != shards[1])
 
 
-def test_loader_shapes_and_masks(tmp_path, fake_engine):
+def test_records_carry_each_hands_mask_and_zero_inactive_slots(tmp_path, fake_engine):
     sources = gen.resolve_hands(['shadow_like', 'random:3'])
     _run(tmp_path, sources)
-    ds = GraspDataset(tmp_path, split='train', num_points=128)
-    assert len(ds) > 0 and len(ds.hand_ids) == 2
-    item = ds[0]
-    assert item['pose'].shape == (33,) and item['pose'].dtype == torch.float32
-    assert item['mask'].shape == (NUM_SLOTS,) and item['mask'].dtype == torch.bool
-    assert item['points'].shape == (128, 3) and item['normals'].shape == (128, 3)
-    loader = torch.utils.data.DataLoader(ds, batch_size=4, shuffle=False)
-    batch = next(iter(loader))
-    assert batch['pose'].shape == (4, 33) and batch['mask'].shape == (4, NUM_SLOTS)
-    assert batch['hand'].dtype == torch.long
-    for i in range(len(ds)):
-        hand = ds.load_hand(int(ds.hand[i]))
-        mask = torch.as_tensor(hand.mapping.mask)
-        assert torch.equal(ds.mask[i], mask)
-        assert torch.all(ds.pose[i, 9:][~mask] == 0)  # inactive slots carry 0
+    rec = load_records(tmp_path, split='train')
+    assert len(rec['t']) > 0 and len(rec['hand_ids']) == 2
+    assert rec['angles'].shape[1:] == (NUM_SLOTS,) and rec['angles'].dtype == np.float32
+    masks = unpack_mask(rec['mask_bits'])
+    for k, hand_id in enumerate(rec['hand_ids']):
+        hand = load_hand((tmp_path / 'hands' / f'{hand_id}.urdf').read_text())
+        mine = rec['hand_index'] == k
+        assert mine.any() and (masks[mine] == hand.mapping.mask).all()
+        assert np.all(rec['angles'][mine][:, ~hand.mapping.mask] == 0)  # inactive slots carry 0
     bits = np.array([0b101, (1 << 24) - 1])
     assert unpack_mask(bits)[0, :3].tolist() == [True, False, True] and unpack_mask(bits)[1].all()
 

@@ -8,7 +8,7 @@ import pytest
 from unimorph_grasp_ros.morphology import embedded_hands_dir, load_hand
 from unimorph_grasp_ros.planning import available_planners, make_planner, plan
 from unimorph_grasp_ros.synthesis import EngineConfig, OptimizerConfig, synthesize_object
-from unimorph_grasp_ros.synthesis.objects import sample_cloud, scaled_mesh
+from unimorph_grasp_ros.synthesis.catalog import sample_cloud, scaled_mesh
 
 FAST = EngineConfig(candidates=24, grasps_per_object=1, optimizer=OptimizerConfig(steps=120))
 

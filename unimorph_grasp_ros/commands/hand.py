@@ -45,7 +45,7 @@ def run(args: argparse.Namespace) -> int:
             print('mimic (coupled, not slots): ' + ', '.join(
                 f'{n} <- {hand.tree.joints[n].mimic_of}' for n in mimic))
     if args.png:
-        from ..morphology.render import render_hand
+        from ..morphology.render_hand import render_hand
         out = render_hand(hand, args.png)
         print(f'wrote {out}', file=sys.stderr)
     return 0

@@ -64,7 +64,7 @@ def run(args: argparse.Namespace) -> int:
           f'{obj.shape} collision, {obj.mass(config.object_density, config.object_mass) * 1000:.0f} g) '
           f'in {elapsed:.1f} s', file=sys.stderr)
     if args.png:
-        from ..physics.render import render_grasp
+        from ..physics.render_grasp import render_grasp
 
         out = Path(args.png)
         for g, r in zip(grasps, results):

@@ -157,6 +157,9 @@ def load_hand(source: str | os.PathLike, mesh_search_paths: list[str | os.PathLi
     return hand
 
 
+EMBEDDED_HANDS = ('barrett_like', 'allegro_like', 'shadow_like')  # the hands this project ships, hands/<name>.urdf
+
+
 def embedded_hands_dir() -> Path:
     """Folder with the hand models this project ships."""
     return Path(__file__).resolve().parent.parent / 'hands'

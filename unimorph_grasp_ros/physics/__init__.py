@@ -1,7 +1,10 @@
 """Simulation check of grasps in pybullet (paper Sec. 4.2 protocol, `paper` and `robust` profiles).
 
-Public API: Verifier, VerifierConfig, GraspCandidate, VerificationResult, make_object. Names are imported on
-first use so that worker processes, which need only the simulation side, do not pay for torch.
+Three rooms: `sim/` is what a worker process runs (pybullet world, protocol, pool, config, results; it imports
+neither torch nor the morphology package), `shapes/` builds objects' collision shapes (meshes, point clouds,
+decomposition, hulls, mass), and the caller side turns a Hand and grasp candidates into what the workers need
+(parts_builder, task_builder) behind the `Verifier` facade. Public API below; names are imported on first use so
+that worker processes do not pay for torch.
 """
 
 from __future__ import annotations
@@ -11,21 +14,21 @@ from typing import TYPE_CHECKING
 
 _EXPORTS = {
     'Verifier': '.verifier',
-    'VerifierConfig': '.config',
-    'GraspCandidate': '.results',
-    'VerificationResult': '.results',
-    'make_object': '.objects',
-    'SimObject': '.objects',
-    'render_grasp': '.render',
+    'VerifierConfig': '.sim.config',
+    'GraspCandidate': '.sim.results',
+    'VerificationResult': '.sim.results',
+    'make_object': '.shapes.sim_object',
+    'SimObject': '.shapes.sim_object',
+    'render_grasp': '.render_grasp',
 }
 __all__ = ['GraspCandidate', 'SimObject', 'VerificationResult', 'Verifier', 'VerifierConfig', 'make_object',
            'render_grasp']
 
 if TYPE_CHECKING:
-    from .config import VerifierConfig
-    from .objects import SimObject, make_object
-    from .render import render_grasp
-    from .results import GraspCandidate, VerificationResult
+    from .render_grasp import render_grasp
+    from .shapes.sim_object import SimObject, make_object
+    from .sim.config import VerifierConfig
+    from .sim.results import GraspCandidate, VerificationResult
     from .verifier import Verifier
 
 

@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 
 from ..morphology.hand import Hand
-from .results import GraspCandidate
+from .sim.results import GraspCandidate
 
 
 def candidate_from_dict(hand: Hand, d: dict) -> GraspCandidate:

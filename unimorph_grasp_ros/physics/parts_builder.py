@@ -25,10 +25,10 @@ from lxml import etree
 from ..morphology.closing import multi_finger_joints
 from ..morphology.geometry import link_meshes
 from ..morphology.hand import Hand
-from .config import VerifierConfig
-from .hulls import limit_vertices
-from .obj_io import read_obj_groups
-from .sim_parts import BASE_LINK, ChainPart, HandParts, StaticPart
+from .shapes.hulls import limit_vertices
+from .sim.config import VerifierConfig
+from .sim.obj_io import read_obj_groups
+from .sim.parts import BASE_LINK, ChainPart, HandParts, StaticPart
 
 
 def _light_inertial(link, cfg: VerifierConfig) -> etree._Element:

@@ -12,14 +12,14 @@ import time
 from collections import deque
 
 from ..morphology.hand import Hand
-from .config import VerifierConfig
-from .hand_parts import build_parts
-from .objects import SimObject
-from .pool import WorldPool
-from .protocol import run_task
-from .results import GraspCandidate, RunRecord, VerificationResult
-from .tasks import make_tasks
-from .world import World
+from .parts_builder import build_parts
+from .shapes.sim_object import SimObject
+from .sim.config import VerifierConfig
+from .sim.pool import WorldPool
+from .sim.protocol import run_task
+from .sim.results import GraspCandidate, RunRecord, VerificationResult
+from .sim.world import World
+from .task_builder import make_tasks
 
 
 class Verifier:

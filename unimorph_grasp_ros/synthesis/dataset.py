@@ -1,4 +1,4 @@
-"""Grasp dataset on disk: hand URDFs, shards of verified grasps, a manifest; and a torch loader for training.
+"""Grasp dataset on disk: hand URDFs, shards of verified grasps, a manifest; `load_records` reads it back.
 
 Layout of a dataset root (see docs/synthesis.md):
     manifest.json              num_grasps, per_hand, hands, shards, objects per split, generator settings, command
@@ -17,15 +17,14 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-import torch
 
 from ..morphology import NUM_SLOTS, Hand, load_hand
-from .objects import all_objects, sample_cloud, scaled_mesh, split_of
+from .catalog import all_objects, split_of
 
 FORMAT = 'unimorph-grasps'
 VERSION = 1
 RECORD_FIELDS = {
-    'object_id': 'str: object of the set (synthesis.objects)',
+    'object_id': 'str: object of the set (synthesis.catalog)',
     'object_scale': 'float32: largest extent of the object in m (normalized mesh x scale)',
     't': 'float32 (3,): root-link position in the object frame (m)',
     'rot6d': 'float32 (6,): first two columns of the root-link rotation',
@@ -191,55 +190,3 @@ def load_records(root: str | os.PathLike, split: str | None = 'train', hands: li
 def unpack_mask(bits: np.ndarray) -> np.ndarray:
     """(N,) 24-bit integers -> (N, 24) bool."""
     return (np.asarray(bits, dtype=np.int64)[:, None] >> np.arange(NUM_SLOTS)) & 1 == 1
-
-
-class GraspDataset(torch.utils.data.Dataset):
-    """Verified grasps for training. Item: `pose` (33,) float32 = t (3) + rot6d (6) + angles (24); `mask` (24,)
-    bool; `hand` long (index into `hand_ids`); `object` long (index into `object_ids`); `scale` and `quality`
-    float32; with `num_points` > 0 also `points` and `normals` (num_points, 3) float32 of the scaled object,
-    sampled with a seed fixed per object so every epoch sees the same cloud."""
-
-    def __init__(self, root: str | os.PathLike, split: str = 'train', hands: list[str] | None = None,
-                 num_points: int = 0, min_quality: float = 0.0, robust_only: bool = False):
-        self.root = Path(root)
-        rec = load_records(self.root, split, hands)
-        keep = rec['quality'] >= min_quality
-        if robust_only:
-            keep &= rec['robust'] == 1
-        self.hand_ids: list[str] = rec['hand_ids']
-        self.object_ids: list[str] = sorted(set(rec['object_id'][keep].tolist()))
-        obj_index = {o: i for i, o in enumerate(self.object_ids)}
-        self.pose = torch.as_tensor(np.concatenate([rec['t'], rec['rot6d'], rec['angles']], 1)[keep])
-        self.mask = torch.as_tensor(unpack_mask(rec['mask_bits'][keep]))
-        self.hand = torch.as_tensor(rec['hand_index'][keep], dtype=torch.long)
-        self.object = torch.as_tensor([obj_index[o] for o in rec['object_id'][keep]], dtype=torch.long)
-        self.scale = torch.as_tensor(rec['object_scale'][keep])
-        self.quality = torch.as_tensor(rec['quality'][keep])
-        self.num_points = num_points
-        self._clouds: dict[tuple[str, float], tuple[torch.Tensor, torch.Tensor]] = {}
-
-    def __len__(self) -> int:
-        return len(self.pose)
-
-    def cloud(self, object_id: str, scale: float) -> tuple[torch.Tensor, torch.Tensor]:
-        """Seeded surface sample of an object at a scale (cached)."""
-        key = (object_id, round(float(scale), 4))
-        if key not in self._clouds:
-            seed = int(hashlib.sha1(object_id.encode()).hexdigest()[:8], 16)
-            p, n = sample_cloud(scaled_mesh(object_id, key[1]), self.num_points, seed)
-            self._clouds[key] = (torch.as_tensor(p), torch.as_tensor(n))
-        return self._clouds[key]
-
-    def __getitem__(self, i: int) -> dict[str, torch.Tensor]:
-        item = {'pose': self.pose[i], 'mask': self.mask[i], 'hand': self.hand[i], 'object': self.object[i],
-                'scale': self.scale[i], 'quality': self.quality[i]}
-        if self.num_points > 0:
-            item['points'], item['normals'] = self.cloud(self.object_ids[int(self.object[i])], float(self.scale[i]))
-        return item
-
-    def hand_urdf(self, index: int) -> str:
-        return (self.root / 'hands' / f'{self.hand_ids[index]}.urdf').read_text()
-
-    def load_hand(self, index: int) -> Hand:
-        """The Hand of a record's `hand` index (morphology graph, FK, ...)."""
-        return load_hand(self.hand_urdf(index))

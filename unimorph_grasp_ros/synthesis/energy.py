@@ -84,10 +84,6 @@ class ObjectField:
             out, _ = self._sample(self.n_grid, x.reshape(-1, 3))
             return F.normalize(out.T, dim=-1).view(x.shape)
 
-    def query(self, x: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
-        """Signed distance and normal at x."""
-        return self.distance(x), self.normal(x)
-
 
 @dataclass
 class EnergyWeights:
@@ -96,9 +92,7 @@ class EnergyWeights:
     pen: float = 300.0
     spen: float = 100.0
     joint: float = 10.0
-    # m of clearance asked of hand points (see `penetration`); verified grasps of 64 candidates per object at
-    # 2.5 / 3.5 / 5 mm: Shadow-like + a random hand on 3 objects 91 / 114 / 87, Allegro-like on 4 objects 85 / 99 / 99
-    pen_margin: float = 0.0035
+    pen_margin: float = 0.0035  # m of clearance asked of hand points (see `penetration`; chosen in docs/synthesis.md)
 
 
 TERMS = ('dis', 'fc', 'pen', 'spen', 'joint')
@@ -213,7 +207,7 @@ def joint_violation(info: HandInfo, q_dof: torch.Tensor) -> torch.Tensor:
 
 
 class GraspEnergy:
-    """All terms for one hand and one object; `__call__` returns the weighted total and the raw terms."""
+    """All terms for one hand and one object: `terms` returns the raw terms, `total` their weighted sum."""
 
     def __init__(self, info: HandInfo, field: ObjectField, weights: EnergyWeights | None = None,
                  object_points: int = 192, self_points: int = 192, refresh: int = 8, seed: int = 0):

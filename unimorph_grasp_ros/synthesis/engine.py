@@ -16,9 +16,9 @@ import torch
 
 from ..morphology import Hand
 from ..morphology.rotations import matrix_to_rot6d
+from .catalog import object_scale, sample_cloud, scaled_mesh
 from .energy import ObjectField
 from .handinfo import HandInfo, hand_info
-from .objects import object_scale, sample_cloud, scaled_mesh
 from .optimizer import Candidates, OptimizerConfig, optimize
 
 METRICS = ('displacement', 'quality', 'penetration', 'grasp_displacement', 'rotation_deg', 'contacts',

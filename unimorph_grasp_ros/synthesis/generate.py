@@ -14,13 +14,11 @@ import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from ..morphology import Hand, embedded_hands_dir, load_hand
+from ..morphology import EMBEDDED_HANDS, Hand, embedded_hands_dir, load_hand
 from .dataset import ShardPlan, plan_shards, shard_meta, update_manifest, write_hand, write_shard
 from .engine import EngineConfig, synthesize_object
 from .handinfo import hand_info
 from .optimizer import OptimizerConfig
-
-EMBEDDED = ('barrett_like', 'allegro_like', 'shadow_like')
 
 
 @dataclass
@@ -37,8 +35,8 @@ def resolve_hands(specs: list[str]) -> list[HandSource]:
     out: list[HandSource] = []
     for spec in specs:
         if spec == 'embedded':
-            out += resolve_hands(list(EMBEDDED))
-        elif spec in EMBEDDED:
+            out += resolve_hands(list(EMBEDDED_HANDS))
+        elif spec in EMBEDDED_HANDS:
             out.append(HandSource(f'embedded:{spec}', (embedded_hands_dir() / f'{spec}.urdf').read_text()))
         elif spec.startswith('random:'):
             from ..morphology.random_hand import random_hand
@@ -48,7 +46,8 @@ def resolve_hands(specs: list[str]) -> list[HandSource]:
         else:
             path = Path(spec)
             if not path.is_file():
-                raise ValueError(f'hand {spec!r}: not "embedded", an embedded hand {EMBEDDED}, random:A-B or a file')
+                raise ValueError(f'hand {spec!r}: not "embedded", an embedded hand {EMBEDDED_HANDS}, random:A-B '
+                                 'or a file')
             out.append(HandSource(f'file:{path.name}', path.read_text()))
     return out
 

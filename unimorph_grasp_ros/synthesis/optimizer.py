@@ -23,7 +23,7 @@ from .handinfo import HandInfo
 @dataclass
 class OptimizerConfig:
     batch: int = 256
-    steps: int = 150  # verified grasps per candidate (Allegro-like, 4 objects): 64 / 85 / 87 at 100 / 150 / 200
+    steps: int = 150  # chosen by verified grasps per step count (docs/synthesis.md)
     lr_t: float = 2e-3  # m per step (Adam step size)
     lr_r: float = 2e-2
     lr_q: float = 4e-2
@@ -36,13 +36,11 @@ class OptimizerConfig:
     finger_keep: float = 0.8  # probability that a non-thumb finger must touch
     palm_contact: float = 0.25  # probability that the palm must touch
     weights: EnergyWeights = field(default_factory=EnergyWeights)
-    # torch intra-op threads while optimizing (restored after): the ops are small, so one thread was as fast as
-    # two on an idle 2-core machine and ~10x cheaper in CPU time on a loaded one (OpenMP spin-waiting)
+    # torch intra-op threads while optimizing (restored after): the ops are small, so more threads only spin
+    # (measured in docs/synthesis.md)
     threads: int = 1
-    # filters before verification
-    # filters before verification (measured: candidates with a required contact 1-2 cm away still pass about
-    # half the time, since the controller closes the fingers further; pybullet reads ~2 mm more depth than the
-    # sampled surface, so deeper starts are refused there anyway)
+    # filters before verification: a required contact this far away still passes often (the controller closes
+    # further); deeper starts are refused by pybullet anyway (docs/synthesis.md)
     max_contact: float = 0.02
     max_pen: float = 0.003
     max_spen: float = 0.004

@@ -70,7 +70,7 @@ def behind_surface(points: np.ndarray, cells: np.ndarray, pitch: float, k: int =
     below -pitch / 4: inside the object, not in a concavity the occupancy closing filled."""
     from scipy.spatial import cKDTree
 
-    from ..clouds.normals import estimate_normals
+    from ...clouds.normals import estimate_normals
 
     if len(cells) == 0:
         return cells

@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 from scipy.spatial import ConvexHull
 
-from ..clouds.sampling import farthest_point_indices
+from ...clouds.sampling import farthest_point_indices
 
 MAX_HULL_VERTICES = 64  # V-HACD's default cap per piece
 

@@ -15,9 +15,9 @@ from pathlib import Path
 import numpy as np
 import trimesh
 
-from . import cloud_shapes
+from . import from_cloud
 from .decompose import convex_parts
-from .mass_properties import cell_mass_properties, mass_properties
+from .mass import cell_mass_properties, mass_properties
 
 MESH_SHAPES = ('convex_parts', 'hull')
 DEFAULT_CLOUD_SHAPE = 'clusters'
@@ -142,22 +142,22 @@ def object_from_mesh(mesh: trimesh.Trimesh, source: str = 'trimesh', shape: str 
 
 def object_from_points(points: np.ndarray, shape: str = DEFAULT_CLOUD_SHAPE, mass: float | None = None,
                        density: float | None = None, name: str = 'cloud') -> SimObject:
-    pts = cloud_shapes.clean_points(points)
+    pts = from_cloud.clean_points(points)
     if shape == 'hull':
-        hulls, spheres = cloud_shapes.hull_shape(pts), None
+        hulls, spheres = from_cloud.hull_shape(pts), None
     elif shape == 'clusters' or shape.startswith('clusters:'):  # 'clusters:K' sets the cluster count
         k = shape.partition(':')[2]
         if k and not (k.isdigit() and int(k) > 0):
             raise ValueError(f'cloud shape {shape!r}: the cluster count after ":" must be a positive integer')
-        hulls, spheres = cloud_shapes.cluster_shape(pts, **({'k': int(k)} if k else {})), None
+        hulls, spheres = from_cloud.cluster_shape(pts, **({'k': int(k)} if k else {})), None
     elif shape == 'reconstruct':
-        hulls, spheres = cloud_shapes.reconstruct_shape(pts), None
+        hulls, spheres = from_cloud.reconstruct_shape(pts), None
     elif shape == 'spheres':
-        hulls, spheres = [], cloud_shapes.sphere_shape(pts)
+        hulls, spheres = [], from_cloud.sphere_shape(pts)
     else:
-        raise ValueError(f'unknown point-cloud collision shape {shape!r}; choose one of {cloud_shapes.CLOUD_SHAPES}')
+        raise ValueError(f'unknown point-cloud collision shape {shape!r}; choose one of {from_cloud.CLOUD_SHAPES}')
     # mass from the volume the cloud encloses, the same for every collision shape (a sphere shell has none)
-    props = cell_mass_properties(*cloud_shapes.solid_cells(pts))
+    props = cell_mass_properties(*from_cloud.solid_cells(pts))
     return _finish(hulls, spheres, 'cloud', shape, name, mass, density, points=pts, props=props)
 
 
@@ -168,7 +168,7 @@ def make_object(source: str | os.PathLike | trimesh.Trimesh | np.ndarray, shape:
 
     mass (kg) or density (kg/m^3) fix the mass; without either the verifier's density applies (500 by default).
     shape: collision shape; for meshes 'convex_parts' (default) or 'hull', for clouds one of
-    cloud_shapes.CLOUD_SHAPES (default DEFAULT_CLOUD_SHAPE). scale multiplies coordinates (e.g. 0.001 for mm).
+    from_cloud.CLOUD_SHAPES (default DEFAULT_CLOUD_SHAPE). scale multiplies coordinates (e.g. 0.001 for mm).
     """
     if isinstance(source, trimesh.Trimesh):
         mesh = source.copy()

@@ -15,21 +15,24 @@ import sys
 import threading
 import time
 from concurrent.futures import Future, ProcessPoolExecutor
+from typing import TYPE_CHECKING
 
 from .config import VerifierConfig
-from .objects import SimObject
+from .parts import HandParts
 from .protocol import SimTask, run_task
 from .results import RunRecord
-from .sim_parts import HandParts
 from .world import World
+
+if TYPE_CHECKING:  # the object arrives pickled; sim/ itself imports only sim/
+    from ..shapes.sim_object import SimObject
 
 _WORLD: World | None = None
 _GENERATION = None
 
 
 def _exit_with_parent() -> None:
-    """A worker whose parent was killed (not closed) would wait on its queue forever holding ~160 MB (seen: 62
-    orphans after killed test runs): a daemon thread leaves when the parent is gone."""
+    """A worker whose parent was killed (not closed) would wait on its queue forever holding ~160 MB: a daemon
+    thread leaves when the parent is gone."""
     parent = os.getppid()
 
     def watch() -> None:

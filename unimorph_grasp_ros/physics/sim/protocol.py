@@ -29,7 +29,7 @@ FORCE_DIRECTIONS = np.array([[1, 0, 0], [0, 1, 0], [0, 0, 1], [-1, 0, 0], [0, -1
 
 @dataclass
 class SimTask:
-    """Everything one run needs, in the object's frame."""
+    """Everything one run needs, in the object's frame (built by physics/task_builder.py in the caller)."""
 
     index: int
     wrist: np.ndarray  # 4x4
@@ -73,8 +73,7 @@ class Aborted(Exception):
 
 def _place(world: World, task: SimTask, wrist: np.ndarray) -> None:
     world.reset_object()
-    world.set_hand({k: wrist @ v for k, v in task.static_rel.items()},
-                   {k: wrist @ v for k, v in task.chain_rel.items()}, task.q)
+    world.place_hand(wrist, task.static_rel, task.chain_rel, task.q)
 
 
 def run_once(world: World, task: SimTask, wrist: np.ndarray, check_penetration: bool = True,

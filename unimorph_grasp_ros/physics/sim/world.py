@@ -12,14 +12,17 @@ from __future__ import annotations
 import os
 import tempfile
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from .bullet import pb, quiet
 from .config import VerifierConfig
 from .obj_io import write_obj_hulls
-from .objects import SimObject
-from .sim_parts import HandParts
+from .parts import HandParts
+
+if TYPE_CHECKING:  # the object arrives pickled; sim/ itself imports only sim/
+    from ..shapes.sim_object import SimObject
 
 HAND_GROUP, OBJECT_GROUP = 1, 2
 
@@ -148,14 +151,15 @@ class World:
         pb.setCollisionFilterGroupMask(uid, -1, OBJECT_GROUP, HAND_GROUP, physicsClientId=c)
         self.object_uid = uid
 
-    def set_hand(self, static_poses: dict[str, np.ndarray], chain_poses: dict[str, np.ndarray],
-                 q: np.ndarray) -> None:
-        """Place static bodies and chain bases (4x4 world poses) and set every joint to q (at rest)."""
+    def place_hand(self, wrist: np.ndarray, static_rel: dict[str, np.ndarray], chain_rel: dict[str, np.ndarray],
+                   q: np.ndarray) -> None:
+        """Wrist at `wrist` (4x4, object frame), static bodies and chain bases at their poses relative to it
+        (task_builder.relative_poses), every joint at q (at rest)."""
         c = self.client
         for name, body in self.statics.items():
-            _set_pose(body.uid, static_poses[name], c)
+            _set_pose(body.uid, wrist @ static_rel[name], c)
         for name, body in self.chains.items():
-            _set_pose(body.uid, chain_poses[name], c)
+            _set_pose(body.uid, wrist @ chain_rel[name], c)
         self.set_joints(q)
 
     def set_joints(self, q: np.ndarray) -> None:
@@ -236,15 +240,25 @@ class World:
         return any(pt[2] in self.hand_uids
                    for pt in pb.getContactPoints(bodyA=self.object_uid, physicsClientId=self.client))
 
+    def closest_points(self, reach: float, body: int | None = None, link: int | None = None) -> list[tuple[str, float]]:
+        """(hand link, signed distance; negative = overlap) of every hand-object point pair closer than `reach`,
+        from a fresh collision pass; optionally only for one hand body (uid) and one of its links."""
+        c = self.client
+        pb.performCollisionDetection(physicsClientId=c)
+        kw = {} if link is None else {'linkIndexA': link}
+        out = []
+        for uid in ([body] if body is not None else self.hand_uids):
+            for pt in pb.getClosestPoints(uid, self.object_uid, reach, physicsClientId=c, **kw):
+                out.append((self.link_name.get((uid, pt[3]), '?'), pt[8]))
+        return out
+
     def penetration(self, margin: float = 0.0) -> tuple[float, list[str]]:
-        """Deepest hand-object overlap (m, >= 0) and the links that overlap, from pybullet's closest points."""
-        pb.performCollisionDetection(physicsClientId=self.client)
+        """Deepest hand-object overlap (m, >= 0) and the links that overlap."""
         depth, links = 0.0, set()
-        for uid in self.hand_uids:
-            for pt in pb.getClosestPoints(uid, self.object_uid, margin, physicsClientId=self.client):
-                if pt[8] < 0:
-                    depth = max(depth, -pt[8])
-                    links.add(self.link_name.get((uid, pt[3]), '?'))
+        for name, d in self.closest_points(margin):
+            if d < 0:
+                depth = max(depth, -d)
+                links.add(name)
         return depth, sorted(links)
 
     def close(self) -> None:

@@ -1,0 +1,53 @@
+"""What every benchmark starts with: the repository on sys.path, hand paths, and verifiers kept for a whole run.
+
+    from startup import REPO, EMBEDDED_HANDS, hand_path, VerifierCache   # benchmarks/ is the script's folder
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[1]
+for _p in (REPO, REPO / 'test'):  # the library, and the calibration grasps that live with the tests
+    if str(_p) not in sys.path:
+        sys.path.insert(0, str(_p))
+
+from unimorph_grasp_ros.morphology import EMBEDDED_HANDS, embedded_hands_dir  # noqa: E402
+
+SHARED_HANDS = Path(os.environ.get('UNIMORPH_SHARED_DIR', REPO.parent / 'shared')) / 'hands'
+RESULTS = REPO / 'benchmarks' / 'results'
+__all__ = ['EMBEDDED_HANDS', 'REPO', 'RESULTS', 'SHARED_HANDS', 'VerifierCache', 'hand_path']
+
+
+def hand_path(name: str) -> Path | None:
+    """URDF of an embedded hand, else of a shared (vendor, test-only) hand; None when neither exists here."""
+    if name in EMBEDDED_HANDS:
+        return embedded_hands_dir() / f'{name}.urdf'
+    shared = SHARED_HANDS / name / f'{name}.urdf'
+    return shared if shared.is_file() else None
+
+
+class VerifierCache:
+    """One Verifier per (hand, config, workers) for the whole run, switched between objects as the node does:
+    its worker processes and hand worlds start once, outside any timing."""
+
+    def __init__(self) -> None:
+        self._verifiers: dict = {}
+
+    def get(self, hand, obj, config, workers: int):
+        from unimorph_grasp_ros.physics import Verifier
+
+        key = (hand.sha1, repr(config), workers)
+        if key not in self._verifiers:
+            self._verifiers[key] = Verifier(hand, obj, config, workers=workers)
+            self._verifiers[key].start()
+        verifier = self._verifiers[key]
+        verifier.set_object(obj)
+        return verifier
+
+    def close(self) -> None:
+        for v in self._verifiers.values():
+            v.close()
+        self._verifiers.clear()
