@@ -76,7 +76,12 @@ def ws_venv(tmp_path_factory) -> Iterator[tuple[Path, dict[str, str]]]:
     standin = sysconfig.get_paths()['purelib']
     # addsitedir (not a plain path line) also runs the stand-in's own .pth files, as the real system site does.
     (site / '_standin_system_ros.pth').write_text(f'import site; site.addsitedir({standin!r})\n')
-    env = {**os.environ, 'VIRTUAL_ENV': str(venv), 'PATH': f'{venv / "bin"}{os.pathsep}{os.environ["PATH"]}'}
+    # What sourcing a ROS setup.bash does: the system's libraries on LD_LIBRARY_PATH. (The wheels' bootstrapper would
+    # look for them under the scratch venv's prefix, so it is told that this is done.)
+    libs = [str(Path(sys.prefix) / 'lib'), *map(str, sorted(Path(standin).glob('ros_*.libs')))]
+    env = {**os.environ, 'VIRTUAL_ENV': str(venv), 'PATH': f'{venv / "bin"}{os.pathsep}{os.environ["PATH"]}',
+           'LD_LIBRARY_PATH': os.pathsep.join([*libs, os.environ.get('LD_LIBRARY_PATH', '')]).rstrip(os.pathsep),
+           '_ROS_WHEELS_BOOTSTRAP_COMPLETE': '1'}
     yield venv, env
     shutil.rmtree(root, ignore_errors=True)
 
