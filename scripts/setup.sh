@@ -5,7 +5,8 @@
 #  - a ROS 2 Jazzy install sourced (ROS_DISTRO=jazzy, rclpy on AMENT_PREFIX_PATH outside this repository): a venv made
 #    with --system-site-packages holding only the Python set, so rclpy, the RMW and the messages stay the system's.
 # Re-running does only what changed (stamps on requirements and interface/package sources).
-# `setup.sh --plan` prints the mode and the steps it would take, and changes nothing.
+# `setup.sh --plan` prints the mode and the steps it would take, and changes nothing. PYTHON picks the interpreter
+# (ROS path: the one the ROS install was built for, default python3); UNIMORPH_VENV another venv folder (tests).
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
