@@ -154,9 +154,10 @@ def fake_ros_prefix(tmp_path: Path) -> Path:
 
 def test_setup_without_ros_installs_both_sets(tmp_path):
     """No ROS sourced (CI): the wheels path, both requirement sets; the repo's own prefixes do not count as a ROS."""
-    out = run_setup_plan({}, tmp_path)
+    out = run_setup_plan({'UNIMORPH_VENV': str(tmp_path / 'venv')}, tmp_path)
     assert out.returncode == 0, out.stderr
     assert 'mode: ros-wheels' in out.stdout
+    assert '--system-site-packages' not in out.stdout
     assert 'pip install -r requirements.txt -r requirements-ros.txt' in out.stdout
 
 
