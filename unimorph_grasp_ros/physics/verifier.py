@@ -10,6 +10,10 @@ from __future__ import annotations
 
 import time
 from collections import deque
+from collections.abc import Callable
+from concurrent.futures import wait
+
+import numpy as np
 
 from ..morphology.hand import Hand
 from .parts_builder import build_parts
@@ -20,6 +24,8 @@ from .sim.protocol import run_task
 from .sim.results import GraspCandidate, RunRecord, VerificationResult
 from .sim.world import World
 from .task_builder import make_tasks
+
+POLL_S = 0.05  # how often a waiting batch looks at its deadline (a cancel ends it within this + one checkpoint)
 
 
 class Verifier:
@@ -81,8 +87,11 @@ class Verifier:
 
     # -- checking ----------------------------------------------------------------------------------------
     def verify(self, candidates: list[GraspCandidate], stop_after: int | None = None,
-               deadline: float | None = None) -> list[VerificationResult]:
-        """One result per candidate, in the order given."""
+               deadline: float | None = None,
+               on_result: Callable[[VerificationResult], None] | None = None) -> list[VerificationResult]:
+        """One result per candidate, in the order given. `on_result(result)` is called as each checked
+        candidate's verdict arrives, in order (progress reports). A cancellable `deadline.Deadline` ends the batch
+        within POLL_S plus one worker checkpoint once cancelled."""
         candidates = list(candidates)
         if not candidates:
             return []
@@ -90,10 +99,19 @@ class Verifier:
         for t in tasks:
             t.deadline = deadline
         if self.workers == 1:
-            runs = self._serial(tasks, stop_after, deadline)
+            runs = self._serial(tasks, stop_after, deadline, on_result)
         else:
-            runs = self._parallel(tasks, stop_after, deadline)
+            runs = self._parallel(tasks, stop_after, deadline, on_result)
         return self._collect(runs, len(candidates), stop_after)
+
+    def commanded_postures(self, candidates: list[GraspCandidate]) -> tuple[np.ndarray, np.ndarray]:
+        """(B, J) outer and (B, J) inner postures the controller commands for `candidates` on the current
+        object: the tested grasp is "open to outer, drive to inner", not the candidate's own joints."""
+        tasks = make_tasks(self.hand, self.parts, self.obj, list(candidates), self.config)
+        J = len(self.hand.joint_names)
+        if not tasks:
+            return np.zeros((0, J)), np.zeros((0, J))
+        return np.stack([t.q_outer for t in tasks]), np.stack([t.q_inner for t in tasks])
 
     def _done(self, passed: int, stop_after: int | None, deadline: float | None) -> str:
         if stop_after is not None and passed >= stop_after:
@@ -102,17 +120,17 @@ class Verifier:
             return 'deadline'
         return ''
 
-    def _serial(self, tasks, stop_after, deadline) -> dict[int, list[RunRecord]]:
+    def _serial(self, tasks, stop_after, deadline, on_result) -> dict[int, list[RunRecord]]:
         out, passed = {}, 0
         for task in tasks:
             if self._done(passed, stop_after, deadline):
                 break
             self.world.set_object(self.obj)
             out[task.index] = run_task(self.world, task)
-            passed += all(r.status == 'success' for r in out[task.index])
+            passed += self._report(task.index, out[task.index], on_result)
         return out
 
-    def _parallel(self, tasks, stop_after, deadline) -> dict[int, list[RunRecord]]:
+    def _parallel(self, tasks, stop_after, deadline, on_result) -> dict[int, list[RunRecord]]:
         pool = self.pool
         gen = pool.new_generation()
         for t in tasks:
@@ -128,9 +146,15 @@ class Verifier:
                     inflight.append(pool.submit(pending.popleft(), obj))
                 if not inflight:
                     break
+                # results are taken in order (determinism); waiting in short slices lets a deadline or a cancel
+                # end the batch without waiting for the task at the head to finish
+                if not wait([inflight[0]], timeout=POLL_S).done:
+                    if self._done(passed, stop_after, deadline):
+                        break
+                    continue
                 index, runs = inflight.popleft().result()
                 out[index] = runs
-                passed += all(r.status == 'success' for r in runs)
+                passed += self._report(index, runs, on_result)
                 if self._done(passed, stop_after, deadline):
                     break
         finally:
@@ -138,6 +162,13 @@ class Verifier:
             for f in inflight:
                 f.cancel()
         return out
+
+    def _report(self, index: int, runs: list[RunRecord], on_result) -> bool:
+        """Whether the candidate passed; its verdict goes to `on_result` (unchecked ones only end a batch)."""
+        ok = all(r.status == 'success' for r in runs)
+        if on_result is not None and not any(r.status == 'unchecked' for r in runs):
+            on_result(VerificationResult.from_runs(index, runs, self.config.success_threshold, self.config.profile))
+        return ok
 
     def _collect(self, runs: dict[int, list[RunRecord]], n: int, stop_after: int | None) -> list[VerificationResult]:
         cfg = self.config
