@@ -8,7 +8,6 @@ from .grasps import (
     normalised_scores,
     score_colour,
     to_grasp,
-    to_grasp_array,
     to_joint_state,
     to_marker_array,
     to_pose,
@@ -34,6 +33,6 @@ __all__ = [
     'DATATYPES', 'STATUS_CODES', 'STATUS_NAMES', 'CloudFormatError', 'GraspRecord', 'array_to_pointcloud2',
     'dtype_to_fields', 'empty_cloud', 'fields_to_dtype', 'from_grasp', 'from_pose', 'is_unset', 'link_poses',
     'normalised_scores', 'num_points', 'pointcloud2_to_xyz', 'read_points', 'score_colour', 'status_for_error',
-    'status_for_no_hand', 'status_for_result', 'status_name', 'to_grasp', 'to_grasp_array', 'to_joint_state',
+    'status_for_no_hand', 'status_for_result', 'status_name', 'to_grasp', 'to_joint_state',
     'to_marker_array', 'to_pose', 'to_pose_array', 'unit_quaternion', 'xyz_to_pointcloud2',
 ]

@@ -1,4 +1,4 @@
-"""Planned grasps -> ROS messages (Grasp, GraspArray, JointState, Pose, PoseArray, MarkerArray) and back.
+"""Planned grasps -> ROS messages (Grasp, JointState, Pose, PoseArray, MarkerArray) and back.
 
 A grasp here is anything with the fields of `unimorph_grasp_ros.planning.PlannedGrasp` (position, quaternion xyzw,
 joints, pre_grasp, score, verified, displacement, verifier_profile); the functions never hold state, so the node,
@@ -19,7 +19,7 @@ from sensor_msgs.msg import JointState
 from std_msgs.msg import ColorRGBA, Header
 from visualization_msgs.msg import Marker, MarkerArray
 
-from unimorph_grasp_interfaces.msg import Grasp, GraspArray
+from unimorph_grasp_interfaces.msg import Grasp
 
 
 def unit_quaternion(q: Sequence[float]) -> np.ndarray:
@@ -64,12 +64,6 @@ def to_grasp(g: Any, joint_names: Sequence[str], header: Header, wrist_link: str
                 verifier_profile=str(getattr(g, 'verifier_profile', '') or ''))
     msg.wrist_link = wrist_link
     return msg
-
-
-def to_grasp_array(grasps: Sequence[Any], joint_names: Sequence[str], header: Header, hand_name: str,
-                   wrist_link: str = '') -> GraspArray:
-    return GraspArray(header=header, hand_name=hand_name,
-                      grasps=[to_grasp(g, joint_names, header, wrist_link) for g in grasps])
 
 
 def to_pose_array(grasps: Sequence[Any], header: Header) -> PoseArray:

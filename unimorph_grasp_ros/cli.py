@@ -1,5 +1,6 @@
 """`unimorph-grasp`: one CLI for the library. Each subcommand lives in `unimorph_grasp_ros/commands/<name>.py`
-and exposes `register(subparsers)` which adds its parser and sets `func(args) -> int`."""
+and exposes `register(subparsers)` which adds its parser and sets `func(args) -> int` (modules without it are
+helpers the subcommands share)."""
 
 from __future__ import annotations
 
@@ -15,7 +16,9 @@ def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog='unimorph-grasp', description=__doc__.split('\n')[0])
     sub = parser.add_subparsers(dest='command', required=True)
     for info in sorted(pkgutil.iter_modules(commands.__path__), key=lambda m: m.name):
-        importlib.import_module(f'{commands.__name__}.{info.name}').register(sub)
+        module = importlib.import_module(f'{commands.__name__}.{info.name}')
+        if hasattr(module, 'register'):
+            module.register(sub)
     return parser
 
 

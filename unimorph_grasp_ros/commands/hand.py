@@ -6,7 +6,8 @@ import argparse
 import json
 import sys
 
-from ..morphology import SLOT_NAMES, HandModelError, load_hand, load_override
+from ..morphology import SLOT_NAMES
+from .hand_args import add_mesh_path, hand_from_args
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -15,16 +16,13 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument('--json', action='store_true', help='print the mapping as JSON')
     p.add_argument('--png', metavar='OUT.png', help='render the hand with slot colours')
     p.add_argument('--override', metavar='YAML', help='mapping override file (config/hands/*.yaml format)')
-    p.add_argument('--mesh-path', action='append', default=[], help='extra mesh search folder (repeatable)')
+    add_mesh_path(p)
     p.set_defaults(func=run)
 
 
 def run(args: argparse.Namespace) -> int:
-    try:
-        override = load_override(args.override) if args.override else None
-        hand = load_hand(args.urdf, mesh_search_paths=args.mesh_path, override=override)
-    except HandModelError as exc:
-        print(f'error: {exc}', file=sys.stderr)
+    hand = hand_from_args(args)
+    if hand is None:
         return 2
     if args.json:
         print(json.dumps(hand.summary(), indent=2))

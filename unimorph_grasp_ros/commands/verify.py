@@ -8,7 +8,7 @@ import sys
 import time
 from pathlib import Path
 
-from ..morphology import HandModelError, load_hand
+from .hand_args import add_mesh_path, hand_from_args
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -28,7 +28,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument('--stop-after', type=int, help='stop once this many grasps passed')
     p.add_argument('--json', action='store_true', help='print one JSON result object per grasp, one per line')
     p.add_argument('--png', metavar='DIR', help='write a two-view PNG of each verified grasp into DIR')
-    p.add_argument('--mesh-path', action='append', default=[], help='extra mesh search folder (repeatable)')
+    add_mesh_path(p)
     p.set_defaults(func=run)
 
 
@@ -36,10 +36,8 @@ def run(args: argparse.Namespace) -> int:
     from ..physics import Verifier, VerifierConfig, make_object
     from ..physics.grasps_io import load_grasps
 
-    try:
-        hand = load_hand(args.urdf, mesh_search_paths=args.mesh_path)
-    except HandModelError as exc:
-        print(f'error: {exc}', file=sys.stderr)
+    hand = hand_from_args(args)
+    if hand is None:
         return 2
     try:
         obj = make_object(args.object, shape=args.shape, mass=args.mass, scale=args.scale)

@@ -1,4 +1,4 @@
-"""Split a hand into what the simulation needs: static bodies for the held part, one multibody per finger chain.
+"""Hand -> sim/parts.HandParts: static bodies for the held part, one multibody per finger chain.
 
 With the wrist held, the palm is fixed, and fingers hanging off a fixed body are dynamically independent of one
 another; simulating each chain as its own fixed-base multibody is exact and ~3x cheaper per step in pybullet than

@@ -1,4 +1,4 @@
-"""The named object set: pybullet_data meshes and procedural primitives, normalised, sized and split by id.
+"""The object catalog: pybullet_data meshes and procedural primitives, normalised, sized and split by id.
 
 Object ids are stable strings: `ru_000`..`ru_999` (pybullet_data `random_urdfs`), `pb_<name>` (named pybullet_data
 meshes), `box_00`, `cyl_00`, `sph_00`, `cap_00` (procedural primitives, parameters drawn from a fixed seed).

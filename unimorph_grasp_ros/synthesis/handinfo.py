@@ -175,6 +175,15 @@ def _build(hand: Hand, contacts_per_link: int, palm_contacts: int, pen_points: i
             src, mult, _ = tree.mimic_source(n)
             closing_full[n] = closing_full[src] * np.sign(mult or 1.0)
     c_pts, c_nrm, c_link, c_grp = [], [], [], []
+
+    def take(p: np.ndarray, n: np.ndarray, inner: np.ndarray, k: int, link: int, group: int) -> None:
+        """Keep k inner-face samples of one link, spread over the face, as contact candidates of `group`."""
+        pick = np.flatnonzero(inner)[_spread(p[inner], k)]
+        c_pts.append(p[pick])
+        c_nrm.append(n[pick])
+        c_link.append(np.full(len(pick), link))
+        c_grp.append(np.full(len(pick), group))
+
     u_palm = grasp_center - palm_center
     u_palm = u_palm / max(np.linalg.norm(u_palm), 1e-9)
     for fi, f in enumerate(fingers):
@@ -194,11 +203,7 @@ def _build(hand: Hand, contacts_per_link: int, palm_contacts: int, pen_points: i
                 inner = (nw * v).sum(1) > 0.5
                 if inner.sum() < 3:
                     continue
-                pick = np.flatnonzero(inner)[_spread(p[inner], contacts_per_link)]
-                c_pts.append(p[pick])
-                c_nrm.append(n[pick])
-                c_link.append(np.full(len(pick), link_idx[ln]))
-                c_grp.append(np.full(len(pick), fi))
+                take(p, n, inner, contacts_per_link, link_idx[ln], fi)
     for ln in tree.body_links(hand.mapping.palm_link):
         p, n = _sample_link(hand, ln, 600)
         if not len(p):
@@ -207,11 +212,7 @@ def _build(hand: Hand, contacts_per_link: int, palm_contacts: int, pen_points: i
         inner = (n @ Tl[:3, :3].T @ u_palm) > 0.7
         if inner.sum() < 3:
             continue
-        pick = np.flatnonzero(inner)[_spread(p[inner], palm_contacts)]
-        c_pts.append(p[pick])
-        c_nrm.append(n[pick])
-        c_link.append(np.full(len(pick), link_idx[ln]))
-        c_grp.append(np.full(len(pick), len(fingers)))
+        take(p, n, inner, palm_contacts, link_idx[ln], len(fingers))
     contacts = PointSet(*(torch.as_tensor(np.concatenate(a), dtype=torch.float32) for a in (c_pts, c_nrm)),
                         torch.as_tensor(np.concatenate(c_link), dtype=torch.long),
                         torch.as_tensor(np.concatenate(c_grp), dtype=torch.long))

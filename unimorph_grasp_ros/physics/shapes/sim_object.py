@@ -35,7 +35,7 @@ class SimObject:
     inertia_per_mass: np.ndarray  # (3, 3) about the COM, m^2
     given_mass: float | None  # from make_object(mass=...) or (density=...); else the verifier's density applies
     source: str  # 'mesh', 'trimesh' or 'cloud'
-    shape: str  # which collision shape was built (see cloud_shapes / MESH_SHAPES)
+    shape: str  # which collision shape was built (see from_cloud.CLOUD_SHAPES / MESH_SHAPES)
     name: str = 'object'
     surface: trimesh.Trimesh | None = field(default=None, repr=False)  # for rendering; not sent to workers
     points: np.ndarray | None = field(default=None, repr=False)  # the input cloud, if any

@@ -1,4 +1,4 @@
-"""Picklable description of a simulated hand (built by hand_parts.build_parts, loaded by world.World).
+"""Picklable description of a simulated hand (built by physics/parts_builder.py, loaded by sim/world.World).
 
 Kept free of torch and the morphology package so that worker processes start fast.
 """

@@ -1,0 +1,158 @@
+"""The layout's rules, checked: imports flow one way, physics workers import no torch, nothing below the node
+imports rclpy, and every module says its job in its opening docstring.
+
+Rooms (docs/architecture.md): server -> msg_adapters, grasp_service, planning -> model / synthesis / physics ->
+morphology; clouds (numpy point clouds) and deadline serve every room; physics/sim and physics/shapes, what worker
+processes import, use neither torch nor the morphology package.
+"""
+
+from __future__ import annotations
+
+import ast
+import subprocess
+import sys
+import textwrap
+from pathlib import Path
+
+import pytest
+
+REPO = Path(__file__).resolve().parents[1]
+PKG = 'unimorph_grasp_ros'
+BASE = {'clouds', 'deadline'}  # shared utilities every room may use
+BELOW_NODE = {'morphology', 'clouds', 'deadline', 'physics', 'model', 'synthesis', 'training', 'planning',
+              'grasp_service', 'local_dds'}
+# room -> the rooms its modules may import (besides itself)
+ALLOWED: dict[str, set[str]] = {
+    'morphology': set(),
+    'clouds': set(),
+    'deadline': set(),
+    'local_dds': set(),
+    'physics.sim': {'physics.shapes'},  # only for type hints: a worker receives objects pickled
+    'physics.shapes': {'clouds'},
+    'physics': {'physics.sim', 'physics.shapes', 'morphology'} | BASE,
+    'model': {'morphology'} | BASE,
+    'synthesis': {'physics', 'morphology'} | BASE,
+    'training': {'model', 'synthesis', 'morphology'} | BASE,
+    'planning': {'model', 'synthesis', 'physics', 'morphology'} | BASE,
+    'grasp_service': {'planning', 'model', 'synthesis', 'physics', 'morphology'} | BASE,
+    'commands': BELOW_NODE - {'local_dds'},
+    'cli': {'commands'},
+    'server': BELOW_NODE | {'msg_adapters'},
+    'msg_adapters': {'clouds', 'morphology', 'planning'},
+}
+# transitional aliases kept for files another session is rewriting; each names who still imports it
+TRANSITIONAL = {'unimorph_grasp_ros/model/planner.py': 'test/test_training.py imports the diffusion planner here'}
+
+
+def _room(module: str) -> str:
+    """'unimorph_grasp_ros.physics.sim.world' -> 'physics.sim'; 'msg_adapters.grasps' -> 'msg_adapters'."""
+    parts = module.split('.')
+    if parts[0] == 'msg_adapters':
+        return 'msg_adapters'
+    if len(parts) > 2 and parts[1] == 'physics' and parts[2] in ('sim', 'shapes'):
+        return f'physics.{parts[2]}'
+    return parts[1] if len(parts) > 1 else ''
+
+
+def _modules() -> list[tuple[Path, str]]:
+    out = []
+    for root in (REPO / PKG, REPO / 'msg_adapters'):
+        for path in sorted(root.rglob('*.py')):
+            rel = path.relative_to(REPO).with_suffix('')
+            name = '.'.join(rel.parts[:-1] if rel.name == '__init__' else rel.parts)
+            out.append((path, name))
+    return out
+
+
+def _imports(path: Path, module: str) -> list[str]:
+    """Absolute names of everything `path` imports (relative imports resolved, function-level ones included)."""
+    tree = ast.parse(path.read_text())
+    package = module if path.name == '__init__.py' else module.rpartition('.')[0]
+    out = []
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            out += [a.name for a in node.names]
+        elif isinstance(node, ast.ImportFrom):
+            if node.level:
+                base = package.split('.')[: len(package.split('.')) - node.level + 1]
+                target = '.'.join(base + ([node.module] if node.module else []))
+            else:
+                target = node.module or ''
+            out.append(target)
+            out += [f'{target}.{a.name}' for a in node.names]  # `from . import planning` names a module
+    return out
+
+
+def test_every_room_is_known():
+    rooms = {_room(m) for _, m in _modules() if m not in (PKG,)}
+    assert rooms <= set(ALLOWED), f'new rooms {rooms - set(ALLOWED)}: give them a place in ALLOWED (and the docs)'
+
+
+def test_imports_flow_one_way():
+    bad = []
+    for path, module in _modules():
+        rel = str(path.relative_to(REPO))
+        if rel in TRANSITIONAL or module == PKG:
+            continue
+        room = _room(module)
+        for target in _imports(path, module):
+            if not (target.startswith(PKG + '.') or target.startswith('msg_adapters')):
+                continue
+            other = _room(target)
+            if other and other != room and other not in ALLOWED[room]:
+                bad.append(f'{rel}: {room} imports {target} ({other})')
+    assert not sorted(set(bad)), '\n'.join(sorted(set(bad)))
+
+
+def test_only_the_node_imports_rclpy_and_workers_import_no_torch_statically():
+    rclpy, torch = [], []
+    for path, module in _modules():
+        names = _imports(path, module)
+        if any(n == 'rclpy' or n.startswith('rclpy.') for n in names) and module != f'{PKG}.server':
+            rclpy.append(str(path.relative_to(REPO)))
+        if _room(module) in ('physics.sim', 'physics.shapes') and any(
+                n.split('.')[0] == 'torch' or _room(n) in ('morphology', 'model') for n in names if n):
+            torch.append(str(path.relative_to(REPO)))
+    assert not rclpy, f'rclpy imported below the node: {rclpy}'
+    assert not torch, f'worker-side physics modules import torch or the morphology package: {torch}'
+
+
+def test_every_module_says_its_job():
+    missing = [str(p.relative_to(REPO)) for p, _ in _modules()
+               if p.stat().st_size and not ast.get_docstring(ast.parse(p.read_text()))]
+    assert not missing, f'modules without an opening docstring: {missing}'
+
+
+def _python(code: str) -> str:
+    out = subprocess.run([sys.executable, '-c', textwrap.dedent(code)], cwd=REPO, capture_output=True, text=True,
+                         timeout=300)
+    assert out.returncode == 0, out.stderr[-3000:]
+    return out.stdout.strip()
+
+
+def test_the_library_loads_without_rclpy():
+    modules = [m for _, m in _modules() if m.startswith(PKG) and _room(m) != 'server'
+               and not m.endswith('__main__')]
+    loaded = _python(f"""
+        import importlib, sys
+        for m in {modules!r}:
+            importlib.import_module(m)
+        print('rclpy' in sys.modules)""")
+    assert loaded == 'False', 'importing the library pulled in rclpy'
+
+
+@pytest.mark.timeout(300)
+def test_physics_workers_import_no_torch():
+    """A real pool: its workers build worlds and run a grasp, then report whether torch was ever imported."""
+    out = _python("""
+        import numpy as np, trimesh
+        from unimorph_grasp_ros.morphology import embedded_hands_dir, load_hand
+        from unimorph_grasp_ros.physics import GraspCandidate, Verifier, VerifierConfig, make_object
+        hand = load_hand(embedded_hands_dir() / 'barrett_like.urdf')
+        box = make_object(trimesh.creation.box(extents=(0.04,) * 3))
+        far = GraspCandidate(np.array([0.5, 0.0, 0.0]), np.array([0.0, 0.0, 0.0, 1.0]), hand.zero_joints())
+        with Verifier(hand, box, VerifierConfig.paper(), workers=2) as v:
+            v.verify([far] * 4)
+            probe = "sorted(m for m in ('torch', 'unimorph_grasp_ros.morphology') if m in __import__('sys').modules)"
+            print([v.pool.executor.submit(eval, probe).result() for _ in range(4)])""")
+    assert out == str([[]] * 4), f'modules loaded in the workers: {out}'
