@@ -55,6 +55,7 @@ def main() -> int:
     from std_msgs.msg import String
 
     import msg_adapters as ma
+    from unimorph_grasp_interfaces.msg import HandStatus
     from unimorph_grasp_interfaces.srv import GenerateGrasps
     from unimorph_grasp_ros.morphology import embedded_hands_dir
     from unimorph_grasp_ros.synthesis.catalog import objects_in_split, sample_cloud, scaled_mesh
@@ -77,8 +78,8 @@ def main() -> int:
         latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL,
                              reliability=ReliabilityPolicy.RELIABLE)
         desc = node.create_publisher(String, 'robot_description', latched)
-        status: list[str] = []
-        node.create_subscription(String, '/unimorph_grasp/hand_status', lambda m: status.append(m.data), latched)
+        status: list[HandStatus] = []
+        node.create_subscription(HandStatus, '/unimorph_grasp/hand_status', status.append, latched)
         client = node.create_client(GenerateGrasps, '/unimorph_grasp/generate_grasps')
         while not client.wait_for_service(timeout_sec=1.0):
             if server.poll() is not None:
@@ -86,7 +87,7 @@ def main() -> int:
         for hand in args.hands:
             seen = len(status)
             desc.publish(String(data=(embedded_hands_dir() / f'{hand}.urdf').read_text()))
-            while not any(f'"hand": "{hand}"' in s and '"loaded"' in s for s in status[seen:]):
+            while not any(s.hand_name == hand and s.state == HandStatus.LOADED for s in status[seen:]):
                 rclpy.spin_once(node, timeout_sec=0.1)
             for planner in planners:
                 lat, parts = [], []

@@ -12,6 +12,8 @@
     verify: true            # streaming mode only: requests carry their own flag
     timeout: 60.0           # s, preprocessing + planning + verification
     seed: 0
+    anytime:
+      max_rounds: 0         # proposal rounds per request at most; 0 = until num_grasps passed or the deadline
     device: cpu             # learned planners only
     checkpoint: ''          # learned planners only; empty = the shipped checkpoint
     verifier:
@@ -33,8 +35,17 @@
       max_rate: 1.0         # Hz at most (read at start-up); clouds arriving in between are dropped
       max_age: 5.0          # s; older clouds are not planned on
     # hands
+    hand_root_link: ''      # the hand's root link inside a full robot description; empty = the URDF root
+    pose_link: ''           # link whose pose grasp_pose reports (e.g. the arm's flange); empty = the hand root
     hand_override_file: ''  # mapping override YAML; empty = config/hands/<robot name>.yaml when present
     mesh_search_paths: ['']  # folders for package:// and relative mesh URIs ('' entries are ignored)
+    # MoveIt-shaped results: straight approach before the grasp pose, retreat after closing [m]
+    approach:
+      desired_distance: 0.1
+      min_distance: 0.05
+    retreat:
+      desired_distance: 0.1
+      min_distance: 0.05
     markers:
       max_grasps: 10
       alpha: 0.6

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from typing import Any
 
+from unimorph_grasp_interfaces.action import PlanGrasps
 from unimorph_grasp_interfaces.srv import GenerateGrasps
 
 R = GenerateGrasps.Response
@@ -15,6 +16,7 @@ R = GenerateGrasps.Response
 STATUS_NAMES: dict[int, str] = {
     R.SUCCESS: 'SUCCESS', R.NO_HAND: 'NO_HAND', R.NO_CLOUD: 'NO_CLOUD', R.INVALID_CLOUD: 'INVALID_CLOUD',
     R.UNSUPPORTED_HAND: 'UNSUPPORTED_HAND', R.TIMEOUT: 'TIMEOUT', R.BUSY: 'BUSY', R.FAILED: 'FAILED',
+    R.INVALID_REQUEST: 'INVALID_REQUEST', PlanGrasps.Result.CANCELED: 'CANCELED',
 }
 STATUS_CODES: dict[str, int] = {v: k for k, v in STATUS_NAMES.items()}
 

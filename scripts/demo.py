@@ -76,6 +76,7 @@ def main() -> int:
     from std_msgs.msg import Header, String
 
     import msg_adapters as ma
+    from unimorph_grasp_interfaces.msg import HandStatus
     from unimorph_grasp_interfaces.srv import GenerateGrasps
     from unimorph_grasp_ros.morphology import embedded_hands_dir, load_hand
     from unimorph_grasp_ros.synthesis.catalog import sample_cloud, scaled_mesh
@@ -93,8 +94,8 @@ def main() -> int:
                              reliability=ReliabilityPolicy.RELIABLE)
         desc_pub = node.create_publisher(String, 'robot_description', latched)
         cloud_pub = node.create_publisher(PointCloud2, 'object_cloud', 10)
-        status: list[str] = []
-        node.create_subscription(String, '/unimorph_grasp/hand_status', lambda m: status.append(m.data), latched)
+        status: list[HandStatus] = []
+        node.create_subscription(HandStatus, '/unimorph_grasp/hand_status', status.append, latched)
         client = node.create_client(GenerateGrasps, '/unimorph_grasp/generate_grasps')
         t0 = time.monotonic()
         while not client.wait_for_service(timeout_sec=1.0):
@@ -114,7 +115,7 @@ def main() -> int:
             seen = len(status)
             desc_pub.publish(String(data=urdf_path.read_text()))
             end = time.monotonic() + 60
-            while not any(f'"hand": "{hand_name}"' in s and '"loaded"' in s for s in status[seen:]):
+            while not any(s.hand_name == hand_name and s.state == HandStatus.LOADED for s in status[seen:]):
                 rclpy.spin_once(node, timeout_sec=0.1)
                 if time.monotonic() > end:
                     raise SystemExit(f'[demo] node did not load {hand_name}: {status[-1:]}')

@@ -43,12 +43,15 @@ def server_executable() -> Path:
 class Proc:
     """A child process with its output in files (read after it stopped)."""
 
-    def __init__(self, cmd: list[str], log_dir: Path, name: str, stdin: bool = False):
-        self.name = name
+    def __init__(self, cmd: list[str], log_dir: Path, name: str, stdin: bool = False,
+                 env: dict[str, str] | None = None, group: bool = False):
+        """`group`: own process group, and signals go to the whole group, as Ctrl-C in a terminal does (what
+        `ros2 run` relies on: it waits for its child to get the signal too)."""
+        self.name, self.group = name, group
         self.out_path, self.err_path = log_dir / f'{name}.out', log_dir / f'{name}.err'
         self._out, self._err = open(self.out_path, 'w'), open(self.err_path, 'w')
-        self.p = subprocess.Popen(cmd, stdout=self._out, stderr=self._err, cwd=REPO,
-                                  stdin=subprocess.PIPE if stdin else subprocess.DEVNULL)
+        self.p = subprocess.Popen(cmd, stdout=self._out, stderr=self._err, cwd=REPO, env=env,
+                                  stdin=subprocess.PIPE if stdin else subprocess.DEVNULL, start_new_session=group)
 
     def alive(self) -> bool:
         return self.p.poll() is None
@@ -56,15 +59,29 @@ class Proc:
     def stop(self, sig: int = signal.SIGINT, timeout: float = 20.0) -> int:
         """Send `sig`, wait; SIGKILL if it does not stop. Returns the exit code."""
         if self.alive():
-            self.p.send_signal(sig)
+            self._signal(sig)
             try:
                 self.p.wait(timeout)
             except subprocess.TimeoutExpired:
-                self.p.kill()
+                self._signal(signal.SIGKILL)
                 self.p.wait(5)
+        if self.group:  # nothing of the group may outlive the test (a node under `ros2 run`, its workers)
+            try:
+                os.killpg(self.p.pid, signal.SIGKILL)
+            except ProcessLookupError:
+                pass
         self._out.close()
         self._err.close()
         return self.p.returncode
+
+    def _signal(self, sig: int) -> None:
+        if self.group:
+            try:
+                os.killpg(self.p.pid, sig)
+            except ProcessLookupError:
+                pass
+        else:
+            self.p.send_signal(sig)
 
     def stderr(self) -> str:
         return self.err_path.read_text()
@@ -120,8 +137,8 @@ class DescriptionPublisher:
 class ClientProc(Proc):
     """The JSON-lines client process of ros_tools.py."""
 
-    def __init__(self, log_dir: Path, name: str = 'client'):
-        super().__init__([sys.executable, str(TOOLS), 'client'], log_dir, name, stdin=True)
+    def __init__(self, log_dir: Path, name: str = 'client', args: tuple[str, ...] = ()):
+        super().__init__([sys.executable, str(TOOLS), 'client', *args], log_dir, name, stdin=True)
         self._out.close()  # stdout is read live through a pipe instead
         self.p.stdout = None
         self._lines: queue.Queue[str] = queue.Queue()
@@ -173,3 +190,79 @@ class ClientProc(Proc):
             except (BrokenPipeError, subprocess.TimeoutExpired):
                 pass
         self.stop()
+
+
+# -- the real ROS 2 command-line tools -----------------------------------------------------------------------------
+
+SHARED_ROS2 = Path(os.environ.get('UNIMORPH_SHARED_DIR', REPO.parent / 'shared')) / 'ros2'
+ROS2_PREFIX = REPO / 'build' / 'ros2_tools'
+
+
+def ros2_cli_environment() -> tuple[dict[str, str] | None, str]:
+    """Environment additions under which `ros2` (run, launch, service, action, topic, param) works, and why not
+    when it cannot: a user's ROS install has `ros2` on PATH already; here the upstream sources in
+    ../shared/ros2 are installed into the venv and a prefix under build/ (its install script is idempotent)."""
+    import shutil
+
+    exe = shutil.which('ros2')
+    if exe is not None and _has_launch():
+        return {}, ''
+    if not (SHARED_ROS2 / 'install.sh').is_file():
+        return None, f'the ROS 2 command-line tools are not installed and {SHARED_ROS2} is absent'
+    venv = Path(os.environ.get('VIRTUAL_ENV', REPO / '.venv'))
+    proc = subprocess.run(['bash', str(SHARED_ROS2 / 'install.sh'), str(venv), str(ROS2_PREFIX)],
+                          capture_output=True, text=True, timeout=600)
+    if proc.returncode != 0:
+        return None, f'installing the ROS 2 tools failed: {proc.stdout[-2000:]}{proc.stderr[-2000:]}'
+    script = f'source "{ROS2_PREFIX}/local_setup.bash" >/dev/null && env -0'
+    dump = subprocess.run(['bash', '-c', script], capture_output=True, timeout=60).stdout.decode()
+    env = dict(kv.split('=', 1) for kv in dump.split('\0') if '=' in kv)
+    adds = {k: v for k, v in env.items() if os.environ.get(k) != v and k in (
+        'AMENT_PREFIX_PATH', 'PYTHONPATH', 'CMAKE_PREFIX_PATH', 'LD_LIBRARY_PATH', 'PATH', 'COLCON_PREFIX_PATH')}
+    adds['PATH'] = f'{venv / "bin"}:{adds.get("PATH", os.environ.get("PATH", ""))}'
+    return adds, ''
+
+
+def _has_launch() -> bool:
+    """A complete ROS install: ros2launch and the interfaces launch_ros needs are importable as they are."""
+    import importlib.util
+    return all(importlib.util.find_spec(m) is not None for m in ('ros2launch', 'composition_interfaces'))
+
+
+class Ros2:
+    """Runs the real `ros2` CLI in the test's environment (its ROS_DOMAIN_ID, loopback DDS) plus the tools'."""
+
+    def __init__(self, additions: dict[str, str], log_dir: Path):
+        self.additions, self.log_dir = additions, log_dir
+
+    def env(self) -> dict[str, str]:
+        return {**os.environ, **self.additions}
+
+    def run(self, *args: str, timeout: float = 120.0) -> subprocess.CompletedProcess:
+        """A verb to completion (service call, action send_goal, topic echo --once, param get ...)."""
+        return subprocess.run(['ros2', *args], capture_output=True, text=True, timeout=timeout, env=self.env(),
+                              cwd=REPO, stdin=subprocess.DEVNULL)
+
+    def start(self, name: str, *args: str) -> Proc:
+        """A long-running verb (run, launch) as a process with its output in files."""
+        return Proc(['ros2', *args], self.log_dir, name, env=self.env(), group=True)
+
+    def stop_daemon(self) -> None:
+        """Verbs without --no-daemon start a ros2 daemon in this environment: never leave it running."""
+        try:
+            self.run('daemon', 'stop', timeout=30)
+        except subprocess.TimeoutExpired:
+            pass
+
+
+def wait_for_output(proc: Proc, text: str, timeout: float = 120.0) -> None:
+    """Until `text` appears in the process's stdout or stderr (e.g. the node's 'ready:' line)."""
+    end = time.monotonic() + timeout
+    while time.monotonic() < end:
+        if text in proc.stdout() or text in proc.stderr():
+            return
+        if not proc.alive():
+            raise RuntimeError(f'{proc.name} exited with {proc.p.returncode}:\n{proc.stderr()[-3000:]}'
+                               f'\n{proc.stdout()[-3000:]}')
+        time.sleep(0.1)
+    raise TimeoutError(f'{text!r} not seen from {proc.name} in {timeout} s:\n{proc.stderr()[-3000:]}')

@@ -5,7 +5,7 @@
       and stays alive so late subscribers still receive it; with --stdin, each further line names a file to
       publish next through the same writer. Prints `published <sha1>` each time.
 
-  python test/ros_tools.py client [--node unimorph_grasp]
+  python test/ros_tools.py client [--node unimorph_grasp] [--cloud-topic object_cloud]
       Reads one JSON command per line on stdin and answers one JSON line on stdout:
         {"op": "call", "request": {...}, "cloud": "x.npy"|null, "frame_id": "f", "wait": s}
         {"op": "calls", "requests": [{...}, ...]}             concurrent calls (BUSY behaviour)
@@ -16,6 +16,10 @@
         {"op": "wait_grasps", "after": n, "wait": s}          a GraspArray on ~/grasps newer than count n
         {"op": "outputs"}                                     what arrived on the node's output topics
         {"op": "set_params", "params": {name: value}} / {"op": "describe_params", "names": [...]}
+        {"op": "goal", "request": {...}, "cloud": .., "cancel_after_feedback": n, "cancel_on_stage": "verifying",
+         "during": {"call": {...}, "goal": {...}}}                ~/plan_grasps with feedback, cancel, and
+                                                              what a service call / second goal get meanwhile
+        {"op": "late_subscribe", "topics": ["grasps", ...], "wait": s}   new latched subscribers, after the fact
         {"op": "quit"}
 """
 
@@ -33,6 +37,7 @@ import numpy as np
 import rclpy
 from geometry_msgs.msg import PoseArray
 from rcl_interfaces.srv import DescribeParameters, SetParameters
+from rclpy.action import ActionClient
 from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
 from rclpy.node import Node
 from rclpy.parameter import Parameter
@@ -41,11 +46,14 @@ from sensor_msgs.msg import JointState, PointCloud2
 from std_msgs.msg import Header, String
 from visualization_msgs.msg import MarkerArray
 
-from unimorph_grasp_interfaces.msg import GraspArray
+from unimorph_grasp_interfaces.action import PlanGrasps
+from unimorph_grasp_interfaces.msg import GraspArray, HandStatus
 from unimorph_grasp_interfaces.srv import GenerateGrasps
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 import msg_adapters as ma  # noqa: E402
+from msg_adapters.moveit import executable_record  # noqa: E402
+from msg_adapters.results import hand_status_record  # noqa: E402
 
 LATCHED = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL, reliability=ReliabilityPolicy.RELIABLE)
 
@@ -81,39 +89,48 @@ def publish_description(path: str, topic: str, follow_stdin: bool) -> None:
         rclpy.try_shutdown()
 
 
-def response_to_json(resp: GenerateGrasps.Response) -> dict:
+def grasp_to_json(g) -> dict:
+    """The hand's own fields (GraspRecord) and the MoveIt-shaped ones under 'moveit'."""
+    return {**ma.from_grasp(g).to_json(), 'moveit': executable_record(g)}
+
+
+def response_to_json(resp) -> dict:
+    """A GenerateGrasps response or a PlanGrasps result (same fields)."""
     return {'status': int(resp.status), 'status_name': ma.status_name(resp.status), 'message': resp.message,
-            'hand_name': resp.hand_name, 'grasps': [ma.from_grasp(g).to_json() for g in resp.grasps],
+            'hand_name': resp.hand_name, 'grasps': [grasp_to_json(g) for g in resp.grasps],
             'num_points': resp.num_points, 'num_candidates': resp.num_candidates, 'num_verified': resp.num_verified,
-            'time_preprocess': resp.time_preprocess, 'time_sampling': resp.time_sampling,
+            'rounds': resp.rounds, 'time_preprocess': resp.time_preprocess, 'time_sampling': resp.time_sampling,
             'time_verification': resp.time_verification, 'time_total': resp.time_total}
 
 
 class Client(Node):
     """Calls the node's service, publishes clouds, and records what the node publishes."""
 
-    def __init__(self, target: str):
+    def __init__(self, target: str, cloud_topic: str = 'object_cloud'):
         super().__init__('test_grasp_client')
         self.target = target
         self.srv = self.create_client(GenerateGrasps, f'/{target}/generate_grasps')
+        self.action = ActionClient(self, PlanGrasps, f'/{target}/plan_grasps')
         self.set_srv = self.create_client(SetParameters, f'/{target}/set_parameters')
         self.describe_srv = self.create_client(DescribeParameters, f'/{target}/describe_parameters')
-        self.cloud_pub = self.create_publisher(PointCloud2, 'object_cloud', 10)
+        self.cloud_pub = self.create_publisher(PointCloud2, cloud_topic, 10)
         # camera drivers often publish best effort (sensor data QoS): the node must accept both
-        self.cloud_pub_best_effort = self.create_publisher(PointCloud2, 'object_cloud', qos_profile_sensor_data)
+        self.cloud_pub_best_effort = self.create_publisher(PointCloud2, cloud_topic, qos_profile_sensor_data)
         self.lock = threading.Lock()
         self.hand_status: list[dict] = []
         self.outputs: dict[str, list] = {'grasps': [], 'grasp_poses': [], 'joint_states': [], 'markers': []}
-        self.create_subscription(String, f'/{target}/hand_status', self._on_status, LATCHED)
-        self.create_subscription(GraspArray, f'/{target}/grasps', lambda m: self._rec('grasps', m), 10)
-        self.create_subscription(PoseArray, f'/{target}/grasp_poses', lambda m: self._rec('grasp_poses', m), 10)
+        self.create_subscription(HandStatus, f'/{target}/hand_status', self._on_status, LATCHED)
+        self.create_subscription(GraspArray, f'/{target}/grasps', lambda m: self._rec('grasps', m), LATCHED)
+        self.create_subscription(PoseArray, f'/{target}/grasp_poses', lambda m: self._rec('grasp_poses', m),
+                                 LATCHED)
         self.create_subscription(JointState, f'/{target}/best_grasp/joint_states',
                                  lambda m: self._rec('joint_states', m), 10)
-        self.create_subscription(MarkerArray, f'/{target}/markers', lambda m: self._rec('markers', m), 10)
+        self.create_subscription(MarkerArray, f'/{target}/markers', lambda m: self._rec('markers', m), LATCHED)
+        self.late: dict[str, list] = {}
 
-    def _on_status(self, msg: String) -> None:
+    def _on_status(self, msg: HandStatus) -> None:
         with self.lock:
-            self.hand_status.append(json.loads(msg.data))
+            self.hand_status.append(hand_status_record(msg))
 
     def _rec(self, key: str, msg) -> None:
         with self.lock:
@@ -198,7 +215,7 @@ class Client(Node):
                 if len(self.outputs['grasps']) > cmd.get('after', 0):
                     m = self.outputs['grasps'][-1]
                     return {'count': len(self.outputs['grasps']), 'hand_name': m.hand_name,
-                            'frame_id': m.header.frame_id, 'grasps': [ma.from_grasp(g).to_json() for g in m.grasps]}
+                            'frame_id': m.header.frame_id, 'grasps': [grasp_to_json(g) for g in m.grasps]}
             time.sleep(0.05)
         return {'error': 'timeout'}
 
@@ -223,6 +240,81 @@ class Client(Node):
                               'namespaces': sorted({m.ns for m in ms[1:]})}
         return out
 
+    def op_goal(self, cmd: dict) -> dict:
+        """Send a PlanGrasps goal; record feedback times; cancel on a condition; meanwhile (after the first
+        feedback) make a service call and send a second goal if asked. Times are seconds since the goal was sent."""
+        if not self.action.wait_for_server(timeout_sec=cmd.get('wait_server', 60)):
+            return {'error': 'action server not available'}
+        goal = PlanGrasps.Goal()
+        req = self._request(cmd)
+        for name in PlanGrasps.Goal.get_fields_and_field_types():
+            setattr(goal, name, getattr(req, name))
+        feedback: list[dict] = []
+        t0 = time.monotonic()
+        first_feedback = threading.Event()
+
+        def on_feedback(msg) -> None:
+            f = msg.feedback
+            feedback.append({'t': time.monotonic() - t0, 'stage': int(f.stage), 'round': f.round,
+                             'num_candidates': f.num_candidates, 'num_checked': f.num_checked,
+                             'num_verified': f.num_verified, 'elapsed': f.elapsed, 'n_best': len(f.best_grasps),
+                             'best_joint_names': [list(g.grasp_posture.joint_names) for g in f.best_grasps]})
+            first_feedback.set()
+        handle = self._await(self.action.send_goal_async(goal, feedback_callback=on_feedback), 30)
+        out: dict = {'accepted': bool(handle.accepted), 't_accept': time.monotonic() - t0, 'feedback': feedback}
+        if not handle.accepted:
+            return out
+        result_future = handle.get_result_async()
+        during = cmd.get('during') or {}
+        if during and first_feedback.wait(60):
+            out['during'] = {}
+            if 'call' in during:
+                resp = self._await(self.srv.call_async(self._request(during['call'])), 60)
+                out['during']['call'] = response_to_json(resp)
+            if 'goal' in during:
+                g2 = PlanGrasps.Goal()
+                for name in PlanGrasps.Goal.get_fields_and_field_types():
+                    setattr(g2, name, getattr(self._request(during['goal']), name))
+                h2 = self._await(self.action.send_goal_async(g2), 30)
+                out['during']['goal_accepted'] = bool(h2.accepted)
+        stage = {'preprocessing': 0, 'proposing': 1, 'verifying': 2}.get(cmd.get('cancel_on_stage', ''), None)
+        n_cancel = cmd.get('cancel_after_feedback')
+        end = time.monotonic() + cmd.get('wait', 600)
+        while not result_future.done() and time.monotonic() < end:
+            want = (n_cancel is not None and len(feedback) >= n_cancel) or (
+                stage is not None and any(f['stage'] == stage for f in feedback))
+            if want and 't_cancel' not in out:
+                out['t_cancel'] = time.monotonic() - t0
+                cancel = self._await(handle.cancel_goal_async(), 30)
+                out['cancel_accepted'] = len(cancel.goals_canceling) > 0
+            time.sleep(0.01)
+        if not result_future.done():
+            return {**out, 'error': 'no result'}
+        wrapped = result_future.result()
+        out['t_result'] = time.monotonic() - t0
+        out['goal_status'] = int(wrapped.status)
+        out['result'] = response_to_json(wrapped.result)
+        return out
+
+    def op_late_subscribe(self, cmd: dict) -> dict:
+        """Subscribe now (after results were published) and report what arrives: the latched last result."""
+        types = {'grasps': GraspArray, 'grasp_poses': PoseArray, 'markers': MarkerArray, 'hand_status': HandStatus}
+        got: dict[str, list] = {t: [] for t in cmd['topics']}
+        subs = [self.create_subscription(types[t], f'/{self.target}/{t}', got[t].append,
+                                         LATCHED if cmd.get('latched', True) else 10) for t in cmd['topics']]
+        end = time.monotonic() + cmd.get('wait', 20)
+        while time.monotonic() < end and not all(got.values()):
+            time.sleep(0.05)
+        for sub in subs:
+            self.destroy_subscription(sub)
+        out = {}
+        for t, msgs in got.items():
+            out[t] = {'received': len(msgs)}
+            if msgs and t == 'grasps':
+                out[t].update(hand_name=msgs[-1].hand_name, n=len(msgs[-1].grasps),
+                              ids=[g.id for g in msgs[-1].grasps])
+        return out
+
     def op_set_params(self, cmd: dict) -> dict:
         if not self.set_srv.wait_for_service(timeout_sec=20):
             return {'error': 'parameter service not available'}
@@ -243,9 +335,9 @@ class Client(Node):
                                 for d in resp.descriptors]}
 
 
-def run_client(target: str) -> None:
+def run_client(target: str, cloud_topic: str) -> None:
     rclpy.init()
-    node = Client(target)
+    node = Client(target, cloud_topic)
     executor = MultiThreadedExecutor(num_threads=3)
     executor.add_node(node)
     spinner = threading.Thread(target=executor.spin, daemon=True)
@@ -280,11 +372,12 @@ def main() -> None:
     p.add_argument('--stdin', action='store_true', help='publish each further file path read from stdin')
     c = sub.add_parser('client')
     c.add_argument('--node', default='unimorph_grasp')
+    c.add_argument('--cloud-topic', default='object_cloud')
     args = ap.parse_args()
     if args.cmd == 'publish-description':
         publish_description(args.urdf, args.topic, args.stdin)
     else:
-        run_client(args.node)
+        run_client(args.node, args.cloud_topic)
 
 
 if __name__ == '__main__':

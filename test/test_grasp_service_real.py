@@ -24,7 +24,7 @@ SETTINGS = Settings(verifier_workers=2, cloud=CloudConfig(voxel_size=0.0), timeo
 
 @pytest.fixture(scope='module')
 def cloud() -> np.ndarray:
-    from unimorph_grasp_ros.synthesis.objects import sample_cloud, scaled_mesh
+    from unimorph_grasp_ros.synthesis.catalog import sample_cloud, scaled_mesh
 
     pts, _ = sample_cloud(scaled_mesh('pb_duck', 0.08), 2048, seed=0)
     return pts.astype(np.float64) + OBJECT_CENTER

@@ -6,6 +6,7 @@ and calls ~/generate_grasps. Tests run in file order against one server: error p
 
 from __future__ import annotations
 
+import hashlib
 import math
 import os
 import signal
@@ -18,6 +19,7 @@ from lxml import etree
 from node_harness import REPO, ClientProc, DescriptionPublisher, ServerProc, server_executable
 
 from unimorph_grasp_ros.morphology import embedded_hands_dir, load_hand
+from unimorph_grasp_ros.morphology.hand_builder import rpy_matrix
 
 
 def _planner_missing() -> str:
@@ -35,7 +37,8 @@ def _planner_missing() -> str:
 pytestmark = pytest.mark.timeout(300)
 ros_domain = node_harness.ros_domain  # fixture: fresh ROS_DOMAIN_ID + loopback DDS for this module
 
-OK, NO_HAND, NO_CLOUD, INVALID_CLOUD, TIMEOUT, BUSY = 0, 1, 2, 3, 5, 6
+OK, NO_HAND, NO_CLOUD, INVALID_CLOUD, TIMEOUT, BUSY, INVALID_REQUEST, CANCELED = 0, 1, 2, 3, 5, 6, 8, 9
+GOAL_SUCCEEDED, GOAL_CANCELED = 4, 5  # action_msgs/GoalStatus
 HANDS = ['barrett_like', 'allegro_like', 'shadow_like']
 FAST_HAND = 'barrett_like'  # fewest joints: used where the hand does not matter
 FRAME = 'camera_depth_optical_frame'
@@ -48,10 +51,39 @@ def hand_file(name: str) -> Path:
     return embedded_hands_dir() / f'{name}.urdf'
 
 
-def urdf_actuated_joints(path: Path) -> list[str]:
-    """Actuated joints straight from the XML (URDF order, mimic joints included): independent of the library."""
+def urdf_actuated_joints(path: Path, mimic: bool = True) -> list[str]:
+    """Actuated joints straight from the XML (URDF order, mimic joints included unless `mimic` is False):
+    independent of the library."""
     root = etree.parse(str(path)).getroot()
-    return [j.get('name') for j in root.findall('joint') if j.get('type') in ('revolute', 'continuous', 'prismatic')]
+    return [j.get('name') for j in root.findall('joint') if j.get('type') in ('revolute', 'continuous', 'prismatic')
+            and (mimic or j.find('mimic') is None)]
+
+
+def urdf_tip_link(path: Path) -> str:
+    """The last link the URDF lists (a fingertip in the embedded hands): a pose_link that moves with the joints."""
+    return etree.parse(str(path)).getroot().findall('link')[-1].get('name')
+
+
+def link_pose_in_frame(path: Path, grasp: dict, link: str) -> np.ndarray:
+    """4x4 pose of `link` in the grasp's frame: the returned wrist pose times FK at the returned joints, computed
+    with a fresh yourdfpy model in float64 (not the node's FK)."""
+    import yourdfpy
+    from scipy.spatial.transform import Rotation
+
+    model = yourdfpy.URDF.load(str(path), build_scene_graph=True, load_meshes=False)
+    model.update_cfg({k: v for k, v in grasp['joints'].items() if model.joint_map[k].mimic is None})
+    W = np.eye(4)
+    W[:3, :3] = Rotation.from_quat(grasp['wrist']['quaternion']).as_matrix()
+    W[:3, 3] = grasp['wrist']['position']
+    return W @ model.get_transform(link, model.base_link)
+
+
+def pose_matrix(pose: dict) -> np.ndarray:
+    from scipy.spatial.transform import Rotation
+
+    T = np.eye(4)
+    T[:3, :3], T[:3, 3] = Rotation.from_quat(pose['quaternion']).as_matrix(), pose['position']
+    return T
 
 
 @pytest.fixture(scope='module')
@@ -179,6 +211,19 @@ def test_parameters_have_descriptions_and_ranges(client):
     assert not any(r['successful'] for r in res), res  # out of range: rejected by rclpy
 
 
+@pytest.mark.parametrize('params, reason', [
+    ({'planner': 'magic'}, "unknown planner 'magic'"),
+    ({'verifier.profile': 'lenient'}, "unknown verifier profile 'lenient'"),
+    ({'crop_box.min': [0.0, 0.0, 2.0]}, 'crop_box.min [0.0, 0.0, 2.0] exceeds crop_box.max'),
+    ({'crop_box.max': [1.0, 1.0]}, 'need 3 values'),
+    ({'approach.min_distance': 0.5}, 'approach.min_distance exceeds approach.desired_distance'),
+])
+def test_bad_parameter_values_are_refused_with_the_reason(client, params, reason):
+    """The set-parameters callback checks names and relations: the change is refused, not failed on later."""
+    (res,) = client.send('set_params', params=params)['results']
+    assert not res['successful'] and reason in res['reason'], res
+
+
 def test_no_cloud_before_any_cloud(client, descriptions):
     st = use_hand(descriptions, client, hand_file(FAST_HAND))
     assert st['joints'] == urdf_actuated_joints(hand_file(FAST_HAND))
@@ -202,16 +247,26 @@ def test_invalid_clouds(client):
 @pytest.mark.parametrize('hand', HANDS)
 def test_verified_grasps_for_each_embedded_hand(client, descriptions, cloud_file, hand):
     """SUCCESS, the requested count, the URDF's joint names, finite poses near the object in the cloud's frame,
-    every grasp verified, and the same grasps pass again in an independent verifier. Parametrised in sequence,
-    so hands 2 and 3 are also run-time hand switches."""
+    every grasp verified, and the same grasps pass again in an independent verifier. MoveIt shape: postures name
+    exactly the actuated non-mimic joints, grasp_pose is the pose of pose_link (set to a fingertip here) by FK of
+    the returned wrist pose, the approach points from the palm toward the object. Parametrised in sequence, so
+    hands 2 and 3 are also run-time hand switches."""
     path = hand_file(hand)
     use_hand(descriptions, client, path)
+    tip = urdf_tip_link(path)
+    seen = client.send('status_count')['n']
+    assert all(r['successful'] for r in client.send('set_params', params={'pose_link': tip})['results'])
+    st = client.send('wait_hand', state='loaded', sha1=hashlib.sha1(path.read_bytes()).hexdigest(), after=seen,
+                     wait=60)
+    assert st.get('pose_link') == tip, st
     client.send('publish_cloud', cloud=str(cloud_file), frame_id=FRAME)
     out = call(client, num_grasps=NUM_GRASPS, num_samples=NUM_SAMPLES, verify=True, seed=7)
     assert out['status'] == OK, out
     assert out['hand_name'] == hand and len(out['grasps']) == NUM_GRASPS
-    assert out['num_points'] == 2048 and out['time_total'] > 0
+    assert out['num_points'] == 2048 and out['time_total'] > 0 and out['rounds'] >= 1
     names = urdf_actuated_joints(path)
+    dofs = urdf_actuated_joints(path, mimic=False)
+    palm = 'palm'  # every embedded hand names its palm link so
     for g in out['grasps']:
         assert g['frame_id'] == FRAME
         assert list(g['joints']) == names and list(g['pre_grasp']) == names
@@ -220,6 +275,18 @@ def test_verified_grasps_for_each_embedded_hand(client, descriptions, cloud_file
         assert np.linalg.norm(p - OBJECT_CENTER) < 0.3, p  # in the cloud's frame, at the object
         assert all(math.isfinite(v) for v in g['joints'].values())
         assert g['verified'] and g['verifier_profile'] == 'robust' and g['displacement'] <= 0.02
+        m = g['moveit']
+        assert m['grasp_posture']['names'] == dofs and m['pre_grasp_posture']['names'] == dofs
+        assert m['grasp_posture']['time'] > 0 and m['id'].startswith(f'{hand}/')
+        assert m['pose_link'] == tip and m['grasp_pose']['frame_id'] == FRAME
+        want = link_pose_in_frame(path, g, tip)
+        assert np.allclose(pose_matrix(m['grasp_pose']), want, atol=1e-6), (m['grasp_pose'], want)
+        palm_at = link_pose_in_frame(path, g, palm)[:3, 3]
+        approach = np.array(m['approach']['direction'])
+        assert abs(np.linalg.norm(approach) - 1) < 1e-9 and m['approach']['frame_id'] == FRAME
+        assert approach @ (OBJECT_CENTER - palm_at) > 0, (approach, OBJECT_CENTER - palm_at)
+        assert np.allclose(m['retreat']['direction'], -approach)
+        assert m['approach']['desired_distance'] == pytest.approx(0.1) and m['grasp_quality'] == g['score']
     scores = [g['score'] for g in out['grasps']]
     assert scores == sorted(scores, reverse=True)
     sent = np.load(cloud_file).astype(np.float32).astype(np.float64)  # the cloud as it went over the wire (FLOAT32)
@@ -232,6 +299,7 @@ def test_verified_grasps_for_each_embedded_hand(client, descriptions, cloud_file
     assert pub['joint_states']['position'] == pytest.approx(list(out['grasps'][0]['joints'].values()))
     assert pub['markers']['first_action'] == 3 and pub['markers']['frames'] == [FRAME]  # DELETEALL first
     assert len(pub['markers']['namespaces']) == NUM_GRASPS
+    assert all(r['successful'] for r in client.send('set_params', params={'pose_link': ''})['results'])
 
 
 def test_hand_switch_at_run_time(client, descriptions, cloud_file):
@@ -278,6 +346,107 @@ def test_timeout_returns_what_was_found(client, cloud_file):
     assert all(g['verified'] for g in out['grasps'])
     assert out['message'].startswith(f'timeout: {len(out["grasps"])} of 64 verified')
     print(f'TIMEOUT after {out["time_total"]:.1f} s (limit {timeout:.1f} s) with {len(out["grasps"])} verified grasps')
+
+
+def test_invalid_requests_and_clamped_sizes(client, cloud_file):
+    bad = call(client, cloud=cloud_file, planner='magic', verify=False)
+    assert bad['status'] == INVALID_REQUEST and "unknown planner 'magic'" in bad['message'], bad
+    prof = call(client, cloud=cloud_file, verifier_profile='lenient')
+    assert prof['status'] == INVALID_REQUEST and 'lenient' in prof['message'], prof
+    neg = call(client, cloud=cloud_file, timeout=-1.0, verify=False)
+    assert neg['status'] == INVALID_REQUEST and 'timeout' in neg['message'], neg
+    big = call(client, cloud=cloud_file, num_grasps=1, num_samples=100_000, verify=False, timeout=30.0)
+    assert 'num_samples 100000 clamped to 8192' in big['message'], big
+    assert big['status'] in (OK, TIMEOUT), big
+
+
+def test_action_feedback_during_the_search(client, cloud_file):
+    out = client.send('goal', request={'num_grasps': 2, 'num_samples': 8, 'verify': True, 'seed': 4},
+                      cloud=str(cloud_file), frame_id=FRAME)
+    assert out['accepted'], out
+    fb = out['feedback']
+    assert out['goal_status'] == GOAL_SUCCEEDED and out['result']['status'] == OK, out['result']
+    assert fb and fb[0]['t'] < out['t_result'] and {f['stage'] for f in fb} >= {0, 1, 2}, fb
+    assert [f['num_checked'] for f in fb] == sorted(f['num_checked'] for f in fb)
+    dofs = urdf_actuated_joints(hand_file(FAST_HAND), mimic=False)
+    assert any(f['n_best'] for f in fb) and all(n == dofs for f in fb for n in f['best_joint_names'])
+    assert len(out['result']['grasps']) == 2 and all(g['verified'] for g in out['result']['grasps'])
+    print(f"action: accepted after {out['t_accept']:.2f} s, first feedback {fb[0]['t'] - out['t_accept']:.2f} s "
+          f"after acceptance, result after {out['t_result']:.2f} s")
+
+
+def test_action_cancel_returns_what_was_verified(client, cloud_file):
+    out = client.send('goal', request={'num_grasps': 60, 'num_samples': 16, 'verify': True, 'seed': 5,
+                                       'timeout': 200.0},
+                      cloud=str(cloud_file), frame_id=FRAME, cancel_on_stage='verifying')
+    assert out['accepted'] and out['cancel_accepted'], out
+    res = out['result']
+    assert out['goal_status'] == GOAL_CANCELED and res['status'] == CANCELED, res
+    assert res['message'].startswith('canceled:') and all(g['verified'] for g in res['grasps'])
+    assert out['t_result'] - out['t_cancel'] < 3.0, out
+    print(f"action cancel: result {out['t_result'] - out['t_cancel']:.2f} s after the cancel request")
+
+
+def test_service_and_action_side_by_side_follow_the_busy_rule(client, cloud_file):
+    """One plan at a time: while a goal runs, a service call is answered BUSY and a second goal is rejected."""
+    out = client.send('goal', request={'num_grasps': 60, 'num_samples': 16, 'verify': True, 'timeout': 200.0},
+                      cloud=str(cloud_file), frame_id=FRAME,
+                      during={'call': {'request': {'verify': False}}, 'goal': {'request': {'verify': False}}},
+                      cancel_after_feedback=1)
+    assert out['accepted'], out
+    assert out['during']['call']['status'] == BUSY and 'busy' in out['during']['call']['message']
+    assert out['during']['goal_accepted'] is False
+    assert out['result']['status'] == CANCELED
+    after = call(client, cloud=cloud_file, num_grasps=1, num_samples=4, verify=False)
+    assert after['status'] == OK, after  # the slot is free again
+
+
+def test_late_joiners_get_the_last_result(client, cloud_file):
+    out = call(client, cloud=cloud_file, num_grasps=1, num_samples=4, verify=False)
+    assert out['status'] == OK
+    late = client.send('late_subscribe', topics=['grasps', 'grasp_poses', 'markers', 'hand_status'], wait=30)
+    assert all(v['received'] >= 1 for v in late.values()), late
+    assert late['grasps']['ids'] == [g['moveit']['id'] for g in out['grasps']]
+
+
+def test_a_full_robot_description_with_hand_root_link(client, descriptions, cloud_file, logs):
+    """An authored 6-joint arm with the Barrett-like hand under its flange: hand_root_link selects the hand;
+    no arm joint appears anywhere, and pose_link = the flange reports the flange's pose."""
+    from arm_description import ARM_JOINTS, FLANGE_TO_HAND_RPY, FLANGE_TO_HAND_XYZ, arm_with_hand
+
+    arm = logs / 'arm_with_barrett.urdf'
+    arm.write_text(arm_with_hand(FAST_HAND))
+    seen = client.send('status_count')['n']
+    sha1 = descriptions.publish(arm)  # without hand_root_link: refused, naming the candidates; the hand stays
+    st = client.send('wait_hand', state='rejected', sha1=sha1, after=seen, wait=60)
+    assert 'hand_root_link' in st['error'] and "'palm'" in st['error'] and st['hand'] == FAST_HAND, st
+    res = client.send('set_params', params={'hand_root_link': 'palm', 'pose_link': 'flange'})['results']
+    assert not all(r['successful'] for r in res)  # 'flange' is not in the bare hand in service: refused
+    res = client.send('set_params', params={'hand_root_link': 'palm'})['results']
+    assert all(r['successful'] for r in res), res
+    use_hand(descriptions, client, hand_file(FAST_HAND))
+    seen = client.send('status_count')['n']
+    descriptions.publish(arm)
+    st = client.send('wait_hand', state='loaded', sha1=sha1, after=seen, wait=120)
+    assert st.get('state') == 'loaded' and st['ignored_joints'] == ARM_JOINTS and st['hand_root_link'] == 'palm', st
+    assert not set(st['joints']) & set(ARM_JOINTS)
+    assert all(r['successful'] for r in client.send('set_params', params={'pose_link': 'flange'})['results'])
+    st = client.send('wait_hand', state='loaded', sha1=sha1, after=seen + 1, wait=60)
+    assert st.get('pose_link') == 'flange', st
+    out = call(client, cloud=cloud_file, num_grasps=1, num_samples=8, verify=True, seed=3)
+    assert out['status'] == OK, out
+    T_flange_hand = np.eye(4)
+    T_flange_hand[:3, :3], T_flange_hand[:3, 3] = rpy_matrix(FLANGE_TO_HAND_RPY), FLANGE_TO_HAND_XYZ
+    for g in out['grasps']:
+        assert not set(g['joints']) & set(ARM_JOINTS)
+        assert not set(g['moveit']['grasp_posture']['names']) & set(ARM_JOINTS)
+        assert g['moveit']['pose_link'] == 'flange' and g['wrist_link'] == 'palm'
+        flange = pose_matrix(g['wrist']) @ np.linalg.inv(T_flange_hand)
+        assert np.allclose(pose_matrix(g['moveit']['grasp_pose']), flange, atol=1e-6)
+    # back to the bare hand: pose_link first ('flange' is not in it), hand_root_link ('palm' is) afterwards
+    assert all(r['successful'] for r in client.send('set_params', params={'pose_link': ''})['results'])
+    use_hand(descriptions, client, hand_file(FAST_HAND))
+    assert all(r['successful'] for r in client.send('set_params', params={'hand_root_link': ''})['results'])
 
 
 def test_streaming_publishes_results_for_new_clouds(client, cloud_file):

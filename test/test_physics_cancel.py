@@ -22,7 +22,7 @@ def hand():
 
 @pytest.fixture(scope='module')
 def duck():
-    from unimorph_grasp_ros.synthesis.objects import sample_cloud, scaled_mesh
+    from unimorph_grasp_ros.synthesis.catalog import sample_cloud, scaled_mesh
 
     pts, _ = sample_cloud(scaled_mesh('pb_duck', 0.08), 1024, seed=0)
     return pts.astype(np.float64)

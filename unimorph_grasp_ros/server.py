@@ -1,19 +1,18 @@
 """The `unimorph_grasp` node: robot_description + object cloud in, verified grasps out.
 
-Thin on purpose: messages are converted by msg_adapters, clouds cleaned by unimorph_grasp_ros.clouds, grasps planned
-and verified by unimorph_grasp_ros.planning. What lives here is ROS plumbing: parameters, QoS, threads, publishing.
+Thin on purpose: what a request means (hands, validation, the anytime search, cancel, verifier lifetime) lives in
+unimorph_grasp_ros.grasp_service; messages are converted by msg_adapters. What lives here is ROS plumbing:
+parameters and their validation, QoS, callback groups, the service, the action, publishing.
 
-Threading: a MultiThreadedExecutor with separate callback groups, so planning (service or streaming) occupies one
-worker thread while robot_description, clouds and further service calls are still served. One plan runs at a time;
-a request arriving meanwhile is answered BUSY at once (no queue: a client decides whether to retry, and a stale
-request never runs late).
+Concurrency: one plan at a time across the service, the action and streaming. While one runs, a service call is
+answered BUSY at once and an action goal is rejected (no queue: a grasp request is tied to a scene that may be
+stale by the time a queue drains; the client decides whether to retry). Only the action can be cancelled.
 """
 
 from __future__ import annotations
 
-import hashlib
 import inspect
-import json
+import multiprocessing
 import os
 import threading
 import time
@@ -21,10 +20,10 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-import numpy as np
 import rclpy
 from geometry_msgs.msg import PoseArray
-from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor, ParameterType
+from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor, ParameterType, SetParametersResult
+from rclpy.action import ActionServer, CancelResponse, GoalResponse
 from rclpy.callback_groups import MutuallyExclusiveCallbackGroup, ReentrantCallbackGroup
 from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
 from rclpy.node import Node
@@ -34,17 +33,19 @@ from std_msgs.msg import Header, String
 from visualization_msgs.msg import MarkerArray
 
 import msg_adapters as ma
-from unimorph_grasp_interfaces.msg import GraspArray
+from msg_adapters.results import fill_feedback, fill_result, grasp_array, hand_status
+from unimorph_grasp_interfaces.action import PlanGrasps
+from unimorph_grasp_interfaces.msg import GraspArray, HandStatus
 from unimorph_grasp_interfaces.srv import GenerateGrasps
 
 from . import planning
-from .clouds.preprocess import CloudConfig, preprocess
-from .morphology import HandModelError, MalformedURDFError, load_hand, load_override
-from .morphology.mapping import find_override
+from .clouds.preprocess import CloudConfig
+from .grasp_service import GraspRequest, GraspService, HandOptions, Outcome, Settings, Status
+from .grasp_service.core import verifier_profiles
 
-R = GenerateGrasps.Response
 NODE_NAME = 'unimorph_grasp'
 INF = float('inf')
+LATCHED = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL, reliability=ReliabilityPolicy.RELIABLE)
 
 
 @dataclass(frozen=True)
@@ -63,12 +64,14 @@ PARAMETERS: list[ParamSpec] = [
               read_only=True),
     ParamSpec('cloud_topic', 'object_cloud', 'object point cloud topic (sensor_msgs/PointCloud2)', read_only=True),
     ParamSpec('planner', 'optimization', 'default planner name (see planning.available_planners())'),
-    ParamSpec('num_grasps', 5, 'grasps returned when a request says 0', (1, 256)),
-    ParamSpec('num_samples', 64, 'candidates sampled when a request says 0', (1, 8192)),
+    ParamSpec('num_grasps', 5, 'grasps returned when a request says 0 (range: what a request may ask for)', (1, 256)),
+    ParamSpec('num_samples', 64, 'candidates proposed per round when a request says 0', (1, 8192)),
     ParamSpec('verify', True, 'streaming mode: verify grasps in pybullet (requests carry their own flag)'),
     ParamSpec('timeout', 60.0, 'seconds allowed per request when it says 0 (preprocessing + planning + verification)',
               (0.01, 3600.0)),
     ParamSpec('seed', 0, 'random seed when a request says 0', (0, 2**31 - 1)),
+    ParamSpec('anytime.max_rounds', 0, 'proposal rounds per request at most (0 = until num_grasps passed or the '
+              'deadline)', (0, 100_000)),
     ParamSpec('device', 'cpu', 'torch device for learned planners ("cpu", "cuda")', read_only=True),
     ParamSpec('checkpoint', '', 'model checkpoint for learned planners (empty = the one the package ships)',
               read_only=True),
@@ -86,11 +89,21 @@ PARAMETERS: list[ParamSpec] = [
     ParamSpec('streaming.max_rate', 1.0, 'streaming plans per second at most (stale clouds are dropped)',
               (0.01, 30.0), read_only=True),
     ParamSpec('streaming.max_age', 5.0, 'streaming skips clouds received longer ago than this [s]', (0.01, 3600.0)),
+    ParamSpec('hand_root_link', '', 'root link of the hand inside robot_description (empty = the URDF root: a bare '
+              'hand); arm joints above it are ignored'),
+    ParamSpec('pose_link', '', 'link whose pose grasp_pose reports (empty = the hand root; any link rigidly attached '
+              'to it, e.g. the arm flange, or a hand link)'),
     ParamSpec('hand_override_file', '', 'mapping override YAML (empty = config/hands/<robot name>.yaml if present)'),
     ParamSpec('mesh_search_paths', [''], 'folders searched for package:// and relative mesh URIs'),
+    ParamSpec('approach.desired_distance', 0.10, 'approach distance before the grasp pose [m]', (0.0, 2.0)),
+    ParamSpec('approach.min_distance', 0.05, 'least approach distance that still counts [m]', (0.0, 2.0)),
+    ParamSpec('retreat.desired_distance', 0.10, 'retreat distance after closing [m]', (0.0, 2.0)),
+    ParamSpec('retreat.min_distance', 0.05, 'least retreat distance that still counts [m]', (0.0, 2.0)),
     ParamSpec('markers.max_grasps', 10, 'grasps drawn on ~/markers', (0, 256)),
     ParamSpec('markers.alpha', 0.6, 'marker opacity', (0.0, 1.0)),
 ]
+SPECS = {p.name: p for p in PARAMETERS}
+HAND_PARAMS = ('hand_root_link', 'pose_link', 'hand_override_file', 'mesh_search_paths')
 
 
 def _descriptor(spec: ParamSpec) -> ParameterDescriptor:
@@ -117,273 +130,285 @@ def _share_dir() -> Path | None:
         return None
 
 
-def _robot_name(urdf_text: str) -> str:
-    """The <robot name=...> without a full parse (to pick an override before loading)."""
-    from lxml import etree
-    try:
-        return etree.fromstring(urdf_text.encode()).get('name') or ''
-    except etree.XMLSyntaxError:
-        return ''
+def parameter_problem(values: dict[str, Any], check_hand=None) -> str:
+    """Why these parameter values cannot work together ('' if they can). Ranges and types are rclpy's job; this
+    checks names and relations, so `ros2 param set` refuses a bad value with its reason instead of a later
+    request failing on it. `check_hand(HandOptions) -> str` checks hand options against the hand in service."""
+    if values['planner'] not in planning.available_planners():
+        return f'unknown planner {values["planner"]!r}; available: {planning.available_planners()}'
+    if values['verifier.profile'] not in verifier_profiles():
+        return f'unknown verifier profile {values["verifier.profile"]!r}; choose one of {verifier_profiles()}'
+    lo, hi = list(values['crop_box.min']), list(values['crop_box.max'])
+    if len(lo) != 3 or len(hi) != 3:
+        return 'crop_box.min and crop_box.max need 3 values each (x, y, z)'
+    if any(a > b for a, b in zip(lo, hi)):
+        return f'crop_box.min {lo} exceeds crop_box.max {hi} on some axis'
+    for motion in ('approach', 'retreat'):
+        if values[f'{motion}.min_distance'] > values[f'{motion}.desired_distance']:
+            return f'{motion}.min_distance exceeds {motion}.desired_distance'
+    if check_hand is not None:
+        return check_hand(hand_options(values))
+    return ''
+
+
+def hand_options(values: dict[str, Any]) -> HandOptions:
+    share = _share_dir()
+    return HandOptions(hand_root_link=values['hand_root_link'], pose_link=values['pose_link'],
+                       override_file=values['hand_override_file'],
+                       override_dirs=(str(share / 'config' / 'hands'),) if share is not None else (),
+                       mesh_search_paths=tuple(p for p in values['mesh_search_paths'] if p))
 
 
 class GraspServer(Node):
-    """Serves ~/generate_grasps for the hand last published on robot_description."""
+    """Serves ~/generate_grasps and ~/plan_grasps for the hand last published on robot_description."""
 
     def __init__(self) -> None:
         super().__init__(NODE_NAME)
         for spec in PARAMETERS:
             self.declare_parameter(spec.name, spec.default, _descriptor(spec))
-        self._state = threading.Lock()  # guards hand, cloud, verifier cache
-        self._planning = threading.Lock()  # one plan at a time; held = BUSY
-        self._closing = threading.Event()
-        self._hand = None
-        self._hand_error: BaseException | None = None
-        self._hand_sha1 = ''
+        problem = parameter_problem(self._values())
+        if problem:
+            raise ValueError(problem)
+        self._core = GraspService(self._make_planner)
+        self._core.planner(self._p('planner'))  # fail at start-up on a planner that cannot be built
+        self.add_on_set_parameters_callback(self._on_set_parameters)
+        self._lock = threading.Lock()  # guards the latest cloud and the goal -> job map
         self._cloud: PointCloud2 | None = None
-        self._cloud_seq = 0
-        self._cloud_time = 0.0
-        self._streamed_seq = 0
-        self._verifier = None
-        self._verifier_key: tuple | None = None
-        self._verifier_cloud = ''
-        self._planners: dict[str, planning.Planner] = {}
-        self._planner_for(self._p('planner'))  # fail at start-up on an unknown planner name
+        self._cloud_seq, self._cloud_time, self._streamed_seq = 0, 0.0, 0
+        self._jobs: dict[bytes, Any] = {}
+        self._hand_reload = threading.Event()
+        self._closing = threading.Event()
 
-        latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL,
-                             reliability=ReliabilityPolicy.RELIABLE)
-        hand_group, cloud_group = MutuallyExclusiveCallbackGroup(), MutuallyExclusiveCallbackGroup()
-        # reentrant: a second request must reach _on_generate while one plans, to be answered BUSY at once
-        service_group, stream_group = ReentrantCallbackGroup(), MutuallyExclusiveCallbackGroup()
-        self.create_subscription(String, self._p('robot_description_topic'), self._on_description, latched,
+        hand_group, cloud_group, stream_group = (MutuallyExclusiveCallbackGroup() for _ in range(3))
+        # reentrant: BUSY answers, goal rejections and cancels must get through while one plan runs
+        request_group = ReentrantCallbackGroup()
+        self.create_subscription(String, self._p('robot_description_topic'), self._on_description, LATCHED,
                                  callback_group=hand_group)
         self.create_subscription(PointCloud2, self._p('cloud_topic'), self._on_cloud, qos_profile_sensor_data,
                                  callback_group=cloud_group)
-        self.create_service(GenerateGrasps, '~/generate_grasps', self._on_generate, callback_group=service_group)
-        self._grasps_pub = self.create_publisher(GraspArray, '~/grasps', 10)
+        self.create_service(GenerateGrasps, '~/generate_grasps', self._on_generate, callback_group=request_group)
+        self._action = ActionServer(self, PlanGrasps, '~/plan_grasps', execute_callback=self._on_execute,
+                                    goal_callback=self._on_goal, cancel_callback=self._on_cancel,
+                                    callback_group=request_group)
+        # latched: an RViz or a planner started after a result still gets the last one
+        self._grasps_pub = self.create_publisher(GraspArray, '~/grasps', LATCHED)
+        self._poses_pub = self.create_publisher(PoseArray, '~/grasp_poses', LATCHED)
+        self._markers_pub = self.create_publisher(MarkerArray, '~/markers', LATCHED)
         self._joints_pub = self.create_publisher(JointState, '~/best_grasp/joint_states', 10)
-        self._poses_pub = self.create_publisher(PoseArray, '~/grasp_poses', 10)
-        self._markers_pub = self.create_publisher(MarkerArray, '~/markers', 10)
-        self._hand_status_pub = self.create_publisher(String, '~/hand_status', latched)
-        self._stream_timer = self.create_timer(1.0 / self._p('streaming.max_rate'), self._on_stream_tick,
-                                               callback_group=stream_group)
+        self._hand_status_pub = self.create_publisher(HandStatus, '~/hand_status', LATCHED)
+        self.create_timer(1.0 / self._p('streaming.max_rate'), self._on_stream_tick, callback_group=stream_group)
+        self.create_timer(0.25, self._on_hand_reload_tick, callback_group=hand_group)
         self.get_logger().info(
             f'ready: planner {self._p("planner")!r}, waiting for a URDF on {self._p("robot_description_topic")!r} '
-            f'and clouds on {self._p("cloud_topic")!r}; service {self.get_fully_qualified_name()}/generate_grasps')
+            f'and clouds on {self._p("cloud_topic")!r}; service {self.get_fully_qualified_name()}/generate_grasps, '
+            f'action {self.get_fully_qualified_name()}/plan_grasps')
 
-    # -- helpers ---------------------------------------------------------------------------------------------
+    # -- parameters ------------------------------------------------------------------------------------------
     def _p(self, name: str) -> Any:
         return self.get_parameter(name).value
 
-    def _planner_for(self, name: str) -> planning.Planner:
-        if name not in self._planners:
-            kwargs = {'device': self._p('device'), 'checkpoint': self._p('checkpoint') or None}
-            cls_sig = _constructor_params(name)
-            self._planners[name] = planning.make_planner(name, **{k: v for k, v in kwargs.items()
-                                                                  if k in cls_sig and v is not None})
-        return self._planners[name]
+    def _values(self) -> dict[str, Any]:
+        return {spec.name: self._p(spec.name) for spec in PARAMETERS}
 
-    def _cloud_config(self) -> CloudConfig:
+    def _on_set_parameters(self, params) -> SetParametersResult:
+        values = self._values()
+        values.update({p.name: p.value for p in params})
+        hand_change = any(p.name in HAND_PARAMS for p in params)
+        problem = parameter_problem(values, self._core.check_options if hand_change else None)
+        if problem:
+            return SetParametersResult(successful=False, reason=problem)
+        if hand_change:
+            self._hand_reload.set()  # applied to the hand in service on the hand thread (loading takes seconds)
+        return SetParametersResult(successful=True)
+
+    def _settings(self) -> Settings:
         crop = self._p('crop_box.enabled')
-        return CloudConfig(
+        cloud = CloudConfig(
             crop_min=tuple(self._p('crop_box.min')) if crop else (-INF, -INF, -INF),
             crop_max=tuple(self._p('crop_box.max')) if crop else (INF, INF, INF),
             remove_table=self._p('remove_table'), table_distance=self._p('table_distance'),
             voxel_size=self._p('voxel_size'), max_points=self._p('max_points'), min_points=self._p('min_points'))
+        return Settings(
+            num_grasps=self._p('num_grasps'), num_samples=self._p('num_samples'), timeout=self._p('timeout'),
+            seed=self._p('seed'), planner=self._p('planner'), verifier_profile=self._p('verifier.profile'),
+            verifier_workers=self._workers(), num_grasps_range=SPECS['num_grasps'].range,
+            num_samples_range=SPECS['num_samples'].range, timeout_range=SPECS['timeout'].range,
+            max_rounds=self._p('anytime.max_rounds'), cloud=cloud,
+            approach_distance=(self._p('approach.desired_distance'), self._p('approach.min_distance')),
+            retreat_distance=(self._p('retreat.desired_distance'), self._p('retreat.min_distance')),
+            cloud_topic=self._p('cloud_topic'))
 
-    def _publish_hand_status(self, **fields: Any) -> None:
-        self._hand_status_pub.publish(String(data=json.dumps(fields)))
+    def _workers(self) -> int:
+        return self._p('verifier.workers') or (os.cpu_count() or 1)
+
+    def _make_planner(self, name: str) -> planning.Planner:
+        kwargs = {'device': self._p('device'), 'checkpoint': self._p('checkpoint') or None}
+        accepted = _constructor_params(name)
+        return planning.make_planner(name, **{k: v for k, v in kwargs.items() if k in accepted and v is not None})
 
     # -- robot_description -----------------------------------------------------------------------------------
     def _on_description(self, msg: String) -> None:
         """Parse, map and build the graph once per URDF; a bad URDF is reported and the old hand stays."""
-        sha1 = hashlib.sha1(msg.data.encode()).hexdigest()
-        if sha1 == self._hand_sha1:  # the hand in service, published again: nothing to rebuild
-            with self._state:
-                self._hand_error, hand = None, self._hand
-            self._publish_hand_status(state='loaded', hand=hand.name, sha1=sha1, joints=list(hand.joint_names),
-                                      dof=len(hand.dof_names), seconds=0.0)
-            return
-        t0 = time.monotonic()
-        try:
-            override_file = self._p('hand_override_file')
-            if override_file:
-                override = load_override(override_file)
-            else:
-                dirs = [d / 'config' / 'hands' for d in (_share_dir(),) if d is not None]
-                override = find_override(_robot_name(msg.data), dirs) if dirs else None
-            paths = [p for p in self._p('mesh_search_paths') if p]
-            hand = load_hand(msg.data, paths, override)
-            hand.kinematics, hand.surface  # noqa: B018  build FK and surface samples now, not on the first request
-        except Exception as exc:  # noqa: BLE001  anything wrong with the URDF must not stop the node
-            err = exc if isinstance(exc, HandModelError) else MalformedURDFError(f'{type(exc).__name__}: {exc}')
-            with self._state:
-                self._hand_error = err
-                kept = self._hand.name if self._hand is not None else None
-            self.get_logger().error(f'robot_description rejected ({type(err).__name__}): {err}; '
-                                    + (f'keeping hand {kept!r}' if kept else 'no hand in service'))
-            self._publish_hand_status(state='rejected', error=str(err), error_type=type(err).__name__,
-                                      sha1=sha1, hand=kept)
-            return
-        with self._state:
-            self._hand, self._hand_sha1, self._hand_error = hand, sha1, None
-            self._drop_verifier()
-        dt = time.monotonic() - t0
-        self.get_logger().info(f'hand {hand.name!r}: {len(hand.joint_names)} joints '
-                               f'({len(hand.dof_names)} DoF) mapped in {dt:.2f} s')
-        self._publish_hand_status(state='loaded', hand=hand.name, sha1=sha1, joints=list(hand.joint_names),
-                                  dof=len(hand.dof_names), seconds=round(dt, 3))
+        self._apply_hand(self._core.set_description(msg.data, hand_options(self._values()), self._warm()))
+
+    def _on_hand_reload_tick(self) -> None:
+        if self._hand_reload.is_set():
+            self._hand_reload.clear()
+            status = self._core.reload(hand_options(self._values()), self._warm())
+            if status is not None:
+                self._apply_hand(status)
+
+    def _warm(self) -> tuple[str, int]:
+        """The verifier to start as soon as a hand arrives (the default profile's), so the first request finds
+        its worker processes up."""
+        return (self._p('verifier.profile'), self._workers())
+
+    def _apply_hand(self, status) -> None:
+        entry = status.entry
+        if status.loaded:
+            self.get_logger().info(
+                f'hand {entry.hand.name!r} (root {entry.root_link!r}): {len(entry.hand.joint_names)} joints '
+                f'({len(entry.hand.dof_names)} DoF), grasp poses of {entry.pose_link!r}'
+                + (f', ignoring {len(entry.ignored_joints)} joints outside the hand' if entry.ignored_joints else '')
+                + f', mapped in {entry.seconds:.2f} s')
+        else:
+            self.get_logger().error(f'robot_description rejected ({status.error_type}): {status.error}; '
+                                    + (f'keeping hand {entry.hand.name!r}' if entry else 'no hand in service'))
+        self._hand_status_pub.publish(hand_status(status, Header(stamp=self.get_clock().now().to_msg())))
 
     # -- clouds ------------------------------------------------------------------------------------------------
     def _on_cloud(self, msg: PointCloud2) -> None:
         """Keep only the latest cloud; it is decoded and cleaned when a plan needs it."""
-        with self._state:
+        with self._lock:
             self._cloud, self._cloud_seq, self._cloud_time = msg, self._cloud_seq + 1, time.monotonic()
+
+    def _request(self, fields: Any) -> tuple[GraspRequest, Header]:
+        """A GraspRequest from a service request or an action goal (same fields), and its result header."""
+        cloud = None if ma.is_unset(fields.cloud) else fields.cloud
+        if cloud is None:
+            with self._lock:
+                cloud = self._cloud
+        header = Header(frame_id=cloud.header.frame_id, stamp=cloud.header.stamp) if cloud is not None else Header()
+        if header.stamp.sec == 0 and header.stamp.nanosec == 0:
+            header.stamp = self.get_clock().now().to_msg()
+        source = (lambda: ma.pointcloud2_to_xyz(cloud)) if cloud is not None else None
+        return GraspRequest(cloud=source, num_grasps=fields.num_grasps, num_samples=fields.num_samples,
+                            timeout=fields.timeout, seed=fields.seed, verify=bool(fields.verify),
+                            planner=fields.planner, verifier_profile=fields.verifier_profile), header
 
     # -- service -------------------------------------------------------------------------------------------------
     def _on_generate(self, request: GenerateGrasps.Request, response: GenerateGrasps.Response):
-        if not self._planning.acquire(blocking=False):
-            response.status, response.message = R.BUSY, 'busy: another grasp request is being planned; retry later'
+        job = self._core.begin()
+        if job is None:
+            response.status = Status.BUSY
+            response.message = 'busy: another grasp request or goal is being planned; retry later'
             return response
+        with job:
+            req, header = self._request(request)
+            outcome = self._core.plan(job, req, self._settings())
+        return self._answer(response, outcome, header)
+
+    # -- action ----------------------------------------------------------------------------------------------------
+    def _on_goal(self, goal: PlanGrasps.Goal) -> GoalResponse:
+        if self._core.busy or self._closing.is_set():
+            self.get_logger().warning('plan_grasps goal rejected: another grasp request or goal is being planned')
+            return GoalResponse.REJECT
+        return GoalResponse.ACCEPT
+
+    def _on_cancel(self, goal_handle) -> CancelResponse:
+        with self._lock:
+            job = self._jobs.get(bytes(goal_handle.goal_id.uuid))
+        if job is not None:
+            job.cancel()  # the search stops at its next deadline check; execute then returns what it has
+        return CancelResponse.ACCEPT
+
+    def _on_execute(self, goal_handle) -> PlanGrasps.Result:
+        result = PlanGrasps.Result()
+        job = self._core.begin()
+        if job is None:  # a service call took the slot between accept and execute
+            goal_handle.abort()
+            result.status, result.message = Status.BUSY, 'busy: another grasp request or goal is being planned'
+            return result
+        key = bytes(goal_handle.goal_id.uuid)
+        with self._lock:
+            self._jobs[key] = job
         try:
-            cloud = None if ma.is_unset(request.cloud) else request.cloud
-            return self._plan(response, cloud, request.num_grasps or self._p('num_grasps'),
-                              request.num_samples or self._p('num_samples'), bool(request.verify),
-                              request.timeout if request.timeout > 0 else self._p('timeout'),
-                              request.seed or self._p('seed'), request.planner or self._p('planner'))
+            with job:
+                if goal_handle.is_cancel_requested:
+                    job.cancel()
+                req, header = self._request(goal_handle.request)
+
+                def feedback(f) -> None:
+                    goal_handle.publish_feedback(fill_feedback(PlanGrasps.Feedback(), f, header))
+                outcome = self._core.plan(job, req, self._settings(), feedback)
         finally:
-            self._planning.release()
+            with self._lock:
+                self._jobs.pop(key, None)
+        self._answer(result, outcome, header)
+        if goal_handle.is_cancel_requested:
+            goal_handle.canceled()
+        elif outcome.status == Status.SUCCESS:
+            goal_handle.succeed()
+        else:
+            goal_handle.abort()
+        return result
 
     # -- streaming -------------------------------------------------------------------------------------------------
     def _on_stream_tick(self) -> None:
         """Plan on the newest cloud if one arrived since the last streaming plan (rate = timer period)."""
         if not self._p('streaming.enabled') or self._closing.is_set():
             return
-        with self._state:
-            seq, age, ready = self._cloud_seq, time.monotonic() - self._cloud_time, self._hand is not None
-        if seq == self._streamed_seq or not ready or age > self._p('streaming.max_age'):
+        with self._lock:
+            seq, age, msg = self._cloud_seq, time.monotonic() - self._cloud_time, self._cloud
+        if seq == self._streamed_seq or msg is None or self._core.entry is None or age > self._p('streaming.max_age'):
             return
-        if not self._planning.acquire(blocking=False):
-            return  # a service request is running; this cloud is dropped, the next tick takes a newer one
-        try:
+        job = self._core.begin()
+        if job is None:
+            return  # a request is running; this cloud is dropped, the next tick takes a newer one
+        with job:
             self._streamed_seq = seq
-            resp = self._plan(GenerateGrasps.Response(), None, self._p('num_grasps'), self._p('num_samples'),
-                              self._p('verify'), self._p('timeout'), self._p('seed'), self._p('planner'))
-            self.get_logger().info(f'streaming: {ma.status_name(resp.status)}: {resp.message} '
-                                   f'({resp.time_total:.2f} s)')
-        finally:
-            self._planning.release()
+            goal = GenerateGrasps.Request(cloud=msg, verify=self._p('verify'))
+            req, header = self._request(goal)
+            outcome = self._core.plan(job, req, self._settings())
+        resp = self._answer(GenerateGrasps.Response(), outcome, header)
+        self.get_logger().info(f'streaming: {ma.status_name(resp.status)}: {resp.message} ({resp.time_total:.2f} s)')
 
-    # -- planning -------------------------------------------------------------------------------------------------
-    def _plan(self, response: GenerateGrasps.Response, cloud: PointCloud2 | None, num_grasps: int,
-              num_samples: int, verify: bool, timeout: float, seed: int, planner_name: str):
-        """Fill `response` for one request; publish the result when planning ran."""
-        t0 = time.monotonic()
-        deadline = t0 + timeout
-        with self._state:
-            hand, hand_error = self._hand, self._hand_error
-            if cloud is None:
-                cloud = self._cloud
-        if hand is None:
-            response.status, response.message = ma.status_for_no_hand(hand_error)
-            return response
-        response.hand_name = hand.name
-        if cloud is None:
-            response.status = R.NO_CLOUD
-            response.message = (f'no cloud: none in the request and none received on {self._p("cloud_topic")!r}')
-            return response
+    # -- results -----------------------------------------------------------------------------------------------------
+    def _answer(self, msg: Any, outcome: Outcome, header: Header) -> Any:
+        """Fill the response/result, log it, and publish the result when the search ran."""
         try:
-            points = ma.pointcloud2_to_xyz(cloud)
-            prepared = preprocess(points, self._cloud_config(), seed=seed)
-            planner = self._planner_for(planner_name)
-            verifier = self._verifier_for(hand, prepared.points) if verify else None
-        except Exception as exc:  # noqa: BLE001  reported to the caller as a status
-            response.status, response.message = ma.status_for_error(exc)
-            response.time_total = time.monotonic() - t0
-            if response.status == R.FAILED:
-                self.get_logger().error(response.message)
-            return response
-        response.num_points = int(prepared.points.shape[0])
-        response.time_preprocess = time.monotonic() - t0
-        try:
-            result = planning.plan(planner, hand, prepared.points, int(num_grasps), int(num_samples), verify=verify,
-                                   verifier=verifier, seed=int(seed), deadline=deadline)
-        except Exception as exc:  # noqa: BLE001
-            self.get_logger().error(f'planner {planner_name!r} raised: {type(exc).__name__}: {exc}')
-            response.status, response.message = ma.status_for_error(exc)
-            response.time_total = time.monotonic() - t0
-            return response
-        if time.monotonic() > deadline and len(result.grasps) < num_grasps:
-            result.timed_out = True
-        response.status, response.message = ma.status_for_result(result, int(num_grasps), verify)
-        if hand_error is not None:
-            response.message += f' (note: the last robot_description was rejected, kept {hand.name!r}: {hand_error})'
-        header = Header(frame_id=cloud.header.frame_id, stamp=cloud.header.stamp)
-        if header.stamp.sec == 0 and header.stamp.nanosec == 0:
-            header.stamp = self.get_clock().now().to_msg()
-        wrist = hand.tree.root_link
-        response.grasps = [ma.to_grasp(g, hand.joint_names, header, wrist) for g in result.grasps]
-        response.num_candidates, response.num_verified = int(result.num_candidates), int(result.num_verified)
-        response.time_sampling, response.time_verification = result.time_sampling, result.time_verification
-        response.time_total = time.monotonic() - t0
-        self.get_logger().info(
-            f'{ma.status_name(response.status)}: {response.message} [{hand.name}, {response.num_points} points, '
-            f'preprocess {response.time_preprocess:.2f} s, sampling {result.time_sampling:.2f} s, verification '
-            f'{result.time_verification:.2f} s, total {response.time_total:.2f} s]')
-        self._publish_result(hand, result.grasps, response, header)
-        return response
+            fill_result(msg, outcome, header)
+        except Exception as exc:  # noqa: BLE001  a result that cannot be expressed is a failure, not a crash
+            msg.status, msg.message, msg.grasps = Status.FAILED, f'result not expressible: {exc}', []
+        log = self.get_logger().error if msg.status == Status.FAILED else self.get_logger().info
+        log(f'{ma.status_name(msg.status)}: {msg.message} [{msg.hand_name}, {msg.num_points} points, '
+            f'preprocess {msg.time_preprocess:.2f} s, sampling {msg.time_sampling:.2f} s, verification '
+            f'{msg.time_verification:.2f} s, total {msg.time_total:.2f} s]')
+        if outcome.planned:
+            self._publish(outcome, msg.grasps, header)
+        return msg
 
-    def _verifier_for(self, hand: Any, points: np.ndarray) -> Any:
-        """The physics.Verifier of this hand and profile, pointed at this cloud's object. One per hand: its worker
-        processes keep the hand loaded, and a new cloud only swaps the object (starting workers costs seconds)."""
-        from .physics import Verifier, VerifierConfig, make_object
-
-        profile, workers = self._p('verifier.profile'), self._p('verifier.workers') or (os.cpu_count() or 1)
-        key = (hand.sha1, profile, workers)
-        cloud_key = hashlib.sha1(np.ascontiguousarray(points).tobytes()).hexdigest()
-        with self._state:
-            verifier = self._verifier if self._verifier_key == key else None
-            if verifier is None:
-                self._drop_verifier()
-            elif self._verifier_cloud == cloud_key:
-                return verifier
-        obj = make_object(points)
-        if verifier is not None:
-            verifier.set_object(obj)
-        else:
-            verifier = Verifier(hand, obj, VerifierConfig.from_profile(profile), workers=workers)
-        with self._state:
-            if self._closing.is_set():  # shutting down meanwhile: do not leave its workers behind
-                verifier.close()
-                raise RuntimeError('node is shutting down')
-            self._verifier, self._verifier_key, self._verifier_cloud = verifier, key, cloud_key
-        return verifier
-
-    def _drop_verifier(self) -> None:
-        """Close the cached verifier (its worker processes); caller holds self._state."""
-        if self._verifier is not None and hasattr(self._verifier, 'close'):
-            self._verifier.close()
-        self._verifier, self._verifier_key, self._verifier_cloud = None, None, ''
-
-    def _publish_result(self, hand: Any, grasps: list, response: GenerateGrasps.Response, header: Header) -> None:
-        self._grasps_pub.publish(GraspArray(header=header, hand_name=hand.name, grasps=response.grasps))
-        self._poses_pub.publish(ma.to_pose_array(grasps, header))
+    def _publish(self, outcome: Outcome, grasps: list, header: Header) -> None:
+        self._grasps_pub.publish(grasp_array(outcome, header, grasps))
+        self._poses_pub.publish(PoseArray(header=header, poses=[g.grasp_pose.pose for g in grasps]))
         if grasps:
-            self._joints_pub.publish(response.grasps[0].joint_state)
+            self._joints_pub.publish(grasps[0].joint_state)
         try:
-            self._markers_pub.publish(ma.to_marker_array(hand, grasps, header, alpha=self._p('markers.alpha'),
+            hand = outcome.entry.hand
+            self._markers_pub.publish(ma.to_marker_array(hand, [e.grasp for e in outcome.grasps], header,
+                                                         alpha=self._p('markers.alpha'),
                                                          max_grasps=self._p('markers.max_grasps')))
         except Exception as exc:  # noqa: BLE001  markers are for people; never fail a request over them
             self.get_logger().warning(f'markers not published: {exc}')
 
     @property
     def busy(self) -> bool:
-        return self._planning.locked()
+        return self._core.busy
 
     def close(self) -> None:
-        """Stop streaming and release verifier worker processes (a running plan then ends quickly)."""
+        """Stop streaming, cancel a running plan, release verifier worker processes."""
         self._closing.set()
-        with self._state:
-            self._drop_verifier()
+        self._core.close()
 
 
 def _constructor_params(name: str) -> set[str]:
@@ -402,6 +427,7 @@ def main(args: list[str] | None = None) -> None:
     """Entry point of `ros2 run unimorph_grasp_ros server`; Ctrl-C stops it without a traceback."""
     rclpy.init(args=args)
     node = None
+    executor = None
     try:
         node = GraspServer()
         executor = MultiThreadedExecutor(num_threads=4)
@@ -414,17 +440,18 @@ def main(args: list[str] | None = None) -> None:
         rclpy.try_shutdown()
         raise SystemExit(1) from None
     finally:
+        busy = False
         if node is not None:
-            node.close()
+            node.close()  # cancels a running plan: it returns within about a second
+            end = time.monotonic() + 3.0
+            while node.busy and time.monotonic() < end:
+                time.sleep(0.05)
             busy = node.busy
             node.destroy_node()
         rclpy.try_shutdown()
-    if node is not None and busy:
-        # a plan is still running in a worker thread: it cannot be interrupted, and waiting for it would make
-        # Ctrl-C feel broken; its result has nowhere to go. Its verifier may still be starting worker processes
-        # (not yet cached, so close() missed them): end those first, or they would outlive the node.
-        import multiprocessing
-
+    if busy:
+        # the plan did not stop in time (a planner that ignores its deadline): its result has nowhere to go.
+        # End verifier workers it may still be starting first, or they would outlive the node.
         for child in multiprocessing.active_children():
             child.terminate()
         for child in multiprocessing.active_children():

@@ -50,6 +50,7 @@ class Feedback:
     num_verified: int
     elapsed: float
     best: list[ExecutableGrasp]
+    entry: HandEntry | None = None  # the hand this request plans for (a new description may be in service)
 
 
 @dataclass
@@ -211,7 +212,7 @@ class GraspService:
             if feedback is not None:
                 feedback(Feedback(stage, p.round if p else 0, p.num_candidates if p else 0,
                                   p.num_checked if p else 0, p.num_verified if p else 0,
-                                  time.monotonic() - t0, best or []))
+                                  time.monotonic() - t0, best or [], entry))
 
         report(PREPROCESSING)
         result = Outcome(Status.FAILED, '', entry=entry)
