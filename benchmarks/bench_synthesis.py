@@ -21,7 +21,7 @@ import time
 from pathlib import Path
 
 import numpy as np
-from startup import EMBEDDED_HANDS, RESULTS
+from startup import EMBEDDED_HANDS, RESULTS, table_cell
 
 from unimorph_grasp_ros.morphology import load_hand
 from unimorph_grasp_ros.synthesis import generate as gen
@@ -78,11 +78,9 @@ def table(rows: list[dict]) -> str:
             'std joints (rad) | std joints+wrist |')
     out = [head, '|' + '---|' * 10]
     for r in rows:
-        dj = '-' if r['joints_std_rad'] is None else f'{r["joints_std_rad"]:.3f}'
-        dw = '-' if r['joints_wrist_std'] is None else f'{r["joints_wrist_std"]:.3f}'
         out.append(f'| {r["hand_id"]} | {r["objects"]} | {r["candidates"]} | {r["verified"]} | {r["yield"]:.1%} | '
                    f'{r["pass_rate"]:.1%} | {r["verified_per_min"]:.1f} | {r["seconds_per_verified"]:.2f} | '
-                   f'{dj} | {dw} |')
+                   f'{table_cell(r["joints_std_rad"], ".3f")} | {table_cell(r["joints_wrist_std"], ".3f")} |')
     return '\n'.join(out)
 
 

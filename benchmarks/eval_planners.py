@@ -24,7 +24,7 @@ import time
 from pathlib import Path
 
 import numpy as np
-from startup import EMBEDDED_HANDS, RESULTS, VerifierCache, hand_path
+from startup import EMBEDDED_HANDS, RESULTS, VerifierCache, hand_path, table_cell
 
 OUT = RESULTS / 'eval'
 CLOUD_POINTS = 2048
@@ -161,11 +161,10 @@ def report(path: Path = OUT / 'planners.json') -> str:
              '| hand | group | planner | objects | success paper | success robust | diversity (rad) | '
              's / proposal | planner s / verified grasp |', '|---|---|---|---|---|---|---|---|---|']
     for r in rows:
-        div = '-' if r['diversity_rad'] is None else f'{r["diversity_rad"]:.3f}'
-        spv = '-' if r['s_per_verified'] is None else f'{r["s_per_verified"]:.2f}'
         lines.append(f'| {r["hand"]} | {r["group"]} | {r["planner"]} | {r["objects"]} | '
                      f'{100 * r["paper_rate"]:.1f} % ({r["paper"]}/{r["proposed"]}) | '
-                     f'{100 * r["robust_rate"]:.1f} % ({r["robust"]}) | {div} | {r["s_per_proposal"]:.3f} | {spv} |')
+                     f'{100 * r["robust_rate"]:.1f} % ({r["robust"]}) | {table_cell(r["diversity_rad"], ".3f")} | '
+                     f'{r["s_per_proposal"]:.3f} | {table_cell(r["s_per_verified"], ".2f")} |')
     for group in ('seen', 'unseen'):
         for planner in sorted({r['planner'] for r in rows}):
             sel = [r for r in rows if r['group'] == group and r['planner'] == planner]

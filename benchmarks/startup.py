@@ -18,7 +18,7 @@ from unimorph_grasp_ros.morphology import EMBEDDED_HANDS, embedded_hands_dir  # 
 
 SHARED_HANDS = Path(os.environ.get('UNIMORPH_SHARED_DIR', REPO.parent / 'shared')) / 'hands'
 RESULTS = REPO / 'benchmarks' / 'results'
-__all__ = ['EMBEDDED_HANDS', 'REPO', 'RESULTS', 'SHARED_HANDS', 'VerifierCache', 'hand_path']
+__all__ = ['EMBEDDED_HANDS', 'REPO', 'RESULTS', 'SHARED_HANDS', 'VerifierCache', 'hand_path', 'table_cell']
 
 
 def hand_path(name: str) -> Path | None:
@@ -27,6 +27,11 @@ def hand_path(name: str) -> Path | None:
         return embedded_hands_dir() / f'{name}.urdf'
     shared = SHARED_HANDS / name / f'{name}.urdf'
     return shared if shared.is_file() else None
+
+
+def table_cell(value, spec: str) -> str:
+    """A report table cell: `value` formatted with `spec`, '-' when there is none."""
+    return '-' if value is None else format(value, spec)
 
 
 class VerifierCache:
