@@ -14,6 +14,7 @@ from .grasps import (
     to_pose_array,
     unit_quaternion,
 )
+from .moveit import moveit_grasp_fields, to_executable_grasp, to_moveit_grasp
 from .pointcloud2 import (
     DATATYPES,
     CloudFormatError,
@@ -27,12 +28,12 @@ from .pointcloud2 import (
     read_points,
     xyz_to_pointcloud2,
 )
-from .status import STATUS_CODES, STATUS_NAMES, status_for_error, status_for_no_hand, status_for_result, status_name
+from .status import STATUS_CODES, STATUS_NAMES, status_name
 
 __all__ = [
     'DATATYPES', 'STATUS_CODES', 'STATUS_NAMES', 'CloudFormatError', 'GraspRecord', 'array_to_pointcloud2',
     'dtype_to_fields', 'empty_cloud', 'fields_to_dtype', 'from_grasp', 'from_pose', 'is_unset', 'link_poses',
-    'normalised_scores', 'num_points', 'pointcloud2_to_xyz', 'read_points', 'score_colour', 'status_for_error',
-    'status_for_no_hand', 'status_for_result', 'status_name', 'to_grasp', 'to_joint_state',
-    'to_marker_array', 'to_pose', 'to_pose_array', 'unit_quaternion', 'xyz_to_pointcloud2',
+    'moveit_grasp_fields', 'normalised_scores', 'num_points', 'pointcloud2_to_xyz', 'read_points', 'score_colour',
+    'status_name', 'to_executable_grasp', 'to_grasp', 'to_joint_state', 'to_marker_array', 'to_moveit_grasp',
+    'to_pose', 'to_pose_array', 'unit_quaternion', 'xyz_to_pointcloud2',
 ]

@@ -19,9 +19,7 @@ from visualization_msgs.msg import Marker
 
 import msg_adapters as ma
 from unimorph_grasp_interfaces.srv import GenerateGrasps
-from unimorph_grasp_ros.clouds.preprocess import InvalidCloudError
-from unimorph_grasp_ros.morphology import MalformedURDFError, UnsupportedHandError
-from unimorph_grasp_ros.planning import PlannedGrasp, PlanResult
+from unimorph_grasp_ros.planning import PlannedGrasp
 
 R = GenerateGrasps.Response
 STRUCT = {PointField.INT8: 'b', PointField.UINT8: 'B', PointField.INT16: 'h', PointField.UINT16: 'H',
@@ -305,18 +303,11 @@ def test_markers_place_link_shapes_at_each_grasp():
 
 # -- status -----------------------------------------------------------------------------------------------------
 
-def test_status_mapping():
+def test_status_names_cover_every_code_of_the_interfaces():
+    from unimorph_grasp_interfaces.action import PlanGrasps
+
     assert ma.status_name(R.BUSY) == 'BUSY' and ma.STATUS_CODES['TIMEOUT'] == R.TIMEOUT
-    assert ma.status_for_error(InvalidCloudError('x'))[0] == R.INVALID_CLOUD
-    assert ma.status_for_error(ma.CloudFormatError('x'))[0] == R.INVALID_CLOUD
-    assert ma.status_for_error(UnsupportedHandError('x'))[0] == R.UNSUPPORTED_HAND
-    assert ma.status_for_error(RuntimeError('boom'))[0] == R.FAILED
-    assert ma.status_for_no_hand(None)[0] == R.NO_HAND
-    assert ma.status_for_no_hand(MalformedURDFError('bad'))[0] == R.NO_HAND
-    assert ma.status_for_no_hand(UnsupportedHandError('bad'))[0] == R.UNSUPPORTED_HAND
-    g = PlannedGrasp(np.zeros(3), np.array([0, 0, 0, 1.0]), np.zeros(1), np.zeros(1), verified=True)
-    assert ma.status_for_result(PlanResult([g] * 3, num_candidates=9), 3, True)[0] == R.SUCCESS
-    assert ma.status_for_result(PlanResult([g], num_candidates=9), 3, True)[0] == R.SUCCESS
-    assert ma.status_for_result(PlanResult([], num_candidates=9), 3, True)[0] == R.FAILED
-    assert ma.status_for_result(PlanResult([g], num_candidates=9, timed_out=True), 3, True)[0] == R.TIMEOUT
-    assert ma.status_for_result(PlanResult([g] * 3, num_candidates=9, timed_out=True), 3, True)[0] == R.SUCCESS
+    res = PlanGrasps.Result
+    codes = {n: getattr(res, n) for n in dir(res) if n.isupper() and isinstance(getattr(res, n), int)}
+    assert ma.STATUS_CODES == codes
+    assert ma.status_name(42) == 'UNKNOWN(42)'

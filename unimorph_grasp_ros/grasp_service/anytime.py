@@ -92,7 +92,7 @@ def search(planner: Planner, hand: Hand, cloud: np.ndarray, num_grasps: int, num
         res.time_sampling += time.monotonic() - t0
         res.num_candidates += len(candidates)
         if not candidates:
-            res.stop = 'exhausted'
+            res.stop = _stop_reason(deadline) if _passed(deadline) else 'exhausted'
             break
         if verifier is None:
             found += candidates
