@@ -143,7 +143,10 @@ class GraspService:
             self._seen = (sha1, options.key())
         self._verifiers.retire_except(new.hand.sha1)
         if warm is not None:
-            self._verifiers.warm(new.hand, *warm)
+            try:
+                self._verifiers.warm(new.hand, *warm)
+            except RuntimeError:  # shutting down: nothing to warm for
+                pass
         return HandStatus(True, sha1, new)
 
     def reload(self, options: HandOptions, warm: tuple[str, int] | None = None) -> HandStatus | None:

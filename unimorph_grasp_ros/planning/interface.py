@@ -45,5 +45,10 @@ class Planner(Protocol):
 
     def propose(self, hand: Hand, cloud: np.ndarray, num_samples: int, seed: int,
                 deadline: float | None = None) -> list[PlannedGrasp]:
-        """Return up to `num_samples` candidates, best first by the planner's own score."""
+        """Return up to `num_samples` candidates, best first by the planner's own score.
+
+        `deadline` (time.monotonic() seconds, or None) may be a cancellable `unimorph_grasp_ros.deadline.Deadline`:
+        check `time.monotonic() > deadline` between steps (at least every few hundred ms) and return what you
+        have once it passed; that is how a cancelled action goal stops the search. Never copy it to a plain
+        float (`float(deadline)`, `deadline - now`): the copy cannot see a cancel."""
         ...
