@@ -104,14 +104,15 @@ def main() -> int:
                     parts.append({'object': objects[i], 'seconds': dt,
                                   'status': ma.status_name(r.status), 'grasps': len(r.grasps),
                                   'sampling': r.time_sampling, 'verification': r.time_verification,
-                                  'candidates': r.num_candidates, 'message': r.message})
+                                  'candidates': r.num_candidates, 'rounds': r.rounds, 'message': r.message})
                     print(f'{planner:>12} {hand:>13} #{i} {parts[-1]["object"]:>8}: {dt:6.2f} s '
-                          f'{parts[-1]["status"]} {len(r.grasps)} grasps ({r.time_sampling:.2f} s sampling, '
-                          f'{r.time_verification:.2f} s verification)', flush=True)
+                          f'{parts[-1]["status"]} {len(r.grasps)} grasps in {r.rounds} rounds ({r.time_sampling:.2f} s '
+                          f'sampling, {r.time_verification:.2f} s verification)', flush=True)
                 ok = [p for p in parts if p['status'] == 'SUCCESS' and p['grasps'] == args.num_grasps]
                 rows.append({'planner': planner, 'hand': hand, 'p50': percentile(lat, 50), 'p95': percentile(lat, 95),
                              'mean_sampling': float(np.mean([p['sampling'] for p in parts])),
                              'mean_verification': float(np.mean([p['verification'] for p in parts])),
+                             'mean_rounds': float(np.mean([p['rounds'] for p in parts])),
                              'complete': f'{len(ok)}/{len(parts)}', 'requests': parts})
     finally:
         node.destroy_node()
@@ -125,15 +126,17 @@ def main() -> int:
     meta = {'num_grasps': args.num_grasps, 'num_samples': args.num_samples, 'points': args.points,
             'repeats': args.repeats, 'workers': args.workers or os.cpu_count(), 'cpu_count': os.cpu_count(),
             'machine': platform.processor() or platform.machine(), 'verifier_profile': 'robust',
+            'load_average_1min_at_end': os.getloadavg()[0],
             'command': 'python benchmarks/bench_node_latency.py ' + ' '.join(sys.argv[1:])}
     Path(args.out).write_text(json.dumps({'meta': meta, 'rows': rows}, indent=1))
     print(f'\n{args.num_grasps} verified grasps from a {args.points}-point cloud, {args.num_samples} samples, '
           f'{meta["workers"]} verifier workers on {os.cpu_count()} cores (client round trip)\n')
-    print('| planner | hand | p50 (s) | p95 (s) | sampling (s, mean) | verification (s, mean) | complete |')
-    print('|---|---|---|---|---|---|---|')
+    print('| planner | hand | p50 (s) | p95 (s) | sampling (s, mean) | verification (s, mean) | rounds (mean) | '
+          'complete |')
+    print('|---|---|---|---|---|---|---|---|')
     for r in rows:
         print(f'| {r["planner"]} | {r["hand"]} | {r["p50"]:.2f} | {r["p95"]:.2f} | {r["mean_sampling"]:.2f} | '
-              f'{r["mean_verification"]:.2f} | {r["complete"]} |')
+              f'{r["mean_verification"]:.2f} | {r["mean_rounds"]:.1f} | {r["complete"]} |')
     return 0
 
 
