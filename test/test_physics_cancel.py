@@ -66,9 +66,24 @@ def test_a_cancel_ends_the_optimizer_within_a_step(hand, duck):
     from unimorph_grasp_ros.planning import make_planner
 
     planner = make_planner('optimization', steps=100_000)
-    planner.propose(hand, duck, 4, seed=0, deadline=Deadline(0.0))  # builds the cached field and hand info
+    make_planner('optimization', steps=1).propose(hand, duck, 4, seed=0)  # builds the cached field and hand info
     deadline = Deadline.after(300)
     threading.Timer(0.5, deadline.cancel).start()
     t0 = time.monotonic()
     out = planner.propose(hand, duck, 16, seed=2, deadline=deadline)
     assert time.monotonic() - t0 < 1.5 and len(out) == 16
+
+
+def test_a_cancel_while_the_distance_field_builds_returns_nothing_at_once(hand, duck):
+    """A new cloud's distance field takes about a second to build (one numpy call): the planner stops waiting for
+    it at a cancel and returns no candidate; the field is still cached for the next request."""
+    from unimorph_grasp_ros.planning import make_planner
+
+    other = duck + 0.5  # a cloud the planner has not seen
+    planner = make_planner('optimization', steps=10)
+    deadline = Deadline.after(300)
+    threading.Timer(0.1, deadline.cancel).start()
+    t0 = time.monotonic()
+    assert planner.propose(hand, other, 8, seed=0, deadline=deadline) == []
+    assert time.monotonic() - t0 < 0.6
+    assert len(planner.propose(hand, other, 8, seed=0)) == 8

@@ -8,6 +8,9 @@ plausible ones first, each ordered by energy. `plan()` then verifies them.
 from __future__ import annotations
 
 import hashlib
+import time
+from concurrent.futures import Future, ThreadPoolExecutor
+from concurrent.futures import TimeoutError as FutureTimeout
 
 import numpy as np
 
@@ -33,18 +36,30 @@ def cloud_points_normals(cloud: np.ndarray, max_points: int, seed: int) -> tuple
     return pts, normals
 
 
-_FIELD_CACHE: dict[str, ObjectField] = {}
+_FIELD_CACHE: dict[str, Future] = {}
+_FIELD_BUILDER = ThreadPoolExecutor(max_workers=1, thread_name_prefix='object-field')
 
 
-def object_field(points: np.ndarray, normals: np.ndarray) -> ObjectField:
-    """The object's distance field, built once per cloud (about 1 s): the node's anytime search proposes
-    several rounds on the same cloud, and the field is only read. The last two clouds are kept."""
+def object_field(points: np.ndarray, normals: np.ndarray, deadline: float | None = None) -> ObjectField | None:
+    """The object's distance field, built once per cloud (about 1 s: the anytime search proposes several rounds on
+    the same cloud, and the field is only read; the last two clouds are kept). The build is one long numpy call, so it
+    runs on a helper thread and this waits in short slices: None once `deadline` passed (a cancel included); the
+    build then finishes in the background for the next request on that cloud."""
     key = hashlib.sha1(np.ascontiguousarray(points).tobytes() + np.ascontiguousarray(normals).tobytes()).hexdigest()
-    if key not in _FIELD_CACHE:
+    future = _FIELD_CACHE.get(key)
+    if future is None:
         while len(_FIELD_CACHE) >= 2:
             _FIELD_CACHE.pop(next(iter(_FIELD_CACHE)))
-        _FIELD_CACHE[key] = ObjectField.from_cloud(points, normals)
-    return _FIELD_CACHE[key]
+        future = _FIELD_CACHE[key] = _FIELD_BUILDER.submit(ObjectField.from_cloud, points, normals)
+    while True:
+        try:
+            return future.result(timeout=0.05)
+        except FutureTimeout:
+            if deadline is not None and time.monotonic() > deadline:
+                return None
+        except Exception:
+            _FIELD_CACHE.pop(key, None)  # a failed build is not kept
+            raise
 
 
 @register_planner('optimization')
@@ -59,7 +74,9 @@ class OptimizationPlanner:
                 deadline: float | None = None) -> list[PlannedGrasp]:
         info = hand_info(hand)
         pts, normals = cloud_points_normals(cloud, self.max_cloud_points, seed)
-        field = object_field(pts, normals)
+        field = object_field(pts, normals, deadline)
+        if field is None:  # the deadline passed (or the request was cancelled) before the field was ready
+            return []
         cands = optimize(info, field, max(int(num_samples), 1), seed, self.config, deadline=deadline)
         return planned_grasps(hand, cands, self.config, pts.mean(0))
 
