@@ -12,7 +12,7 @@
         {"op": "publish_cloud", "cloud": "x.npy"|null, "frame_id": "f", "empty": bool, "nan": bool,
          "best_effort": bool}
         {"op": "status_count"}                                  hand_status messages seen so far
-        {"op": "wait_hand", "state": "loaded"|"rejected", "sha1": "...", "after": n, "wait": s}
+        {"op": "wait_hand", "state": "loaded"|"rejected", "sha1": "...", "after": n, "wait": s, "pose_link": ..}
         {"op": "wait_grasps", "after": n, "wait": s}          a GraspArray on ~/grasps newer than count n
         {"op": "outputs"}                                     what arrived on the node's output topics
         {"op": "set_params", "params": {name: value}} / {"op": "describe_params", "names": [...]}
@@ -202,7 +202,8 @@ class Client(Node):
         while time.monotonic() < end:
             with self.lock:
                 for st in reversed(self.hand_status[cmd.get('after', 0):]):
-                    if st.get('state') == cmd['state'] and st.get('sha1') == cmd['sha1']:
+                    if st.get('state') == cmd['state'] and st.get('sha1') == cmd['sha1'] and (
+                            'pose_link' not in cmd or st.get('pose_link') == cmd['pose_link']):
                         return st
             time.sleep(0.05)
         with self.lock:

@@ -257,7 +257,7 @@ def test_verified_grasps_for_each_embedded_hand(client, descriptions, cloud_file
     seen = client.send('status_count')['n']
     assert all(r['successful'] for r in client.send('set_params', params={'pose_link': tip})['results'])
     st = client.send('wait_hand', state='loaded', sha1=hashlib.sha1(path.read_bytes()).hexdigest(), after=seen,
-                     wait=60)
+                     pose_link=tip, wait=60)
     assert st.get('pose_link') == tip, st
     client.send('publish_cloud', cloud=str(cloud_file), frame_id=FRAME)
     out = call(client, num_grasps=NUM_GRASPS, num_samples=NUM_SAMPLES, verify=True, seed=7)
@@ -431,7 +431,7 @@ def test_a_full_robot_description_with_hand_root_link(client, descriptions, clou
     assert st.get('state') == 'loaded' and st['ignored_joints'] == ARM_JOINTS and st['hand_root_link'] == 'palm', st
     assert not set(st['joints']) & set(ARM_JOINTS)
     assert all(r['successful'] for r in client.send('set_params', params={'pose_link': 'flange'})['results'])
-    st = client.send('wait_hand', state='loaded', sha1=sha1, after=seen + 1, wait=60)
+    st = client.send('wait_hand', state='loaded', sha1=sha1, after=seen, pose_link='flange', wait=60)
     assert st.get('pose_link') == 'flange', st
     out = call(client, cloud=cloud_file, num_grasps=1, num_samples=8, verify=True, seed=3)
     assert out['status'] == OK, out
