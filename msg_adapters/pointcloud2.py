@@ -20,6 +20,9 @@ DATATYPES: dict[int, str] = {
     PointField.INT32: 'i4', PointField.UINT32: 'u4', PointField.FLOAT32: 'f4', PointField.FLOAT64: 'f8',
 }
 _CODES: dict[str, int] = {v: k for k, v in DATATYPES.items()}
+#: most points a cloud may hold (a 2048 x 2048 organised cloud): checked before anything is decoded, so a
+#: message that claims more (or a 5 M point scan) costs nothing; object clouds need ~10^4
+MAX_POINTS = 2048 * 2048
 
 
 class CloudFormatError(ValueError):
@@ -74,8 +77,11 @@ def num_points(msg: PointCloud2) -> int:
 def read_points(msg: PointCloud2) -> np.ndarray:
     """All points as a structured array of shape (height, width); row padding is skipped, nothing is copied
     when the rows are dense."""
-    dtype = fields_to_dtype(msg.fields, msg.point_step, msg.is_bigendian)
     h, w = int(msg.height), int(msg.width)
+    if h * w > MAX_POINTS:
+        raise CloudFormatError(f'cloud has {h * w} points ({w} x {h}); at most {MAX_POINTS} are decoded: '
+                               'downsample or crop it at the source')
+    dtype = fields_to_dtype(msg.fields, msg.point_step, msg.is_bigendian)
     if h * w == 0:
         return np.zeros((h, w), dtype=dtype)
     row_bytes = w * int(msg.point_step)

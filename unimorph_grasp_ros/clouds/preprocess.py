@@ -30,6 +30,11 @@ class CloudConfig:
     voxel_size: float = 0.0  # m; 0 disables
     max_points: int = 2048  # budget after downsampling; farthest-point sampling keeps coverage
     min_points: int = 32  # fewer usable points than this is INVALID_CLOUD
+    # plausibility of what is left after cropping (INVALID_CLOUD otherwise): planners run in float32, whose
+    # resolution is 0.06 mm at 1 km and 6 cm at 1000 km; an object under 1 mm or over 10 m is a units mistake
+    max_abs_coordinate: float = 1000.0  # m
+    min_extent: float = 1e-3  # m, the largest side of the points' bounding box
+    max_extent: float = 10.0  # m
 
 
 @dataclass
@@ -124,7 +129,15 @@ def voxel_downsample(points: np.ndarray, voxel: float) -> np.ndarray:
     if voxel <= 0 or points.shape[0] == 0:
         return points
     keys = np.floor(points / voxel).astype(np.int64)
-    _, inverse, counts = np.unique(keys, axis=0, return_inverse=True, return_counts=True)
+    keys -= keys.min(axis=0)
+    dims = keys.max(axis=0) + 1
+    if float(np.prod(dims.astype(np.float64))) < 2.0**62:
+        # one int64 per cell in row-major order: the same cells in the same (lexicographic) order as the row-wise
+        # unique below, ~10x faster on camera-sized clouds
+        flat = (keys[:, 0] * dims[1] + keys[:, 1]) * dims[2] + keys[:, 2]
+        _, inverse, counts = np.unique(flat, return_inverse=True, return_counts=True)
+    else:
+        _, inverse, counts = np.unique(keys, axis=0, return_inverse=True, return_counts=True)
     inverse = inverse.reshape(-1)
     out = np.zeros((counts.size, 3))
     for i in range(3):
@@ -132,13 +145,38 @@ def voxel_downsample(points: np.ndarray, voxel: float) -> np.ndarray:
     return out / counts[:, None]
 
 
+#: farthest-point sampling costs O(N x budget): budgets above this are met by a uniform random subset instead
+FPS_MAX_POINTS = 8192
+
+
 def limit_points(points: np.ndarray, max_points: int, rng: np.random.Generator) -> np.ndarray:
-    """At most `max_points` points: a random pre-thinning to 4x the budget (speed), then farthest-point sampling."""
+    """At most `max_points` points: a random pre-thinning to 4x the budget (speed), then farthest-point sampling
+    (a random subset alone for budgets above FPS_MAX_POINTS, where FPS would take minutes)."""
     if max_points <= 0 or points.shape[0] <= max_points:
         return points
+    if max_points > FPS_MAX_POINTS:
+        return points[np.sort(rng.choice(points.shape[0], max_points, replace=False))]
     if points.shape[0] > 4 * max_points:
         points = points[np.sort(rng.choice(points.shape[0], 4 * max_points, replace=False))]
     return points[np.sort(farthest_point_indices(points, max_points, start=int(rng.integers(len(points)))))]
+
+
+def check_geometry(points: np.ndarray, config: CloudConfig) -> None:
+    """InvalidCloudError when the points cannot be an object a hand grasps: too far from the frame's origin for
+    float32 planners, or a bounding box below min_extent (all points identical) or above max_extent."""
+    if points.shape[0] < config.min_points:
+        return  # the point count check reports it
+    far = float(np.abs(points).max())
+    if far > config.max_abs_coordinate:
+        raise InvalidCloudError(f'cloud coordinates reach {far:.3g} m from the frame origin (at most '
+                                f'{config.max_abs_coordinate:g} m): send the cloud in a frame near the sensor or robot')
+    extent = float(np.ptp(points, axis=0).max())
+    if extent < config.min_extent:
+        raise InvalidCloudError(f'cloud spans {extent:.3g} m (at least {config.min_extent:g} m): all points (nearly) '
+                                'identical, or not in metres')
+    if extent > config.max_extent:
+        raise InvalidCloudError(f'cloud spans {extent:.3g} m (at most {config.max_extent:g} m): crop it to the object '
+                                '(crop_box) or check its units (metres)')
 
 
 def preprocess(points: np.ndarray, config: CloudConfig, seed: int = 0) -> CloudResult:
@@ -156,6 +194,7 @@ def preprocess(points: np.ndarray, config: CloudConfig, seed: int = 0) -> CloudR
         pts, plane = remove_table(pts, config.table_distance, config.table_min_fraction, rng)
         stats['table_plane'] = None if plane is None else plane.tolist()
         stats['after_table'] = int(pts.shape[0])
+    check_geometry(pts, config)
     pts = voxel_downsample(pts, config.voxel_size)
     stats['voxelized'] = int(pts.shape[0])
     pts = limit_points(pts, config.max_points, rng)

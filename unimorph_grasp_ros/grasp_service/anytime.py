@@ -20,6 +20,11 @@ from .request import round_seed
 
 PROPOSING, VERIFYING = 'proposing', 'verifying'
 PROGRESS_PERIOD_S = 0.2  # progress reports at most this often, except when a grasp passed or the stage changed
+#: candidates asked of a planner per call: a round of more is proposed in chunks, with the deadline checked
+#: between them. Memory and the time of one uninterruptible optimizer step grow with the batch (measured: 2048
+#: shadow_like candidates took 1.5 GB and 3.8 s per energy evaluation on the loaded 2-core machine), so a request
+#: for 8192 samples must not become one batch.
+MAX_PROPOSAL_BATCH = 256
 
 
 @dataclass
@@ -88,7 +93,7 @@ def search(planner: Planner, hand: Hand, cloud: np.ndarray, num_grasps: int, num
         res.rounds += 1
         report(PROPOSING, found, force=True)
         t0 = time.monotonic()
-        candidates = planner.propose(hand, cloud, num_samples, round_seed(seed, res.rounds - 1), deadline)
+        candidates = propose_chunked(planner, hand, cloud, num_samples, round_seed(seed, res.rounds - 1), deadline)
         res.time_sampling += time.monotonic() - t0
         res.num_candidates += len(candidates)
         if not candidates:
@@ -111,6 +116,20 @@ def search(planner: Planner, hand: Hand, cloud: np.ndarray, num_grasps: int, num
     res.num_verified = len(found) if verifier is not None else 0
     res.verifier = verifier if hasattr(verifier, 'verify') else None
     return res
+
+
+def propose_chunked(planner: Planner, hand: Hand, cloud: np.ndarray, num_samples: int, seed: int,
+                    deadline: float | None) -> list[PlannedGrasp]:
+    """`num_samples` candidates in calls of at most MAX_PROPOSAL_BATCH; the first call uses `seed` (so a round of
+    up to MAX_PROPOSAL_BATCH is exactly one planner call), later ones derived seeds. Stops between calls once the
+    deadline passed, with what was proposed so far."""
+    out: list[PlannedGrasp] = []
+    for chunk, start in enumerate(range(0, max(int(num_samples), 1), MAX_PROPOSAL_BATCH)):
+        if chunk and _passed(deadline):
+            break
+        n = min(MAX_PROPOSAL_BATCH, int(num_samples) - start) if num_samples > 0 else num_samples
+        out += planner.propose(hand, cloud, n, seed if chunk == 0 else round_seed(seed, 1000 + chunk), deadline)
+    return out
 
 
 def _verify_round(verifier, candidates: list[PlannedGrasp], found: list[PlannedGrasp], num_grasps: int,

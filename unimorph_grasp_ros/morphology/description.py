@@ -17,6 +17,7 @@ from lxml import etree
 
 from .errors import MalformedURDFError, UnsupportedHandError
 from .hand_builder import rpy_matrix
+from .urdf_loader import check_tree, parse_xml
 
 ACTUATED = ('revolute', 'continuous', 'prismatic')
 MAX_WRIST_JOINTS = 2  # the canonical layout's wrist slots (mapping.py)
@@ -70,10 +71,7 @@ class RobotDescription:
     """The link/joint tree of a robot_description (arm, hand, anything), read from its XML text."""
 
     def __init__(self, urdf_text: str):
-        try:
-            self.root_element = etree.fromstring(urdf_text.encode(), parser=etree.XMLParser(remove_comments=True))
-        except etree.XMLSyntaxError as exc:
-            raise MalformedURDFError(f'URDF is not well-formed XML: {exc}') from exc
+        self.root_element = parse_xml(urdf_text)  # size-guarded, no entity expansion
         if self.root_element.tag != 'robot':
             raise MalformedURDFError(f'root element is <{self.root_element.tag}>, expected <robot>')
         self.name = self.root_element.get('name') or ''
@@ -91,10 +89,14 @@ class RobotDescription:
         for j in self.joints.values():
             if j.parent in self.child_joints:
                 self.child_joints[j.parent].append(j)
-        roots = [ln for ln in self.links if ln not in self.parent_joint]
-        if len(roots) != 1:
-            raise MalformedURDFError(f'URDF must form one tree; root candidates: {sorted(roots)}')
-        self.root_link = roots[0]
+        children = [j.child for j in self.joints.values()]
+        if len(children) != len(set(children)) or len(self.joints) != len(self.root_element.findall('joint')):
+            raise MalformedURDFError('URDF has a link with two parent joints, or two joints with one name')
+        unknown = sorted({ln for j in self.joints.values() for ln in (j.parent, j.child)} - set(self.links))
+        if unknown:
+            raise MalformedURDFError(f'joints refer to unknown links {unknown[:10]}')
+        # one tree without loops: the walks below (subtree, rigid bodies, candidates) would not end on a loop
+        self.root_link = check_tree(set(self.links), {j.child: j.parent for j in self.joints.values()})
 
     # -- structure ---------------------------------------------------------------------------------------------
     def subtree_links(self, link: str) -> list[str]:

@@ -13,5 +13,9 @@ class MeshNotFoundError(HandModelError):
     """A mesh referenced by the URDF cannot be found on the search path."""
 
 
+class MeshTooLargeError(HandModelError):
+    """A mesh the URDF references is larger than the node accepts (file size or triangle count)."""
+
+
 class UnsupportedHandError(HandModelError):
     """The URDF is valid but cannot be mapped onto the canonical 24-slot layout."""

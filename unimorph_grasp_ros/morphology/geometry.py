@@ -2,23 +2,41 @@
 
 from __future__ import annotations
 
+import os
 from functools import lru_cache
 
 import numpy as np
 import trimesh
 import yourdfpy
 
-from .errors import MeshNotFoundError
+from .errors import MeshNotFoundError, MeshTooLargeError
+
+# Size guards for hand meshes (a robot_description names them, so they come from outside): vendor hand meshes hold
+# 1-50 k triangles per link; surface sampling, mapping and the verifier's hull simplification grow with the count.
+MAX_MESH_BYTES = 64 * 1024 * 1024
+MAX_MESH_TRIANGLES = 500_000
 
 
 @lru_cache(maxsize=256)
 def _load_mesh_file(path: str) -> trimesh.Trimesh:
+    try:
+        size = os.path.getsize(path)
+    except OSError as exc:
+        raise MeshNotFoundError(f'mesh file {path!r} could not be read: {exc}') from exc
+    if size > MAX_MESH_BYTES:
+        raise MeshTooLargeError(f'mesh file {path!r} is {size} bytes; at most {MAX_MESH_BYTES} are accepted '
+                                '(decimate it for collision)')
     try:
         mesh = trimesh.load(path, force='mesh', process=False)
     except Exception as exc:  # trimesh raises many types on unreadable files
         raise MeshNotFoundError(f'mesh file {path!r} could not be read: {exc}') from exc
     if not isinstance(mesh, trimesh.Trimesh) or len(mesh.faces) == 0:
         raise MeshNotFoundError(f'mesh file {path!r} holds no triangles')
+    if len(mesh.faces) > MAX_MESH_TRIANGLES:
+        raise MeshTooLargeError(f'mesh file {path!r} has {len(mesh.faces)} triangles; at most '
+                                f'{MAX_MESH_TRIANGLES} are accepted (decimate it for collision)')
+    if not np.isfinite(mesh.vertices).all():
+        raise MeshNotFoundError(f'mesh file {path!r} has non-finite vertices')
     return mesh
 
 

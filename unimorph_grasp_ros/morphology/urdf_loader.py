@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import hashlib
 import io
+import math
 import os
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -21,6 +22,99 @@ from .tree import ACTUATED_TYPES
 
 #: URDF extension element with a hand's canonical mapping (written by morphology/variants.py); stripped on load.
 MAPPING_TAG = 'unimorph_mapping'
+
+# Size guards: a robot_description arrives from the network, and everything after parsing (mapping, FK, surface
+# sampling, one pybullet world per worker) grows with it. Real descriptions are far below these: a humanoid with two
+# hands has ~100 joints and ~300 kB of XML; the hands this project ships have <= 30 joints.
+MAX_URDF_BYTES = 8 * 1024 * 1024  # XML text of a whole robot_description
+MAX_LINKS = 2000  # links (and so joints) in a whole robot_description
+MAX_HAND_JOINTS = 64  # actuated joints of the hand subtree that is loaded and mapped
+
+
+def parse_xml(text: str) -> etree._Element:
+    """The root element of URDF text, refused with MalformedURDFError when it is too large or not XML.
+
+    Entities are not expanded and nothing is fetched (an entity "bomb" or an external DTD is malformed input, not
+    work); the XML size and element counts are checked before anything walks the tree."""
+    size = len(text.encode()) if len(text) <= MAX_URDF_BYTES else len(text)
+    if size > MAX_URDF_BYTES:
+        raise MalformedURDFError(f'URDF is {size} bytes; at most {MAX_URDF_BYTES} are accepted')
+    parser = etree.XMLParser(remove_comments=True, resolve_entities=False, no_network=True, huge_tree=False)
+    try:
+        root = etree.fromstring(text.encode(), parser=parser)
+    except etree.XMLSyntaxError as exc:
+        raise MalformedURDFError(f'URDF is not well-formed XML: {exc}') from exc
+    if root is None:
+        raise MalformedURDFError('URDF text holds no XML element')
+    for tag in ('link', 'joint'):
+        n = sum(1 for _ in root.iterchildren(tag))
+        if n > MAX_LINKS:
+            raise MalformedURDFError(f'URDF has {n} <{tag}> elements; at most {MAX_LINKS} are accepted')
+    return root
+
+
+def check_tree(links: set[str], parent_of: dict[str, str]) -> str:
+    """The root link of a link tree given child -> parent, or MalformedURDFError naming the loop or the roots."""
+    roots = links - set(parent_of)
+    if len(roots) != 1:
+        raise MalformedURDFError(f'URDF must form one tree; root candidates: {sorted(roots)[:10]}'
+                                 + (f' and {len(roots) - 10} more' if len(roots) > 10 else ''))
+    reaches: set[str] = set(roots)
+    for ln in links:  # every link must reach the root without a cycle
+        path, cur = [], ln
+        while cur not in reaches:
+            if cur in path:
+                raise MalformedURDFError(f'kinematic loop through link {cur!r}')
+            path.append(cur)
+            cur = parent_of[cur]
+        reaches.update(path)
+    return next(iter(roots))
+
+
+def _numbers(el: etree._Element | None, attr: str, what: str, count: int | None = 3) -> list[float]:
+    """Finite numbers of an attribute (NaN and inf would poison FK, the optimizer and pybullet alike)."""
+    raw = el.get(attr) if el is not None else None
+    if raw is None:
+        return []
+    try:
+        values = [float(v) for v in raw.split()]
+    except ValueError as exc:
+        raise MalformedURDFError(f'{what}: non-numeric {attr}={raw!r}') from exc
+    if count is not None and len(values) != count:
+        raise MalformedURDFError(f'{what}: {attr} needs {count} numbers, got {raw!r}')
+    if not all(math.isfinite(v) for v in values):
+        raise MalformedURDFError(f'{what}: {attr}={raw!r} is not finite')
+    return values
+
+
+def _check_numbers(root: etree._Element) -> None:
+    """Every number FK, mapping and simulation read is finite and usable: origins, axes, limits, mimic, shapes."""
+    for el in root.iter('origin'):
+        owner = next((a for a in el.iterancestors() if a.get('name')), None)
+        what = f'<origin> in <{owner.tag} name={owner.get("name")!r}>' if owner is not None else '<origin>'
+        _numbers(el, 'xyz', what)
+        _numbers(el, 'rpy', what)
+    for j in root.iterchildren('joint'):
+        what = f'joint {j.get("name")!r}'
+        axis = _numbers(j.find('axis'), 'xyz', what)
+        if axis and j.get('type') in ACTUATED_TYPES and not any(axis):
+            raise MalformedURDFError(f'{what}: <axis xyz="0 0 0"> has no direction')
+        lim = j.find('limit')
+        for attr in ('lower', 'upper', 'effort', 'velocity'):
+            _numbers(lim, attr, what, count=1)
+        mimic = j.find('mimic')
+        if mimic is not None:
+            _numbers(mimic, 'multiplier', what, count=1)
+            _numbers(mimic, 'offset', what, count=1)
+    for tag, attrs in (('box', ('size',)), ('cylinder', ('radius', 'length')), ('sphere', ('radius',)),
+                       ('mesh', ('scale',))):
+        for el in root.iter(tag):
+            for attr in attrs:
+                values = _numbers(el, attr, f'<{tag}>', count=3 if attr in ('size', 'scale') else 1)
+                if tag != 'mesh' and values and not all(v > 0 for v in values):
+                    raise MalformedURDFError(f'<{tag}> {attr}={el.get(attr)!r} must be positive')
+                if tag == 'mesh' and values and not all(values):
+                    raise MalformedURDFError(f'<mesh> scale={el.get(attr)!r} has a zero factor')
 
 
 @dataclass
@@ -120,16 +214,18 @@ def _validate(root: etree._Element) -> None:
                 raise MalformedURDFError(f'joint {name!r} has non-numeric limits') from exc
             if not lo <= hi:
                 raise MalformedURDFError(f'joint {name!r} has lower limit {lo} > upper {hi}')
-    roots = linkset - set(children)
-    if len(roots) != 1:
-        raise MalformedURDFError(f'URDF must form one tree; root candidates: {sorted(roots)}')
-    for ln in linkset:  # every link must reach the root without a cycle
-        seen, cur = set(), ln
-        while cur in children:
-            if cur in seen:
-                raise MalformedURDFError(f'kinematic loop through link {cur!r}')
-            seen.add(cur)
-            cur = root.find(f"joint[@name='{children[cur]}']/parent").get('link')
+    parents = {j.find('child').get('link'): j.find('parent').get('link') for j in root.findall('joint')}
+    check_tree(linkset, parents)
+    actuated = {j.get('name') for j in root.findall('joint') if j.get('type') in ACTUATED_TYPES}
+    if len(actuated) > MAX_HAND_JOINTS:
+        raise MalformedURDFError(f'the hand has {len(actuated)} actuated joints; at most {MAX_HAND_JOINTS} are '
+                                 'accepted (for a whole robot, set hand_root_link to the hand\'s root link)')
+    for j in root.findall('joint'):
+        mimic = j.find('mimic')
+        if mimic is not None and mimic.get('joint') not in actuated:
+            raise MalformedURDFError(f'joint {j.get("name")!r} mimics {mimic.get("joint")!r}, which is not an '
+                                     'actuated joint of the hand')
+    _check_numbers(root)
 
 
 def read_embedded_mapping(root: etree._Element) -> dict | None:
@@ -153,10 +249,7 @@ def load_urdf(source: str | os.PathLike, mesh_search_paths: list[str | os.PathLi
             raise MalformedURDFError(f'URDF path {text!r} does not exist (and the text is not XML)')
         base_dir = path.resolve().parent
         text = path.read_text()
-    try:
-        root = etree.fromstring(text.encode(), parser=etree.XMLParser(remove_comments=True))
-    except etree.XMLSyntaxError as exc:
-        raise MalformedURDFError(f'URDF is not well-formed XML: {exc}') from exc
+    root = parse_xml(text)
     _validate(root)
     embedded = read_embedded_mapping(root)
     for el in root.findall(MAPPING_TAG):  # other parsers warn on unknown tags

@@ -12,6 +12,7 @@ import time
 from collections import deque
 from collections.abc import Callable
 from concurrent.futures import wait
+from concurrent.futures.process import BrokenProcessPool
 
 import numpy as np
 
@@ -19,13 +20,14 @@ from ..morphology.hand import Hand
 from .parts_builder import build_parts
 from .shapes.sim_object import SimObject
 from .sim.config import VerifierConfig
-from .sim.pool import WorldPool
+from .sim.pool import WorkerCrashedError, WorldPool
 from .sim.protocol import run_task
 from .sim.results import GraspCandidate, RunRecord, VerificationResult
 from .sim.world import World
 from .task_builder import make_tasks
 
 POLL_S = 0.05  # how often a waiting batch looks at its deadline (a cancel ends it within this + one checkpoint)
+MAX_POOL_RESTARTS = 1  # per batch: a worker that dies is replaced (with the whole pool) and its tasks re-run once
 
 
 class Verifier:
@@ -130,7 +132,42 @@ class Verifier:
             passed += self._report(task.index, out[task.index], on_result)
         return out
 
+    @property
+    def worker_pids(self) -> list[int]:
+        return self._pool.pids if self._pool is not None else []
+
     def _parallel(self, tasks, stop_after, deadline, on_result) -> dict[int, list[RunRecord]]:
+        """The batch on the worker pool. A worker that dies (killed, or pybullet crashing on a task) breaks the
+        pool: it is replaced and the tasks without a verdict run again, in order, at most MAX_POOL_RESTARTS times
+        per batch; verdicts are deterministic, so a re-run task gives the verdict it would have given."""
+        out: dict[int, list[RunRecord]] = {}
+        passed = 0
+        for attempt in range(MAX_POOL_RESTARTS + 1):
+            try:
+                return self._parallel_once([t for t in tasks if t.index not in out], stop_after, deadline,
+                                           on_result, out, passed)
+            except BrokenProcessPool as exc:
+                lost = min((t.index for t in tasks if t.index not in out), default=-1)
+                self._drop_pool()
+                if attempt == MAX_POOL_RESTARTS:
+                    raise WorkerCrashedError(
+                        f'a verifier worker process died while checking candidate {lost}, again after the pool was '
+                        f'replaced ({exc}); the pool is replaced for the next batch') from None
+                passed = sum(all(r.status == 'success' for r in runs) for runs in out.values())
+                if self._done(passed, stop_after, deadline):
+                    return out
+        return out
+
+    def _drop_pool(self) -> None:
+        """Forget a broken pool (its surviving workers were ended by the executor); the next use starts one."""
+        pool, self._pool = self._pool, None
+        if pool is not None:
+            try:
+                pool.executor.shutdown(wait=True, cancel_futures=True)
+            except Exception:  # noqa: BLE001  a broken executor may complain; its processes are gone either way
+                pass
+
+    def _parallel_once(self, tasks, stop_after, deadline, on_result, out, passed) -> dict[int, list[RunRecord]]:
         pool = self.pool
         gen = pool.new_generation()
         for t in tasks:
@@ -138,7 +175,6 @@ class Verifier:
         obj = self.obj.for_worker()
         pending = deque(tasks)
         inflight: deque = deque()
-        out, passed = {}, 0
         lookahead = 2 * pool.workers
         try:
             while pending or inflight:
@@ -158,7 +194,8 @@ class Verifier:
                 if self._done(passed, stop_after, deadline):
                     break
         finally:
-            pool.new_generation()  # withdraw whatever is still running
+            if not pool.broken:
+                pool.new_generation()  # withdraw whatever is still running
             for f in inflight:
                 f.cancel()
         return out

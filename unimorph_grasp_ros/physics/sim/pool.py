@@ -96,6 +96,16 @@ class WorldPool:
         for f in pings:
             f.result()
 
+    @property
+    def pids(self) -> list[int]:
+        """Worker process ids (what a fault test kills, and what a soak samples)."""
+        return [p.pid for p in (self.executor._processes or {}).values()]
+
+    @property
+    def broken(self) -> bool:
+        """A worker died (killed, crashed): the executor refuses work and has ended the other workers."""
+        return bool(getattr(self.executor, '_broken', False))
+
     def new_generation(self) -> int:
         self.generation.value += 1
         return self.generation.value
@@ -106,3 +116,7 @@ class WorldPool:
     def close(self) -> None:
         self.new_generation()  # running tasks stop at their next checkpoint
         self.executor.shutdown(wait=True, cancel_futures=True)
+
+
+class WorkerCrashedError(RuntimeError):
+    """Verifier workers died more often than a batch tolerates (each crash replaces the pool once)."""
