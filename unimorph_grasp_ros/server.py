@@ -170,7 +170,7 @@ class GraspServer(Node):
         if problem:
             raise ValueError(problem)
         self._core = GraspService(self._make_planner)
-        self._core.planner(self._p('planner'))  # fail at start-up on a planner that cannot be built
+        self._check_planners()
         self.add_on_set_parameters_callback(self._on_set_parameters)
         self._lock = threading.Lock()  # guards the latest cloud and the goal -> job map
         self._cloud: PointCloud2 | None = None
@@ -240,6 +240,22 @@ class GraspServer(Node):
 
     def _workers(self) -> int:
         return self._p('verifier.workers') or (os.cpu_count() or 1)
+
+    def _check_planners(self) -> None:
+        """Build the default planner now (a bad device or setting stops the node with its reason). A missing or
+        unreadable checkpoint only takes its planner out of service: the error is logged here and repeated in
+        the answer to each request that names it, and the optimization planner (no checkpoint) is built instead
+        so the node keeps serving. A `checkpoint` given for a non-default planner is checked now as well."""
+        default = self._p('planner')
+        names = [default] + ([n for n in planning.available_planners() if n != default
+                              and 'checkpoint' in _constructor_params(n)] if self._p('checkpoint') else [])
+        for name in names:
+            problem = self._core.planner_problem(name)
+            if problem:
+                self.get_logger().error(f'planner {name!r} unavailable: {problem}; requests naming it answer '
+                                        'FAILED with this reason, the others are served')
+                if name == default and 'optimization' in planning.available_planners():
+                    self._core.planner('optimization')
 
     def _make_planner(self, name: str) -> planning.Planner:
         kwargs = {'device': self._p('device'), 'checkpoint': self._p('checkpoint') or None}

@@ -173,6 +173,18 @@ class GraspService:
                 self._planners[name] = self._make_planner(name)
             return self._planners[name]
 
+    def planner_problem(self, name: str) -> str:
+        """Why planner `name` cannot be built ('' if it can): a missing or unreadable model checkpoint is a planner
+        that is unavailable, not a node that cannot run (the optimization planner needs none). Other errors
+        (a bad device, a bug) propagate. Not cached: a checkpoint put in place later is picked up."""
+        from ..model.checkpoint import CheckpointError
+
+        try:
+            self.planner(name)
+        except (FileNotFoundError, CheckpointError) as exc:
+            return str(exc)
+        return ''
+
     # -- the slot ------------------------------------------------------------------------------------------------
     def begin(self) -> Job | None:
         """The planning slot, or None if a plan runs (BUSY). Hold it with `with job:` or call job.end()."""
@@ -228,6 +240,11 @@ class GraspService:
             except (ValueError, InvalidCloudError) as exc:
                 return self._finish(result, Status.INVALID_CLOUD, f'invalid cloud: {exc}', t0)
             result.num_points = int(len(prepared))
+            problem = self.planner_problem(plan.planner)
+            if problem:
+                others = [n for n in available_planners() if n != plan.planner]
+                return self._finish(result, Status.FAILED, f'planner {plan.planner!r} unavailable: {problem}'
+                                    + (f' (other planners: {", ".join(others)})' if others else ''), t0)
             planner = self.planner(plan.planner)
             centre = prepared.mean(0)
 
@@ -258,7 +275,9 @@ class GraspService:
                                             settings.approach_distance, settings.retreat_distance,
                                             search_result.verifier)
         except Exception as exc:  # noqa: BLE001  a failing planner or verifier is a status, not a crash
-            return self._finish(result, Status.FAILED, f'planning failed: {type(exc).__name__}: {exc}', t0)
+            text = ' '.join(str(exc).split())  # one line, bounded: some libraries raise pages of detail
+            text = text if len(text) <= 500 else text[:500] + ' ...'
+            return self._finish(result, Status.FAILED, f'planning failed: {type(exc).__name__}: {text}', t0)
         finally:
             for lease in leases:
                 lease.release()
@@ -319,9 +338,17 @@ def verifier_profiles() -> tuple[str, ...]:
 
 
 def _make_object(points: np.ndarray):
+    """The verifier's collision object; a cloud no solid can be built from (flat, a line, degenerate) says so."""
     from ..physics import make_object
 
-    return make_object(points)
+    try:
+        return make_object(points)
+    except Exception as exc:  # noqa: BLE001  qhull and friends raise assorted errors with pages of detail
+        extent = np.ptp(points, axis=0)
+        detail = str(exc).strip().splitlines()[0][:200] if str(exc).strip() else type(exc).__name__
+        raise ValueError(f'no collision shape for the verifier can be built from this cloud ({len(points)} points, '
+                         f'bounding box {extent[0]:.3g} x {extent[1]:.3g} x {extent[2]:.3g} m; flat or degenerate?): '
+                         f'{detail}') from None
 
 
 def _status(s: SearchResult, plan: Plan) -> tuple[Status, str]:
