@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Author the project's three default hands with the hand builder and write them to unimorph_grasp_ros/hands/.
+"""Author the project's default hands and grippers with the hand builder and write them to unimorph_grasp_ros/hands/.
 
 `python scripts/generate_hands.py` rewrites the files; `--check` only compares (exit 1 on a difference).
 Dimensions and joint limits follow the public spec sheets of the Barrett BH8, the Allegro hand and the Shadow
@@ -10,6 +10,10 @@ direction is unambiguous (noted at each joint).
 Frames: Allegro-like and Shadow-like palms have +z from the wrist toward the fingers, -y as the palm normal
 (the grasping side) and +x toward the thumb; fingers flex about +x, so positive angles close. The Barrett-like
 palm has +z as its normal: fingers stand on it and close toward its centre.
+The two grippers (the most common hands on ROS robots) have +z as the approach axis and close along x: an adaptive
+two-finger gripper whose one actuated knuckle drives, through mimic joints, the other finger and a four-bar-like
+linkage (inner bars parallel to the outer knuckles, pads kept parallel), and a parallel-jaw gripper with two
+prismatic jaws, one mimicking the other, closed at 0 and opening with positive travel.
 """
 
 from __future__ import annotations
@@ -142,7 +146,46 @@ def shadow_like() -> HandSpec:
     return HandSpec('shadow_like', palm, (ff, mf, rf, lf, th), wrist=wrist, forearm=forearm, comment=HEADER)
 
 
-HANDS = {'barrett_like': barrett_like, 'allegro_like': allegro_like, 'shadow_like': shadow_like}
+def two_finger_like() -> HandSpec:
+    """Adaptive two-finger gripper: ~9 cm stroke; left_knuckle_joint is the one DoF, everything else mimics it.
+
+    Each side: an outer knuckle (50 mm) tilted 0.5 rad outward at rest, a pad on it that counter-rotates
+    (multiplier -1, so it stays parallel to the other pad) and an inner bar (40 mm) parallel to the knuckle, as the
+    parallelogram of a four-bar finger; the bar ends short of the pad (a URDF is a tree, the loop stays open)."""
+    tilt, travel = 0.5, 0.95
+
+    def side(name: str, s: float) -> tuple[Finger, Finger]:
+        axis = (0.0, -s, 0.0)  # positive angles swing the knuckle toward x = 0 on both sides
+        driver = None if s > 0 else Mimic('left_knuckle_joint')
+        knuckle = Joint(f'{name}_knuckle_joint', axis, 0.0, travel, length=0.05, radius=0.007, section='box',
+                        link=f'{name}_outer_knuckle', mimic=driver, effort=4.0, velocity=2.0)
+        pad = Joint(f'{name}_finger_joint', axis, -travel, 0.0, rpy=(0.0, -s * tilt, 0.0), link=f'{name}_pad',
+                    shapes=(Shape('box', (0.01, 0.022, 0.045), (-s * 0.002, 0.0, 0.0225)),),
+                    mimic=Mimic('left_knuckle_joint', -1.0), effort=4.0, velocity=2.0)
+        bar = Joint(f'{name}_inner_knuckle_joint', axis, 0.0, travel, length=0.04, radius=0.005, section='box',
+                    link=f'{name}_inner_knuckle', mimic=Mimic('left_knuckle_joint'), effort=4.0, velocity=2.0)
+        return (Finger(f'{name}_finger', (s * 0.03, 0.0, 0.06), (0.0, s * tilt, 0.0), (knuckle, pad), 0.0, tip=False),
+                Finger(f'{name}_inner', (s * 0.014, 0.0, 0.06), (0.0, s * tilt, 0.0), (bar,), 0.0, tip=False))
+
+    palm = (Shape('box', (0.09, 0.04, 0.06), (0.0, 0.0, 0.03)),)
+    return HandSpec('two_finger_like', palm, (*side('left', 1.0), *side('right', -1.0)), comment=HEADER)
+
+
+def parallel_jaw_like() -> HandSpec:
+    """Parallel-jaw gripper: two prismatic jaws, 0..40 mm each (0 = closed), the right one mimicking the left."""
+    def jaw(name: str, s: float, mimic: Mimic | None) -> Finger:
+        joint = Joint(f'{name}_jaw_joint', (s, 0.0, 0.0), 0.0, 0.04, length=0.05, link=f'{name}_jaw',
+                      shapes=(Shape('box', (0.012, 0.022, 0.05), (s * 0.008, 0.0, 0.025)),), mimic=mimic,
+                      effort=40.0, velocity=0.1, type='prismatic')
+        return Finger(f'{name}_jaw', (0.0, 0.0, 0.05), (0.0, 0.0, 0.0), (joint,), 0.0, tip=False)
+
+    palm = (Shape('box', (0.12, 0.04, 0.05), (0.0, 0.0, 0.025)),)
+    return HandSpec('parallel_jaw_like', palm, (jaw('left', 1.0, None), jaw('right', -1.0, Mimic('left_jaw_joint'))),
+                    comment=HEADER)
+
+
+HANDS = {'barrett_like': barrett_like, 'allegro_like': allegro_like, 'shadow_like': shadow_like,
+         'two_finger_like': two_finger_like, 'parallel_jaw_like': parallel_jaw_like}
 
 
 def render_all() -> dict[str, str]:

@@ -29,7 +29,7 @@ def run(args: argparse.Namespace) -> int:
     else:
         print(f'hand {hand.name}: {len(hand.dof_names)} DoF ({len(hand.joint_names)} actuated joints), '
               f'palm link {hand.mapping.palm_link!r}, mapping {hand.mapping.source}')
-        print(f'{"#":>2} {"slot":5} {"joint":28} {"axis (parent body)":22} {"limits [rad]":18} active')
+        print(f'{"#":>2} {"slot":5} {"joint":28} {"axis (parent body)":22} {"limits [rad|m]":18} active')
         feats = hand.graph.features
         for i, (slot, joint) in enumerate(zip(SLOT_NAMES, hand.mapping.slot_joint)):
             if joint is None:

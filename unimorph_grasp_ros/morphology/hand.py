@@ -158,6 +158,9 @@ def load_hand(source: str | os.PathLike, mesh_search_paths: list[str | os.PathLi
 
 
 EMBEDDED_HANDS = ('barrett_like', 'allegro_like', 'shadow_like')  # the hands this project ships, hands/<name>.urdf
+# the grippers it ships beside them (hands/<name>.urdf): a mimic-coupled four-bar two-finger gripper and a
+# prismatic parallel-jaw gripper; kept apart so that what trains and evaluates on EMBEDDED_HANDS is unchanged
+EMBEDDED_GRIPPERS = ('two_finger_like', 'parallel_jaw_like')
 
 
 def embedded_hands_dir() -> Path:

@@ -7,7 +7,9 @@ shapes as `<visual>` and `<collision>`, and an `<inertial>` computed from them a
 
 Conventions: a link frame sits at its parent joint. By default a link runs along its own +z to the next joint
 (`Joint.length`); joint origins can be given explicitly. Each finger ends in a fixed `<finger>_tip` link whose
-origin is the fingertip (the far end of the tip sphere).
+origin is the fingertip (the far end of the tip sphere), unless `Finger.tip` is False (a gripper's jaw pad, or a
+linkage bar: a mimic-driven link of a four-bar mechanism). Joints are revolute or prismatic
+(`Joint.type`): grippers slide their jaws.
 """
 
 from __future__ import annotations
@@ -43,7 +45,7 @@ class Mimic:
 
 @dataclass(frozen=True)
 class Joint:
-    """A revolute joint and the link it moves.
+    """A revolute (or, with type='prismatic', sliding) joint and the link it moves; limits in rad or m.
 
     xyz/rpy: origin in the parent link frame (None: at the end of the parent link, (0, 0, parent length)).
     length: where the next joint (or the fingertip) sits on this link's +z. radius/section: the automatic link
@@ -65,6 +67,7 @@ class Joint:
     mimic: Mimic | None = None
     effort: float = 5.0
     velocity: float = 3.0
+    type: str = 'revolute'
 
     @property
     def link_name(self) -> str:
@@ -81,6 +84,7 @@ class Finger:
     joints: tuple[Joint, ...]
     tip_radius: float
     mount: tuple[Shape, ...] | None = None  # fixed link at the base; joints[0].xyz is then relative to it
+    tip: bool = True  # False: no fingertip link (a gripper's jaw pad, a linkage bar); tip_radius unused
 
 
 @dataclass(frozen=True)
@@ -252,6 +256,8 @@ def add_joint(robot: etree._Element, name: str, jtype: str, parent: str, child: 
 
 # -- chains -------------------------------------------------------------------------------------------------------
 def _check_joint(j: Joint) -> None:
+    if j.type not in ('revolute', 'prismatic'):
+        raise ValueError(f'joint {j.name!r}: type {j.type!r} (revolute or prismatic)')
     if not j.lower < j.upper:
         raise ValueError(f'joint {j.name!r}: lower limit {j.lower} must be below upper {j.upper}')
     if np.linalg.norm(j.axis) < 1e-9:
@@ -270,13 +276,13 @@ def _add_chain(robot: etree._Element, finger: Finger, palm: str, density: float)
         add_joint(robot, f'{finger.name}_mount_joint', 'fixed', palm, mount, finger.xyz, finger.rpy)
         parent = mount
     joints = finger.joints
-    if 2 * finger.tip_radius > joints[-1].length:
+    if finger.tip and 2 * finger.tip_radius > joints[-1].length:
         raise ValueError(f'{finger.name}: tip radius {finger.tip_radius} needs a distal link of at least twice '
                          f'its length ({joints[-1].length})')
     # where each link's limb ends: the next joint, or for the distal link the start of the tip sphere
     ends = [np.asarray(nxt.xyz if nxt.xyz is not None else (0.0, 0.0, j.length), dtype=float)
             for j, nxt in zip(joints[:-1], joints[1:])]
-    ends.append(np.array([0.0, 0.0, max(joints[-1].length - finger.tip_radius, 0.0)]))
+    ends.append(np.array([0.0, 0.0, max(joints[-1].length - (finger.tip_radius if finger.tip else 0.0), 0.0)]))
     # radius of the knuckle sphere a zero-length link carries (0 for links with a limb or explicit shapes)
     knuckle = [j.radius if j.shapes is None and np.linalg.norm(e) < 1e-9 else 0.0 for j, e in zip(joints, ends)]
     for k, j in enumerate(joints):
@@ -295,8 +301,10 @@ def _add_chain(robot: etree._Element, finger: Finger, palm: str, density: float)
             shapes = segment_shapes(ends[k], j.radius, j.section, start=knuckle[k - 1] if k > 0 else 0.0,
                                     stop=knuckle[k + 1] if k + 1 < len(joints) else 0.0)
         add_link(robot, j.link_name, shapes, density)
-        add_joint(robot, j.name, 'revolute', parent, j.link_name, xyz, rpy, j)
+        add_joint(robot, j.name, j.type, parent, j.link_name, xyz, rpy, j)
         parent, prev_length = j.link_name, j.length
+    if not finger.tip:
+        return
     tip = f'{finger.name}_tip'
     add_link(robot, tip, (Shape('sphere', (finger.tip_radius,), (0.0, 0.0, -finger.tip_radius)),), density,
              colour='tip')

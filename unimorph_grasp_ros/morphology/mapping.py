@@ -3,7 +3,11 @@
 Rules: actuated joints before the palm are wrist joints (at most 2); each branch off the palm is a finger;
 the thumb is the finger whose base lies farthest from the line through the other fingers' bases; the other
 fingers take index, middle, ring, pinky in order across the palm starting next to the thumb. Each chain
-fills its slots from the base; excess distal slots are masked. Mimic joints are coupled, never slots.
+fills its slots from the base; excess distal slots are masked. Mimic joints are coupled, never slots, but a
+branch made only of mimic joints is still a finger (the second jaw of a gripper driven by one motor: a two-finger
+gripper maps to the thumb, which holds the actuated joint, and one finger without slots), unless it is a linkage
+bar: a mimic-only branch that reaches less than LINKAGE_REACH of the nearest finger's reach joins that finger
+(`CanonicalMapping.linkages`; the inner knuckles of four-bar fingers).
 A YAML override (config/hands/*.yaml) pins chains or slots by joint name where the heuristics need help.
 """
 
@@ -17,7 +21,10 @@ import yaml
 
 from .canonical import FINGER_RANGES, NON_THUMB_FINGERS, NUM_SLOTS, SLOT_NAMES
 from .errors import UnsupportedHandError
+from .geometry import link_mesh
 from .tree import HandTree
+
+LINKAGE_REACH = 0.7  # a mimic-only branch reaching less than this share of its neighbour finger is a linkage bar
 
 
 @dataclass
@@ -28,6 +35,7 @@ class CanonicalMapping:
     palm_link: str
     fingers: dict[str, list[str]] = field(default_factory=dict)  # canonical finger -> actuated chain (mimic incl.)
     source: str = 'auto'  # 'auto' or the override file
+    linkages: dict[str, list[str]] = field(default_factory=dict)  # finger -> mimic-only bars that move with it
 
     @property
     def mask(self) -> np.ndarray:
@@ -202,11 +210,60 @@ def map_hand(tree: HandTree, override: dict | None = None) -> CanonicalMapping:
             f'{len(wrist)} actuated joints before the palm ({wrist}); the canonical layout has 2 wrist slots. '
             'Publish the hand without its arm, or pin the mapping in a YAML override')
     chains = [_chain(tree, b) for b in bases]
-    chains = [c for c in chains if _dofs(tree, c)]
+    if not any(_dofs(tree, c) for c in chains):
+        raise UnsupportedHandError(f'no finger below palm {palm!r} has an independent joint (every joint is mimic)')
+    chains, bars = _split_linkages(tree, chains)
     if len(chains) < 2:
-        raise UnsupportedHandError(f'only {len(chains)} finger with independent joints below palm {palm!r}')
+        raise UnsupportedHandError(f'only {len(chains)} finger below palm {palm!r}')
     fingers = _assign_fingers(tree, chains)
-    return CanonicalMapping(_fill_slots(tree, wrist, fingers), palm, fingers)
+    linkages: dict[str, list[str]] = {}
+    for bar, owner in bars:
+        name = next(f for f, c in fingers.items() if c == owner)
+        linkages.setdefault(name, []).extend(bar)
+    return CanonicalMapping(_fill_slots(tree, wrist, fingers), palm, fingers, linkages=linkages)
+
+
+def _reach(tree: HandTree, poses: dict[str, np.ndarray], chain: list[str]) -> float:
+    """How far the chain's geometry extends from its base joint (m, zero configuration)."""
+    base = _joint_positions(tree, poses)[chain[0]]
+    far = 0.0
+    for name in chain:
+        for ln in tree.body_links(tree.joints[name].child_link):
+            mesh = link_mesh(tree.model.link_map[ln])
+            pts = poses[ln][:3, 3][None] if mesh is None else \
+                np.asarray(mesh.bounds, dtype=float) @ poses[ln][:3, :3].T + poses[ln][:3, 3]
+            far = max(far, float(np.linalg.norm(pts - base, axis=1).max()))
+    return far
+
+
+Chains = list[list[str]]
+
+
+def _split_linkages(tree: HandTree, chains: Chains) -> tuple[Chains, list[tuple[list[str], list[str]]]]:
+    """(fingers, [(bar, owning finger)]): a mimic-only chain is a linkage bar of the finger whose base is nearest,
+    when that finger reaches farther than the bar by 1 / LINKAGE_REACH."""
+    poses = tree.link_poses()
+    pos = _joint_positions(tree, poses)
+    reach = [_reach(tree, poses, c) for c in chains]
+    bars: list[tuple[int, int]] = []
+    for i, c in enumerate(chains):
+        if _dofs(tree, c):
+            continue
+        others = [k for k in range(len(chains)) if k != i]
+        if not others:
+            continue
+        k = min(others, key=lambda k: float(np.linalg.norm(pos[chains[k][0]] - pos[c[0]])))
+        if reach[i] < LINKAGE_REACH * reach[k]:
+            bars.append((i, k))
+    barset = {i for i, _ in bars}
+    owners = {i: k for i, k in bars}
+    for i in list(owners):  # a bar next to another bar belongs to that bar's finger
+        seen = {i}
+        while owners[i] in barset and owners[i] not in seen:
+            seen.add(owners[i])
+            owners[i] = owners[owners[i]]
+    fingers = [c for i, c in enumerate(chains) if i not in barset]
+    return fingers, [(chains[i], chains[k]) for i, k in owners.items() if k not in barset]
 
 
 def _apply_override(tree: HandTree, override: dict) -> CanonicalMapping:

@@ -31,8 +31,10 @@ from .sim.obj_io import read_obj_groups
 from .sim.parts import BASE_LINK, ChainPart, HandParts, StaticPart
 
 
-def _light_inertial(link, cfg: VerifierConfig) -> etree._Element:
-    """Mass from collision volume x hand density (clipped), inertia of the collision bounding box."""
+def _light_inertial(link, cfg: VerifierConfig, sliding: bool = False) -> etree._Element:
+    """Mass from collision volume x hand density (clipped), inertia of the collision bounding box. A link that a
+    prismatic joint slides (`sliding`) weighs at least `prismatic_min_mass`: its mass plays the part the armature
+    inertia plays for a revolute finger, and a 13 g jaw squeezes with under 1 N (measured)."""
     meshes = link_meshes(link)
     if meshes:
         lo = np.min([m.bounds[0] for m in meshes], axis=0)
@@ -41,6 +43,8 @@ def _light_inertial(link, cfg: VerifierConfig) -> etree._Element:
     else:
         lo, hi, volume = -np.full(3, 0.005), np.full(3, 0.005), 0.0
     mass = float(np.clip(cfg.hand_density * volume, cfg.hand_link_min_mass, cfg.hand_link_max_mass))
+    if sliding:
+        mass = max(mass, cfg.prismatic_min_mass)
     ext = np.maximum(hi - lo, 1e-3)
     inertia = mass / 12.0 * np.array([ext[1] ** 2 + ext[2] ** 2, ext[0] ** 2 + ext[2] ** 2, ext[0] ** 2 + ext[1] ** 2])
     inertia = np.maximum(inertia, cfg.hand_link_min_inertia)
@@ -51,6 +55,12 @@ def _light_inertial(link, cfg: VerifierConfig) -> etree._Element:
     etree.SubElement(el, 'inertia', ixx=f'{inertia[0]:.9g}', iyy=f'{inertia[1]:.9g}', izz=f'{inertia[2]:.9g}',
                      ixy='0', ixz='0', iyz='0')
     return el
+
+
+def _slides(tree, link: str) -> bool:
+    """Whether `link`'s own parent joint is prismatic (a gripper jaw)."""
+    joint = tree.link_parent_joint.get(link)
+    return joint is not None and joint.type == 'prismatic'
 
 
 def _identity_inertial(mass: float = 0.01) -> etree._Element:
@@ -143,7 +153,8 @@ def build_parts(hand: Hand, cfg: VerifierConfig) -> HandParts:
         links, joints = subtree_links_and_joints(name)
         dynamic_links.update(links)
         elems = [_sim_link(etree.Element('link', name=BASE_LINK), _identity_inertial(), store)]
-        elems += [_sim_link(link_el[ln], _light_inertial(model_links[ln], cfg), store) for ln in links]
+        elems += [_sim_link(link_el[ln], _light_inertial(model_links[ln], cfg, _slides(tree, ln)), store)
+                  for ln in links]
         for j in joints:
             je = _sim_joint(joint_el[j])
             if j == name:

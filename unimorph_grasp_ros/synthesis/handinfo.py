@@ -64,6 +64,15 @@ class HandInfo:
         v = self.grasp_center - self.palm_center
         return v / max(np.linalg.norm(v), 1e-9)
 
+    @property
+    def dof_scale(self) -> torch.Tensor:
+        """(D,) size of one optimizer unit per DoF: 1 rad for revolute joints, `length` metres for prismatic ones,
+        so a step moves a jaw as far as a revolute joint with the hand's length as lever arm moves its tip (a
+        step sized in radians would cross a 4 cm jaw stroke at once)."""
+        names = self.hand.joint_names
+        prismatic = torch.tensor([self.hand.tree.joints[names[d]].type == 'prismatic' for d in self.dof_index])
+        return torch.where(prismatic, torch.tensor(max(self.length, 0.02)), torch.tensor(1.0))
+
     def full_joints(self, q_dof: torch.Tensor) -> torch.Tensor:
         """(B, D) independent DoFs -> (B, J) joints in URDF order with mimic joints filled in."""
         q = torch.zeros(q_dof.shape[0], len(self.hand.joint_names), dtype=q_dof.dtype)

@@ -101,8 +101,12 @@ def initial_poses(info: HandInfo, field: ObjectField, n: int, cfg: OptimizerConf
     P = torch.as_tensor(info.palm_center, dtype=torch.float32)
     t = palm_world - (R @ P)
     close_lim = torch.where(info.closing > 0, info.upper, info.lower)
+    open_lim = torch.where(info.closing > 0, info.lower, info.upper)
+    # a joint whose rest posture is (nearly) its closed limit, as a gripper closed at 0, starts from its open limit
+    closed_at_rest = (close_lim - info.rest).abs() < 0.1 * (info.upper - info.lower)
+    start = torch.where(closed_at_rest, open_lim, info.rest)
     frac = cfg.flex[0] + (cfg.flex[1] - cfg.flex[0]) * torch.rand(n, len(info.rest), generator=g)
-    q = info.rest + frac * (close_lim - info.rest)
+    q = start + frac * (close_lim - start)
     q = q + cfg.jitter * (info.upper - info.lower) * torch.randn(q.shape, generator=g)
     q = torch.maximum(torch.minimum(q, info.upper), info.lower)
     return t, R, q
@@ -153,13 +157,15 @@ def _optimize(info: HandInfo, field: ObjectField, n: int, seed: int, cfg: Optimi
         q = torch.maximum(torch.minimum(q, info.upper), info.lower)
     groups = contact_groups(info, n, cfg, g)
     r6 = torch.cat([R[..., 0], R[..., 1]], -1)
-    params = [t.clone().requires_grad_(), r6.clone().requires_grad_(), q.clone().requires_grad_()]
+    unit = info.dof_scale  # the joints are optimized in units of this (rad, or `length` m for prismatic)
+    lo_u, hi_u = info.lower / unit, info.upper / unit
+    params = [t.clone().requires_grad_(), r6.clone().requires_grad_(), (q / unit).clone().requires_grad_()]
     lrs = (cfg.lr_t, cfg.lr_r, cfg.lr_q)
     opt = torch.optim.Adam([{'params': [p], 'lr': lr} for p, lr in zip(params, lrs)])
     cut = max(int(cfg.noise_until * cfg.steps), 1)
     for step in range(cfg.steps):
         opt.zero_grad(set_to_none=True)
-        terms, _ = energy.terms(*params, groups)
+        terms, _ = energy.terms(params[0], params[1], params[2] * unit, groups)
         energy.total(terms).sum().backward()
         opt.step()
         with torch.no_grad():
@@ -167,14 +173,14 @@ def _optimize(info: HandInfo, field: ObjectField, n: int, seed: int, cfg: Optimi
                 scale = cfg.noise * (1 - step / cut)
                 for p, lr in zip(params, lrs):
                     p.add_(torch.randn(p.shape, generator=g) * lr * scale)
-            params[2].copy_(torch.maximum(torch.minimum(params[2], info.upper), info.lower))
+            params[2].copy_(torch.maximum(torch.minimum(params[2], hi_u), lo_u))
         if deadline is not None and time.monotonic() > deadline:
             break
     with torch.no_grad():
-        terms, diag = energy.terms(*params, groups, exact=True)
+        terms, diag = energy.terms(params[0], params[1], params[2] * unit, groups, exact=True)
         total = energy.total(terms)
         R = rot6d_to_matrix(params[1])
-        joints = info.full_joints(params[2])
+        joints = info.full_joints(params[2] * unit)
         quat = matrix_to_quaternion(R)
     return Candidates(params[0].detach().numpy().astype(np.float64), R.numpy().astype(np.float64),
                       quat.numpy().astype(np.float64), joints.numpy().astype(np.float64),

@@ -55,6 +55,7 @@ class VerifierConfig:
     hand_link_min_mass: float = 0.005
     hand_link_max_mass: float = 0.2
     hand_link_min_inertia: float = 1e-3  # "armature": see docs/verifier.md (squeeze force vs PGS iterations)
+    prismatic_min_mass: float = 0.2  # kg, the armature of a prismatic jaw: ~ min inertia / (7 cm lever)^2
     hand_hull_vertices: int | None = 32  # collision hulls thinned to this many vertices (None: the URDF's meshes)
     # verdict
     success_threshold: float = 0.02  # object displacement after all six forces (m)
