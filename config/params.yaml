@@ -46,6 +46,18 @@
     retreat:
       desired_distance: 0.1
       min_distance: 0.05
+    # the scene (docs/scenes.md): the table the object stands on, where the hand may come from, one camera's view
+    support_plane:
+      coef: [0.0, 0.0, 0.0, 0.0]  # a b c d in the cloud frame, normal toward free space; all zero = none
+      from_table: true      # the plane remove_table found is the support plane
+      tolerance: 0.005      # m hand collision points may reach below it
+    approach_cone:
+      axis: [0.0, 0.0, 0.0]  # hand-toward-object direction in the cloud frame
+      half_angle: 0.0       # rad; 0 = any direction
+      standoff: 0.0         # m of free approach before the grasp; 0 = not checked
+    single_view:
+      normals: auto         # auto | viewpoint | centroid (clouds without normal fields)
+      completion: mirror    # mirror | none: the hidden side of a single-view cloud
     markers:
       max_grasps: 10
       alpha: 0.6

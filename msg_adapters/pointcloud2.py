@@ -116,6 +116,31 @@ def pointcloud2_to_xyz(msg: PointCloud2, skip_nonfinite: bool = True) -> np.ndar
     return xyz
 
 
+NORMAL_FIELDS = ('normal_x', 'normal_y', 'normal_z')  # PCL's PointNormal names
+
+
+def has_normals(msg: PointCloud2) -> bool:
+    names = {f.name for f in msg.fields if f.count > 0}
+    return all(n in names for n in NORMAL_FIELDS)
+
+
+def pointcloud2_to_points(msg: PointCloud2) -> np.ndarray:
+    """(N, 3) x, y, z, or (N, 6) x, y, z + normal_x, normal_y, normal_z when the cloud carries normals (as PCL's
+    PointNormal clouds do), points with a non-finite coordinate dropped; a normal may still be NaN or zero
+    (grasp_service.scene_input.split_normals fills those from neighbours)."""
+    xyz = pointcloud2_to_xyz(msg, skip_nonfinite=False)
+    if has_normals(msg):
+        pts = read_points(msg).reshape(-1)
+        nrm = np.empty_like(xyz)
+        for i, c in enumerate(NORMAL_FIELDS):
+            col = pts[c]
+            if col.ndim != 1:
+                raise CloudFormatError(f'field {c!r} has count > 1')
+            nrm[:, i] = col
+        xyz = np.hstack([xyz, nrm])
+    return xyz[np.isfinite(xyz[:, :3]).all(axis=1)]
+
+
 def array_to_pointcloud2(points: np.ndarray, header: Header | None = None, frame_id: str = '',
                          is_bigendian: bool = False, row_step: int | None = None,
                          is_dense: bool | None = None) -> PointCloud2:

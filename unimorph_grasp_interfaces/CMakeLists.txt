@@ -7,6 +7,7 @@ find_package(std_msgs REQUIRED)
 find_package(sensor_msgs REQUIRED)
 find_package(geometry_msgs REQUIRED)
 find_package(trajectory_msgs REQUIRED)
+find_package(shape_msgs REQUIRED)
 find_package(builtin_interfaces REQUIRED)
 find_package(action_msgs REQUIRED)
 
@@ -17,7 +18,7 @@ rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/HandStatus.msg"
   "srv/GenerateGrasps.srv"
   "action/PlanGrasps.action"
-  DEPENDENCIES std_msgs sensor_msgs geometry_msgs trajectory_msgs builtin_interfaces action_msgs
+  DEPENDENCIES std_msgs sensor_msgs geometry_msgs trajectory_msgs shape_msgs builtin_interfaces action_msgs
 )
 
 ament_export_dependencies(rosidl_default_runtime)

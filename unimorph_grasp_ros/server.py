@@ -42,6 +42,7 @@ from . import planning
 from .clouds.preprocess import CloudConfig
 from .grasp_service import GraspRequest, GraspService, HandOptions, Outcome, Settings, Status
 from .grasp_service.core import verifier_profiles
+from .grasp_service.scene_input import scene_problem, scene_settings
 
 NODE_NAME = 'unimorph_grasp'
 INF = float('inf')
@@ -99,6 +100,21 @@ PARAMETERS: list[ParamSpec] = [
     ParamSpec('approach.min_distance', 0.05, 'least approach distance that still counts [m]', (0.0, 2.0)),
     ParamSpec('retreat.desired_distance', 0.10, 'retreat distance after closing [m]', (0.0, 2.0)),
     ParamSpec('retreat.min_distance', 0.05, 'least retreat distance that still counts [m]', (0.0, 2.0)),
+    ParamSpec('support_plane.coef', [0.0, 0.0, 0.0, 0.0], 'default support plane a b c d in the cloud frame, normal '
+              'toward free space (all zero = none); requests may give their own'),
+    ParamSpec('support_plane.from_table', True, 'use the plane remove_table found as the support plane'),
+    ParamSpec('support_plane.tolerance', 0.005, 'how far hand collision points may reach below the support plane [m]',
+              (0.0, 0.1)),
+    ParamSpec('approach_cone.axis', [0.0, 0.0, 0.0], 'default approach cone axis in the cloud frame (direction of '
+              'the hand toward the object)'),
+    ParamSpec('approach_cone.half_angle', 0.0, 'default approach cone half angle [rad] (0 = any direction)',
+              (0.0, 3.1416)),
+    ParamSpec('approach_cone.standoff', 0.0, 'free travel required along the approach before the grasp [m] '
+              '(0 = not checked)', (0.0, 1.0)),
+    ParamSpec('single_view.normals', 'auto', 'normals of clouds without normal fields: "auto" (turned toward the '
+              'viewpoint when the cloud is one sensor\'s view), "viewpoint" (always), "centroid" (never)'),
+    ParamSpec('single_view.completion', 'mirror', 'hidden side of a single-view cloud: "mirror" (mirrored in for '
+              'planners and the verifier) or "none"'),
     ParamSpec('markers.max_grasps', 10, 'grasps drawn on ~/markers', (0, 256)),
     ParamSpec('markers.alpha', 0.6, 'marker opacity', (0.0, 1.0)),
 ]
@@ -146,6 +162,9 @@ def parameter_problem(values: dict[str, Any], check_hand=None) -> str:
     for motion in ('approach', 'retreat'):
         if values[f'{motion}.min_distance'] > values[f'{motion}.desired_distance']:
             return f'{motion}.min_distance exceeds {motion}.desired_distance'
+    problem = scene_problem(values)
+    if problem:
+        return problem
     if check_hand is not None:
         return check_hand(hand_options(values))
     return ''
@@ -236,7 +255,7 @@ class GraspServer(Node):
             max_rounds=self._p('anytime.max_rounds'), cloud=cloud,
             approach_distance=(self._p('approach.desired_distance'), self._p('approach.min_distance')),
             retreat_distance=(self._p('retreat.desired_distance'), self._p('retreat.min_distance')),
-            cloud_topic=self._p('cloud_topic'))
+            cloud_topic=self._p('cloud_topic'), scene=scene_settings(self._values()))
 
     def _workers(self) -> int:
         return self._p('verifier.workers') or (os.cpu_count() or 1)
@@ -307,10 +326,14 @@ class GraspServer(Node):
         header = Header(frame_id=cloud.header.frame_id, stamp=cloud.header.stamp) if cloud is not None else Header()
         if header.stamp.sec == 0 and header.stamp.nanosec == 0:
             header.stamp = self.get_clock().now().to_msg()
-        source = (lambda: ma.pointcloud2_to_xyz(cloud)) if cloud is not None else None
+        source = (lambda: ma.pointcloud2_to_points(cloud)) if cloud is not None else None
+        a, v = fields.approach_axis, fields.viewpoint
         return GraspRequest(cloud=source, num_grasps=fields.num_grasps, num_samples=fields.num_samples,
                             timeout=fields.timeout, seed=fields.seed, verify=bool(fields.verify),
-                            planner=fields.planner, verifier_profile=fields.verifier_profile), header
+                            planner=fields.planner, verifier_profile=fields.verifier_profile,
+                            support_plane=tuple(float(c) for c in fields.support_plane.coef),
+                            approach_axis=(a.x, a.y, a.z), approach_half_angle=fields.approach_half_angle,
+                            approach_standoff=fields.approach_standoff, viewpoint=(v.x, v.y, v.z)), header
 
     # -- service -------------------------------------------------------------------------------------------------
     def _on_generate(self, request: GenerateGrasps.Request, response: GenerateGrasps.Response):

@@ -3,7 +3,9 @@
 One round with a fixed sample count returns short whenever a hand/object pair verifies less often than the
 sample count assumed; rounds with fresh seeds turn the unused part of the deadline into more grasps. Planners are
 called only through `propose(hand, cloud, num_samples, seed, deadline)`, so any registered planner (a new
-diffusion model included) runs here unchanged; a cancel reaches them as a passed Deadline.
+diffusion model included) runs here unchanged; a cancel reaches them as a passed Deadline. With a scene (support
+plane, approach cone, standoff) planners get the keywords they accept, and every round's candidates that violate it
+are dropped before verification, whatever the planner (planning.scene).
 """
 
 from __future__ import annotations
@@ -16,6 +18,7 @@ import numpy as np
 
 from ..morphology import Hand
 from ..planning import PlannedGrasp, Planner
+from ..planning.scene import Scene, filter_grasps, propose_in_scene
 from .request import round_seed
 
 PROPOSING, VERIFYING = 'proposing', 'verifying'
@@ -44,6 +47,7 @@ class SearchResult:
     num_checked: int = 0
     num_verified: int = 0
     rounds: int = 0
+    num_dropped: int = 0  # candidates the scene filter removed (below the support plane, outside the cone, ...)
     stop: str = ''  # 'complete' | 'deadline' | 'cancelled' | 'max_rounds' | 'exhausted'
     time_sampling: float = 0.0
     time_verification: float = 0.0
@@ -60,7 +64,7 @@ def _stop_reason(deadline: float | None) -> str:
 
 def search(planner: Planner, hand: Hand, cloud: np.ndarray, num_grasps: int, num_samples: int, seed: int, *,
            verifier=None, deadline: float | None = None, max_rounds: int = 0,
-           progress: Callable[[Progress], None] | None = None) -> SearchResult:
+           progress: Callable[[Progress], None] | None = None, scene: Scene | None = None) -> SearchResult:
     """Rounds of propose (+ verify, when `verifier` is given) until `num_grasps` grasps are in hand.
 
     Round k proposes with `round_seed(seed, k)`; the verifier stops each round once the missing number passed.
@@ -93,12 +97,19 @@ def search(planner: Planner, hand: Hand, cloud: np.ndarray, num_grasps: int, num
         res.rounds += 1
         report(PROPOSING, found, force=True)
         t0 = time.monotonic()
-        candidates = propose_chunked(planner, hand, cloud, num_samples, round_seed(seed, res.rounds - 1), deadline)
-        res.time_sampling += time.monotonic() - t0
+        candidates = propose_chunked(planner, hand, cloud, num_samples, round_seed(seed, res.rounds - 1), deadline,
+                                     scene)
         res.num_candidates += len(candidates)
         if not candidates:
+            res.time_sampling += time.monotonic() - t0
             res.stop = _stop_reason(deadline) if _passed(deadline) else 'exhausted'
             break
+        if scene is not None and not scene.empty:
+            candidates, dropped = filter_grasps(hand, candidates, scene, cloud)
+            res.num_dropped += dropped.dropped
+        res.time_sampling += time.monotonic() - t0
+        if not candidates:
+            continue  # nothing of this round fits the scene; the next round proposes afresh
         if verifier is None:
             found += candidates
             continue
@@ -119,7 +130,7 @@ def search(planner: Planner, hand: Hand, cloud: np.ndarray, num_grasps: int, num
 
 
 def propose_chunked(planner: Planner, hand: Hand, cloud: np.ndarray, num_samples: int, seed: int,
-                    deadline: float | None) -> list[PlannedGrasp]:
+                    deadline: float | None, scene: Scene | None = None) -> list[PlannedGrasp]:
     """`num_samples` candidates in calls of at most MAX_PROPOSAL_BATCH; the first call uses `seed` (so a round of
     up to MAX_PROPOSAL_BATCH is exactly one planner call), later ones derived seeds. Stops between calls once the
     deadline passed, with what was proposed so far."""
@@ -128,7 +139,8 @@ def propose_chunked(planner: Planner, hand: Hand, cloud: np.ndarray, num_samples
         if chunk and _passed(deadline):
             break
         n = min(MAX_PROPOSAL_BATCH, int(num_samples) - start) if num_samples > 0 else num_samples
-        out += planner.propose(hand, cloud, n, seed if chunk == 0 else round_seed(seed, 1000 + chunk), deadline)
+        out += propose_in_scene(planner, hand, cloud, n, seed if chunk == 0 else round_seed(seed, 1000 + chunk),
+                                deadline, scene)
     return out
 
 

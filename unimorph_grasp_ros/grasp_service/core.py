@@ -21,10 +21,12 @@ from ..clouds.preprocess import InvalidCloudError, preprocess
 from ..deadline import Deadline
 from ..morphology import HandModelError, MalformedURDFError, UnsupportedHandError
 from ..planning import Planner, available_planners
+from ..planning.scene import Scene
 from .anytime import Progress, SearchResult, search
 from .executable import ExecutableGrasp, make_executable
 from .hands import HandEntry, HandOptions, check_options, description_sha1, load_entry
 from .request import GraspRequest, InvalidRequest, Plan, Settings, Status, resolve
+from .scene_input import SceneCloud, SceneRequest, resolve_scene, scene_cloud, split_normals
 from .verifiers import VerifierCache, default_factory
 
 PREPROCESSING = 'preprocessing'
@@ -235,11 +237,18 @@ class GraspService:
         try:
             try:
                 points = request.cloud() if callable(request.cloud) else request.cloud
-                prepared = preprocess(np.asarray(points, dtype=np.float64).reshape(-1, 3), settings.cloud,
-                                      seed=plan.seed).points
+                xyz, given_normals = split_normals(points)
+                cleaned = preprocess(xyz, settings.cloud, seed=plan.seed)
+                prepared = cleaned.points
             except (ValueError, InvalidCloudError) as exc:
                 return self._finish(result, Status.INVALID_CLOUD, f'invalid cloud: {exc}', t0)
             result.num_points = int(len(prepared))
+            try:
+                scene = resolve_scene(_scene_request(request), settings.scene, cleaned.stats.get('table_plane'))
+            except InvalidRequest as exc:
+                return self._finish(result, Status.INVALID_REQUEST, f'invalid request: {exc}', t0)
+            seen = scene_cloud(xyz, given_normals, prepared, scene, settings.scene, request.viewpoint)
+            plane = None if scene.support_plane is None else scene.support_plane.coefficients
             problem = self.planner_problem(plan.planner)
             if problem:
                 others = [n for n in available_planners() if n != plan.planner]
@@ -254,8 +263,9 @@ class GraspService:
                 if lease is None:
                     return None
                 leases.append(lease)
-                cloud_key = hashlib.sha1(np.ascontiguousarray(prepared).tobytes()).hexdigest()
-                lease.set_object(cloud_key, lambda: _make_object(prepared))
+                cloud_key = hashlib.sha1(np.ascontiguousarray(seen.object_points).tobytes()
+                                         + repr(None if plane is None else plane.tolist()).encode()).hexdigest()
+                lease.set_object(cloud_key, lambda: _make_object(seen.object_points).on_plane(plane))
                 return lease.verifier
 
             if plan.verify:  # start (or keep warming) the verifier now; the first round proposes meanwhile
@@ -268,9 +278,10 @@ class GraspService:
                                        settings.retreat_distance, verifier) if p.best else []
                 report(p.stage, p, best)
 
-            search_result = search(planner, entry.hand, prepared, plan.num_grasps, plan.num_samples, plan.seed,
-                                   verifier=lease_verifier if plan.verify else None, deadline=deadline,
-                                   max_rounds=settings.max_rounds, progress=progress if feedback else None)
+            search_result = search(planner, entry.hand, seen.planner_cloud, plan.num_grasps, plan.num_samples,
+                                   plan.seed, verifier=lease_verifier if plan.verify else None, deadline=deadline,
+                                   max_rounds=settings.max_rounds, progress=progress if feedback else None,
+                                   scene=scene)
             result.grasps = make_executable(entry, search_result.grasps, centre, request_id,
                                             settings.approach_distance, settings.retreat_distance,
                                             search_result.verifier)
@@ -283,6 +294,7 @@ class GraspService:
                 lease.release()
         self._account(result, search_result)
         status, message = _status(search_result, plan)
+        message += _scene_note(scene, seen, search_result)
         if plan.notes:
             message += ' (' + '; '.join(plan.notes) + ')'
         if error is not None:
@@ -349,6 +361,25 @@ def _make_object(points: np.ndarray):
         raise ValueError(f'no collision shape for the verifier can be built from this cloud ({len(points)} points, '
                          f'bounding box {extent[0]:.3g} x {extent[1]:.3g} x {extent[2]:.3g} m; flat or degenerate?): '
                          f'{detail}') from None
+
+
+def _scene_request(request: GraspRequest) -> SceneRequest:
+    return SceneRequest(request.support_plane, request.approach_axis, request.approach_half_angle,
+                        request.approach_standoff, request.viewpoint)
+
+
+def _scene_note(scene: Scene, seen: SceneCloud, s: SearchResult) -> str:
+    """What the scene did to this request, for the message ('' when nothing)."""
+    parts = []
+    if scene.support_plane is not None:
+        parts.append(f'support plane from the {scene.plane_source}')
+    if scene.approach is not None:
+        parts.append(f'approach within {np.degrees(scene.approach.half_angle):.0f} deg')
+    if seen.single_view:
+        parts.append('single view' + (f', {seen.completed} hidden-side points mirrored in' if seen.completed else ''))
+    if s.num_dropped:
+        parts.append(f'{s.num_dropped} candidates dropped by the scene')
+    return f' ({"; ".join(parts)})' if parts else ''
 
 
 def _status(s: SearchResult, plan: Plan) -> tuple[Status, str]:

@@ -14,8 +14,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-import torch
-from scipy.spatial.transform import Rotation
 
 from ..planning import PlannedGrasp
 from .hands import HandEntry
@@ -47,30 +45,12 @@ class ExecutableGrasp:
 
 
 def approach_directions(entry: HandEntry, grasps: list[PlannedGrasp], centre: np.ndarray) -> np.ndarray:
-    """(B, 3) unit approach directions in the grasps' frame (see the module docstring)."""
-    from ..synthesis.handinfo import hand_info
+    """(B, 3) unit approach directions (see the module docstring; the rule is planning.scene.approach_directions,
+    which the approach cone filter applies too)."""
+    from ..planning.scene import approach_directions as directions
 
-    hand = entry.hand
-    info = hand_info(hand)
-    kin = hand.kinematics
-    palm = kin.link_index(hand.mapping.palm_link)
-    q = np.stack([g.joints for g in grasps])
-    rest = info.full_joints(info.rest[None]).numpy()
-    with torch.no_grad():
-        T_q = kin.forward(torch.as_tensor(q, dtype=torch.float32)).double().numpy()[:, palm]
-        T_rest = kin.forward(torch.as_tensor(rest, dtype=torch.float32)).double().numpy()[0, palm]
-    # palm centre and facing axis are computed at rest in the root frame: carry them with the palm body
-    rel = T_q @ np.linalg.inv(T_rest)
-    R = Rotation.from_quat(np.stack([g.quaternion for g in grasps])).as_matrix()
-    p = np.stack([g.position for g in grasps])
-    axis = np.einsum('bij,bjk,k->bi', R, rel[:, :3, :3], info.approach_axis)
-    palm_centre = p + np.einsum('bij,bj->bi', R, (rel @ np.append(info.palm_center, 1.0))[:, :3])
-    to_object = np.asarray(centre, float) - palm_centre
-    dist = np.linalg.norm(to_object, axis=1, keepdims=True)
-    to_object = to_object / np.maximum(dist, 1e-9)
-    away = np.einsum('bi,bi->b', axis, to_object) <= 0.0
-    axis[away] = to_object[away]
-    return axis / np.linalg.norm(axis, axis=1, keepdims=True)
+    return directions(entry.hand, np.stack([g.position for g in grasps]), np.stack([g.quaternion for g in grasps]),
+                      np.stack([g.joints for g in grasps]), centre)
 
 
 def make_executable(entry: HandEntry, grasps: list[PlannedGrasp], centre: np.ndarray, request_id: str,

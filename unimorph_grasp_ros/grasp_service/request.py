@@ -7,13 +7,17 @@ equal), so the core decides the outcome and the node only copies the number into
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from enum import IntEnum
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from ..clouds.preprocess import CloudConfig
+
+if TYPE_CHECKING:
+    from .scene_input import SceneSettings
 
 
 class Status(IntEnum):
@@ -50,6 +54,13 @@ class GraspRequest:
     verify: bool = True
     planner: str = ''
     verifier_profile: str = ''
+    # the scene (grasp_service.scene_input): support plane a, b, c, d (zeros / None = the node's rule), approach
+    # cone (half angle 0 = the node parameter), standoff [m], the sensor's position in the cloud frame
+    support_plane: Sequence[float] | None = None
+    approach_axis: Sequence[float] | None = None
+    approach_half_angle: float = 0.0
+    approach_standoff: float = 0.0
+    viewpoint: Sequence[float] | None = None
 
 
 @dataclass(frozen=True)
@@ -71,6 +82,7 @@ class Settings:
     approach_distance: tuple[float, float] = (0.10, 0.05)  # desired, min [m]
     retreat_distance: tuple[float, float] = (0.10, 0.05)
     cloud_topic: str = 'object_cloud'  # named in NO_CLOUD messages
+    scene: SceneSettings = field(default_factory=lambda: _scene_settings())
 
 
 @dataclass(frozen=True)
@@ -118,6 +130,12 @@ def resolve(request: GraspRequest, settings: Settings, planners: list[str], prof
                              *settings.num_samples_range, notes))
     return Plan(num_grasps, num_samples, timeout, int(request.seed) or settings.seed, bool(request.verify),
                 planner, profile, tuple(notes))
+
+
+def _scene_settings():
+    from .scene_input import SceneSettings
+
+    return SceneSettings()
 
 
 def round_seed(seed: int, round_index: int) -> int:

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import hashlib
 import io
+import logging
 import math
 import os
 from dataclasses import dataclass, field
@@ -19,6 +20,8 @@ from lxml import etree
 
 from .errors import MalformedURDFError, MeshNotFoundError
 from .tree import ACTUATED_TYPES
+
+_log = logging.getLogger(__name__)
 
 #: URDF extension element with a hand's canonical mapping (written by morphology/variants.py); stripped on load.
 MAPPING_TAG = 'unimorph_mapping'
@@ -127,6 +130,7 @@ class LoadedURDF:
     base_dir: Path | None
     search_paths: list[Path] = field(default_factory=list)
     embedded_mapping: dict | None = None  # from a <unimorph_mapping> element, a map_hand override
+    warnings: list[str] = field(default_factory=list)  # e.g. visual meshes not found (left out)
 
     @property
     def name(self) -> str:
@@ -254,16 +258,28 @@ def load_urdf(source: str | os.PathLike, mesh_search_paths: list[str | os.PathLi
     embedded = read_embedded_mapping(root)
     for el in root.findall(MAPPING_TAG):  # other parsers warn on unknown tags
         root.remove(el)
-    for mesh in root.iter('mesh'):
+    warnings: list[str] = []
+    for mesh in list(root.iter('mesh')):
         fname = mesh.get('filename')
         if not fname:
             raise MalformedURDFError('a <mesh> element has no filename')
-        mesh.set('filename', str(resolve_mesh_uri(fname, base_dir, search)))
+        try:
+            mesh.set('filename', str(resolve_mesh_uri(fname, base_dir, search)))
+        except MeshNotFoundError as exc:
+            visual = next((a for a in mesh.iterancestors() if a.tag in ('visual', 'collision')), None)
+            if visual is None or visual.tag != 'visual':
+                raise  # collision geometry is what the planner and the verifier use: it must be there
+            # a missing visual only costs pictures: drop it, say so
+            link = visual.getparent()
+            link.remove(visual)
+            warnings.append(f'link {link.get("name")!r}: visual mesh left out: {exc}')
     xml = etree.tostring(root, encoding='unicode')
     try:
         model = yourdfpy.URDF.load(io.StringIO(xml), build_scene_graph=True, load_meshes=False,
                                    filename_handler=yourdfpy.filename_handler_null)
     except Exception as exc:  # yourdfpy raises assorted errors on bad content
         raise MalformedURDFError(f'URDF could not be parsed: {exc}') from exc
+    for w in warnings:
+        _log.warning(w)
     return LoadedURDF(model=model, xml=xml, source_xml=text, base_dir=base_dir, search_paths=search,
-                      embedded_mapping=embedded)
+                      embedded_mapping=embedded, warnings=warnings)

@@ -44,8 +44,18 @@ class Planner(Protocol):
     name: str
 
     def propose(self, hand: Hand, cloud: np.ndarray, num_samples: int, seed: int,
-                deadline: float | None = None) -> list[PlannedGrasp]:
+                deadline: float | None = None, *, support_plane=None, approach=None) -> list[PlannedGrasp]:
         """Return up to `num_samples` candidates, best first by the planner's own score.
+
+        `cloud` is (N, 3) points or (N, 6) points + outward unit normals, in the cloud's frame. The scene keywords
+        are optional (a planner may leave them out of its signature: it is then called without them):
+        `support_plane` (planning.scene.SupportPlane: unit `normal` toward free space, `offset`, `tolerance`;
+        `signed_distance(points)`) is the surface the object stands on: propose hands above it. `approach`
+        (planning.rotations.ApproachCone: `axis`, `half_angle`, `contains(directions)`) bounds the approach
+        direction (palm toward the object, planning.scene.approach_directions): draw wrist rotations inside it
+        (planning.rotations.rotation_proposals). Either may be None (no constraint). Whatever the planner does,
+        the search drops candidates that cross the plane or leave the cone before verification
+        (planning.scene.filter_grasps), so honouring them only saves proposals.
 
         `deadline` (time.monotonic() seconds, or None) may be a cancellable `unimorph_grasp_ros.deadline.Deadline`:
         check `time.monotonic() > deadline` between steps (at least every few hundred ms) and return what you

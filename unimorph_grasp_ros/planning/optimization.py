@@ -23,6 +23,7 @@ from ..synthesis.optimizer import Candidates, OptimizerConfig, optimize
 from .interface import PlannedGrasp
 from .pregrasp import object_in_root_frames, pre_grasp
 from .registry import register_planner
+from .scene import optimizer_scene
 
 
 def cloud_points_normals(cloud: np.ndarray, max_points: int, seed: int) -> tuple[np.ndarray, np.ndarray]:
@@ -74,14 +75,18 @@ class OptimizationPlanner:
         # the node starts, not inside the first request (where a cancel or a short timeout would wait for it)
         torch.optim.Adam([torch.zeros(1, requires_grad=True)])
 
-    def propose(self, hand: Hand, cloud: np.ndarray, num_samples: int, seed: int,
-                deadline: float | None = None) -> list[PlannedGrasp]:
+    def propose(self, hand: Hand, cloud: np.ndarray, num_samples: int, seed: int, deadline: float | None = None, *,
+                support_plane=None, approach=None) -> list[PlannedGrasp]:
+        """Candidates in the cloud's frame; a support plane and an approach cone (planning.interface) become
+        energy terms, and the starting wrists face into the cone (or down onto the plane)."""
         info = hand_info(hand)
         pts, normals = cloud_points_normals(cloud, self.max_cloud_points, seed)
         field = object_field(pts, normals, deadline)
         if field is None:  # the deadline passed (or the request was cancelled) before the field was ready
             return []
-        cands = optimize(info, field, max(int(num_samples), 1), seed, self.config, deadline=deadline)
+        n = max(int(num_samples), 1)
+        scene, rotations = optimizer_scene(hand, n, seed, support_plane, approach)
+        cands = optimize(info, field, n, seed, self.config, deadline=deadline, scene=scene, rotations=rotations)
         return planned_grasps(hand, cands, self.config, pts.mean(0))
 
 

@@ -6,7 +6,9 @@ E = w_dis E_dis + w_fc E_fc + w_pen E_pen + w_spen E_spen + w_joint E_joint, per
 - E_fc: squared norm of the net wrench of unit normal forces at those contacts (DFC's relaxed force closure);
 - E_pen: depth of hand surface points inside the object plus depth of object points inside the hand;
 - E_spen: depth of hand points inside non-adjacent bodies of the same hand;
-- E_joint: distance outside the joint limits.
+- E_joint: distance outside the joint limits;
+- with a scene (`SceneTerms`): E_plane, depth of hand points below a clearance over the support plane, and E_cone,
+  how far the palm's approach axis leaves the approach cone (1 - cos beyond the cone's edge).
 The object is an `ObjectField`: a signed-distance grid built from points with outward normals (what the node has),
 sampled trilinearly so that every query is O(1) and smooth, instead of a cdist against the whole cloud.
 """
@@ -96,6 +98,21 @@ class EnergyWeights:
 
 
 TERMS = ('dis', 'fc', 'pen', 'spen', 'joint')
+SCENE_TERMS = ('plane', 'cone')
+
+
+@dataclass(frozen=True)
+class SceneTerms:
+    """The scene around the object in the object's frame: support plane (unit normal toward free space, offset) and
+    approach cone (unit axis the palm's approach axis should follow, cosine of the half angle); None = absent."""
+
+    plane_normal: np.ndarray | None = None
+    plane_offset: float = 0.0
+    plane_margin: float = 0.005  # m of clearance asked of hand points over the plane
+    cone_axis: np.ndarray | None = None
+    cone_cos: float = -1.0
+    w_plane: float = 300.0
+    w_cone: float = 30.0
 
 
 @dataclass
@@ -210,8 +227,10 @@ class GraspEnergy:
     """All terms for one hand and one object: `terms` returns the raw terms, `total` their weighted sum."""
 
     def __init__(self, info: HandInfo, field: ObjectField, weights: EnergyWeights | None = None,
-                 object_points: int = 192, self_points: int = 192, refresh: int = 8, seed: int = 0):
+                 object_points: int = 192, self_points: int = 192, refresh: int = 8, seed: int = 0,
+                 scene: SceneTerms | None = None):
         self.info, self.field = info, field
+        self.scene = scene
         self.weights = weights or EnergyWeights()
         g = torch.Generator().manual_seed(seed)
         k = min(object_points, len(field.points))
@@ -249,9 +268,30 @@ class GraspEnergy:
             'spen': spen_sum,
             'joint': joint_violation(self.info, q_dof),
         }
+        if self.scene is not None:
+            terms.update(scene_terms(self.info, self.scene, state, r6))
         diag = {'contact': torch.where(groups, dmin, torch.zeros_like(dmin)).max(-1).values,
                 'pen_depth': pen_max, 'spen_depth': spen_max}
         return terms, diag
 
     def total(self, terms: dict[str, torch.Tensor]) -> torch.Tensor:
-        return sum(getattr(self.weights, k) * terms[k] for k in TERMS)
+        out = sum(getattr(self.weights, k) * terms[k] for k in TERMS)
+        if self.scene is not None:
+            out = out + self.scene.w_plane * terms['plane'] + self.scene.w_cone * terms['cone']
+        return out
+
+
+def scene_terms(info: HandInfo, scene: SceneTerms, state: HandState, r6: torch.Tensor) -> dict[str, torch.Tensor]:
+    """E_plane and E_cone (B,) (zeros for an absent plane or cone)."""
+    B = r6.shape[0]
+    plane = torch.zeros(B)
+    if scene.plane_normal is not None:
+        n = torch.as_tensor(scene.plane_normal, dtype=state.pen.dtype)
+        height = state.pen @ n + scene.plane_offset
+        plane = torch.relu(scene.plane_margin - height).sum(-1)
+    cone = torch.zeros(B)
+    if scene.cone_axis is not None:
+        a = rot6d_to_matrix(r6) @ torch.as_tensor(info.approach_axis, dtype=r6.dtype)
+        cos = a @ torch.as_tensor(scene.cone_axis, dtype=r6.dtype)
+        cone = torch.relu(scene.cone_cos - cos)
+    return {'plane': plane, 'cone': cone}

@@ -16,7 +16,7 @@ import numpy as np
 import torch
 
 from ..morphology.rotations import matrix_to_quaternion, rot6d_to_matrix
-from .energy import TERMS, EnergyWeights, GraspEnergy, ObjectField
+from .energy import SCENE_TERMS, TERMS, EnergyWeights, GraspEnergy, ObjectField, SceneTerms
 from .handinfo import HandInfo
 
 
@@ -86,13 +86,20 @@ def _frames(a: torch.Tensor, g: torch.Generator) -> torch.Tensor:
 
 
 def initial_poses(info: HandInfo, field: ObjectField, n: int, cfg: OptimizerConfig,
-                  g: torch.Generator) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
-    """Root translation (n, 3), rotation (n, 3, 3) and DoF angles (n, D) of the starting hands."""
-    d = torch.nn.functional.normalize(torch.randn(n, 3, generator=g), dim=-1)  # hand comes from the object's +d side
-    face = torch.nn.functional.normalize(-d + cfg.tilt * torch.randn(n, 3, generator=g), dim=-1)
+                  g: torch.Generator, rotations: np.ndarray | None = None) -> tuple[torch.Tensor, torch.Tensor,
+                                                                                   torch.Tensor]:
+    """Root translation (n, 3), rotation (n, 3, 3) and DoF angles (n, D) of the starting hands. `rotations`
+    (n, 3, 3) fixes the wrist rotations (e.g. drawn inside an approach cone by planning.rotations); the hand then
+    comes from the side its palm faces away from."""
     a = torch.as_tensor(info.approach_axis, dtype=torch.float32)
-    hand_frame = _frames(a.expand(1, 3), g)[0]  # fixed frame in the hand with first column a
-    R = _frames(face, g) @ hand_frame.T  # R a = face
+    if rotations is None:
+        d = torch.nn.functional.normalize(torch.randn(n, 3, generator=g), dim=-1)  # hand comes from the +d side
+        face = torch.nn.functional.normalize(-d + cfg.tilt * torch.randn(n, 3, generator=g), dim=-1)
+        hand_frame = _frames(a.expand(1, 3), g)[0]  # fixed frame in the hand with first column a
+        R = _frames(face, g) @ hand_frame.T  # R a = face
+    else:
+        R = torch.as_tensor(np.asarray(rotations), dtype=torch.float32)
+        d = -(R @ a)
     rel = field.points - field.center
     support = (rel[None] * d[:, None]).sum(-1).max(-1).values  # (n,) object extent along d
     lo, hi = cfg.standoff
@@ -128,27 +135,30 @@ Init = tuple[torch.Tensor, torch.Tensor, torch.Tensor]  # root translation (n, 3
 
 
 def optimize(info: HandInfo, field: ObjectField, n: int, seed: int, cfg: OptimizerConfig | None = None,
-             deadline: float | None = None, init: Init | None = None) -> Candidates:
+             deadline: float | None = None, init: Init | None = None, scene: SceneTerms | None = None,
+             rotations: np.ndarray | None = None) -> Candidates:
     """Run `cfg.steps` of Adam (+ annealed noise) on n candidates; returns all of them, unfiltered.
 
-    `init` replaces the random starting hands (the diffusion planner refines its samples this way)."""
+    `init` replaces the random starting hands (the diffusion planner refines its samples this way); `rotations`
+    only their wrist rotations. `scene` adds the support-plane and approach-cone terms."""
     cfg = cfg or OptimizerConfig()
     threads = torch.get_num_threads()
     if cfg.threads > 0:
         torch.set_num_threads(cfg.threads)
     try:
-        return _optimize(info, field, n, seed, cfg, deadline, init)
+        return _optimize(info, field, n, seed, cfg, deadline, init, scene, rotations)
     finally:
         torch.set_num_threads(threads)
 
 
 def _optimize(info: HandInfo, field: ObjectField, n: int, seed: int, cfg: OptimizerConfig,
-              deadline: float | None, init: Init | None) -> Candidates:
+              deadline: float | None, init: Init | None, scene: SceneTerms | None = None,
+              rotations: np.ndarray | None = None) -> Candidates:
     t0 = time.monotonic()
     g = torch.Generator().manual_seed(int(seed))
-    energy = GraspEnergy(info, field, cfg.weights, seed=int(seed))
+    energy = GraspEnergy(info, field, cfg.weights, seed=int(seed), scene=scene)
     if init is None:
-        t, R, q = initial_poses(info, field, n, cfg, g)
+        t, R, q = initial_poses(info, field, n, cfg, g, rotations)
     else:
         t, R, q = (torch.as_tensor(x, dtype=torch.float32) for x in init)
         if len(t) != n or R.shape != (n, 3, 3) or q.shape != (n, len(info.rest)):
@@ -184,6 +194,7 @@ def _optimize(info: HandInfo, field: ObjectField, n: int, seed: int, cfg: Optimi
         quat = matrix_to_quaternion(R)
     return Candidates(params[0].detach().numpy().astype(np.float64), R.numpy().astype(np.float64),
                       quat.numpy().astype(np.float64), joints.numpy().astype(np.float64),
-                      total.numpy().astype(np.float64), {k: terms[k].numpy() for k in TERMS},
+                      total.numpy().astype(np.float64), {k: terms[k].numpy() for k in TERMS if k in terms}
+                      | {k: terms[k].numpy() for k in SCENE_TERMS if k in terms},
                       diag['contact'].numpy(), diag['pen_depth'].numpy(), diag['spen_depth'].numpy(),
                       time.monotonic() - t0)

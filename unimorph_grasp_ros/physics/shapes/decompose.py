@@ -49,8 +49,12 @@ def _vhacd(mesh: trimesh.Trimesh, max_hulls: int, resolution: int) -> list[np.nd
 
 def convex_parts(mesh: trimesh.Trimesh, max_hulls: int = 16, resolution: int = 100_000,
                  convex_ratio: float = CONVEX_RATIO) -> list[np.ndarray]:
-    """Vertex arrays of convex pieces whose union approximates `mesh` (object frame)."""
+    """Vertex arrays of convex pieces whose union approximates `mesh` (object frame).
+
+    Vertices are merged by position first: exporters often write a vertex once per face (a box as 24 vertices and
+    12 triangles, for per-face normals or texture seams), which would split the mesh into flat, unconnected faces."""
     parts: list[np.ndarray] = []
+    mesh = merged(mesh)
     components = mesh.split(only_watertight=False) if len(mesh.faces) else []
     for comp in components or [mesh]:
         if len(comp.vertices) < 4:
@@ -68,3 +72,11 @@ def convex_parts(mesh: trimesh.Trimesh, max_hulls: int = 16, resolution: int = 1
     if not parts:
         raise ValueError('mesh has no solid part to build a collision shape from')
     return parts
+
+
+def merged(mesh: trimesh.Trimesh) -> trimesh.Trimesh:
+    """A copy whose coincident vertices are one vertex (whatever their normals or texture coordinates)."""
+    out = trimesh.Trimesh(np.asarray(mesh.vertices, dtype=np.float64), np.asarray(mesh.faces), process=False)
+    out.merge_vertices(merge_tex=True, merge_norm=True)
+    out.remove_unreferenced_vertices()
+    return out

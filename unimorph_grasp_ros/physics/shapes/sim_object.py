@@ -39,6 +39,9 @@ class SimObject:
     name: str = 'object'
     surface: trimesh.Trimesh | None = field(default=None, repr=False)  # for rendering; not sent to workers
     points: np.ndarray | None = field(default=None, repr=False)  # the input cloud, if any
+    # the surface the object stands on (a, b, c, d; normal toward free space), a static body of the scene: hands
+    # that start below it are refused, and it stops fingers (not the object: the force test stays a grasp test)
+    support_plane: np.ndarray | None = None
 
     @cached_property
     def key(self) -> str:
@@ -49,7 +52,18 @@ class SimObject:
         for a in (*self.hulls, self.spheres, self.com):
             h.update(np.ascontiguousarray(a, dtype=np.float64).tobytes())
         h.update(repr((self.volume, self.given_mass)).encode())
+        if self.support_plane is not None:
+            h.update(np.ascontiguousarray(self.support_plane, dtype=np.float64).tobytes())
         return h.hexdigest()
+
+    def on_plane(self, plane) -> SimObject:
+        """This object standing on the support plane `plane` (a, b, c, d, normal toward free space; None: none)."""
+        import dataclasses
+
+        coef = None if plane is None else np.asarray(plane, dtype=float).reshape(4)
+        if coef is not None:
+            coef = coef / max(float(np.linalg.norm(coef[:3])), 1e-12)
+        return dataclasses.replace(self, support_plane=coef)
 
     def mass(self, density: float = 500.0, override: float | None = None) -> float:
         """kg: `override`, else the mass given at construction, else density x volume."""
@@ -65,7 +79,7 @@ class SimObject:
     def for_worker(self) -> SimObject:
         """A copy without the render-only fields, cheap to pickle to a worker process."""
         return SimObject(self.hulls, self.spheres, self.volume, self.com, self.inertia_per_mass, self.given_mass,
-                         self.source, self.shape, self.name)
+                         self.source, self.shape, self.name, support_plane=self.support_plane)
 
     def display_mesh(self) -> trimesh.Trimesh:
         """Surface for pictures: the given mesh, else the union of the collision pieces."""
@@ -132,11 +146,15 @@ def is_cloud_file(path: str | os.PathLike) -> bool:
 
 def object_from_mesh(mesh: trimesh.Trimesh, source: str = 'trimesh', shape: str = 'convex_parts',
                      mass: float | None = None, density: float | None = None, name: str = 'object',
-                     max_hulls: int = 16) -> SimObject:
+                     max_hulls: int = 16, parts: list[trimesh.Trimesh] | None = None) -> SimObject:
+    """`parts`: the mesh's parts as its file holds them (multi-part OBJ): each is decomposed on its own, so parts
+    that touch are not merged into one non-convex piece."""
     if shape not in MESH_SHAPES:
         raise ValueError(f'unknown mesh collision shape {shape!r}; choose one of {MESH_SHAPES}')
-    hulls = convex_parts(mesh, max_hulls=max_hulls) if shape == 'convex_parts' else \
-        [np.asarray(mesh.convex_hull.vertices, dtype=float)]
+    if shape == 'convex_parts':
+        hulls = [h for part in (parts or [mesh]) for h in convex_parts(part, max_hulls=max_hulls)]
+    else:
+        hulls = [np.asarray(mesh.convex_hull.vertices, dtype=float)]
     return _finish(hulls, None, source, shape, name, mass, density, surface=mesh)
 
 
@@ -183,9 +201,25 @@ def make_object(source: str | os.PathLike | trimesh.Trimesh | np.ndarray, shape:
     if is_cloud_file(path):
         return object_from_points(load_points(path) * scale, shape or DEFAULT_CLOUD_SHAPE, mass, density,
                                   name or path.stem)
-    mesh = trimesh.load(path, force='mesh')
-    if not isinstance(mesh, trimesh.Trimesh) or len(mesh.faces) == 0:
-        raise ValueError(f'{path} holds no triangle mesh')
+    parts = load_mesh_parts(path)
     if scale != 1.0:
-        mesh.apply_scale(scale)
-    return object_from_mesh(mesh, 'mesh', shape or 'convex_parts', mass, density, name or path.stem)
+        for part in parts:
+            part.apply_scale(scale)
+    mesh = parts[0] if len(parts) == 1 else trimesh.util.concatenate(parts)
+    return object_from_mesh(mesh, 'mesh', shape or 'convex_parts', mass, density, name or path.stem,
+                            parts=parts if len(parts) > 1 else None)
+
+
+def load_mesh_parts(path: str | os.PathLike) -> list[trimesh.Trimesh]:
+    """The triangle meshes of a mesh file, one per object (`o`) of an OBJ file or node of a COLLADA (.dae) scene,
+    as a convex decomposition exports its parts; ValueError if it holds no triangles."""
+    p = Path(path)
+    kw = {'split_object': True, 'group_material': False} if p.suffix.lower() == '.obj' else {}
+    loaded = trimesh.load(p, **kw)
+    if isinstance(loaded, trimesh.Scene):
+        parts = [g for g in loaded.dump(concatenate=False) if isinstance(g, trimesh.Trimesh) and len(g.faces)]
+    else:
+        parts = [loaded] if isinstance(loaded, trimesh.Trimesh) and len(loaded.faces) else []
+    if not parts:
+        raise ValueError(f'{p} holds no triangle mesh')
+    return parts

@@ -1,6 +1,7 @@
 """The grasp-and-shake test on a World (paper Sec. 4.2 as run by the baselines' evaluators).
 
-1. Place the hand at the predicted pose; refuse if it starts more than `penetration_threshold` inside the object.
+1. Place the hand at the predicted pose; refuse if it starts more than `penetration_threshold` inside the object
+   (or below the object's support plane, when it stands on one).
 2. Set the joints to the outer pose (more open), drive position targets to the inner pose (further closed) for
    `grasp_duration`: the fingers close on and squeeze the object.
 3. Apply |F| along +x, +y, +z, -x, -y, -z, `force_duration` each, without reset in between.
@@ -86,6 +87,10 @@ def run_once(world: World, task: SimTask, wrist: np.ndarray, check_penetration: 
     if check_penetration and depth > cfg.penetration_threshold:
         return RunRecord('penetrating', depth, tuple(links), seconds=time.perf_counter() - t0,
                          reason=f'starts {depth * 1000:.1f} mm inside the object')
+    below, under = world.plane_penetration()
+    if check_penetration and below > cfg.penetration_threshold:
+        return RunRecord('penetrating', below, tuple(under), seconds=time.perf_counter() - t0,
+                         reason=f'starts {below * 1000:.1f} mm below the support plane')
     world.set_substeps(cfg.phase_substeps(forces=False), task.q_inner)
     world.set_joints(task.q_outer)
     world.drive(task.q_inner)

@@ -1,7 +1,8 @@
 """A persistent pybullet world: the hand (static held part + finger chains) loaded once, and a free object.
 
 Between grasps only states are reset, so one worker pays the URDF load once; `set_object` swaps the object
-(its collision shape is built once per object and kept) without touching the hand. The object body is re-created for
+(its collision shape is built once per object and kept) without touching the hand; an object on a support plane
+brings the plane as a static body that collides with the hand only. The object body is re-created for
 every run (from cached collision shapes, ~0.1 ms) so that no contact cache survives from the previous grasp:
 the same task gives bit-identical results whatever ran before it. Hand parts never collide with each other
 (pybullet's default for one body without self-collision); hand and object do.
@@ -24,7 +25,7 @@ from .parts import HandParts
 if TYPE_CHECKING:  # the object arrives pickled; sim/ itself imports only sim/
     from ..shapes.sim_object import SimObject
 
-HAND_GROUP, OBJECT_GROUP = 1, 2
+HAND_GROUP, OBJECT_GROUP, PLANE_GROUP = 1, 2, 4
 
 
 @dataclass
@@ -67,6 +68,7 @@ class World:
         self.substeps = cfg.substeps
         self.object_uid: int | None = None
         self.object_key: str | None = None
+        self.plane_uid: int | None = None
         self._shapes: dict[str, tuple] = {}
         if obj is not None:
             self.set_object(obj)
@@ -88,7 +90,7 @@ class World:
             if info[2] != pb.JOINT_FIXED:
                 joints[info[1].decode()] = i
         for i in names:
-            pb.setCollisionFilterGroupMask(uid, i, HAND_GROUP, OBJECT_GROUP, physicsClientId=c)
+            pb.setCollisionFilterGroupMask(uid, i, HAND_GROUP, OBJECT_GROUP | PLANE_GROUP, physicsClientId=c)
             pb.changeDynamics(uid, i, lateralFriction=cfg.hand_friction, spinningFriction=cfg.spinning_friction,
                               rollingFriction=cfg.rolling_friction, frictionAnchor=int(cfg.friction_anchor),
                               linearDamping=0.0, angularDamping=0.0, jointDamping=0.0, physicsClientId=c)
@@ -108,9 +110,38 @@ class World:
         self.object_shape, self.object_com, self.object_inertia_quat, self.object_inertia_diag = self._shapes[obj.key]
         self.mass = obj.mass(self.cfg.object_density, self.cfg.object_mass)
         self.object_key = obj.key
+        self._set_plane(getattr(obj, 'support_plane', None))
         if self.object_uid is not None:
             pb.removeBody(self.object_uid, physicsClientId=self.client)
             self.object_uid = None
+
+    def _set_plane(self, plane: np.ndarray | None) -> None:
+        """The support plane as a static body (hand collisions only), or none."""
+        c = self.client
+        if self.plane_uid is not None:
+            pb.removeBody(self.plane_uid, physicsClientId=c)
+            self.plane_uid = None
+        if plane is None:
+            return
+        n = np.asarray(plane[:3], dtype=float)
+        shape = pb.createCollisionShape(pb.GEOM_PLANE, planeNormal=n.tolist(), physicsClientId=c)
+        self.plane_uid = pb.createMultiBody(0, shape, basePosition=(-float(plane[3]) * n).tolist(), physicsClientId=c)
+        pb.setCollisionFilterGroupMask(self.plane_uid, -1, PLANE_GROUP, HAND_GROUP, physicsClientId=c)
+        pb.changeDynamics(self.plane_uid, -1, lateralFriction=self.cfg.hand_friction, physicsClientId=c)
+
+    def plane_penetration(self) -> tuple[float, list[str]]:
+        """Deepest hand overlap with the support plane (m, >= 0) and the links below it (0, [] without a plane)."""
+        if self.plane_uid is None:
+            return 0.0, []
+        c = self.client
+        pb.performCollisionDetection(physicsClientId=c)
+        depth, links = 0.0, set()
+        for uid in self.hand_uids:
+            for pt in pb.getClosestPoints(uid, self.plane_uid, 0.0, physicsClientId=c):
+                if pt[8] < 0:
+                    depth = max(depth, -pt[8])
+                    links.add(self.link_name.get((uid, pt[3]), '?'))
+        return depth, sorted(links)
 
     def _object_shape(self, obj: SimObject) -> tuple:
         """Collision shape, COM and principal inertia frame of an object."""

@@ -1,0 +1,271 @@
+"""Real scenes without DDS: the support plane and the approach cone (request rules, the planner-independent filter,
+the verifier's plane body, the grasp service end to end), single-view clouds from the simulated camera (normals
+toward the sensor, the single-view test), normal fields, and mesh files as exporters write them."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import trimesh
+from scipy.spatial.transform import Rotation
+
+import msg_adapters as ma
+from unimorph_grasp_ros.clouds.preprocess import CloudConfig
+from unimorph_grasp_ros.clouds.viewpoint import mirror_completion, orient_toward, single_view_fraction
+from unimorph_grasp_ros.grasp_service import GraspRequest, GraspService, HandOptions, Settings, Status
+from unimorph_grasp_ros.grasp_service.request import InvalidRequest
+from unimorph_grasp_ros.grasp_service.scene_input import (
+    SceneRequest,
+    SceneSettings,
+    resolve_scene,
+    scene_cloud,
+    split_normals,
+)
+from unimorph_grasp_ros.morphology import embedded_hands_dir, load_hand
+from unimorph_grasp_ros.physics import GraspCandidate, Verifier, VerifierConfig, make_object
+from unimorph_grasp_ros.physics.camera import render_table_scene
+from unimorph_grasp_ros.planning import PlannedGrasp, make_planner
+from unimorph_grasp_ros.planning.scene import (
+    Scene,
+    SupportPlane,
+    approach_cone,
+    approach_directions,
+    filter_grasps,
+    hand_points,
+    propose_in_scene,
+)
+
+pytestmark = pytest.mark.timeout(600)
+
+
+@pytest.fixture(scope='module')
+def view():
+    """A 6 cm x 10 cm can on a table seen from 55 cm, 40 degrees above the table, camera optical frame."""
+    return render_table_scene(trimesh.creation.cylinder(radius=0.03, height=0.10, sections=48), distance=0.55)
+
+
+def _grasp(hand, position, rotation, q) -> PlannedGrasp:
+    return PlannedGrasp(np.asarray(position, float), Rotation.from_matrix(rotation).as_quat(), q, q.copy())
+
+
+# -- request rules --------------------------------------------------------------------------------------------------
+def test_plane_and_cone_parsing():
+    assert SupportPlane.from_coefficients([0, 0, 0, 0]) is None
+    p = SupportPlane.from_coefficients([0, 0, 2, -0.2])
+    np.testing.assert_allclose(p.normal, [0, 0, 1])
+    assert p.offset == pytest.approx(-0.1) and p.signed_distance(np.array([0, 0, 0.3])) == pytest.approx(0.2)
+    with pytest.raises(ValueError, match='no normal'):
+        SupportPlane.from_coefficients([0, 0, 0, 1])
+    with pytest.raises(ValueError, match='finite'):
+        SupportPlane.from_coefficients([0, 0, np.nan, 1])
+    assert approach_cone([0, 0, 0], 0.0) is None and approach_cone([0, 0, -1], np.pi) is None
+    with pytest.raises(ValueError, match='non-zero approach axis'):
+        approach_cone([0, 0, 0], 0.5)
+
+
+def test_scene_sources_request_then_table_then_parameter():
+    s = SceneSettings(support_plane=(0, 0, 1, 0.5))
+    assert resolve_scene(SceneRequest(), SceneSettings()).empty
+    assert resolve_scene(SceneRequest(), s).plane_source == 'parameter'
+    assert resolve_scene(SceneRequest(), s, table_plane=(0, 1, 0, 0)).plane_source == 'table'
+    req = resolve_scene(SceneRequest(support_plane=(1, 0, 0, 0)), s, table_plane=(0, 1, 0, 0))
+    assert req.plane_source == 'request' and np.allclose(req.support_plane.normal, [1, 0, 0])
+    assert resolve_scene(SceneRequest(), SceneSettings(plane_from_table=False), table_plane=(0, 1, 0, 0)).empty
+    cone = resolve_scene(SceneRequest(approach_axis=(0, 0, -2), approach_half_angle=0.4), s).approach
+    assert cone.half_angle == 0.4 and np.allclose(cone.axis, [0, 0, -1])
+    with pytest.raises(InvalidRequest, match='approach'):
+        resolve_scene(SceneRequest(approach_half_angle=0.4), SceneSettings())
+    with pytest.raises(InvalidRequest, match='standoff'):
+        resolve_scene(SceneRequest(approach_standoff=-1.0), SceneSettings())
+
+
+# -- the filter -------------------------------------------------------------------------------------------------------
+def test_filter_drops_hands_below_the_plane_and_outside_the_cone():
+    hand = load_hand(embedded_hands_dir() / 'parallel_jaw_like.urdf')
+    q = hand.joints_from_dict({'left_jaw_joint': 0.03})
+    cloud = trimesh.creation.box(extents=(0.05, 0.05, 0.05)).sample(400) + [0, 0, 0.025]
+    down = np.diag([1.0, -1.0, -1.0])  # palm above the object, jaws pointing down (-z)
+    top = _grasp(hand, [0, 0, 0.16], down, q)
+    low = _grasp(hand, [0, 0, 0.06], down, q)  # jaws reach 4 cm below z = 0
+    side = _grasp(hand, [0.14, 0, 0.07], Rotation.from_euler('y', -np.pi / 2).as_matrix(), q)
+    plane = SupportPlane.from_coefficients([0, 0, 1, 0])
+    kept, report = filter_grasps(hand, [top, low, side], Scene(support_plane=plane), cloud)
+    assert kept == [top, side] and report.below_plane == 1 and 'below the support plane' in report.reasons[1]
+    cone = approach_cone([0, 0, -1], np.radians(30))
+    kept, report = filter_grasps(hand, [top, side], Scene(approach=cone), cloud)
+    assert kept == [top] and report.outside_cone == 1
+    axis = approach_directions(hand, np.stack([top.position]), np.stack([top.quaternion]), q[None], cloud.mean(0))
+    np.testing.assert_allclose(axis[0], [0, 0, -1], atol=0.03)  # the palm's facing axis from its surface sample
+    # without a scene nothing is dropped, and the planner is called exactly as before
+    assert filter_grasps(hand, [top, low, side], Scene(), cloud)[0] == [top, low, side]
+
+    class OldPlanner:  # a planner written before the scene keywords
+        def propose(self, hand, cloud, num_samples, seed, deadline=None):
+            return ['old']
+
+    assert propose_in_scene(OldPlanner(), hand, cloud, 1, 0, None, Scene(support_plane=plane, approach=cone)) == ['old']
+
+
+def test_standoff_needs_a_free_approach():
+    """A grasp that comes up from below the table top's height at a slant: its grasp pose clears the table, the
+    pose backed off along the approach does not."""
+    hand = load_hand(embedded_hands_dir() / 'parallel_jaw_like.urdf')
+    q = hand.joints_from_dict({'left_jaw_joint': 0.03})
+    cloud = trimesh.creation.box(extents=(0.05, 0.05, 0.05)).sample(400) + [0, 0, 0.025]
+    d = np.array([-1.0, 0.0, 0.6]) / np.linalg.norm([-1.0, 0.0, 0.6])  # the jaws (local +z) point along d
+    R = np.column_stack([np.cross([0.0, 1.0, 0.0], d), [0.0, 1.0, 0.0], d])
+    slant = _grasp(hand, [0.13, 0, 0.0] - 0.02 * d + [0, 0, 0.09], R, q)
+    plane = SupportPlane.from_coefficients([0, 0, 1, 0])
+    assert filter_grasps(hand, [slant], Scene(support_plane=plane), cloud)[0] == [slant]
+    assert filter_grasps(hand, [slant], Scene(support_plane=plane, standoff=0.01), cloud)[0] == [slant]
+    assert filter_grasps(hand, [slant], Scene(standoff=0.1), cloud)[0] == [slant]  # free without the table
+    kept, report = filter_grasps(hand, [slant], Scene(support_plane=plane, standoff=0.1), cloud)
+    assert kept == [] and report.standoff == 1
+
+
+# -- the verifier's plane ---------------------------------------------------------------------------------------------
+def test_verifier_refuses_a_hand_that_starts_below_the_plane():
+    hand = load_hand(embedded_hands_dir() / 'parallel_jaw_like.urdf')
+    obj = make_object(trimesh.creation.box(extents=(0.04, 0.05, 0.05)), mass=0.1)
+    q = hand.joints_from_dict({'left_jaw_joint': 0.018})
+    grasp = GraspCandidate(np.array([0, 0, -0.075]), np.array([0, 0, 0, 1.0]), q)  # jaws around the box
+    with Verifier(hand, obj, VerifierConfig.paper()) as v:
+        free = v.verify([grasp])[0]
+        v.set_object(obj.on_plane([0, 0, 1, 0.02]))  # a table 2 cm below the box's centre: inside the jaws
+        blocked = v.verify([grasp])[0]
+        v.set_object(obj.on_plane([0, 0, 1, 0.2]))  # far below: no effect
+        far = v.verify([grasp])[0]
+    assert free.success and far.success and far.displacement == pytest.approx(free.displacement, abs=1e-6)
+    assert blocked.status == 'penetrating' and 'below the support plane' in blocked.reason
+    assert obj.on_plane([0, 0, 1, 0.02]).key != obj.key
+
+
+# -- single views -----------------------------------------------------------------------------------------------------
+def test_camera_view_is_a_single_view_with_normals_toward_the_sensor(view):
+    obj = view.object_points
+    assert len(obj) > 500 and (~view.object_mask).sum() > len(obj)
+    assert single_view_fraction(obj, np.zeros(3)) > 0.9
+    assert single_view_fraction(view.mesh.sample(3000), np.zeros(3)) < 0.7  # all round: the back is hidden
+    heights = view.points[~view.object_mask] @ view.table_plane[:3] + view.table_plane[3]
+    assert np.abs(heights).max() < 0.01  # the table pixels lie on the reported plane (noise included)
+    seen = scene_cloud(obj, None, obj, Scene(), SceneSettings())
+    assert seen.single_view and seen.normals == 'viewpoint' and seen.completed > 0
+    n = seen.planner_cloud[:len(obj), 3:]
+    assert (np.einsum('ij,ij->i', n, -obj) > 0).mean() == 1.0  # every normal faces the camera at the origin
+    mesh_dist = np.abs(trimesh.proximity.signed_distance(view.mesh, seen.object_points[len(obj)::7]))
+    assert np.median(mesh_dist) < 0.012  # the mirrored back lies near the true surface
+
+
+def test_full_clouds_keep_the_old_path():
+    pts = trimesh.creation.icosphere(radius=0.04).sample(2000) + [0.3, 0.1, 0.6]
+    seen = scene_cloud(pts, None, pts, Scene(), SceneSettings())
+    assert not seen.single_view and seen.planner_cloud is pts and seen.object_points is pts
+
+
+def test_normal_fields_are_read_and_used(view):
+    obj = view.object_points
+    normals = orient_toward(obj, -obj, np.zeros(3))  # any unit normals: the node must take these
+    arr = np.zeros(len(obj), dtype=[(c, np.float32) for c in ('x', 'y', 'z', 'normal_x', 'normal_y', 'normal_z')])
+    for i, c in enumerate('xyz'):
+        arr[c], arr[f'normal_{c}'] = obj[:, i], normals[:, i]
+    arr['normal_x'][0] = np.nan  # an invalid normal is filled from a neighbour
+    decoded = ma.pointcloud2_to_points(ma.array_to_pointcloud2(arr))
+    assert decoded.shape == (len(obj), 6)
+    xyz, nrm = split_normals(decoded)
+    np.testing.assert_allclose(nrm[1:], normals[1:], atol=1e-5)
+    assert np.isfinite(nrm).all()
+    seen = scene_cloud(xyz, nrm, xyz, Scene(), SceneSettings(completion='none'))
+    assert seen.normals == 'fields'
+    np.testing.assert_allclose(seen.planner_cloud[1:, 3:], normals[1:], atol=1e-5)
+    assert ma.pointcloud2_to_points(ma.xyz_to_pointcloud2(obj)).shape == (len(obj), 3)
+
+
+def test_mirror_completion_of_a_can_seen_from_the_side():
+    can = trimesh.creation.cylinder(radius=0.03, height=0.1)
+    can.apply_translation([0, 0, 0.5])  # 50 cm in front of a camera at the origin looking along +z
+    pts = can.sample(4000)
+    front = pts[(pts[:, 2] < 0.5) & (np.abs(pts[:, 2] - 0.5) < 0.03)]
+    full, _ = mirror_completion(front, -np.tile([0, 0, 1.0], (len(front), 1)), np.zeros(3))
+    assert full[:, 2].max() > 0.52  # the back is there
+    assert np.median(np.abs(trimesh.proximity.signed_distance(can, full[len(front):][::5]))) < 0.006
+
+
+# -- end to end through the grasp service --------------------------------------------------------------------------
+@pytest.fixture(scope='module')
+def service():
+    svc = GraspService(make_planner)
+    yield svc
+    svc.close()
+
+
+def _plan(svc, hand: str, settings: Settings, **request):
+    st = svc.set_description((embedded_hands_dir() / f'{hand}.urdf').read_text(), HandOptions())
+    assert st.loaded, st.error
+    job = svc.begin()
+    with job:
+        return svc.plan(job, GraspRequest(**request), settings)
+
+
+def test_table_scene_through_the_service(service, view):
+    """The camera's whole view (table included): table removal finds the plane, it becomes the support plane, and
+    no returned grasp has a hand collision point below it; with a cone every approach lies inside it."""
+    settings = Settings(verifier_workers=2, timeout=240.0, cloud=CloudConfig(remove_table=True, voxel_size=0.003))
+    cone_axis = -view.table_plane[:3]  # straight down onto the table
+    out = _plan(service, 'parallel_jaw_like', settings, cloud=view.points, num_grasps=2, num_samples=32, seed=3,
+                approach_axis=tuple(cone_axis), approach_half_angle=np.radians(50))
+    assert out.status == Status.SUCCESS, out.message
+    assert 'support plane from the table' in out.message and 'single view' in out.message
+    hand = out.entry.hand
+    plane = SupportPlane.from_coefficients(view.table_plane)
+    g = [e.grasp for e in out.grasps]
+    pts = hand_points(hand, np.stack([x.position for x in g]), np.stack([x.quaternion for x in g]),
+                      np.stack([x.joints for x in g]))
+    assert plane.signed_distance(pts).min() >= -plane.tolerance
+    cone = approach_cone(cone_axis, np.radians(50))
+    assert cone.contains(np.stack([e.approach.direction for e in out.grasps])).all()
+
+
+def test_box_obj_with_unshared_vertices_and_a_two_part_obj_load_like_merged_ones(tmp_path):
+    box = trimesh.creation.box(extents=(0.05, 0.04, 0.03))
+    tri = box.triangles.reshape(-1, 3)
+    lines = [f'v {x} {y} {z}' for x, y, z in tri] + [f'f {3 * k + 1} {3 * k + 2} {3 * k + 3}' for k in range(12)]
+    (tmp_path / 'box.obj').write_text('\n'.join(lines) + '\n')
+    a = trimesh.creation.box(extents=(0.04, 0.04, 0.04))
+    b = trimesh.creation.box(extents=(0.02, 0.02, 0.06))
+    b.apply_translation([0.03, 0.0, 0.0])
+    lines, base = [], 1
+    for k, m in enumerate((a, b)):
+        lines += [f'o part{k}'] + [f'v {x} {y} {z}' for x, y, z in m.vertices]
+        lines += [f'f {i + base} {j + base} {k2 + base}' for i, j, k2 in m.faces]
+        base += len(m.vertices)
+    (tmp_path / 'two.obj').write_text('\n'.join(lines) + '\n')
+    (tmp_path / 'box.dae').write_bytes(trimesh.exchange.dae.export_collada(box))
+    split, merged = make_object(tmp_path / 'box.obj'), make_object(box)
+    assert len(split.hulls) == 1 and split.volume == pytest.approx(merged.volume, rel=1e-6)
+    dae = make_object(tmp_path / 'box.dae')
+    assert dae.volume == pytest.approx(merged.volume, rel=1e-5)
+    two = make_object(tmp_path / 'two.obj')
+    assert len(two.hulls) == 2 and two.volume == pytest.approx(a.volume + b.volume, rel=0.02)
+    hand = load_hand(embedded_hands_dir() / 'parallel_jaw_like.urdf')
+    q = hand.joints_from_dict({'left_jaw_joint': 0.026})
+    grasp = GraspCandidate(np.array([0, 0, -0.075]), np.array([0, 0, 0, 1.0]), q)  # jaws across the 5 cm side
+    with Verifier(hand, merged, VerifierConfig.paper()) as v:
+        ref = v.verify([grasp])[0]
+        v.set_object(split)
+        got = v.verify([grasp])[0]
+    assert ref.success and got.success and got.displacement == pytest.approx(ref.displacement, abs=1e-4)
+
+
+def test_missing_visual_mesh_only_warns(tmp_path):
+    text = (embedded_hands_dir() / 'parallel_jaw_like.urdf').read_text()
+    text = text.replace('<visual>', '<visual><!-- --><geometry><mesh filename="package://nowhere/pad.dae"/></geometry>'
+                        '</visual><visual>', 1)
+    from unimorph_grasp_ros.morphology.urdf_loader import load_urdf
+    assert any('visual mesh left out' in w for w in load_urdf(text).warnings)
+    assert load_hand(text).dof_names == ['left_jaw_joint']  # the hand loads (the same as without that visual)
+    bad = (embedded_hands_dir() / 'parallel_jaw_like.urdf').read_text().replace(
+        '<collision>', '<collision><geometry><mesh filename="package://nowhere/pad.stl"/></geometry></collision>'
+        '<collision>', 1)
+    from unimorph_grasp_ros.morphology import MeshNotFoundError
+    with pytest.raises(MeshNotFoundError):
+        load_hand(bad)

@@ -1,0 +1,167 @@
+"""A request's scene, resolved: support plane, approach cone, standoff, and what the planners and the verifier see
+of a cloud (its normals, and for one sensor's view, the hidden back).
+
+Rules (docs/scenes.md):
+- Support plane: the request's (all zero = none), else the plane table removal estimated (when `remove_table` is
+  on and `plane_from_table`), else the node parameter (all zero = none).
+- Approach cone: the request's axis and half angle when the half angle is > 0, else the node parameters'.
+- Normals: a cloud's own normal fields win (flipped toward the viewpoint when it is a single view); otherwise,
+  when the cloud is one sensor's view from the viewpoint (the request's, else the cloud frame's origin, where a
+  camera driver puts the sensor), normals are estimated and turned toward the sensor, and the hidden back is
+  mirrored in (clouds.viewpoint) for planners and the verifier's collision shape alike; any other cloud goes on
+  as before (points only, the planners' own normal rule).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..clouds.normals import estimate_normals
+from ..clouds.viewpoint import is_single_view, mirror_completion, orient_toward, transfer_normals
+from ..planning.scene import Scene, SupportPlane, approach_cone
+from .request import InvalidRequest
+
+NORMALS_MODES = ('auto', 'viewpoint', 'centroid')
+COMPLETION_MODES = ('mirror', 'none')
+
+
+@dataclass(frozen=True)
+class SceneSettings:
+    """Node parameters of the scene (support_plane.*, approach_cone.*, single_view.*)."""
+
+    support_plane: tuple[float, ...] = (0.0, 0.0, 0.0, 0.0)
+    plane_from_table: bool = True
+    plane_tolerance: float = 0.005
+    approach_axis: tuple[float, ...] = (0.0, 0.0, 0.0)
+    approach_half_angle: float = 0.0
+    approach_standoff: float = 0.0
+    normals: str = 'auto'
+    completion: str = 'mirror'
+
+
+def scene_settings(values: dict) -> SceneSettings:
+    """SceneSettings from the node's parameter values (names as in config/params.yaml)."""
+    return SceneSettings(
+        support_plane=tuple(values['support_plane.coef']), plane_from_table=bool(values['support_plane.from_table']),
+        plane_tolerance=float(values['support_plane.tolerance']), approach_axis=tuple(values['approach_cone.axis']),
+        approach_half_angle=float(values['approach_cone.half_angle']),
+        approach_standoff=float(values['approach_cone.standoff']), normals=values['single_view.normals'],
+        completion=values['single_view.completion'])
+
+
+def scene_problem(values: dict) -> str:
+    """Why the scene parameters cannot work ('' if they can): unknown modes, a plane without a normal, a cone
+    without an axis."""
+    if values['single_view.normals'] not in NORMALS_MODES:
+        return f'single_view.normals must be one of {NORMALS_MODES}, got {values["single_view.normals"]!r}'
+    if values['single_view.completion'] not in COMPLETION_MODES:
+        return f'single_view.completion must be one of {COMPLETION_MODES}, got {values["single_view.completion"]!r}'
+    if len(values['support_plane.coef']) != 4 or len(values['approach_cone.axis']) != 3:
+        return 'support_plane.coef needs 4 values (a b c d) and approach_cone.axis 3 (x y z)'
+    try:
+        SupportPlane.from_coefficients(values['support_plane.coef'])
+        approach_cone(values['approach_cone.axis'], float(values['approach_cone.half_angle']))
+    except ValueError as exc:
+        return str(exc)
+    return ''
+
+
+@dataclass
+class SceneRequest:
+    """The scene fields of a request (GenerateGrasps / PlanGrasps); zeros mean "the node's parameter"."""
+
+    support_plane: Sequence[float] | None = None  # a, b, c, d
+    approach_axis: Sequence[float] | None = None
+    approach_half_angle: float = 0.0
+    approach_standoff: float = 0.0
+    viewpoint: Sequence[float] | None = None  # cloud frame; None = its origin
+
+
+def resolve_scene(req: SceneRequest, settings: SceneSettings, table_plane: Sequence[float] | None = None) -> Scene:
+    """The Scene of a request; InvalidRequest for a plane without a normal, a cone without an axis, a negative
+    angle or standoff, or non-finite numbers."""
+    try:
+        plane, source = None, ''
+        if req.support_plane is not None and np.any(np.asarray(req.support_plane, dtype=float)):
+            plane, source = SupportPlane.from_coefficients(req.support_plane, settings.plane_tolerance), 'request'
+        elif table_plane is not None and settings.plane_from_table:
+            plane, source = SupportPlane.from_coefficients(table_plane, settings.plane_tolerance), 'table'
+        elif np.any(np.asarray(settings.support_plane, dtype=float)):
+            plane = SupportPlane.from_coefficients(settings.support_plane, settings.plane_tolerance)
+            source = 'parameter'
+        half = float(req.approach_half_angle)
+        if not math.isfinite(half) or half < 0:
+            raise ValueError(f'approach_half_angle must be >= 0 rad (0 = node parameter), got {half}')
+        if half > 0:
+            cone = approach_cone(req.approach_axis if req.approach_axis is not None else (0.0, 0.0, 0.0), half)
+        else:
+            cone = approach_cone(settings.approach_axis, settings.approach_half_angle)
+        standoff = float(req.approach_standoff) or float(settings.approach_standoff)
+        if not math.isfinite(standoff) or standoff < 0:
+            raise ValueError(f'approach_standoff must be >= 0 m, got {standoff}')
+    except ValueError as exc:
+        raise InvalidRequest(str(exc)) from None
+    return Scene(plane, cone, standoff, source)
+
+
+@dataclass
+class SceneCloud:
+    """What planners and the verifier get from one request's cloud."""
+
+    planner_cloud: np.ndarray  # (N, 3), or (N, 6) with outward normals
+    object_points: np.ndarray  # (M, 3) the verifier's collision shape is built from
+    single_view: bool = False
+    normals: str = 'none'  # 'fields' (the cloud's own), 'viewpoint', 'none' (the planner's own rule)
+    completed: int = 0  # points mirrored in behind the seen surface
+    notes: list[str] = field(default_factory=list)
+
+
+def scene_cloud(raw_points: np.ndarray, raw_normals: np.ndarray | None, prepared: np.ndarray, scene: Scene,
+                settings: SceneSettings, viewpoint: Sequence[float] | None = None) -> SceneCloud:
+    """Normals and completion for the preprocessed points `prepared` (the module docstring's rules)."""
+    vp = np.zeros(3) if viewpoint is None else np.asarray(viewpoint, dtype=float)
+    if settings.normals == 'centroid':
+        single = False
+    elif settings.normals == 'viewpoint':
+        single = True
+    else:
+        single = is_single_view(prepared, vp)
+    normals, source = None, 'none'
+    if raw_normals is not None:
+        normals = transfer_normals(raw_points, raw_normals, prepared)
+        source = 'fields'
+    elif single:
+        normals, source = estimate_normals(prepared), 'viewpoint'
+    if normals is None:
+        return SceneCloud(prepared, prepared)
+    if single:
+        normals = orient_toward(prepared, normals, vp)
+    out = SceneCloud(np.hstack([prepared, normals]), prepared, single, source)
+    if single and settings.completion == 'mirror':
+        plane = None if scene.support_plane is None else scene.support_plane.coefficients
+        pts, nrm = mirror_completion(prepared, normals, vp, plane)
+        out.planner_cloud, out.object_points, out.completed = np.hstack([pts, nrm]), pts, len(pts) - len(prepared)
+    return out
+
+
+def split_normals(points: np.ndarray) -> tuple[np.ndarray, np.ndarray | None]:
+    """(N, 3) xyz and (N, 3) unit normals or None from a decoded cloud (N, 3) or (N, 6); rows whose normal is not
+    finite or zero take the nearest valid row's, and with fewer than half valid the normals are dropped."""
+    arr = np.asarray(points, dtype=np.float64)
+    if arr.ndim != 2 or arr.shape[1] != 6:
+        return arr.reshape(-1, 3), None
+    xyz, nrm = arr[:, :3], arr[:, 3:]
+    finite = np.isfinite(xyz).all(1)
+    xyz, nrm = xyz[finite], nrm[finite]
+    norm = np.linalg.norm(nrm, axis=1)
+    ok = np.isfinite(nrm).all(1) & (norm > 1e-6)
+    if ok.sum() < max(3, 0.5 * len(xyz)):
+        return xyz, None
+    nrm = np.where(ok[:, None], nrm / np.where(ok, norm, 1.0)[:, None], 0.0)
+    if not ok.all():
+        nrm[~ok] = transfer_normals(xyz[ok], nrm[ok], xyz[~ok])
+    return xyz, nrm
