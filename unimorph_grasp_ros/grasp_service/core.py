@@ -375,6 +375,8 @@ def _scene_note(scene: Scene, seen: SceneCloud, s: SearchResult) -> str:
         parts.append(f'support plane from the {scene.plane_source}')
     if scene.approach is not None:
         parts.append(f'approach within {np.degrees(scene.approach.half_angle):.0f} deg')
+    if seen.normals == 'fields':
+        parts.append("normals from the cloud's fields")
     if seen.single_view:
         parts.append('single view' + (f', {seen.completed} hidden-side points mirrored in' if seen.completed else ''))
     if s.num_dropped:
