@@ -78,3 +78,12 @@ def worker_pids(pid: int) -> list[int]:
     """The verifier's pool workers below `pid`: spawned multiprocessing children (`--multiprocessing-fork`), not
     the resource tracker."""
     return [c for c in descendants(pid) if 'multiprocessing' in cmdline(c) and 'resource_tracker' not in cmdline(c)]
+
+
+def cpu_seconds(pid: int) -> float:
+    """User + system CPU time of `pid` so far (0 when gone): a worker that is simulating has a rising one."""
+    try:
+        fields = Path(f'/proc/{pid}/stat').read_text().rsplit(')', 1)[1].split()
+    except (FileNotFoundError, ProcessLookupError):
+        return 0.0
+    return (int(fields[11]) + int(fields[12])) / os.sysconf('SC_CLK_TCK')

@@ -91,7 +91,8 @@ def publish_description(path: str, topic: str, follow_stdin: bool) -> None:
 
 def grasp_to_json(g) -> dict:
     """The hand's own fields (GraspRecord) and the MoveIt-shaped ones under 'moveit'."""
-    return {**ma.from_grasp(g).to_json(), 'moveit': executable_record(g)}
+    return {**ma.from_grasp(g).to_json(), 'moveit': executable_record(g),
+            'stamp': [int(g.header.stamp.sec), int(g.header.stamp.nanosec)]}  # the cloud's: which cloud was used
 
 
 def response_to_json(resp) -> dict:

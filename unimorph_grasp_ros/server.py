@@ -419,10 +419,15 @@ class GraspServer(Node):
             fill_result(msg, outcome, header)
         except Exception as exc:  # noqa: BLE001  a result that cannot be expressed is a failure, not a crash
             msg.status, msg.message, msg.grasps = Status.FAILED, f'result not expressible: {exc}', []
-        log = self.get_logger().error if msg.status == Status.FAILED else self.get_logger().info
-        log(f'{ma.status_name(msg.status)}: {msg.message} [{msg.hand_name}, {msg.num_points} points, '
-            f'preprocess {msg.time_preprocess:.2f} s, sampling {msg.time_sampling:.2f} s, verification '
-            f'{msg.time_verification:.2f} s, total {msg.time_total:.2f} s]')
+        text = (f'{ma.status_name(msg.status)}: {msg.message} [{msg.hand_name}, {msg.num_points} points, '
+                f'preprocess {msg.time_preprocess:.2f} s, sampling {msg.time_sampling:.2f} s, verification '
+                f'{msg.time_verification:.2f} s, total {msg.time_total:.2f} s]')
+        # one call site per severity: rclpy raises "Logger severity cannot be changed between calls" when a line
+        # that logged at one severity logs at another (a FAILED answer after a SUCCESS ended the node)
+        if msg.status == Status.FAILED:
+            self.get_logger().error(text)
+        else:
+            self.get_logger().info(text)
         if outcome.planned:
             self._publish(outcome, msg.grasps, header)
         return msg
@@ -468,16 +473,17 @@ def main(args: list[str] | None = None) -> None:
     node = None
     executor = None
     try:
-        node = GraspServer()
+        try:
+            node = GraspServer()
+        except (ValueError, FileNotFoundError) as exc:  # configuration errors: say what, no traceback
+            rclpy.logging.get_logger(NODE_NAME).fatal(f'cannot start: {exc}')
+            rclpy.try_shutdown()
+            raise SystemExit(1) from None
         executor = MultiThreadedExecutor(num_threads=4)
         executor.add_node(node)
-        executor.spin()
+        executor.spin()  # an exception from a callback ends the node with its traceback (a bug, not a status)
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
-    except (ValueError, FileNotFoundError) as exc:  # configuration errors: say what, no traceback
-        rclpy.logging.get_logger(NODE_NAME).fatal(f'cannot start: {exc}')
-        rclpy.try_shutdown()
-        raise SystemExit(1) from None
     finally:
         busy = False
         if node is not None:

@@ -1,0 +1,294 @@
+"""Faults the running node must survive, over DDS with real processes (the installed server, a description publisher,
+a client, a cloud streamer; loopback DDS on this module's own domain). Each fault is answered with a status and the
+node serves the next request:
+
+- a corrupt checkpoint given at start (and, on a second node, a missing one with the diffusion planner as default):
+  logged at start, requests naming the planner FAILED with the reason, the optimization planner still serves;
+- ~/.cache and $XDG_CACHE_HOME unwritable (a file where the folder should be, which stops root too);
+- a verifier worker killed with SIGKILL while it simulates: the pool is replaced, the request finishes (or fails
+  with the reason), two fresh workers serve the next request, the killed one's siblings are gone;
+- a new URDF published while a request verifies: the request finishes on the hand it started with, the next
+  request uses the new hand, the old hand's workers end;
+- a cloud topic flooded at 200 Hz: memory stays bounded and a request uses one of the last clouds;
+- SIGTERM (second node) and SIGINT (this module's node) while a request verifies: the process tree is gone
+  within 5 s, exit code 0, no traceback.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import threading
+import time
+from pathlib import Path
+
+import node_harness
+import numpy as np
+import proc_stats
+import pytest
+from node_harness import TOOLS, ClientProc, DescriptionPublisher, Proc, server_executable
+
+from unimorph_grasp_ros.morphology import embedded_hands_dir
+
+pytestmark = pytest.mark.timeout(300)
+ros_domain = node_harness.ros_domain
+OK, NO_CLOUD, FAILED = 0, 2, 7
+OBJECT_CENTER = np.array([0.42, -0.07, 0.55])
+PARAMS = {'verifier.workers': 2, 'voxel_size': 0.0, 'max_points': 1024, 'verifier.profile': 'paper'}
+# a verifying request that keeps the workers busy for several seconds (paper profile: one run per candidate)
+LONG = {'num_grasps': 40, 'num_samples': 16, 'timeout': 25.0, 'verify': True, 'seed': 3}
+
+
+def hand_file(name: str) -> Path:
+    return embedded_hands_dir() / f'{name}.urdf'
+
+
+def start_server(log_dir: Path, params: dict, name: str, env: dict | None = None) -> Proc:
+    args = []
+    for k, v in params.items():
+        args += ['-p', f'{k}:={v if isinstance(v, str) else str(v).lower() if isinstance(v, bool) else v}']
+    proc = Proc([str(server_executable()), '--ros-args', *args], log_dir, name, env=env)
+    end = time.monotonic() + 120
+    while 'ready:' not in proc.stderr():
+        if not proc.alive():
+            raise RuntimeError(f'{name} exited with {proc.p.returncode}:\n{proc.stderr()[-3000:]}')
+        if time.monotonic() > end:
+            raise TimeoutError(proc.stderr()[-3000:])
+        time.sleep(0.1)
+    return proc
+
+
+def workers(proc: Proc, n: int = 2, wait: float = 90.0) -> list[int]:
+    """The node's verifier worker pids once `n` are up."""
+    end = time.monotonic() + wait
+    while time.monotonic() < end:
+        pids = proc_stats.worker_pids(proc.p.pid)
+        if len(pids) == n:
+            return pids
+        time.sleep(0.1)
+    raise TimeoutError(f'{n} workers not up: {proc_stats.worker_pids(proc.p.pid)}')
+
+
+def busy_worker(pids: list[int], wait: float = 60.0) -> int:
+    """The first worker whose CPU time rises by 0.3 s: it is simulating a candidate."""
+    base = {p: proc_stats.cpu_seconds(p) for p in pids}
+    end = time.monotonic() + wait
+    while time.monotonic() < end:
+        for p in pids:
+            if proc_stats.cpu_seconds(p) - base[p] > 0.3:
+                return p
+        time.sleep(0.05)
+    raise TimeoutError('no worker started simulating')
+
+
+def in_background(fn, *args, **kw) -> tuple[threading.Thread, list]:
+    """Run fn on a thread; its result (or the exception, e.g. once the node was stopped on purpose) lands in out."""
+    out: list = []
+
+    def run() -> None:
+        try:
+            out.append(fn(*args, **kw))
+        except Exception as exc:  # noqa: BLE001  reported through `out`
+            out.append(exc)
+    t = threading.Thread(target=run, daemon=True)
+    t.start()
+    return t, out
+
+
+def gone_within(pids: list[int], seconds: float) -> list[int]:
+    end = time.monotonic() + seconds
+    while any(proc_stats.alive(p) for p in pids) and time.monotonic() < end:
+        time.sleep(0.05)
+    return [p for p in pids if proc_stats.alive(p)]
+
+
+@pytest.fixture(scope='module')
+def logs(tmp_path_factory) -> Path:
+    return tmp_path_factory.mktemp('node_faults')
+
+
+@pytest.fixture(scope='module')
+def cloud_file(logs) -> Path:
+    from unimorph_grasp_ros.synthesis.catalog import sample_cloud, scaled_mesh
+
+    pts, _ = sample_cloud(scaled_mesh('pb_duck', 0.08), 1024, seed=0)
+    path = logs / 'duck.npy'
+    np.save(path, pts.astype(np.float64) + OBJECT_CENTER)
+    return path
+
+
+@pytest.fixture(scope='module')
+def broken_home(logs) -> Path:
+    """A HOME whose .cache is a regular file: nothing can be created below it, not even by root."""
+    home = logs / 'home'
+    home.mkdir()
+    (home / '.cache').write_text('not a folder')
+    return home
+
+
+@pytest.fixture(scope='module')
+def garbage_checkpoint(logs) -> Path:
+    path = logs / 'garbage.pt'
+    path.write_bytes(np.random.default_rng(0).bytes(8192))
+    return path
+
+
+@pytest.fixture(scope='module')
+def server(ros_domain, logs, broken_home, garbage_checkpoint):
+    env = {**os.environ, 'HOME': str(broken_home), 'XDG_CACHE_HOME': str(broken_home / '.cache' / 'xdg')}
+    env.pop('UNIMORPH_CACHE', None)
+    srv = start_server(logs, {**PARAMS, 'checkpoint': str(garbage_checkpoint)}, 'server', env)
+    yield srv
+    if srv.alive():
+        srv.stop()
+
+
+@pytest.fixture(scope='module')
+def describer(server, logs):
+    d = DescriptionPublisher(logs)
+    yield d
+    d.stop()
+
+
+@pytest.fixture(scope='module')
+def client(server, describer, logs):
+    c = ClientProc(logs)
+    c.wait_ready()
+    sha = describer.publish(hand_file('barrett_like'))
+    st = c.send('wait_hand', state='loaded', sha1=sha, wait=120)
+    assert st.get('state') == 'loaded', st
+    yield c
+    c.close()
+
+
+def test_a_corrupt_checkpoint_is_reported_at_start_and_optimization_serves(server, client, cloud_file,
+                                                                           garbage_checkpoint):
+    err = server.stderr()
+    assert "planner 'diffusion' unavailable: cannot read diffusion checkpoint" in err and str(garbage_checkpoint) \
+        in err, err[-2000:]
+    res = client.send('call', request={'planner': 'diffusion', 'num_grasps': 1, 'timeout': 20.0}, cloud=str(cloud_file))
+    assert res['status'] == FAILED and "planner 'diffusion' unavailable: cannot read" in res['message'], res
+    ok = client.send('call', request={'planner': 'optimization', 'num_grasps': 1, 'num_samples': 8, 'timeout': 60.0,
+                                      'verify': True}, cloud=str(cloud_file))
+    assert ok['status'] == OK and ok['grasps'] and all(g['verified'] for g in ok['grasps']), ok['message']
+
+
+def test_an_unwritable_cache_folder_does_not_matter(server, broken_home):
+    """The verified request above ran with HOME/.cache and XDG_CACHE_HOME uncreatable; nothing was written."""
+    assert (broken_home / '.cache').is_file() and 'Traceback' not in server.stderr()
+
+
+def test_a_worker_killed_mid_request_is_replaced(server, client, cloud_file):
+    before = workers(server)
+    t, out = in_background(client.send, 'call', request=LONG, cloud=str(cloud_file), wait=120)
+    victim = busy_worker(before)
+    os.kill(victim, signal.SIGKILL)
+    t.join(120)
+    res = out[0]
+    assert res['status'] in (OK, 5) or (res['status'] == FAILED and 'worker' in res['message']), res['message']
+    assert not gone_within(before, 5.0), 'workers of the broken pool are still running'
+    after = workers(server)
+    assert not set(after) & set(before)
+    again = client.send('call', request={'num_grasps': 1, 'num_samples': 8, 'timeout': 60.0, 'verify': True},
+                        cloud=str(cloud_file))
+    assert again['status'] == OK and again['grasps'][0]['verified'], again['message']
+    assert proc_stats.worker_pids(server.p.pid) == after  # the same two served it
+
+
+def test_a_urdf_update_mid_request_finishes_on_the_old_hand(server, client, describer, cloud_file):
+    old = workers(server)
+    n = client.send('status_count')['n']
+    t, out = in_background(client.send, 'call', request=LONG, cloud=str(cloud_file), wait=120)
+    busy_worker(old)
+    sha = describer.publish(hand_file('allegro_like'))  # (the client process answers one command at a time)
+    t.join(120)
+    res = out[0]
+    st = client.send('wait_hand', state='loaded', sha1=sha, after=n, wait=60)
+    assert st.get('state') == 'loaded', st
+    assert res['hand_name'] == 'barrett_like' and res['status'] in (OK, 5), res
+    assert all(g['verified'] for g in res['grasps'])
+    assert not gone_within(old, 10.0), 'the old hand\'s workers outlived the request that held them'
+    nxt = client.send('call', request={'num_grasps': 1, 'num_samples': 8, 'timeout': 60.0, 'verify': True},
+                      cloud=str(cloud_file))
+    assert nxt['hand_name'] == 'allegro_like' and nxt['status'] in (OK, FAILED), nxt['message']
+    assert 'planning failed' not in nxt['message'], nxt['message']
+    assert len(workers(server)) == 2
+
+
+def test_a_cloud_flood_keeps_the_latest_and_memory_bounded(server, client, cloud_file, logs):
+    before = proc_stats.sample(server.p.pid).rss_mb
+    flood = Proc([sys.executable, str(TOOLS.parent / 'load_tools.py'), 'stream-clouds', str(cloud_file), '--rate',
+                  '200', '--reliable'], logs, 'flood')
+    peak = before
+    quick = {'num_grasps': 1, 'num_samples': 4, 'timeout': 3.0, 'verify': False}
+    try:
+        end = time.monotonic() + 30.0  # a new DDS participant takes seconds to be discovered
+        while client.send('call', request=quick)['status'] == NO_CLOUD and time.monotonic() < end:
+            time.sleep(0.2)
+        end = time.monotonic() + 10.0
+        answers = []
+        while time.monotonic() < end:  # requests on the flooded topic's cloud, memory sampled between them
+            answers.append(client.send('call', request=quick))
+            peak = max(peak, proc_stats.sample(server.p.pid).rss_mb)
+    finally:
+        flood.stop(signal.SIGINT)
+    done = json.loads([ln for ln in flood.stdout().splitlines() if '"done"' in ln][-1])
+    assert done['rate'] > 100, done  # the flood really flooded (200 Hz asked)
+    assert all(a['status'] in (OK, 5) for a in answers), [a['message'] for a in answers]
+    assert peak - before < 150, f'node RSS {before:.0f} -> {peak:.0f} MB under the flood'
+    last = client.send('call', request={'num_grasps': 1, 'num_samples': 4, 'timeout': 5.0, 'verify': False})
+    assert last['status'] == OK, last['message']
+    stamp = last['grasps'][0]['stamp'][0]
+    assert done['last_stamp'] - 10 <= stamp <= done['last_stamp'], (stamp, done)  # one of the latest, not an old one
+
+
+def test_sigint_mid_request_leaves_no_process_behind(server, client, cloud_file):
+    tree = proc_stats.descendants(server.p.pid)
+    pids = workers(server)
+    in_background(client.send, 'call', request=LONG, cloud=str(cloud_file), wait=60)
+    busy_worker(pids)
+    t0 = time.monotonic()
+    server.p.send_signal(signal.SIGINT)
+    try:
+        rc = server.p.wait(5.0)
+    except subprocess.TimeoutExpired:
+        rc = None
+    left = gone_within(tree + [server.p.pid], max(0.0, 5.0 - (time.monotonic() - t0)))
+    assert rc == 0 and not left, f'exit {rc} after {time.monotonic() - t0:.1f} s; left: {left}'
+    assert 'Traceback' not in server.stderr(), server.stderr()[-3000:]
+
+
+def test_a_missing_checkpoint_for_the_default_planner_then_sigterm_mid_request(ros_domain, logs, cloud_file):
+    """A second node whose default planner is diffusion with a checkpoint that does not exist: it starts, says why,
+    serves the optimization planner, and a SIGTERM while that request verifies ends its whole tree in 5 s."""
+    missing = logs / 'no_such_checkpoint.pt'
+    srv = start_server(logs, {**PARAMS, 'planner': 'diffusion', 'checkpoint': str(missing)}, 'server_b')
+    describer = DescriptionPublisher(logs)
+    c = ClientProc(logs, name='client_b')
+    try:
+        assert "planner 'diffusion' unavailable: no diffusion checkpoint at" in srv.stderr()
+        c.wait_ready()
+        sha = describer.publish(hand_file('barrett_like'))
+        assert c.send('wait_hand', state='loaded', sha1=sha, wait=120).get('state') == 'loaded'
+        res = c.send('call', request={'num_grasps': 1, 'timeout': 20.0}, cloud=str(cloud_file))
+        assert res['status'] == FAILED and str(missing) in res['message'] and 'optimization' in res['message'], res
+        tree = proc_stats.descendants(srv.p.pid)
+        pids = workers(srv)
+        in_background(c.send, 'call', request={**LONG, 'planner': 'optimization'}, cloud=str(cloud_file), wait=60)
+        busy_worker(pids)
+        t0 = time.monotonic()
+        srv.p.send_signal(signal.SIGTERM)
+        try:
+            rc = srv.p.wait(5.0)
+        except subprocess.TimeoutExpired:
+            rc = None
+        left = gone_within(tree + [srv.p.pid], max(0.0, 5.0 - (time.monotonic() - t0)))
+        assert rc == 0 and not left, f'exit {rc} after {time.monotonic() - t0:.1f} s; left: {left}'
+        assert 'Traceback' not in srv.stderr(), srv.stderr()[-3000:]
+    finally:
+        c.close()
+        describer.stop()
+        srv.stop()
