@@ -9,8 +9,10 @@ in pybullet against the object's true mesh with the `paper` and the `robust` pro
 hand: success rate (passed / proposed), diversity (std of each joint over the passing grasps, averaged over the
 hand's joints, rad) and seconds of planner time per proposal and per verified grasp.
 
-Hands: the three embedded hands (seen in training) and random morphologies drawn with seeds the dataset never
-used (`--unseen`, default random_hand 1000-1004): cross-embodiment generalisation, the paper's headline claim.
+Hands: the three embedded hands (seen in training), random morphologies drawn with seeds the dataset never
+used (`--unseen`, default random_hand 1000-1004), and the real vendor-derived hand models of ../shared/hands
+(`--real`, zero-shot: never trained on; skipped where that folder is absent): cross-embodiment generalisation,
+the paper's headline claim.
 Objects come from the test split of synthesis.catalog, which neither training nor synthesis touched.
 """
 
@@ -31,12 +33,14 @@ CLOUD_POINTS = 2048
 VERIFIERS = VerifierCache()
 
 
-def hands(unseen: list[int], seen: tuple[str, ...] = EMBEDDED_HANDS) -> list[tuple[str, str, str]]:
-    """(label, group, URDF text) of the evaluated hands."""
+def hands(unseen: list[int], seen: tuple[str, ...] = EMBEDDED_HANDS,
+          real: tuple[str, ...] = ()) -> list[tuple[str, str, str | Path]]:
+    """(label, group, URDF text or path) of the evaluated hands; real hands load from their folder (meshes)."""
     from unimorph_grasp_ros.morphology.random_hand import random_hand
 
     out = [(h, 'seen', hand_path(h).read_text()) for h in seen]
-    return out + [(f'random_hand_{s}', 'unseen', random_hand(s)) for s in unseen]
+    out += [(f'random_hand_{s}', 'unseen', random_hand(s)) for s in unseen]
+    return out + [(h, 'real', hand_path(h)) for h in real if hand_path(h) is not None]
 
 
 def evaluate_cell(planner, hand, object_id: str, samples: int, seed: int, workers: int) -> dict:
@@ -95,7 +99,8 @@ def run(args) -> int:
                       'unseen': args.unseen, 'command': ' '.join(sys.argv)}
     split = [o.object_id for o in objects_in_split('test')]
     test_objects = split[:: max(len(split) // args.objects, 1)][: args.objects]  # spread over the set's kinds
-    todo = [(p, h, o) for p in args.planners for h in hands(args.unseen, tuple(args.seen)) for o in test_objects]
+    todo = [(p, h, o) for p in args.planners for h in hands(args.unseen, tuple(args.seen), tuple(args.real))
+            for o in test_objects]
     done = sum(f'{p}|{h[0]}|{o}' in data['cells'] for p, h, o in todo)
     print(f'{len(todo)} cells, {done} cached', flush=True)
     specs = {p: planner_spec(p) for p in args.planners}
@@ -147,7 +152,8 @@ def summarize(data: dict) -> list[dict]:
         r['s_per_proposal'] = r['plan_seconds'] / max(r['proposed'], 1)
         r['s_per_verified'] = r['plan_seconds'] / r['paper'] if r['paper'] else None
         out.append(r)
-    return sorted(out, key=lambda r: (r['group'] != 'seen', r['hand'], r['planner']))
+    order = {'seen': 0, 'unseen': 1, 'real': 2}
+    return sorted(out, key=lambda r: (order.get(r['group'], 3), r['hand'], r['planner']))
 
 
 def report(path: Path = OUT / 'planners.json') -> str:
@@ -165,7 +171,7 @@ def report(path: Path = OUT / 'planners.json') -> str:
                      f'{100 * r["paper_rate"]:.1f} % ({r["paper"]}/{r["proposed"]}) | '
                      f'{100 * r["robust_rate"]:.1f} % ({r["robust"]}) | {table_cell(r["diversity_rad"], ".3f")} | '
                      f'{r["s_per_proposal"]:.3f} | {table_cell(r["s_per_verified"], ".2f")} |')
-    for group in ('seen', 'unseen'):
+    for group in ('seen', 'unseen', 'real'):
         for planner in sorted({r['planner'] for r in rows}):
             sel = [r for r in rows if r['group'] == group and r['planner'] == planner]
             if sel:
@@ -214,6 +220,8 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument('--samples', type=int, default=16, help='proposals per object')
     p.add_argument('--unseen', type=int, nargs='*', default=list(range(1000, 1005)), help='random_hand seeds')
     p.add_argument('--seen', nargs='*', default=list(EMBEDDED_HANDS), help='embedded hands')
+    p.add_argument('--real', nargs='*', default=['barrett_hand', 'allegro_hand', 'shadow_hand'],
+                   help='vendor-derived hands in ../shared/hands (zero-shot rows; skipped when absent)')
     p.add_argument('--out', default=None, help='results file (default benchmarks/results/eval/planners.json)')
     p.add_argument('--workers', type=int, default=2)
     p.add_argument('--threads', type=int, default=os.cpu_count() or 1)

@@ -41,7 +41,7 @@ ALLOWED: dict[str, set[str]] = {
     'msg_adapters': {'clouds', 'morphology', 'planning'},
 }
 # transitional aliases kept for files another session is rewriting; each names who still imports it
-TRANSITIONAL = {'unimorph_grasp_ros/model/planner.py': 'test/test_training.py imports the diffusion planner here'}
+TRANSITIONAL: dict[str, str] = {}
 
 
 def _room(module: str) -> str:

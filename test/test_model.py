@@ -1,19 +1,31 @@
-"""Model parts: noise schedule, samplers, pose encoding, encoders, denoiser caching, losses."""
+"""Model parts: noise schedule and its three targets, canonical frame, encoders, contact tokens, denoiser, losses."""
 
 from __future__ import annotations
 
 import numpy as np
+import pytest
 import torch
+import trimesh
 from conftest import shared_hand
 
+from unimorph_grasp_ros.clouds.normals import estimate_normals
+from unimorph_grasp_ros.model.contact import PALM_TOKEN, ContactEncoder, HandGeometry, contact_inputs
 from unimorph_grasp_ros.model.denoiser import Denoiser
 from unimorph_grasp_ros.model.graphormer import MorphologyEncoder
-from unimorph_grasp_ros.model.losses import HandSurface, LossWeights, kinematic_tree_loss, physics_losses
+from unimorph_grasp_ros.model.losses import LossWeights, kinematic_tree_loss, physics_losses
 from unimorph_grasp_ros.model.network import ModelConfig, MorphologyBatch, UniMorphGrasp
 from unimorph_grasp_ros.model.point_transformer import PointTransformerEncoder, farthest_point_sample
-from unimorph_grasp_ros.model.pose import decode, encode
-from unimorph_grasp_ros.model.scheduler import NoiseSchedule
-from unimorph_grasp_ros.morphology import load_hand
+from unimorph_grasp_ros.model.pose import (
+    X_DIM,
+    canonical_position,
+    decode,
+    encode,
+    to_canonical,
+    world_position,
+)
+from unimorph_grasp_ros.model.scheduler import PREDICTIONS, NoiseSchedule
+from unimorph_grasp_ros.morphology import embedded_hands_dir, load_hand
+from unimorph_grasp_ros.morphology.canonical import SLOT_NAMES
 from unimorph_grasp_ros.morphology.rotations import (
     matrix_to_quaternion,
     quaternion_to_matrix,
@@ -23,6 +35,17 @@ from unimorph_grasp_ros.morphology.rotations import (
 torch.manual_seed(0)
 
 
+def random_rotations(n: int, seed: int = 0) -> torch.Tensor:
+    q = torch.nn.functional.normalize(torch.randn(n, 4, generator=torch.Generator().manual_seed(seed)), dim=-1)
+    return quaternion_to_matrix(q)
+
+
+def box_cloud(extents=(0.05, 0.06, 0.08), n: int = 512, seed: int = 0) -> tuple[torch.Tensor, torch.Tensor]:
+    p, _ = trimesh.sample.sample_surface(trimesh.creation.box(extents=extents), n, seed=seed)
+    p = p - p.mean(0)
+    return torch.as_tensor(p, dtype=torch.float32), torch.as_tensor(estimate_normals(p))
+
+
 def test_schedule_reaches_pure_noise():
     s = NoiseSchedule(100)
     assert s.alpha_bar[-1] < 1e-3  # the linear 1e-4..1e-2 schedule would leave 0.60 here
@@ -30,46 +53,65 @@ def test_schedule_reaches_pure_noise():
     assert s.ddim_timesteps(20)[0] == 100 and s.ddim_timesteps(20)[-1] == 1
 
 
-def test_ddim_with_oracle_noise_recovers_data():
-    s = NoiseSchedule(100)
-    x0 = torch.randn(16, 33)
-
-    def oracle(x, t):  # the exact noise that maps x0 to x at step t
-        ab = s.alpha_bar[t - 1][:, None]
-        return (x - ab.sqrt() * x0) / (1 - ab).sqrt()
-    for steps in (10, 100):
-        out = s.sample(oracle, (16, 33), steps=steps, generator=torch.Generator().manual_seed(1))
-        assert torch.allclose(out, x0, atol=1e-4)
+@pytest.mark.parametrize('prediction', PREDICTIONS)
+def test_every_target_splits_back_and_ddim_with_an_oracle_recovers_data(prediction):
+    s = NoiseSchedule(100, prediction)
+    x0, eps = torch.randn(16, X_DIM), torch.randn(16, X_DIM)
     t = torch.randint(1, 101, (16,))
-    eps = torch.randn(16, 33)
-    assert torch.allclose(s.predict_x0(s.add_noise(x0, eps, t), eps, t), x0, atol=1e-3)
+    x_t = s.add_noise(x0, eps, t)
+    x0_hat, eps_hat = s.split(x_t, s.target(x0, eps, t), t)
+    assert torch.allclose(x0_hat, x0, atol=1e-3) and torch.allclose(eps_hat, eps, atol=1e-3)
+
+    def oracle(x, tt):  # the exact output that maps x0 to x at step t
+        ab = s.alpha_bar[tt - 1][:, None]
+        return s.target(x0, (x - ab.sqrt() * x0) / (1 - ab).sqrt(), tt)
+    for steps in (10, 100):
+        out = s.sample(oracle, (16, X_DIM), steps=steps, generator=torch.Generator().manual_seed(1))
+        assert torch.allclose(out, x0, atol=1e-3)
+
+
+def test_min_snr_weights_are_bounded_and_favour_no_end():
+    s = NoiseSchedule(100, 'v')
+    t = torch.arange(1, 101)
+    w = s.loss_weight(t, 5.0)
+    assert torch.all(w > 0) and torch.all(w <= 1.0 + 1e-6)
+    assert torch.equal(s.loss_weight(t, 0.0), torch.ones(100))
 
 
 def test_rotations_round_trip():
-    q = torch.nn.functional.normalize(torch.randn(64, 4), dim=-1)
-    q = torch.where(q[:, 3:] < 0, -q, q)
-    R = quaternion_to_matrix(q)
+    R = random_rotations(64)
+    q = matrix_to_quaternion(R)
     assert torch.allclose(R @ R.transpose(1, 2), torch.eye(3).expand(64, 3, 3), atol=1e-5)
-    assert torch.allclose(matrix_to_quaternion(R), q, atol=1e-5)
+    assert torch.allclose(quaternion_to_matrix(q), R, atol=1e-5)
     assert torch.allclose(rot6d_to_matrix(torch.cat([R[..., 0], R[..., 1]], -1)), R, atol=1e-5)
 
 
-def test_pose_encoding_round_trip():
-    hand = load_hand(shared_hand('barrett_hand'))
+def test_canonical_frame_round_trip():
+    """A grasp encoded for its rotation R and decoded gives back the same world pose; the cloud seen in that
+    frame is the object rotated by R^-1."""
+    hand = load_hand(embedded_hands_dir() / 'barrett_like.urdf')
     mb = MorphologyBatch.from_graph(hand.graph)
-    lo, hi, mask = mb.features[..., 3], mb.features[..., 4], mb.mask
-    q24 = torch.as_tensor(hand.joints_to_canonical(np.random.default_rng(0).uniform(hand.lower, hand.upper)),
-                          dtype=torch.float32)[None]
-    R = quaternion_to_matrix(torch.tensor([[0.1, 0.2, 0.3, 0.9]]))
-    p = torch.tensor([[0.05, -0.1, 0.12]])
-    x0 = encode(p, R, q24, mask, lo, hi)
-    assert x0.shape == (1, 33) and torch.all(x0[0, 9:][~mask[0]] == 0) and x0[0, 9:].abs().max() <= 1
-    p2, R2, q2 = decode(x0, mask, lo, hi)
-    assert torch.allclose(p2, p, atol=1e-6) and torch.allclose(R2, R, atol=1e-5) and torch.allclose(q2, q24, atol=1e-5)
+    rng = np.random.default_rng(0)
+    q24 = torch.as_tensor(np.stack([hand.joints_to_canonical(rng.uniform(hand.lower, hand.upper))
+                                    for _ in range(8)]), dtype=torch.float32)
+    R = random_rotations(8, seed=3)
+    position = torch.as_tensor(rng.normal(size=(8, 3)) * 0.1, dtype=torch.float32)
+    centre = torch.tensor([0.3, -0.2, 0.05])
+    mask, lo, hi = mb.mask.expand(8, -1), mb.lower.expand(8, -1), mb.upper.expand(8, -1)
+    x0 = encode(canonical_position(position, centre, R), q24, mask, lo, hi)
+    assert x0.shape == (8, X_DIM) and torch.all(x0[:, 3:][~mask] == 0) and x0[:, 3:].abs().max() <= 1
+    t_prime, q2 = decode(x0, mask, lo, hi)
+    assert torch.allclose(world_position(t_prime, centre, R), position, atol=1e-5)
+    assert torch.allclose(q2, q24, atol=1e-5)
+    pts = torch.randn(8, 50, 3)
+    canon = to_canonical(pts, centre.expand(8, 3), R)
+    assert torch.allclose((R @ canon.transpose(1, 2)).transpose(1, 2) + centre, pts, atol=1e-5)
+    # the wrist sees the object where the canonical frame says: same offsets, in the wrist's axes
+    assert torch.allclose(canon[:, 0] - t_prime, ((pts[:, 0] - position)[:, None] @ R)[:, 0], atol=1e-5)
 
 
 def test_morphology_encoder_uses_the_graph():
-    hand = load_hand(shared_hand('allegro_hand'))
+    hand = load_hand(embedded_hands_dir() / 'allegro_like.urdf')
     mb = MorphologyBatch.from_graph(hand.graph)
     enc = MorphologyEncoder(dim=32, heads=4, layers=2).eval()
     out = enc(mb.features, mb.spatial, mb.parent, mb.child, mb.mask)
@@ -81,76 +123,139 @@ def test_morphology_encoder_uses_the_graph():
     assert not torch.allclose(rewired, base)  # the parent matrix changes the representation
 
 
-def test_point_encoder_and_fps():
-    xyz = torch.rand(2, 256, 3)
-    idx = farthest_point_sample(xyz, 32)
-    assert idx.shape == (2, 32) and all(len(set(i.tolist())) == 32 for i in idx)
-    enc = PointTransformerEncoder(dim=32)
-    tok, centres = enc(xyz)
-    assert tok.shape == (2, 16, 32) and centres.shape == (2, 16, 3)
-    tok2, _ = enc(xyz, idx=enc.indices(xyz))
-    assert torch.allclose(tok, tok2)
+def test_point_encoder_is_rotation_invariant_and_sees_scale():
+    """Tokens of a rotated cloud are the same (so one encoding serves every grasp frame), centres and normals
+    rotate with it, and a scaled cloud gives other tokens (sizes are seen, not normalized away)."""
+    pts, nrm = box_cloud()
+    idx = farthest_point_sample(pts[None], 32)
+    assert idx.shape == (1, 32) and len(set(idx[0].tolist())) == 32
+    enc = PointTransformerEncoder(dim=32).eval()
+    tok, centres, normals = enc(pts[None], nrm[None])
+    assert tok.shape == (1, 32, 32) and centres.shape == normals.shape == (1, 32, 3)
+    R = random_rotations(1, seed=5)[0]
+    tok_r, centres_r, normals_r = enc((pts @ R.T)[None], (nrm @ R.T)[None])
+    assert torch.allclose(tok_r, tok, atol=1e-4)
+    assert torch.allclose(centres_r, centres @ R.T, atol=1e-5) and torch.allclose(normals_r, normals @ R.T,
+                                                                                  atol=1e-5)
+    tok_s, _, _ = enc(1.2 * pts[None], nrm[None])
+    assert (tok_s - tok).abs().mean() > 0.05 * tok.abs().mean()
 
 
-def test_shared_condition_equals_per_sample_condition():
-    model = UniMorphGrasp(ModelConfig(dim=32, heads=4, morph_layers=1, denoiser_blocks=2)).eval()
-    hand = load_hand(shared_hand('barrett_hand'))
+def test_hand_geometry_assigns_points_to_slots():
+    hand = load_hand(embedded_hands_dir() / 'shadow_like.urdf')
+    g = HandGeometry(hand, max_points=128)
+    assert g.num_points == 128
+    slots = set(g.slot.tolist())
+    active = {i for i, j in enumerate(hand.mapping.slot_joint) if j}
+    assert slots <= active | {PALM_TOKEN}
+    distal = [i for i, name in enumerate(SLOT_NAMES) if name.endswith('J1') and hand.mapping.slot_joint[i]]
+    assert len(distal) == 6 and all(s in slots for s in distal)  # every fingertip (and WRJ1) has its own token
+
+
+def test_contact_tokens_follow_the_object():
+    """Moving the object next to the hand changes the contact tokens of the links near it; inactive slots stay
+    0 and the palm token is always present."""
+    hand = load_hand(embedded_hands_dir() / 'allegro_like.urdf')
+    g = HandGeometry(hand, max_points=128)
     mb = MorphologyBatch.from_graph(hand.graph)
-    pts = torch.rand(1, 256, 3) * 0.05
-    x, t = torch.randn(5, 33), torch.randint(1, 101, (5,))
-    shared = model(x, t, model.condition(mb, pts))
-    rep = MorphologyBatch(*(getattr(mb, f).expand(5, *getattr(mb, f).shape[1:])
-                            for f in ('features', 'spatial', 'parent', 'child', 'mask')))
-    per_sample = model(x, t, model.condition(rep, pts.expand(5, -1, -1)))
-    assert torch.allclose(shared, per_sample, atol=1e-5)
+    pts, nrm = box_cloud(n=512)
+    x = torch.zeros(2, X_DIM)
+    x[0, :3] = torch.tensor([0.0, 0.0, 3.0])  # 30 cm away
+    x[1, :3] = torch.tensor([0.0, 0.0, 0.5])  # 5 cm from the centre of a 5-8 cm box
+    hidx = torch.zeros(2, dtype=torch.long)
+    feats, slots = contact_inputs([g], hidx, x, mb.mask.expand(2, -1), mb.lower.expand(2, -1),
+                                  mb.upper.expand(2, -1), pts.expand(2, -1, -1), nrm.expand(2, -1, -1))
+    assert feats.shape == (2, 128, 14) and torch.all(torch.isfinite(feats))
+    assert feats[0, :, 9].min() > feats[1, :, 9].min()  # distance feature: far hand vs near hand
+    enc = ContactEncoder(32)
+    tok = enc(feats, slots)
+    assert tok.shape == (2, 25, 32)
+    inactive = ~mb.mask[0]
+    assert torch.all(tok[:, :24][:, inactive] == 0) and tok[:, PALM_TOKEN].abs().sum() > 0
+    assert not torch.allclose(tok[0], tok[1])
 
 
 def test_inactive_morph_tokens_are_not_attended():
     den = Denoiser(dim=32, heads=4, blocks=1).eval()
-    morph = torch.randn(1, 24, 32)
-    mask = torch.zeros(1, 24, dtype=torch.bool)
-    mask[0, :8] = True
-    pts = torch.randn(1, 16, 32)
-    x, t = torch.randn(3, 33), torch.tensor([5, 50, 90])
-    a = den(x, t, den.condition(morph, mask, pts))
-    morph2 = morph.clone()
-    morph2[0, 8:] = 100.0  # garbage in masked slots must not matter
-    b = den(x, t, den.condition(morph2, mask, pts))
-    assert torch.allclose(a, b, atol=1e-6)
+    morph = torch.randn(3, 24, 32)
+    mask = torch.zeros(3, 24, dtype=torch.bool)
+    mask[:, :8] = True
+    pts = torch.randn(3, 16, 32)
+    contact = torch.randn(3, 25, 32)
+    x, t = torch.randn(3, X_DIM), torch.tensor([5, 50, 90])
+    a = den(x, t, den.condition(morph, mask, pts), contact)
+    morph2, contact2 = morph.clone(), contact.clone()
+    morph2[:, 8:24] = 100.0  # garbage in masked slots must not matter
+    contact2[:, 8:24] = -50.0
+    b = den(x, t, den.condition(morph2, mask, pts), contact2)
+    assert torch.allclose(a, b, atol=1e-5)
+
+
+def test_sampling_is_seeded_and_conditions_on_rotation():
+    model = UniMorphGrasp(ModelConfig(dim=32, heads=4, morph_layers=1, denoiser_blocks=2, num_points=256)).eval()
+    hand = load_hand(embedded_hands_dir() / 'barrett_like.urdf')
+    g = HandGeometry(hand, 64)
+    mb = MorphologyBatch.from_graph(hand.graph)
+    pts, nrm = box_cloud(n=256)
+    R = random_rotations(4)
+
+    def run(rot, seed):
+        return model.sample(g, mb, pts, nrm, rot, steps=3, generator=torch.Generator().manual_seed(seed))
+    a, b = run(R, 0), run(R, 0)
+    assert a.shape == (4, X_DIM) and torch.equal(a, b)
+    assert not torch.allclose(run(R.flip(0), 0), a)  # another rotation, another object view
 
 
 def test_kinematic_tree_loss_weights_proximal_joints_more():
     hand = load_hand(shared_hand('shadow_hand'))
     mb = MorphologyBatch.from_graph(hand.graph)
-    w = torch.as_tensor(hand.graph.loss_weights)[None]
-    lo, hi, mask = mb.features[..., 3], mb.features[..., 4], mb.mask
-    x0 = torch.zeros(1, 33)
-    x0[0, 3], x0[0, 7] = 1.0, 1.0  # identity rotation
+    w = torch.as_tensor(hand.graph.loss_weights, dtype=torch.float32)[None]
+    lo, hi, mask = mb.lower, mb.upper, mb.mask
+    x0 = torch.zeros(1, X_DIM)
     prox, dist = x0.clone(), x0.clone()
-    prox[0, 9 + 2] += 0.2  # FFJ4
-    dist[0, 9 + 5] += 0.2 * float((hi - lo)[0, 2] / (hi - lo)[0, 5])  # FFJ1, same error in radians
+    prox[0, 3 + 2] += 0.2  # FFJ4
+    dist[0, 3 + 5] += 0.2 * float((hi - lo)[0, 2] / (hi - lo)[0, 5])  # FFJ1, same error in radians
     assert kinematic_tree_loss(prox, x0, mask, w, lo, hi) > kinematic_tree_loss(dist, x0, mask, w, lo, hi)
 
 
 def test_physics_losses_see_penetration_contact_and_self_collision():
     hand = load_hand(shared_hand('allegro_hand'))
-    surf = HandSurface(hand, max_points=128)
+    surf = HandGeometry(hand, max_points=128)
     q24 = torch.zeros(1, 24)
-    R = torch.eye(3)[None]
     # a flat object: a square grid of points with +z normals
-    g = torch.linspace(-0.15, 0.15, 40)
-    obj = torch.stack(torch.meshgrid(g, g, indexing='ij'), -1).reshape(-1, 2)
+    grid = torch.linspace(-0.15, 0.15, 40)
+    obj = torch.stack(torch.meshgrid(grid, grid, indexing='ij'), -1).reshape(-1, 2)
     obj = torch.cat([obj, torch.zeros(len(obj), 1)], -1)[None]
     nrm = torch.tensor([0.0, 0.0, 1.0]).expand_as(obj)
     w = LossWeights()
-    above = physics_losses(surf.points(torch.tensor([[0.0, 0.0, 0.3]]), R, q24), obj, nrm, surf, w)
-    inside = physics_losses(surf.points(torch.tensor([[0.0, 0.0, -0.05]]), R, q24), obj, nrm, surf, w)
+    above = physics_losses(surf.points(torch.tensor([[0.0, 0.0, 0.3]]), None, q24)[0], obj, nrm, surf, w)
+    inside = physics_losses(surf.points(torch.tensor([[0.0, 0.0, -0.05]]), None, q24)[0], obj, nrm, surf, w)
     assert above['erf'].item() == 0 and inside['erf'].item() > 0.01
     assert above['spf'].item() == 0  # nothing within tau: no pull
     # self-collision: moving one point of a body onto a point of a non-adjacent body raises SRF by d_th / N_link
-    pts = surf.points(torch.tensor([[0.0, 0.0, 0.3]]), R, q24)
+    pts = surf.points(torch.tensor([[0.0, 0.0, 0.3]]), None, q24)[0]
     base = physics_losses(pts, obj, nrm, surf, w)['srf'].item()
     i, j = [int(v) for v in torch.nonzero(surf.pair_mask)[0]]
     hit = pts.clone()
     hit[0, j] = hit[0, i]
     assert physics_losses(hit, obj, nrm, surf, w)['srf'].item() >= base + 2 * w.srf_threshold / surf.num_links - 1e-6
+
+
+def test_cloud_index_finds_the_brute_force_neighbours_in_every_frame():
+    """KD-tree look-ups in the object frame give the same k nearest points (and so the same signed distance) as a
+    brute-force search in each sample's canonical frame."""
+    from unimorph_grasp_ros.model.sdf import CloudIndex, cloud_sdf
+    pts, nrm = box_cloud(n=400)
+    objects = torch.stack([pts, pts * 1.3])
+    group = torch.tensor([0, 1, 1, 0])
+    R = random_rotations(4, seed=7)
+    canon = objects[group] @ R
+    canon_n = torch.stack([nrm, nrm])[group] @ R
+    query = torch.randn(4, 50, 3) * 0.05
+    index = CloudIndex(objects, group, R)
+    idx = index.knn(query, torch.arange(4))
+    brute = torch.cdist(query, canon).topk(8, dim=-1, largest=False).indices
+    assert torch.equal(idx.sort(-1).values, brute.sort(-1).values)
+    a = cloud_sdf(query, canon, canon_n, idx=idx)[0]
+    b = cloud_sdf(query, canon, canon_n)[0]
+    assert torch.allclose(a, b, atol=1e-6)

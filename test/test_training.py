@@ -1,4 +1,5 @@
-"""Training loop: the loss falls when fitting a few grasps, checkpoints resume exactly, export loads in the planner."""
+"""Training loop and its data: the loss falls on a few grasps, checkpoints resume exactly, exports load in the
+planner and seed a new run, batches draw grasps without replacement, the probe measures what it says."""
 
 from __future__ import annotations
 
@@ -7,56 +8,56 @@ import pytest
 import torch
 import trimesh
 
+from unimorph_grasp_ros.clouds.normals import estimate_normals
+from unimorph_grasp_ros.model.checkpoint import CheckpointError, load_model
 from unimorph_grasp_ros.model.network import ModelConfig
-from unimorph_grasp_ros.model.planner import load_model
+from unimorph_grasp_ros.model.pose import decode, world_position
 from unimorph_grasp_ros.morphology import embedded_hands_dir, load_hand
-from unimorph_grasp_ros.morphology.rotations import matrix_to_rot6d, quaternion_to_matrix
-from unimorph_grasp_ros.training.batches import TrainingSet
-from unimorph_grasp_ros.training.train import TrainConfig, Trainer
+from unimorph_grasp_ros.morphology.rotations import matrix_to_rot6d, quaternion_to_matrix, rot6d_to_matrix
+from unimorph_grasp_ros.training.batches import ObjectGroupedSampler, TrainingSet
+from unimorph_grasp_ros.training.probe import probe_set, run_probe
+from unimorph_grasp_ros.training.train import TrainConfig, Trainer, sample_timesteps
 
-SMALL = ModelConfig(dim=32, heads=4, morph_layers=1, denoiser_blocks=2, num_points=256)
+SMALL = ModelConfig(dim=32, heads=4, morph_layers=1, denoiser_blocks=2, num_points=256, hand_points=64)
 
 
-def tiny_set() -> TrainingSet:
+def tiny_set(grasps: int = 8) -> TrainingSet:
     rng = np.random.default_rng(0)
     hands = [load_hand(embedded_hands_dir() / f'{n}.urdf', num_surface_points=256)
              for n in ('barrett_like', 'allegro_like')]
     pts, nrm = [], []
     for k in range(2):
         box = trimesh.creation.box(extents=(0.05 + 0.02 * k, 0.05, 0.08))
-        p, f = trimesh.sample.sample_surface(box, 512, seed=k)
+        p, _ = trimesh.sample.sample_surface(box, 512, seed=k)
         pts.append(p.astype(np.float32))
-        nrm.append(box.face_normals[f].astype(np.float32))
-    G = 8
-    hand_idx, obj_idx = np.arange(G) % 2, (np.arange(G) // 2) % 2
-    quat = torch.randn(G, 4, generator=torch.Generator().manual_seed(0))
+        nrm.append(estimate_normals(p))
+    hand_idx, obj_idx = np.arange(grasps) % 2, (np.arange(grasps) // 2) % 2
+    quat = torch.randn(grasps, 4, generator=torch.Generator().manual_seed(0))
     R = quaternion_to_matrix(torch.nn.functional.normalize(quat, dim=-1))
     q24 = np.stack([hands[h].joints_to_canonical(rng.uniform(hands[h].lower, hands[h].upper)) for h in hand_idx])
-    return TrainingSet(hands, pts, nrm, hand_idx, obj_idx, rng.normal(size=(G, 3)) * 0.08,
+    return TrainingSet(hands, pts, nrm, hand_idx, obj_idx, rng.normal(size=(grasps, 3)) * 0.08,
                        matrix_to_rot6d(R).numpy(), q24)
 
 
-def _eval_loss(trainer: Trainer) -> float:
-    """Noise-prediction loss on a fixed batch, fixed timesteps and noise: comparable before and after training."""
-    state = trainer.sampler.state()
-    trainer.sampler.rotate = False
-    batch = trainer.sampler(trainer.model.point_encoder)
-    trainer.sampler.load_state(state)
-    trainer.sampler.rotate = True
-    torch.manual_seed(123)
+def _eval_loss(trainer: Trainer, batch) -> float:
+    """The training loss on a fixed batch, fixed timesteps and noise: comparable before and after training."""
+    g = torch.Generator().manual_seed(123)
+    t = torch.randint(1, 101, (batch.x0.shape[0],), generator=g)
+    noise = torch.randn(batch.x0.shape, generator=g)
     with torch.no_grad():
-        return float(trainer.losses(batch, with_physics=False)['total'])
+        return float(trainer.losses(batch, with_physics=False, t=t, noise=noise)['total'])
 
 
-def test_loss_falls_and_resume_is_exact(tmp_path):
+def test_loss_falls_resume_is_exact_and_exports_seed_new_runs(tmp_path):
     data = tiny_set()
     cfg = TrainConfig(steps=40, lr=3e-3, warmup=2, objects_per_batch=2, grasps_per_object=8, checkpoint_every=20,
                       physics_every=10)
     trainer = Trainer(data, tmp_path / 'run', SMALL, cfg)
-    before = _eval_loss(trainer)
+    fixed = ObjectGroupedSampler(data, 2, 8, SMALL.num_points, seed=99)(trainer.model.point_encoder)
+    before = _eval_loss(trainer, fixed)
     trainer.fit(progress=False)
-    after = _eval_loss(trainer)
-    assert after < 0.85 * before, (before, after)  # measured 6.15 -> 4.59
+    after = _eval_loss(trainer, fixed)
+    assert after < 0.85 * before, (before, after)
     # resume: a new trainer with more steps continues from step 40 with the same weights
     again = Trainer(data, tmp_path / 'run', SMALL, TrainConfig(**{**cfg.__dict__, 'steps': 42}))
     assert again.step == 40
@@ -67,50 +68,73 @@ def test_loss_falls_and_resume_is_exact(tmp_path):
     path = again.export(tmp_path / 'w.pt')
     model = load_model(path)
     assert model.config.dim == 32 and not model.training
+    # a fresh run folder initialised from the export starts from its weights (fp16-rounded) and its config
+    seeded = Trainer(data, tmp_path / 'run2', ModelConfig(), TrainConfig(steps=1), init=path)
+    assert seeded.model.config.dim == 32 and seeded.step == 0 and seeded.init == str(path)
+    for k, v in model.state_dict().items():
+        assert torch.allclose(seeded.model.state_dict()[k].float(), v.float())
 
 
-def test_cached_point_indices_match_fresh_ones_on_rotated_clouds():
-    """The sampler caches FPS/kNN indices per object; a batch's random rotation must not change them."""
+def test_checkpoint_errors_are_clear(tmp_path):
+    with pytest.raises(FileNotFoundError, match='no diffusion checkpoint'):
+        load_model(tmp_path / 'missing.pt')
+    (tmp_path / 'bad.pt').write_bytes(b'not a checkpoint')
+    with pytest.raises(CheckpointError, match='cannot read'):
+        load_model(tmp_path / 'bad.pt')
+    torch.save({'model': {}, 'model_config': {'dim': 32}}, tmp_path / 'v1.pt')  # a version-1 export
+    with pytest.raises(CheckpointError, match='model version 1'):
+        load_model(tmp_path / 'v1.pt')
+
+
+def test_batches_draw_without_replacement_in_the_canonical_frame():
+    data = tiny_set(grasps=12)
     from unimorph_grasp_ros.model.point_transformer import PointTransformerEncoder
-    from unimorph_grasp_ros.training.batches import ObjectGroupedSampler
+    sampler = ObjectGroupedSampler(data, objects_per_batch=2, grasps_per_object=4, num_points=256, seed=1)
+    enc = PointTransformerEncoder(dim=32)
+    seen = []
+    for _ in range(3):  # 2 objects x 6 grasps: three batches of 8 cover each grasp twice, never twice in one batch
+        b = sampler(enc)
+        R = b.rotation
+        assert torch.allclose(R, rot6d_to_matrix(torch.as_tensor(data.rot6d, dtype=torch.float32))[
+            _rows(data, b)], atol=1e-6)
+        t_prime, _ = decode(b.x0, b.mask, b.lower, b.upper)
+        centre = torch.stack([torch.as_tensor(data.object_points[o]).float().mean(0) for o in range(2)])
+        # the subset centroid is within a few mm of the full cloud's: positions map back to the data
+        world = world_position(t_prime, centre[b.group], R)
+        assert (world - torch.as_tensor(data.position[_rows(data, b)]).float()).norm(dim=-1).max() < 0.01
+        rows = _rows(data, b)
+        assert len(set(rows.tolist())) == len(rows)
+        seen += rows.tolist()
+    assert sorted(set(seen)) == list(range(12))
 
-    sampler = ObjectGroupedSampler(tiny_set(), objects_per_batch=2, grasps_per_object=3, num_points=256, seed=1)
-    encoder = PointTransformerEncoder(dim=32)
-    for _ in range(3):  # second and third batches come from the cache
-        batch = sampler(encoder)
-        fresh = encoder.indices(batch.points)
-        for field in ('nbr', 'centres', 'groups'):
-            for cached, new in zip(getattr(batch.point_idx, field), getattr(fresh, field)):
-                assert cached.shape == new.shape
-                # kNN ties may order differently after rotation: compare neighbour sets
-                assert (cached.sort(-1).values == new.sort(-1).values).float().mean() > 0.99
+
+def _rows(data: TrainingSet, b) -> np.ndarray:
+    """Which data rows a batch holds, recovered from its exact canonical poses (positions are unique)."""
+    t_prime, _ = decode(b.x0, b.mask, b.lower, b.upper)
+    R = b.rotation
+    out = []
+    for i in range(len(t_prime)):
+        rot = rot6d_to_matrix(torch.as_tensor(data.rot6d, dtype=torch.float32))
+        out.append(int(((rot - R[i]).abs().sum((1, 2))).argmin()))
+    return np.array(out)
 
 
-def test_diffusion_planner_ranks_touching_grasps_first_and_refines(tmp_path):
-    """Ranking: SPF is 0 for a hand far from the object, so the contact gap must order proposals; refinement runs
-    the grasp energy from the samples and returns the optimization planner's fields."""
-    from unimorph_grasp_ros.model.planner import DiffusionPlanner, contact_gap
+def test_antithetic_timesteps_pair_both_ends():
+    t = sample_timesteps(64, 100, True, torch.Generator().manual_seed(0))
+    assert t.min() >= 1 and t.max() <= 100
+    assert torch.equal(t[:32] + t[32:], torch.full((32,), 101))
 
-    obj = torch.rand(1, 200, 3) * 0.05
-    touching = obj[:, :16] + 0.002
-    far = obj[:, :16] + 0.3
-    gap = contact_gap(torch.cat([touching, far]), obj.expand(2, -1, -1))
-    assert gap[0] < 0.004 < 0.25 < gap[1]
 
-    trainer = Trainer(tiny_set(), tmp_path / 'run', SMALL, TrainConfig(steps=1, objects_per_batch=2,
-                                                                       grasps_per_object=2))
-    path = trainer.export(tmp_path / 'w.pt')
-    hand = load_hand(embedded_hands_dir() / 'barrett_like.urdf', num_surface_points=256)
-    cloud = trimesh.sample.sample_surface(trimesh.creation.box(extents=(0.06, 0.05, 0.08)), 512, seed=0)[0]
-    plain = DiffusionPlanner(checkpoint=path, steps=4, refine_steps=0).propose(hand, cloud, 6, seed=0)
-    gaps = [g.metrics['gap'] for g in plain]
-    assert len(plain) == 6 and all(np.isfinite(gaps))
-    scores = [g.score for g in plain]
-    assert scores == sorted(scores, reverse=True) and all(-s >= gp for s, gp in zip(scores, gaps))
-    if not torch.cuda.is_available():  # the node's `device` parameter: a clear error, not a silent CPU fallback
-        with pytest.raises(ValueError, match='no CUDA device'):
-            DiffusionPlanner(checkpoint=path, device='cuda')
-    refined = DiffusionPlanner(checkpoint=path, steps=4, refine_steps=5).propose(hand, cloud, 6, seed=0)
-    assert len(refined) == 6 and {'energy', 'plausible'} <= set(refined[0].metrics)
-    for g in refined:
-        assert np.all(g.joints >= hand.lower - 1e-6) and np.all(g.joints <= hand.upper + 1e-6)
+def test_probe_measures_denoising_and_object_swaps(tmp_path):
+    data = tiny_set(grasps=8)
+    trainer = Trainer(data, tmp_path / 'run', SMALL, TrainConfig(steps=1, objects_per_batch=2, grasps_per_object=4))
+    ps = probe_set(data, trainer.model, objects=2, grasps_per_object=4)
+    res = run_probe(trainer.model, ps, ts=(5, 70), steps=3)
+    for k in ('t5_pos_mm', 't5_pos_mm_undenoised', 't70_swap_mm', 'sample_penetrating', 'sample_gap_mm'):
+        assert np.isfinite(res[k])
+    assert res['t70_swap_mm'] > 0  # two different boxes: the untrained model still reads its inputs
+    # one object only: a "swap" gives each grasp its own cloud, so nothing may move
+    one = tiny_set(grasps=8)
+    one.object_idx[:] = 0
+    ps1 = probe_set(one, trainer.model, objects=1, grasps_per_object=4)
+    assert run_probe(trainer.model, ps1, ts=(40,), samples=False)['t40_swap_mm'] == 0.0

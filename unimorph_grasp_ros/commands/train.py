@@ -1,4 +1,5 @@
-"""`unimorph-grasp train`: train the diffusion model on a synthesized dataset (resumable, seeded)."""
+"""`unimorph-grasp train`: train the diffusion model on a synthesized dataset (resumable, seeded, probed).
+`unimorph-grasp probe`: the no-pybullet probe of a checkpoint (training/probe.py)."""
 
 from __future__ import annotations
 
@@ -11,19 +12,70 @@ import sys
 def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser('train', help='train the UniMorphGrasp diffusion model')
     p.add_argument('--data', default='data/grasps_v1', help='dataset root (unimorph-grasp synthesize output)')
-    p.add_argument('--out', default='runs/unimorph_v1', help='run folder: last.pt (resume point), history.json')
+    p.add_argument('--out', default='runs/unimorph_v2', help='run folder: last.pt (resume point), history.json')
+    p.add_argument('--init', default=None, help='weights to start from when --out has no last.pt (e.g. the '
+                                                'shipped checkpoint); its model config is used')
     p.add_argument('--steps', type=int, default=20000)
-    p.add_argument('--objects-per-batch', type=int, default=16)
-    p.add_argument('--grasps-per-object', type=int, default=8)
+    p.add_argument('--objects-per-batch', type=int, default=8)
+    p.add_argument('--grasps-per-object', type=int, default=16)
     p.add_argument('--lr', type=float, default=3e-4)
+    p.add_argument('--warmup', type=int, default=500)
     p.add_argument('--physics-every', type=int, default=1, help='physics losses every k steps (they cost FK)')
+    p.add_argument('--prediction', choices=('eps', 'x0', 'v'), default='v', help='what the denoiser outputs')
+    p.add_argument('--min-snr-gamma', type=float, default=0.0, help='Min-SNR-gamma loss weighting (0 = off)')
+    p.add_argument('--no-contact', action='store_true', help='ablation: no contact tokens')
     p.add_argument('--dim', type=int, default=128)
     p.add_argument('--seed', type=int, default=0)
     p.add_argument('--min-quality', type=float, default=0.0, help='drop grasps with verifier quality below this')
+    p.add_argument('--device', default='cpu', help='torch device, e.g. cuda (never required)')
     p.add_argument('--threads', type=int, default=os.cpu_count() or 1)
+    p.add_argument('--probe-data', default=None, help='dataset of held-out grasps for the probe (e.g. '
+                                                      'data/grasps_val_v1)')
+    p.add_argument('--probe-split', default='val')
+    p.add_argument('--probe-every', type=int, default=250)
     p.add_argument('--export', default=None, help='also write fp16 weights here at the end (planner checkpoint)')
+    p.add_argument('--export-every', type=int, default=0, help='with --export: also export every k steps')
     p.add_argument('--no-progress', action='store_true')
     p.set_defaults(func=run)
+
+    q = sub.add_parser('probe', help='no-pybullet probe of a diffusion checkpoint on held-out grasps')
+    q.add_argument('--checkpoint', default=None, help='exported weights (default: the shipped checkpoint)')
+    q.add_argument('--data', default='data/grasps_val_v1')
+    q.add_argument('--split', default='val')
+    q.add_argument('--objects', type=int, default=8)
+    q.add_argument('--grasps-per-object', type=int, default=8)
+    q.add_argument('--threads', type=int, default=os.cpu_count() or 1)
+    q.add_argument('--json', action='store_true', help='print the numbers as JSON')
+    q.set_defaults(func=run_probe)
+
+
+def _probe_callback(args: argparse.Namespace):
+    """Probe held-out grasps (--probe-data) and, for the gap between them, as many training grasps."""
+    from ..training.data import training_set
+    from ..training.probe import format_probe, probe_set, run_probe, summary
+    held_out = training_set(args.probe_data, args.probe_split)
+    state: dict = {}
+
+    def callback(trainer) -> dict:
+        model = trainer.model.cpu()
+        if 'sets' not in state:
+            state['sets'] = {'': probe_set(held_out, model), 'train_': probe_set(trainer.data, model, seed=4321)}
+        out = {}
+        for prefix, ps in state['sets'].items():
+            res = run_probe(model, ps, samples=not prefix)
+            print(f'\n[probe step {trainer.step}{" training objects" if prefix else ""}]\n{format_probe(res)}',
+                  file=sys.stderr, flush=True)
+            out |= {k.replace('probe/', f'probe/{prefix}'): v for k, v in summary(res).items()}
+        trainer.model.to(trainer.device)
+        if args.export and args.export_every and trainer.step % args.export_every == 0:
+            trainer.export(args.export, _meta(args, trainer))
+        return out
+    return callback
+
+
+def _meta(args: argparse.Namespace, trainer) -> dict:
+    return {'data': str(args.data), 'grasps': len(trainer.data), 'hands': [h.hand_id for h in trainer.data.hands],
+            'steps': trainer.step, 'init': trainer.init, 'command': ' '.join(sys.argv)}
 
 
 def run(args: argparse.Namespace) -> int:
@@ -38,16 +90,38 @@ def run(args: argparse.Namespace) -> int:
         print(f'error: no training grasps in {args.data}', file=sys.stderr)
         return 2
     print(f'{len(data)} grasps, {len(data.hands)} hands, {len(data.object_points)} object clouds', file=sys.stderr)
-    cfg = TrainConfig(steps=args.steps, lr=args.lr, objects_per_batch=args.objects_per_batch,
-                      grasps_per_object=args.grasps_per_object, seed=args.seed,
-                      physics_every=args.physics_every)
-    trainer = Trainer(data, args.out, ModelConfig(dim=args.dim), cfg)
-    trainer.fit(progress=not args.no_progress)
+    cfg = TrainConfig(steps=args.steps, lr=args.lr, warmup=args.warmup, objects_per_batch=args.objects_per_batch,
+                      grasps_per_object=args.grasps_per_object, seed=args.seed, physics_every=args.physics_every,
+                      min_snr_gamma=args.min_snr_gamma, device=args.device)
+    model_cfg = ModelConfig(dim=args.dim, prediction=args.prediction, contact=not args.no_contact)
+    trainer = Trainer(data, args.out, model_cfg, cfg, init=args.init)
+    callback = _probe_callback(args) if args.probe_data else None
+    trainer.fit(progress=not args.no_progress, callback=callback, callback_every=args.probe_every)
     if args.export:
-        meta = {'data': str(args.data), 'grasps': len(data), 'hands': [h.hand_id for h in data.hands],
-                'steps': trainer.step, 'command': ' '.join(sys.argv)}
-        path = trainer.export(args.export, meta)
+        path = trainer.export(args.export, _meta(args, trainer))
         print(f'wrote {path}', file=sys.stderr)
     last = trainer.history[-1] if trainer.history else {}
     print(json.dumps({'step': trainer.step, **{k: v for k, v in last.items() if k != 'step'}}))
+    return 0
+
+
+def run_probe(args: argparse.Namespace) -> int:
+    import torch
+
+    from ..model.checkpoint import load_model
+    from ..training.data import training_set
+    from ..training.probe import format_probe, probe_set
+    from ..training.probe import run_probe as probe
+    torch.set_num_threads(args.threads)
+    try:
+        model = load_model(args.checkpoint)
+    except (OSError, ValueError) as exc:
+        print(f'error: {exc}', file=sys.stderr)
+        return 2
+    data = training_set(args.data, args.split)
+    if len(data) == 0:
+        print(f'error: no {args.split} grasps in {args.data}', file=sys.stderr)
+        return 2
+    res = probe(model, probe_set(data, model, args.objects, args.grasps_per_object))
+    print(json.dumps(res, indent=1) if args.json else format_probe(res))
     return 0

@@ -1,5 +1,9 @@
 """Morphology-aware denoiser (paper Sec. 3.4): one hand token refined by 8 blocks of
-[residual block + timestep embedding, cross-attention to morphology tokens, cross-attention to point tokens, FFN]."""
+[residual block + timestep embedding, cross-attention to morphology tokens, cross-attention to point tokens, FFN].
+
+The morphology tokens carry each slot's contact token too (model/contact.py), so they change at every denoising
+step; the point tokens depend on the grasp's rotation only, so their keys/values are computed once per sample.
+"""
 
 from __future__ import annotations
 
@@ -8,7 +12,8 @@ import math
 import torch
 from torch import nn
 
-from ..morphology.canonical import NUM_SLOTS, POSE_DIM
+from ..morphology.canonical import NUM_SLOTS
+from .pose import X_DIM
 
 
 def timestep_embedding(t: torch.Tensor, dim: int, max_period: float = 10000.0) -> torch.Tensor:
@@ -35,7 +40,7 @@ class ResBlock(nn.Module):
 
 
 class CrossAttention(nn.Module):
-    """softmax(q_h K^T / sqrt(d)) V with K, V from condition tokens; K/V are computable once per condition."""
+    """softmax(q_h K^T / sqrt(d)) V with K, V from condition tokens (B, N, D)."""
 
     def __init__(self, dim: int, heads: int):
         super().__init__()
@@ -54,13 +59,10 @@ class CrossAttention(nn.Module):
                 key_mask: torch.Tensor | None = None) -> torch.Tensor:
         B, D = h.shape
         k, v = kv
-        if k.shape[0] != B:  # one condition shared by all samples
-            k, v = k.expand(B, -1, -1, -1), v.expand(B, -1, -1, -1)
         q = self.q(self.ln(h)).view(B, self.heads, 1, D // self.heads)
         bias = None
         if key_mask is not None:
-            km = key_mask if key_mask.shape[0] == B else key_mask.expand(B, -1)
-            bias = torch.zeros(km.shape, dtype=q.dtype, device=q.device).masked_fill(~km, float('-inf'))
+            bias = torch.zeros(key_mask.shape, dtype=q.dtype, device=q.device).masked_fill(~key_mask, float('-inf'))
             bias = bias[:, None, None, :]
         out = nn.functional.scaled_dot_product_attention(q, k, v, attn_mask=bias)
         return h + self.proj(out.reshape(B, D))
@@ -75,46 +77,57 @@ class DenoiserBlock(nn.Module):
         self.ln = nn.LayerNorm(dim)
         self.ffn = nn.Sequential(nn.Linear(dim, 4 * dim), nn.GELU(), nn.Linear(4 * dim, dim))
 
-    def forward(self, h, temb, morph_kv, morph_mask, point_kv):
+    def forward(self, h, temb, hand_tokens, hand_mask, point_kv):
         h = self.res(h, temb)
-        h = self.morph_attn(h, morph_kv, morph_mask)
+        h = self.morph_attn(h, self.morph_attn.keys_values(hand_tokens), hand_mask)
         h = self.point_attn(h, point_kv)
         return h + self.ffn(self.ln(h))
 
 
 class Condition:
-    """Per-block cross-attention keys/values of one (hand, object) pair, computed once for all samples."""
+    """What one batch of samples is conditioned on: per-sample morphology tokens M with the palm token (B, 25, D)
+    and their mask (B, 25), and per-block keys/values of the point tokens in each sample's canonical frame."""
 
-    def __init__(self, morph_kv: list, point_kv: list, mask: torch.Tensor):
-        self.morph_kv, self.point_kv, self.mask = morph_kv, point_kv, mask
+    def __init__(self, morph: torch.Tensor, mask: torch.Tensor, point_kv: list, shape: torch.Tensor | None = None):
+        self.morph, self.mask, self.point_kv = morph, mask, point_kv
+        self.shape = shape  # (B, D) global object-shape embedding, added to the timestep embedding
+
+    def index(self, idx: torch.Tensor) -> Condition:
+        return Condition(self.morph[idx], self.mask[idx], [(k[idx], v[idx]) for k, v in self.point_kv],
+                         None if self.shape is None else self.shape[idx])
 
 
 class Denoiser(nn.Module):
-    """eps_phi(H_t, mask, t | M, P): predicts the noise on the canonical pose (B, 33)."""
+    """f_phi(H_t, mask, t | M + contact, P): the network output for the canonical pose (B, 27), read as noise, x0 or
+    v by the schedule (model/scheduler.py)."""
 
     def __init__(self, dim: int = 128, heads: int = 4, blocks: int = 8, dropout: float = 0.0):
         super().__init__()
         self.dim = dim
-        self.pose_in = nn.Linear(POSE_DIM, dim // 2)
+        self.pose_in = nn.Linear(X_DIM, dim // 2)
         self.mask_in = nn.Linear(NUM_SLOTS, dim // 2)
         self.t_embed = nn.Sequential(nn.Linear(dim, dim), nn.SiLU(), nn.Linear(dim, dim))
+        self.palm = nn.Parameter(torch.zeros(dim))
+        nn.init.normal_(self.palm, std=0.02)
         self.blocks = nn.ModuleList(DenoiserBlock(dim, heads, dropout) for _ in range(blocks))
-        self.out = nn.Sequential(nn.LayerNorm(dim), nn.Linear(dim, POSE_DIM))
+        self.out = nn.Sequential(nn.LayerNorm(dim), nn.Linear(dim, X_DIM))
 
-    def condition(self, morph: torch.Tensor, mask: torch.Tensor, points: torch.Tensor,
-                  point_group: torch.Tensor | None = None) -> Condition:
-        """K/V per block. `point_group` (B,) maps each sample to its object's row in `points` (O, Np, D), so
-        that objects shared by several grasps are projected once."""
-        pkv = [b.point_attn.keys_values(points) for b in self.blocks]
-        if point_group is not None:
-            pkv = [(k[point_group], v[point_group]) for k, v in pkv]
-        return Condition([b.morph_attn.keys_values(morph) for b in self.blocks], pkv, mask.bool())
+    def condition(self, morph: torch.Tensor, mask: torch.Tensor, point_tokens: torch.Tensor) -> Condition:
+        """`morph` (B, 24, D) and `mask` (B, 24) per sample; `point_tokens` (B, Np, D) already in each sample's
+        canonical frame. Point keys/values are computed here once for all denoising steps."""
+        B = morph.shape[0]
+        palm = self.palm.expand(B, 1, -1)
+        ones = torch.ones(B, 1, dtype=torch.bool, device=mask.device)
+        return Condition(torch.cat([morph, palm], 1), torch.cat([mask.bool(), ones], 1),
+                         [b.point_attn.keys_values(point_tokens) for b in self.blocks])
 
-    def forward(self, x_t: torch.Tensor, t: torch.Tensor, cond: Condition) -> torch.Tensor:
-        B = x_t.shape[0]
-        mask = cond.mask if cond.mask.shape[0] == B else cond.mask.expand(B, -1)
-        h = torch.cat([self.pose_in(x_t), self.mask_in(mask.float())], dim=-1)
+    def forward(self, x_t: torch.Tensor, t: torch.Tensor, cond: Condition, contact: torch.Tensor) -> torch.Tensor:
+        """`contact` (B, 25, D): the contact tokens of x_t (ContactEncoder)."""
+        h = torch.cat([self.pose_in(x_t), self.mask_in(cond.mask[:, :NUM_SLOTS].float())], dim=-1)
         temb = self.t_embed(timestep_embedding(t, self.dim))
-        for blk, mkv, pkv in zip(self.blocks, cond.morph_kv, cond.point_kv):
-            h = blk(h, temb, mkv, mask, pkv)
+        if cond.shape is not None:  # every residual block sees the object's extent, as it sees the timestep
+            temb = temb + cond.shape
+        tokens = cond.morph + contact
+        for blk, pkv in zip(self.blocks, cond.point_kv):
+            h = blk(h, temb, tokens, cond.mask, pkv)
         return self.out(h)

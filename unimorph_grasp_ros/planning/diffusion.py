@@ -1,6 +1,8 @@
 """The diffusion planner (name 'diffusion'): UniMorphGrasp samples for (hand, cloud), decoded to the hand's joints.
 
-Optionally refined by the optimization planner's grasp energy; ranked, with the common pre-grasp (planning.pregrasp).
+For n wrist rotations drawn by planning.rotations (uniform, or inside the caller's approach cone), the model
+generates the wrist position and joint angles in each rotation's canonical frame (paper Sec. 4.1); the samples are
+optionally refined by the optimization planner's grasp energy, ranked, and given the common pre-grasp.
 """
 
 from __future__ import annotations
@@ -10,33 +12,22 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from ..clouds.normals import estimate_normals
-from ..model.losses import HandSurface, LossWeights, physics_losses
-from ..model.network import ModelConfig, MorphologyBatch, UniMorphGrasp
-from ..model.pose import decode
+from ..model.checkpoint import DEFAULT_CHECKPOINT, load_model
+from ..model.contact import HandGeometry
+from ..model.losses import LossWeights, physics_losses
+from ..model.network import INPUT_NORMALS, MorphologyBatch
+from ..model.pose import decode, world_position
 from ..morphology import Hand
 from ..morphology.rotations import matrix_to_quaternion
-from ..synthesis.energy import ObjectField
 from ..synthesis.handinfo import hand_info
 from ..synthesis.optimizer import OptimizerConfig, optimize
 from .interface import PlannedGrasp
-from .optimization import cloud_points_normals, planned_grasps
+from .optimization import cloud_points_normals, object_field, planned_grasps
 from .pregrasp import object_in_root_frames, pre_grasp
 from .registry import register_planner
+from .rotations import ApproachCone, rotation_proposals
 
-DEFAULT_CHECKPOINT = Path(__file__).resolve().parent.parent / 'checkpoints' / 'unimorph_v1.pt'
-
-
-def load_model(path: str | Path | None = None) -> UniMorphGrasp:
-    """Weights exported by training/train.py (fp16 on disk, fp32 in memory)."""
-    path = Path(path) if path else DEFAULT_CHECKPOINT
-    if not path.is_file():
-        raise FileNotFoundError(f'no diffusion checkpoint at {path}: train one (unimorph-grasp train) or use '
-                                'the optimization planner')
-    ck = torch.load(path, map_location='cpu', weights_only=False)
-    model = UniMorphGrasp(ModelConfig(**ck['model_config']))
-    model.load_state_dict({k: v.float() if v.is_floating_point() else v for k, v in ck['model'].items()})
-    return model.eval()
+__all__ = ['DEFAULT_CHECKPOINT', 'DiffusionPlanner', 'contact_gap', 'load_model']
 
 
 def contact_gap(hand_pts: torch.Tensor, obj_pts: torch.Tensor, k: int = 8) -> torch.Tensor:
@@ -49,69 +40,60 @@ def contact_gap(hand_pts: torch.Tensor, obj_pts: torch.Tensor, k: int = 8) -> to
 class DiffusionPlanner:
     """Samples n canonical poses for (hand, cloud), decodes them to the hand's joints, ranks by physics energy.
 
-    `refine_steps` > 0 continues each sample with that many steps of the optimization planner's grasp energy
-    (noise-free): the learned prior supplies the starting hands that the baseline otherwise draws at random.
-    Default 150: pure sampling (0, the paper's method) verified 1.7 % of proposals with the shipped checkpoint
-    (6000 CPU training steps), refined 31.9 % (docs/evaluation.md)."""
+    `refine_steps` > 0 continues each sample with that many noise-free steps of the optimization planner's grasp
+    energy; 0 is the paper's method (pure sampling). `guidance` > 0 steps each x0-hat down the SPF/ERF/SRF energy
+    during sampling. The defaults are the measured best for the node (docs/evaluation.md)."""
 
     def __init__(self, checkpoint: str | Path | None = None, steps: int = 20, guidance: float = 0.0,
-                 eta: float = 0.0, refine_steps: int = 150, max_cloud_points: int = 2048, device: str = 'cpu'):
+                 eta: float = 0.0, refine_steps: int = 0, max_cloud_points: int = 2048, device: str = 'cpu'):
         self.device = torch.device(device)
         if self.device.type == 'cuda' and not torch.cuda.is_available():
             raise ValueError(f'device {device!r} requested but torch sees no CUDA device: use device "cpu"')
-        # the network runs on `device`; decoding, FK, ranking, guidance and refinement stay on the CPU
+        # the network runs on `device`; FK, ranking, guidance and refinement stay on the CPU
         self.model = load_model(checkpoint).to(self.device)
         self.steps, self.guidance, self.eta = steps, guidance, eta
         self.refine = OptimizerConfig(steps=int(refine_steps), noise=0.0) if refine_steps > 0 else None
         self.max_cloud_points = max_cloud_points
-        self._hand_cache: dict[str, tuple[MorphologyBatch, HandSurface, MorphologyBatch]] = {}
+        self._hand_cache: dict[str, tuple[MorphologyBatch, HandGeometry]] = {}
         self.weights = LossWeights()
 
-    def _hand(self, hand: Hand) -> tuple[MorphologyBatch, HandSurface, MorphologyBatch]:
+    def _hand(self, hand: Hand) -> tuple[MorphologyBatch, HandGeometry]:
         if hand.hand_id not in self._hand_cache:
-            morph = MorphologyBatch.from_graph(hand.graph)
-            self._hand_cache[hand.hand_id] = (morph, HandSurface(hand), morph.to(self.device))
+            self._hand_cache[hand.hand_id] = (MorphologyBatch.from_graph(hand.graph),
+                                              HandGeometry(hand, self.model.config.hand_points))
         return self._hand_cache[hand.hand_id]
 
-    def propose(self, hand: Hand, cloud: np.ndarray, num_samples: int, seed: int,
-                deadline: float | None = None) -> list[PlannedGrasp]:
-        morph, surf, morph_dev = self._hand(hand)
-        cloud = np.asarray(cloud, dtype=np.float64)
+    def propose(self, hand: Hand, cloud: np.ndarray, num_samples: int, seed: int, deadline: float | None = None,
+                approach: ApproachCone | None = None) -> list[PlannedGrasp]:
+        morph, geom = self._hand(hand)
+        pts_all, nrm_all = cloud_points_normals(cloud, self.max_cloud_points, seed, INPUT_NORMALS)
         rng = np.random.default_rng(seed)
         n_pts = self.model.config.num_points
-        sel = rng.choice(len(cloud), n_pts, replace=len(cloud) < n_pts)
-        centre = cloud[sel].mean(0)
-        pts = torch.as_tensor(cloud[sel] - centre, dtype=torch.float32)[None]
-        nrm = torch.as_tensor(estimate_normals(cloud[sel]), dtype=torch.float32)[None]
-        lo, hi, mask = morph.features[..., 3], morph.features[..., 4], morph.mask
-        guide = None
-        if self.guidance > 0:
-            def guide(x0, t):  # physics-guided sampling: step x0_hat down the SPF/ERF/SRF energy
-                x = x0.detach().requires_grad_(True)
-                p, R, q = decode(x, mask.expand(len(x), -1), lo.expand(len(x), -1), hi.expand(len(x), -1))
-                phys = physics_losses(surf.points(p, R, q), pts.expand(len(x), -1, -1),
-                                      nrm.expand(len(x), -1, -1), surf, self.weights)
-                e = (self.weights.spf * phys['spf'] + self.weights.erf * phys['erf']
-                     + self.weights.srf * phys['srf']).sum()
-                (g,) = torch.autograd.grad(e, x)
-                return -self.guidance * g
+        sel = rng.choice(len(pts_all), n_pts, replace=len(pts_all) < n_pts)
+        centre = pts_all[sel].mean(0)
+        pts = torch.as_tensor(pts_all[sel] - centre, dtype=torch.float32)
+        nrm = torch.as_tensor(nrm_all[sel], dtype=torch.float32)
+        n = max(int(num_samples), 1)
+        R = torch.as_tensor(rotation_proposals(n, rng, hand_info(hand).approach_axis if approach else None,
+                                               approach), dtype=torch.float32)
+        mask, lo, hi = morph.mask.expand(n, -1), morph.lower.expand(n, -1), morph.upper.expand(n, -1)
+        obj_pts, obj_nrm = pts[None] @ R, nrm[None] @ R  # each sample's canonical frame
+        guide = self._guidance(geom, mask, lo, hi, obj_pts, obj_nrm) if self.guidance > 0 else None
         dev = self.device
         gen = torch.Generator(device=dev).manual_seed(int(seed))
-        guide_dev = None if guide is None else (lambda x0, t: guide(x0.cpu(), t.cpu()).to(dev))
-        x0 = self.model.sample(morph_dev, pts.to(dev), nrm.to(dev), num_samples, steps=self.steps, eta=self.eta,
-                               generator=gen, guidance=guide_dev).cpu()
-        B = len(x0)
-        pos, R, q24 = decode(x0, mask.expand(B, -1), lo.expand(B, -1), hi.expand(B, -1))
-        joints = np.clip(hand.canonical_to_joints(q24.double().numpy()), hand.lower, hand.upper)
-        joints = hand.expand_mimic(joints)
-        position = pos.double().numpy() + centre
+        x0 = self.model.sample(geom, morph.map(lambda a: a.to(dev)), pts.to(dev), nrm.to(dev), R.to(dev),
+                               steps=self.steps, eta=self.eta, generator=gen,
+                               guidance=None if guide is None else (lambda x, t: guide(x.cpu()).to(dev))).cpu()
+        t_prime, q24 = decode(x0, mask, lo, hi)
+        joints = hand.expand_mimic(np.clip(hand.canonical_to_joints(q24.double().numpy()), hand.lower, hand.upper))
+        position = world_position(t_prime.double(), torch.as_tensor(centre), R.double()).numpy()
         Rn = R.double().numpy()
-        if self.refine is not None:  # the refinement ranks by its own energy: skip the ranking below
-            return self._refined(hand, cloud, position, Rn, joints, seed, deadline)
+        if self.refine is not None:  # the refinement ranks by its own energy
+            return self._refined(hand, pts_all, nrm_all, position, Rn, joints, seed, deadline)
         with torch.no_grad():
-            hand_pts = surf.points(pos, R, q24)
-            phys = physics_losses(hand_pts, pts.expand(B, -1, -1), nrm.expand(B, -1, -1), surf, self.weights)
-            gap = contact_gap(hand_pts, pts.expand(B, -1, -1))
+            hand_pts, _ = geom.points(t_prime, None, q24)
+            phys = physics_losses(hand_pts, obj_pts, obj_nrm, geom, self.weights)
+            gap = contact_gap(hand_pts, obj_pts)
         # SPF alone is 0 for a hand nowhere near the object (no point within its threshold): rank by the gap first
         energy = (gap + self.weights.spf * phys['spf'] + 10 * self.weights.erf * phys['erf']
                   + self.weights.srf * phys['srf']).numpy()
@@ -119,15 +101,30 @@ class DiffusionPlanner:
         opened = pre_grasp(hand, joints, object_in_root_frames(position, Rn, centre))
         out = [PlannedGrasp(position[i], quats[i], joints[i], opened[i], score=-float(energy[i]),
                             metrics={'gap': float(gap[i]), 'spf': float(phys['spf'][i]),
-                                     'erf': float(phys['erf'][i]), 'srf': float(phys['srf'][i])}) for i in range(B)]
+                                     'erf': float(phys['erf'][i]), 'srf': float(phys['srf'][i])}) for i in range(n)]
         out.sort(key=lambda g: -g.score)
-        return out  # sampling takes well under a second: the deadline binds in verification
+        return out
 
-    def _refined(self, hand: Hand, cloud: np.ndarray, position: np.ndarray, R: np.ndarray, joints: np.ndarray,
-                 seed: int, deadline: float | None) -> list[PlannedGrasp]:
+    def _guidance(self, geom: HandGeometry, mask, lo, hi, obj_pts, obj_nrm):
+        """Physics-guided sampling: x0-hat moved by -guidance x the gradient of SPF + ERF + SRF."""
+        w = self.weights
+
+        def guide(x0: torch.Tensor) -> torch.Tensor:
+            x = x0.detach().requires_grad_(True)
+            t_prime, q = decode(x, mask, lo, hi)
+            pts, _ = geom.points(t_prime, None, q)
+            phys = physics_losses(pts, obj_pts, obj_nrm, geom, w)
+            e = (w.spf * phys['spf'] + w.erf * phys['erf'] + w.srf * phys['srf']).sum()
+            (g,) = torch.autograd.grad(e, x)
+            return -self.guidance * g
+        return guide
+
+    def _refined(self, hand: Hand, pts: np.ndarray, normals: np.ndarray, position: np.ndarray, R: np.ndarray,
+                 joints: np.ndarray, seed: int, deadline: float | None) -> list[PlannedGrasp]:
         info = hand_info(hand)
-        pts, normals = cloud_points_normals(cloud, self.max_cloud_points, seed)
-        field = ObjectField.from_cloud(pts, normals)
+        field = object_field(pts, normals, deadline)
+        if field is None:  # the deadline (or a cancel) came during the field build: nothing refined in time
+            return []
         init = (torch.as_tensor(position), torch.as_tensor(R), torch.as_tensor(joints[:, info.dof_index]))
         cands = optimize(info, field, len(position), seed, self.refine, deadline=deadline, init=init)
         return planned_grasps(hand, cands, self.refine, pts.mean(0))

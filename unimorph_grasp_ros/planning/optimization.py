@@ -26,15 +26,17 @@ from .registry import register_planner
 from .scene import optimizer_scene
 
 
-def cloud_points_normals(cloud: np.ndarray, max_points: int, seed: int) -> tuple[np.ndarray, np.ndarray]:
-    """(N, 3) or (N, 6: xyz + normal) cloud -> at most `max_points` points and outward unit normals."""
+def cloud_points_normals(cloud: np.ndarray, max_points: int, seed: int,
+                         orientation: str = 'centroid') -> tuple[np.ndarray, np.ndarray]:
+    """(N, 3) or (N, 6: xyz + normal) cloud -> at most `max_points` points and outward unit normals (estimated with
+    `orientation`, clouds.normals, when the cloud has none)."""
     cloud = np.asarray(cloud, dtype=np.float64)
     if cloud.ndim != 2 or cloud.shape[1] not in (3, 6) or len(cloud) < 16:
         raise ValueError(f'object cloud must be (N>=16, 3) or (N, 6) with normals, got {cloud.shape}')
     if len(cloud) > max_points:
         cloud = cloud[np.random.default_rng(seed).choice(len(cloud), max_points, replace=False)]
     pts = cloud[:, :3]
-    normals = cloud[:, 3:] if cloud.shape[1] == 6 else estimate_normals(pts)
+    normals = cloud[:, 3:] if cloud.shape[1] == 6 else estimate_normals(pts, orientation=orientation)
     return pts, normals
 
 

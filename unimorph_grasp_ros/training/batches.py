@@ -1,5 +1,9 @@
-"""Training set in memory and object-grouped batches: each object in a batch is encoded once (DESIGN.md: the
-object encoder is ~88 % of a step, so grouping grasps by object is the big lever on CPU)."""
+"""Training set in memory and object-grouped batches in the paper's canonical frame.
+
+Each object in a batch is encoded once (the object encoder is the costliest part of a step and is rotation
+invariant, so one encoding serves every grasp of that object, each in its own frame); each distinct hand is
+encoded once. Grasps are drawn without replacement (epoch-wise per object), objects too.
+"""
 
 from __future__ import annotations
 
@@ -10,14 +14,17 @@ import torch
 
 from ..model.network import MorphologyBatch
 from ..model.point_transformer import PointIndices, PointTransformerEncoder
-from ..model.pose import encode
+from ..model.pose import canonical_position, encode
 from ..morphology import Hand
 from ..morphology.rotations import rot6d_to_matrix
 
 
 @dataclass
 class TrainingSet:
-    """Grasps with indices into hands and objects; object clouds are centred at their centroid."""
+    """Grasps with indices into hands and objects. Object clouds are in the object (mesh) frame, with the normals
+    the planner would estimate from the same points (clouds.normals, model.network.INPUT_NORMALS), so the model
+    sees in training what it sees at inference; `surface_normals` (the mesh's, when known) serve the losses and
+    the probe."""
 
     hands: list[Hand]
     object_points: list[np.ndarray]  # (N, 3) each, object frame
@@ -27,6 +34,7 @@ class TrainingSet:
     position: np.ndarray  # (G, 3) wrist position, object frame
     rot6d: np.ndarray  # (G, 6)
     q24: np.ndarray  # (G, 24)
+    surface_normals: list[np.ndarray] | None = None  # None: use object_normals
 
     def __len__(self) -> int:
         return len(self.hand_idx)
@@ -34,84 +42,125 @@ class TrainingSet:
 
 @dataclass
 class Batch:
-    morph: MorphologyBatch  # (B, ...)
-    x0: torch.Tensor  # (B, 33)
+    hands: MorphologyBatch  # (H, ...) the distinct hands of the batch
+    hand_row: torch.Tensor  # (B,) row of each grasp's hand in `hands`
+    hand_idx: torch.Tensor  # (B,) index into TrainingSet.hands
+    group: torch.Tensor  # (B,) index of each grasp's object in `points`
+    rotation: torch.Tensor  # (B, 3, 3) wrist rotation in the object frame: the canonical frame's axes
+    x0: torch.Tensor  # (B, 27) canonical pose
     mask: torch.Tensor  # (B, 24)
-    hand_idx: torch.Tensor  # (B,)
-    group: torch.Tensor  # (B,) index of the object copy in `points`
-    points: torch.Tensor  # (O, N, 3) rotated, centred object clouds
-    normals: torch.Tensor
+    lower: torch.Tensor  # (B, 24)
+    upper: torch.Tensor  # (B, 24)
+    points: torch.Tensor  # (O, N, 3) centred object clouds (object frame)
+    normals: torch.Tensor  # (O, N, 3) the model's (estimated)
+    surface_normals: torch.Tensor  # (O, N, 3) the losses' (the mesh's when known)
     point_idx: PointIndices
 
+    def canonical_clouds(self, surface: bool = False) -> tuple[torch.Tensor, torch.Tensor]:
+        """Each grasp's object cloud and normals (the model's, or with `surface` the losses') in its canonical
+        frame (B, N, 3)."""
+        nrm = self.surface_normals if surface else self.normals
+        return self.points[self.group] @ self.rotation, nrm[self.group] @ self.rotation
 
-def _random_rotations(n: int, rng: np.random.Generator) -> torch.Tensor:
-    q = rng.normal(size=(n, 4))
-    q /= np.linalg.norm(q, axis=1, keepdims=True)
-    from ..morphology.rotations import quaternion_to_matrix
-    return quaternion_to_matrix(torch.as_tensor(q, dtype=torch.float32))
+
+class _Cycle:
+    """Endless draws without replacement from range(n): a fresh permutation each pass."""
+
+    def __init__(self, n: int, rng: np.random.Generator):
+        self.n, self.rng, self.order, self.pos = n, rng, np.empty(0, dtype=int), 0
+
+    def take(self, k: int) -> np.ndarray:
+        """k distinct indices (k <= n): the rest of this pass, then the start of a new pass that puts the ones
+        just taken last, so no index repeats within one call."""
+        k = min(k, self.n)
+        got = self.order[self.pos:self.pos + k]
+        self.pos += len(got)
+        if len(got) < k:
+            fresh = self.rng.permutation(self.n)
+            fresh = np.concatenate([fresh[~np.isin(fresh, got)], fresh[np.isin(fresh, got)]])
+            self.order, self.pos = fresh, k - len(got)
+            got = np.concatenate([got, fresh[:self.pos]])
+        return got
+
+    def state(self) -> dict:
+        return {'order': self.order.tolist(), 'pos': self.pos}
+
+    def load(self, s: dict) -> None:
+        self.order, self.pos = np.asarray(s['order'], dtype=int), int(s['pos'])
 
 
 class ObjectGroupedSampler:
-    """Batches of `objects_per_batch` objects x `grasps_per_object` grasps, randomly rotated as a whole
-    (object and its grasps together) so the model sees every orientation."""
+    """Batches of `objects_per_batch` objects x up to `grasps_per_object` of their grasps (fewer when an object
+    has fewer: no grasp is repeated within a batch). Each draw of an object uses one of `subsets` random point
+    subsets of its cloud (kept with their FPS/kNN indices), so the encoder never sees just one fixed sample."""
 
     def __init__(self, data: TrainingSet, objects_per_batch: int = 16, grasps_per_object: int = 8,
-                 num_points: int = 1024, seed: int = 0, rotate: bool = True):
-        self.data, self.opb, self.gpo, self.num_points, self.rotate = data, objects_per_batch, grasps_per_object, \
-            num_points, rotate
+                 num_points: int = 1024, seed: int = 0, subsets: int = 4):
+        self.data, self.opb, self.gpo, self.num_points, self.subsets = (data, objects_per_batch, grasps_per_object,
+                                                                         num_points, subsets)
         self.rng = np.random.default_rng(seed)
-        self.by_object = [np.flatnonzero(data.object_idx == o) for o in range(len(data.object_points))]
-        self.objects = np.array([o for o, g in enumerate(self.by_object) if len(g)])
+        by_object = [np.flatnonzero(data.object_idx == o) for o in range(len(data.object_points))]
+        self.objects = np.array([o for o, g in enumerate(by_object) if len(g)])
+        self.by_object = {int(o): by_object[o] for o in self.objects}
+        self.object_cycle = _Cycle(len(self.objects), self.rng)
+        self.grasp_cycles = {o: _Cycle(len(g), self.rng) for o, g in self.by_object.items()}
         self.morph = [MorphologyBatch.from_graph(h.graph) for h in data.hands]
-        self.limits = [(m.features[0, :, 3], m.features[0, :, 4]) for m in self.morph]
-        self.clouds = []
-        for p, n in zip(data.object_points, data.object_normals):
-            sel = np.random.default_rng(0).choice(len(p), self.num_points, replace=len(p) < self.num_points)
-            c = p[sel].mean(0)
-            self.clouds.append((torch.as_tensor(p[sel] - c, dtype=torch.float32),
-                                torch.as_tensor(n[sel], dtype=torch.float32), c))
-        self._indices: dict[int, PointIndices] = {}
+        self._clouds: dict[int, list[tuple]] = {}
 
     def state(self) -> dict:
-        return {'rng': self.rng.bit_generator.state}
+        return {'rng': self.rng.bit_generator.state, 'objects': self.object_cycle.state(),
+                'grasps': {str(o): c.state() for o, c in self.grasp_cycles.items()}}
 
     def load_state(self, state: dict) -> None:
         self.rng.bit_generator.state = state['rng']
+        if 'objects' in state:
+            self.object_cycle.load(state['objects'])
+            for o, s in state['grasps'].items():
+                self.grasp_cycles[int(o)].load(s)
+
+    def cloud(self, o: int, encoder: PointTransformerEncoder
+              ) -> tuple[torch.Tensor, torch.Tensor, PointIndices, torch.Tensor, torch.Tensor]:
+        """A centred point subset of object o, its normals, encoder indices, centroid in the object frame and
+        surface normals (one of `subsets` per object, made on first use from a seed of (object, subset), so a
+        resume gets the same)."""
+        cache = self._clouds.setdefault(o, [])
+        k = int(self.rng.integers(self.subsets))
+        if k >= len(cache):  # a subset not made yet: make the next one (each costs an FPS + kNN pass)
+            k = len(cache)
+            p, n = self.data.object_points[o], self.data.object_normals[o]
+            sel = np.random.default_rng([o, len(cache)]).choice(len(p), self.num_points,
+                                                                 replace=len(p) < self.num_points)
+            pts = torch.as_tensor(p[sel], dtype=torch.float32)
+            c = pts.mean(0)
+            nrm = torch.as_tensor(n[sel], dtype=torch.float32)
+            sn = self.data.surface_normals
+            true = torch.as_tensor(sn[o][sel], dtype=torch.float32) if sn is not None else nrm
+            cache.append((pts - c, nrm, encoder.indices((pts - c)[None]), c, true))
+        return cache[k]
 
     def __call__(self, encoder: PointTransformerEncoder) -> Batch:
         d = self.data
-        objs = self.rng.choice(self.objects, size=min(self.opb, len(self.objects)), replace=False)
-        rows, groups = [], []
-        for k, o in enumerate(objs):
-            pick = self.rng.choice(self.by_object[o], size=self.gpo, replace=len(self.by_object[o]) < self.gpo)
+        objs = self.objects[self.object_cycle.take(min(self.opb, len(self.objects)))]
+        rows, groups, clouds, centres = [], [], [], []
+        for k, o in enumerate(objs.tolist()):
+            g = self.by_object[o]
+            pick = g[self.grasp_cycles[o].take(min(self.gpo, len(g)))]
             rows.append(pick)
-            groups.append(np.full(self.gpo, k))
+            groups.append(np.full(len(pick), k))
+            cloud = self.cloud(o, encoder)
+            clouds.append(cloud)
+            centres.append(cloud[3])
         rows, groups = np.concatenate(rows), np.concatenate(groups)
-        R_aug = _random_rotations(len(objs), self.rng) if self.rotate else torch.eye(3).expand(len(objs), 3, 3)
-        pts = torch.stack([self.clouds[o][0] for o in objs]) @ R_aug.transpose(1, 2)
-        nrm = torch.stack([self.clouds[o][1] for o in objs]) @ R_aug.transpose(1, 2)
-        centre = torch.as_tensor(np.stack([self.clouds[o][2] for o in objs]), dtype=torch.float32)
         g = torch.as_tensor(groups)
-        pos = torch.as_tensor(d.position[rows], dtype=torch.float32) - centre[g]
-        pos = (R_aug[g] @ pos[..., None]).squeeze(-1)
-        R = R_aug[g] @ rot6d_to_matrix(torch.as_tensor(d.rot6d[rows], dtype=torch.float32))
+        R = rot6d_to_matrix(torch.as_tensor(d.rot6d[rows], dtype=torch.float32))
+        centre = torch.stack(centres)[g]
+        t_prime = canonical_position(torch.as_tensor(d.position[rows], dtype=torch.float32), centre, R)
         hidx = torch.as_tensor(d.hand_idx[rows])
-        morph = MorphologyBatch(*(torch.cat([getattr(self.morph[h], f) for h in hidx.tolist()])
-                                  for f in ('features', 'spatial', 'parent', 'child', 'mask')))
-        lo, hi = morph.features[..., 3], morph.features[..., 4]
+        uniq, hand_row = torch.unique(hidx, return_inverse=True)
+        hands = MorphologyBatch.cat([self.morph[h] for h in uniq.tolist()])
+        mask, lo, hi = hands.mask[hand_row], hands.lower[hand_row], hands.upper[hand_row]
         q24 = torch.as_tensor(d.q24[rows], dtype=torch.float32)
-        x0 = encode(pos, R, q24, morph.mask, lo, hi)
-        return Batch(morph, x0, morph.mask, hidx, g, pts, nrm, self.indices(encoder, objs))
-
-    def indices(self, encoder: PointTransformerEncoder, objs: np.ndarray) -> PointIndices:
-        """FPS/kNN indices of the objects' clouds, computed once per object: they depend on distances only, so the
-        random rotation of a batch leaves them unchanged (FPS starts at the point farthest from the centroid)."""
-        for o in objs:
-            if int(o) not in self._indices:
-                self._indices[int(o)] = encoder.indices(self.clouds[o][0][None])
-        per = [self._indices[int(o)] for o in objs]
-
-        def stacked(field: str) -> list[torch.Tensor]:
-            return [torch.cat(level) for level in zip(*(getattr(p, field) for p in per))]
-
-        return PointIndices(stacked('nbr'), stacked('centres'), stacked('groups'))
+        x0 = encode(t_prime, q24, mask, lo, hi)
+        return Batch(hands, hand_row, hidx, g, R, x0, mask, lo, hi, torch.stack([c[0] for c in clouds]),
+                     torch.stack([c[1] for c in clouds]), torch.stack([c[4] for c in clouds]),
+                     PointIndices.cat([c[2] for c in clouds]))

@@ -1,4 +1,5 @@
-"""The training loop: DDPM noise prediction + L_m + physics losses, object-grouped batches, resumable, seeded."""
+"""The training loop: the denoising target (noise, x0 or v) + L_m + physics losses, object-grouped batches in the
+canonical frame, resumable, seeded, on the CPU or a CUDA device."""
 
 from __future__ import annotations
 
@@ -6,15 +7,19 @@ import json
 import math
 import os
 import time
+from collections.abc import Callable
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
 import torch
 from tqdm import tqdm
 
-from ..model.losses import HandSurface, LossWeights, kinematic_tree_loss, physics_losses, reconstruction_loss
+from ..model.contact import HandGeometry, contact_inputs
+from ..model.losses import LossWeights, kinematic_tree_loss, physics_losses, reconstruction_loss
 from ..model.network import ModelConfig, UniMorphGrasp
+from ..model.point_transformer import PointIndices
 from ..model.pose import decode, pose_mask
+from ..model.sdf import CloudIndex
 from .batches import Batch, ObjectGroupedSampler, TrainingSet
 
 
@@ -27,9 +32,13 @@ class TrainConfig:
     objects_per_batch: int = 16
     grasps_per_object: int = 8
     physics_every: int = 1  # physics losses every k steps (they cost FK per hand in the batch)
+    physics_max_t: int = 50  # physics losses only where x0_hat is a grasp, not a mean (t <= this)
+    min_snr_gamma: float = 0.0  # 0: plain MSE on the target; > 0: Min-SNR-gamma weighting
+    antithetic: bool = True  # timesteps in pairs (t, T + 1 - t): lower-variance loss estimates
     grad_clip: float = 1.0
     seed: int = 0
     checkpoint_every: int = 250
+    device: str = 'cpu'
     losses: LossWeights = field(default_factory=LossWeights)
 
 
@@ -40,21 +49,49 @@ def _lr(step: int, cfg: TrainConfig) -> float:
     return cfg.lr * (0.05 + 0.95 * 0.5 * (1 + math.cos(math.pi * min(p, 1.0))))
 
 
+def sample_timesteps(B: int, T: int, antithetic: bool, generator: torch.Generator | None = None) -> torch.Tensor:
+    """t in 1..T; antithetic pairs (t, T + 1 - t) cover both ends of the chain in every batch."""
+    if not antithetic:
+        return torch.randint(1, T + 1, (B,), generator=generator)
+    half = torch.randint(1, T + 1, ((B + 1) // 2,), generator=generator)
+    return torch.cat([half, T + 1 - half])[:B]
+
+
+def load_weights(path: str | Path) -> tuple[dict, dict]:
+    """State dict (fp32) and model config of an exported checkpoint or a run's last.pt."""
+    ck = torch.load(path, map_location='cpu', weights_only=False)
+    state = {k: v.float() if v.is_floating_point() else v for k, v in ck['model'].items()}
+    return state, ck['model_config']
+
+
 class Trainer:
     def __init__(self, data: TrainingSet, out_dir: str | Path, model_cfg: ModelConfig | None = None,
-                 cfg: TrainConfig | None = None):
+                 cfg: TrainConfig | None = None, init: str | Path | None = None):
+        """`init`: weights to start from when the run folder has no last.pt yet (e.g. the shipped checkpoint, so
+        training continues from what is committed); its model config wins over `model_cfg`."""
         self.data, self.cfg = data, cfg or TrainConfig()
+        self.device = torch.device(self.cfg.device)
+        if self.device.type == 'cuda' and not torch.cuda.is_available():
+            raise ValueError(f'device {self.cfg.device!r} requested but torch sees no CUDA device')
         self.out = Path(out_dir)
         self.out.mkdir(parents=True, exist_ok=True)
         torch.manual_seed(self.cfg.seed)
+        init_state = None
+        if init is not None and not (self.out / 'last.pt').is_file():
+            init_state, init_cfg = load_weights(init)
+            model_cfg = ModelConfig(**init_cfg)
         self.model = UniMorphGrasp(model_cfg)
+        if init_state is not None:
+            self.model.load_state_dict(init_state)
+        self.model.to(self.device)
         self.opt = torch.optim.AdamW(self.model.parameters(), lr=self.cfg.lr, weight_decay=self.cfg.weight_decay)
         self.sampler = ObjectGroupedSampler(data, self.cfg.objects_per_batch, self.cfg.grasps_per_object,
                                             self.model.config.num_points, seed=self.cfg.seed)
-        self.surfaces = [HandSurface(h) for h in data.hands]
-        self.weights = [torch.as_tensor(h.graph.loss_weights) for h in data.hands]
+        self.geometry = [HandGeometry(h, self.model.config.hand_points) for h in data.hands]
+        self.weights = [torch.as_tensor(h.graph.loss_weights, dtype=torch.float32) for h in data.hands]
         self.step = 0
         self.history: list[dict] = []
+        self.init = str(init) if init_state is not None else None
         self._resume()
 
     # -- checkpoints -------------------------------------------------------------------------------------
@@ -62,59 +99,74 @@ class Trainer:
         path = self.out / 'last.pt'
         if not path.is_file():
             return
-        ck = torch.load(path, weights_only=False)
+        ck = torch.load(path, map_location='cpu', weights_only=False)
         self.model.load_state_dict(ck['model'])
         self.opt.load_state_dict(ck['optimizer'])
         self.sampler.load_state(ck['sampler'])
         torch.set_rng_state(ck['torch_rng'])
         self.step, self.history = ck['step'], ck.get('history', [])
+        self.init = ck.get('init')
 
     def save(self) -> None:
         ck = {'model': self.model.state_dict(), 'optimizer': self.opt.state_dict(), 'step': self.step,
               'sampler': self.sampler.state(), 'torch_rng': torch.get_rng_state(), 'history': self.history,
-              'model_config': self.model.config_dict(), 'train_config': asdict(self.cfg)}
+              'model_config': self.model.config_dict(), 'train_config': asdict(self.cfg), 'init': self.init}
         tmp = self.out / 'last.pt.tmp'
         torch.save(ck, tmp)
         os.replace(tmp, self.out / 'last.pt')
         (self.out / 'history.json').write_text(json.dumps(self.history))
 
     # -- one step --------------------------------------------------------------------------------------
-    def losses(self, b: Batch, with_physics: bool) -> dict[str, torch.Tensor]:
-        m, sched, w = self.model, self.model.schedule, self.cfg.losses
+    def losses(self, b: Batch, with_physics: bool, t: torch.Tensor | None = None,
+               noise: torch.Tensor | None = None) -> dict[str, torch.Tensor]:
+        m, sched, w, dev = self.model, self.model.schedule, self.cfg.losses, self.device
         B = b.x0.shape[0]
-        pm = pose_mask(b.mask).float()
-        t = torch.randint(1, sched.T + 1, (B,))
-        eps = torch.randn_like(b.x0) * pm
-        x_t = sched.add_noise(b.x0, eps, t) * pm
-        cond = m.condition(b.morph, b.points, b.normals, b.point_idx, b.group)
-        eps_pred = m(x_t, t, cond) * pm
-        out = {'recon': reconstruction_loss(eps_pred, eps, b.mask)}
-        x0_pred = sched.predict_x0(x_t, eps_pred, t).clamp(-3, 3) * pm
-        lo, hi = b.morph.features[..., 3], b.morph.features[..., 4]
-        wts = torch.stack([self.weights[h] for h in b.hand_idx.tolist()])
+        x0, mask, lo, hi = b.x0.to(dev), b.mask.to(dev), b.lower.to(dev), b.upper.to(dev)
+        pm = pose_mask(mask).float()
+        t = (sample_timesteps(B, sched.T, self.cfg.antithetic) if t is None else t).to(dev)
+        noise = (torch.randn(x0.shape) if noise is None else noise).to(dev) * pm
+        x_t = sched.add_noise(x0, noise, t) * pm
+        M = m.encode_hands(b.hands.map(lambda a: a.to(dev)))
+        objects = m.encode_objects(b.points.to(dev), b.normals.to(dev), _to(b.point_idx, dev))
+        obj_pts, obj_nrm = (c.to(dev) for c in b.canonical_clouds())
+        cond = m.condition(M, b.hands.mask.to(dev), objects, b.hand_row.to(dev), b.group.to(dev),
+                           b.rotation.to(dev), obj_pts)
+        true_nrm = b.canonical_clouds(surface=True)[1].to(dev)
+        index = CloudIndex(b.points, b.group, b.rotation)
+        feats, slots = contact_inputs(self.geometry, b.hand_idx, x_t, mask, lo, hi, obj_pts, obj_nrm, index)
+        out = m(x_t, t, cond, feats, slots) * pm
+        sw = sched.loss_weight(t, self.cfg.min_snr_gamma)
+        out_d = {'recon': reconstruction_loss(out, sched.target(x0, noise, t) * pm, mask, sw)}
+        x0_pred = sched.split(x_t, out, t)[0].clamp(-3, 3) * pm
+        wts = torch.stack([self.weights[h] for h in b.hand_idx.tolist()]).to(dev)
         # x0_hat terms are weighted by alpha_bar_t: near t=T the prediction is a mean, not a grasp
-        ab = sched.alpha_bar[t - 1]
-        out['kinematic'] = kinematic_tree_loss(x0_pred, b.x0, b.mask, wts, lo, hi, ab)
+        ab = sched.alpha_bar.to(dev)[t - 1]
+        out_d['kinematic'] = kinematic_tree_loss(x0_pred, x0, mask, wts, lo, hi, ab)
         if with_physics:
-            acc = {k: torch.zeros(B) for k in ('spf', 'erf', 'srf')}
-            pos, R, q24 = decode(x0_pred, b.mask, lo, hi)
-            for h in b.hand_idx.unique().tolist():
-                sel = torch.nonzero(b.hand_idx == h).squeeze(1)
-                pts = self.surfaces[h].points(pos[sel], R[sel], q24[sel])
-                phys = physics_losses(pts, b.points[b.group[sel]], b.normals[b.group[sel]], self.surfaces[h], w)
+            acc = {k: torch.zeros(B, device=dev) for k in ('spf', 'erf', 'srf')}
+            pos, q24 = decode(x0_pred, mask, lo, hi)
+            near = t <= self.cfg.physics_max_t
+            for h in b.hand_idx[near.cpu()].unique().tolist():
+                sel = torch.nonzero((b.hand_idx.to(dev) == h) & near).squeeze(1)
+                g = self.geometry[h]
+                pts, _ = g.points(pos[sel].cpu(), None, q24[sel].cpu())
+                phys = physics_losses(pts.to(dev), obj_pts[sel], true_nrm[sel], g, w, index.knn(pts, sel.cpu()))
                 for k in acc:
                     acc[k] = acc[k].index_put((sel,), phys[k])
             for k in acc:
-                out[k] = (ab * acc[k]).mean()
-        out['total'] = (w.recon * out['recon'] + w.kinematic * out['kinematic']
-                        + sum(getattr(w, k) * out[k] for k in ('spf', 'erf', 'srf') if k in out))
-        return out
+                out_d[k] = (ab * acc[k]).mean()
+        out_d['total'] = (w.recon * out_d['recon'] + w.kinematic * out_d['kinematic']
+                          + sum(getattr(w, k) * out_d[k] for k in ('spf', 'erf', 'srf') if k in out_d))
+        return out_d
 
-    def fit(self, steps: int | None = None, progress: bool = True) -> list[dict]:
+    def fit(self, steps: int | None = None, progress: bool = True,
+            callback: Callable[[Trainer], dict | None] | None = None, callback_every: int = 0) -> list[dict]:
+        """Train to `steps`; `callback(trainer)` every `callback_every` steps may return numbers (e.g. the probe)
+        that are stored in the history."""
         steps = steps or self.cfg.steps
         self.model.train()
         bar = tqdm(total=steps, initial=self.step, disable=not progress, desc='train', dynamic_ncols=True)
-        t0 = time.time()
+        t0 = time.time() - (self.history[-1]['time'] if self.history else 0.0)
         while self.step < steps:
             for g in self.opt.param_groups:
                 g['lr'] = _lr(self.step, self.cfg)
@@ -125,7 +177,12 @@ class Trainer:
             torch.nn.utils.clip_grad_norm_(self.model.parameters(), self.cfg.grad_clip)
             self.opt.step()
             self.step += 1
-            rec = {k: v.detach().item() for k, v in loss.items()} | {'step': self.step, 'time': time.time() - t0}
+            rec = {k: v.detach().item() for k, v in loss.items()} | {'step': self.step, 'time': time.time() - t0,
+                                                                       'batch': int(batch.x0.shape[0])}
+            if callback is not None and callback_every and self.step % callback_every == 0:
+                self.model.eval()
+                rec |= callback(self) or {}
+                self.model.train()
             self.history.append(rec)
             bar.update(1)
             bar.set_postfix(loss=f'{rec["total"]:.3f}', recon=f'{rec["recon"]:.3f}')
@@ -138,7 +195,14 @@ class Trainer:
         """Weights only, fp16 (half the size; the planner loads them back to fp32), plus the model config."""
         path = Path(path)
         path.parent.mkdir(parents=True, exist_ok=True)
-        state = {k: v.half() if v.is_floating_point() else v for k, v in self.model.state_dict().items()}
+        state = {k: v.detach().cpu().half() if v.is_floating_point() else v.cpu()
+                 for k, v in self.model.state_dict().items()}
+        tmp = path.with_name(path.name + '.tmp')
         torch.save({'model': state, 'model_config': self.model.config_dict(), 'step': self.step,
-                    'meta': meta or {}}, path)
+                    'meta': meta or {}}, tmp)
+        os.replace(tmp, path)
         return path
+
+
+def _to(idx: PointIndices, dev: torch.device) -> PointIndices:
+    return PointIndices(*([t.to(dev) for t in getattr(idx, f)] for f in ('nbr', 'centres', 'groups')))

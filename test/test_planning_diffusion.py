@@ -1,0 +1,76 @@
+"""The diffusion planner: rotation proposals (uniform, approach cone), ranking by contact, refinement, guidance,
+and the device check. Run on a tiny untrained export, so the test checks plumbing and geometry, not quality."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import torch
+import trimesh
+from scipy.spatial.transform import Rotation
+from test_training import SMALL, tiny_set
+
+from unimorph_grasp_ros.morphology import embedded_hands_dir, load_hand
+from unimorph_grasp_ros.planning.diffusion import DiffusionPlanner, contact_gap
+from unimorph_grasp_ros.planning.rotations import ApproachCone, rotation_proposals, uniform_rotations
+from unimorph_grasp_ros.synthesis.handinfo import hand_info
+from unimorph_grasp_ros.training.train import TrainConfig, Trainer
+
+
+@pytest.fixture(scope='module')
+def tiny_checkpoint(tmp_path_factory):
+    d = tmp_path_factory.mktemp('ck')
+    trainer = Trainer(tiny_set(), d / 'run', SMALL, TrainConfig(steps=1, objects_per_batch=2, grasps_per_object=2))
+    return trainer.export(d / 'w.pt')
+
+
+def test_rotation_proposals_are_rotations_and_respect_the_cone():
+    rng = np.random.default_rng(0)
+    R = uniform_rotations(256, rng)
+    assert np.allclose(R @ R.transpose(0, 2, 1), np.eye(3), atol=1e-9) and np.allclose(np.linalg.det(R), 1)
+    assert abs(R[:, :, 0].mean(0)).max() < 0.15  # spread over the sphere
+    hand_axis = np.array([0.0, 0.3, 0.95])
+    hand_axis /= np.linalg.norm(hand_axis)
+    cone = ApproachCone(np.array([0.0, 0.0, -1.0]), 0.4)
+    Rc = rotation_proposals(256, rng, hand_axis, cone)
+    assert np.allclose(np.linalg.det(Rc), 1)
+    faces = Rc @ hand_axis
+    assert cone.contains(faces).all()
+    assert np.arccos(np.clip(faces @ cone.axis, -1, 1)).max() > 0.3  # fills the cone, not just its axis
+    with pytest.raises(ValueError, match='approach axis'):
+        rotation_proposals(4, rng, None, cone)
+
+
+def test_planner_ranks_touching_first_and_honours_the_cone(tiny_checkpoint):
+    obj = torch.rand(1, 200, 3) * 0.05
+    gap = contact_gap(torch.cat([obj[:, :16] + 0.002, obj[:, :16] + 0.3]), obj.expand(2, -1, -1))
+    assert gap[0] < 0.004 < 0.25 < gap[1]
+
+    hand = load_hand(embedded_hands_dir() / 'barrett_like.urdf', num_surface_points=256)
+    cloud = trimesh.sample.sample_surface(trimesh.creation.box(extents=(0.06, 0.05, 0.08)), 512, seed=0)[0] + 0.3
+    planner = DiffusionPlanner(checkpoint=tiny_checkpoint, steps=4)
+    plain = planner.propose(hand, cloud, 6, seed=0)
+    assert len(plain) == 6 and all(np.isfinite(g.metrics['gap']) for g in plain)
+    scores = [g.score for g in plain]
+    assert scores == sorted(scores, reverse=True) and all(-s >= g.metrics['gap'] for s, g in zip(scores, plain))
+    again = planner.propose(hand, cloud, 6, seed=0)
+    assert all(np.allclose(a.position, b.position) for a, b in zip(plain, again))  # seeded
+    for g in plain:
+        assert np.all(g.joints >= hand.lower - 1e-6) and np.all(g.joints <= hand.upper + 1e-6)
+    cone = ApproachCone(np.array([1.0, 0.0, 0.0]), 0.3)
+    coned = planner.propose(hand, cloud, 8, seed=1, approach=cone)
+    R = Rotation.from_quat([g.quaternion for g in coned]).as_matrix()
+    assert cone.contains(R @ hand_info(hand).approach_axis).all()
+
+
+def test_refinement_and_guidance_run_and_cuda_is_checked(tiny_checkpoint):
+    hand = load_hand(embedded_hands_dir() / 'barrett_like.urdf', num_surface_points=256)
+    cloud = trimesh.sample.sample_surface(trimesh.creation.box(extents=(0.06, 0.05, 0.08)), 512, seed=0)[0]
+    refined = DiffusionPlanner(checkpoint=tiny_checkpoint, steps=4, refine_steps=5).propose(hand, cloud, 6, seed=0)
+    assert len(refined) == 6 and {'energy', 'plausible'} <= set(refined[0].metrics)
+    guided = DiffusionPlanner(checkpoint=tiny_checkpoint, steps=4, guidance=0.5).propose(hand, cloud, 4, seed=0)
+    plain = DiffusionPlanner(checkpoint=tiny_checkpoint, steps=4).propose(hand, cloud, 4, seed=0)
+    assert not np.allclose(sorted(g.score for g in guided), sorted(g.score for g in plain))
+    if not torch.cuda.is_available():  # the node's `device` parameter: a clear error, not a silent CPU fallback
+        with pytest.raises(ValueError, match='no CUDA device'):
+            DiffusionPlanner(checkpoint=tiny_checkpoint, device='cuda')
