@@ -74,3 +74,16 @@ def test_refinement_and_guidance_run_and_cuda_is_checked(tiny_checkpoint):
     if not torch.cuda.is_available():  # the node's `device` parameter: a clear error, not a silent CPU fallback
         with pytest.raises(ValueError, match='no CUDA device'):
             DiffusionPlanner(checkpoint=tiny_checkpoint, device='cuda')
+
+
+def test_a_support_plane_keeps_approaches_off_the_table(tiny_checkpoint):
+    from unimorph_grasp_ros.planning.diffusion import PLANE_CONE
+    from unimorph_grasp_ros.planning.scene import SupportPlane
+    hand = load_hand(embedded_hands_dir() / 'barrett_like.urdf', num_surface_points=256)
+    cloud = trimesh.sample.sample_surface(trimesh.creation.box(extents=(0.06, 0.05, 0.08)), 512, seed=0)[0]
+    plane = SupportPlane(np.array([0.0, 0.0, 1.0]), 0.04)  # the table under the box, z = -0.04
+    grasps = DiffusionPlanner(checkpoint=tiny_checkpoint, steps=3).propose(hand, cloud, 12, seed=2,
+                                                                          support_plane=plane)
+    R = Rotation.from_quat([g.quaternion for g in grasps]).as_matrix()
+    down = (R @ hand_info(hand).approach_axis) @ np.array([0.0, 0.0, -1.0])
+    assert np.all(down >= np.cos(PLANE_CONE) - 1e-6)

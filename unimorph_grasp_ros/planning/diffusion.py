@@ -29,6 +29,8 @@ from .rotations import ApproachCone, rotation_proposals
 
 __all__ = ['DEFAULT_CHECKPOINT', 'DiffusionPlanner', 'contact_gap', 'load_model']
 
+PLANE_CONE = np.deg2rad(75.0)  # approaches at most this far from straight down onto a support plane
+
 
 def contact_gap(hand_pts: torch.Tensor, obj_pts: torch.Tensor, k: int = 8) -> torch.Tensor:
     """(B,) mean distance of the k hand points closest to the object cloud (m): how far the grasp is from touching."""
@@ -64,7 +66,12 @@ class DiffusionPlanner:
         return self._hand_cache[hand.hand_id]
 
     def propose(self, hand: Hand, cloud: np.ndarray, num_samples: int, seed: int, deadline: float | None = None,
-                approach: ApproachCone | None = None) -> list[PlannedGrasp]:
+                *, support_plane=None, approach: ApproachCone | None = None) -> list[PlannedGrasp]:
+        """See planning.interface.Planner. Rotations are drawn inside `approach`; with only a `support_plane`,
+        inside the half-space cone of approaches from the free side (PLANE_CONE around minus its normal), so no
+        hand is asked to reach up through the table."""
+        if approach is None and support_plane is not None:
+            approach = ApproachCone(-np.asarray(support_plane.normal, dtype=float), PLANE_CONE)
         morph, geom = self._hand(hand)
         pts_all, nrm_all = cloud_points_normals(cloud, self.max_cloud_points, seed, INPUT_NORMALS)
         rng = np.random.default_rng(seed)
