@@ -1,0 +1,169 @@
+#!/usr/bin/env python3
+"""Table scenes seen by one camera, and the grippers' verification rate (docs/scenes.md).
+
+For each (hand, test object): the object, scaled to the hand, stands on a table; the simulated camera
+(physics.camera, 320 x 240, depth noise) sees it from 50 cm, 45 degrees up, a seeded azimuth. Two requests go
+through the node's core (grasp_service.GraspService, the code the node runs, without DDS):
+- single view: the camera's whole cloud (table pixels included) with `remove_table`: the table becomes the support
+  plane, normals face the camera, the hidden side is mirrored in (or not: --completion none);
+- full cloud: 2048 points all round the true mesh, the table given as the request's support plane.
+Every returned grasp is then checked for hand collision points below the table and verified again on the true
+mesh standing on the table (same profile): how often a grasp verified on what the planner saw holds the real object.
+Gripper rate: for parallel_jaw_like, the share of the optimization planner's proposals (full clouds) that pass the
+paper profile.
+
+  source scripts/env.sh && nice -n 10 python benchmarks/bench_scenes.py [--hands ...] [--objects 10]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import time
+
+import numpy as np
+from startup import RESULTS
+
+from unimorph_grasp_ros.clouds.preprocess import CloudConfig
+from unimorph_grasp_ros.grasp_service import GraspRequest, GraspService, HandOptions, Settings
+from unimorph_grasp_ros.grasp_service.scene_input import SceneSettings
+from unimorph_grasp_ros.morphology import EMBEDDED_GRIPPERS, EMBEDDED_HANDS, embedded_hands_dir, load_hand
+from unimorph_grasp_ros.physics import GraspCandidate, Verifier, VerifierConfig, make_object
+from unimorph_grasp_ros.physics.camera import render_table_scene
+from unimorph_grasp_ros.planning import make_planner
+from unimorph_grasp_ros.planning.scene import SupportPlane, hand_points
+from unimorph_grasp_ros.synthesis.catalog import object_scale, scaled_mesh
+from unimorph_grasp_ros.synthesis.handinfo import hand_info
+
+OBJECTS = ('ru_008', 'ru_045', 'ru_101', 'ru_163', 'ru_226', 'box_04', 'box_16', 'cyl_10', 'cyl_22', 'cap_07')
+
+
+def _plan(svc: GraspService, settings: Settings, **request):
+    job = svc.begin()
+    with job:
+        return svc.plan(job, GraspRequest(**request), settings)
+
+
+def _check(hand, out, view, profile: str) -> dict:
+    """Returned grasps: how many cross the table, how many hold the true mesh on the table."""
+    grasps = [e.grasp for e in out.grasps]
+    row = {'status': out.status.name, 'returned': len(grasps), 'seconds': out.time_total, 'crossing': 0,
+           'deepest_mm': 0.0, 'true_success': 0, 'rounds': out.rounds, 'message': out.message}
+    if not grasps:
+        return row
+    plane = SupportPlane.from_coefficients(view.table_plane)
+    pts = hand_points(hand, np.stack([g.position for g in grasps]), np.stack([g.quaternion for g in grasps]),
+                      np.stack([g.joints for g in grasps]))
+    low = plane.signed_distance(pts).min(1)
+    row['crossing'] = int((low < -plane.tolerance).sum())
+    row['deepest_mm'] = float(max(0.0, -low.min()) * 1000)
+    true = make_object(view.mesh).on_plane(view.table_plane)
+    with Verifier(hand, true, VerifierConfig.from_profile(profile)) as v:
+        res = v.verify([GraspCandidate(g.position, g.quaternion, g.joints) for g in grasps])
+    row['true_success'] = int(sum(r.success for r in res))
+    return row
+
+
+def table_scenes(hands: list[str], objects: list[str], args) -> list[dict]:
+    rows = []
+    svc = GraspService(make_planner)
+    base = dict(verifier_workers=args.workers, timeout=args.timeout, max_rounds=args.rounds,
+                verifier_profile=args.profile, num_grasps=args.grasps, num_samples=args.samples)
+    single = Settings(**base, cloud=CloudConfig(remove_table=True, voxel_size=0.003),
+                      scene=SceneSettings(completion=args.completion))
+    full = Settings(**base, cloud=CloudConfig(voxel_size=0.003))
+    try:
+        for hand_name in hands:
+            st = svc.set_description((embedded_hands_dir() / f'{hand_name}.urdf').read_text(), HandOptions())
+            assert st.loaded, st.error
+            hand = load_hand(embedded_hands_dir() / f'{hand_name}.urdf')
+            size = hand_info(hand).object_size()
+            for k, oid in enumerate(objects):
+                mesh = scaled_mesh(oid, object_scale(oid, size))
+                view = render_table_scene(mesh, distance=0.5, elevation=np.radians(45), azimuth=0.7 * k, seed=k)
+                sv = _plan(svc, single, cloud=view.points, seed=k + 1)
+                fc = _plan(svc, full, cloud=view.mesh.sample(2048), seed=k + 1,
+                           support_plane=tuple(view.table_plane))
+                row = {'hand': hand_name, 'object': oid, 'single': _check(hand, sv, view, args.profile),
+                       'full': _check(hand, fc, view, args.profile), 'object_points': int(view.object_mask.sum())}
+                rows.append(row)
+                print(json.dumps({k2: v for k2, v in row.items()}, default=str)[:400], flush=True)
+    finally:
+        svc.close()
+    return rows
+
+
+def gripper_rate(objects: list[str], samples: int) -> dict:
+    hand = load_hand(embedded_hands_dir() / 'parallel_jaw_like.urdf')
+    planner = make_planner('optimization')
+    size = hand_info(hand).object_size()
+    out = {'proposed': 0, 'verified': 0, 'plausible_proposed': 0, 'plausible_verified': 0, 'per_object': {}}
+    for k, oid in enumerate(objects):
+        mesh = scaled_mesh(oid, object_scale(oid, size))
+        pts = np.asarray(mesh.sample(2048))
+        cands = planner.propose(hand, pts, samples, k + 1)
+        with Verifier(hand, make_object(mesh), VerifierConfig.paper()) as v:
+            res = v.verify([GraspCandidate(g.position, g.quaternion, g.joints) for g in cands])
+        ok = [r.success for r in res]
+        plaus = [bool(g.metrics.get('plausible')) for g in cands]
+        out['proposed'] += len(ok)
+        out['verified'] += sum(ok)
+        out['plausible_proposed'] += sum(plaus)
+        out['plausible_verified'] += sum(o for o, p in zip(ok, plaus) if p)
+        out['per_object'][oid] = [int(sum(ok)), len(ok)]
+        print(oid, sum(ok), '/', len(ok), flush=True)
+    return out
+
+
+def summarize(rows: list[dict]) -> dict:
+    def agg(sel, key):
+        ret = sum(r[key]['returned'] for r in sel)
+        return {'cases': len(sel), 'returned': ret, 'crossing': sum(r[key]['crossing'] for r in sel),
+                'true_success': sum(r[key]['true_success'] for r in sel),
+                'true_rate': (sum(r[key]['true_success'] for r in sel) / ret) if ret else None,
+                'seconds_median': float(np.median([r[key]['seconds'] for r in sel])) if sel else None,
+                'seconds_mean': float(np.mean([r[key]['seconds'] for r in sel])) if sel else None}
+    out = {}
+    for hand in sorted({r['hand'] for r in rows}) + ['all']:
+        sel = [r for r in rows if hand in ('all', r['hand'])]
+        s, f = agg(sel, 'single'), agg(sel, 'full')
+        ratio = (s['true_rate'] / f['true_rate']) if s['true_rate'] is not None and f['true_rate'] else None
+        out[hand] = {'single': s, 'full': f, 'success_ratio': ratio,
+                     'latency_ratio': s['seconds_mean'] / f['seconds_mean'] if f['seconds_mean'] else None}
+    return out
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.split('\n')[0])
+    ap.add_argument('--hands', nargs='+', default=[*EMBEDDED_HANDS, *EMBEDDED_GRIPPERS])
+    ap.add_argument('--objects', type=int, default=len(OBJECTS))
+    ap.add_argument('--profile', default='paper')
+    ap.add_argument('--grasps', type=int, default=2)
+    ap.add_argument('--samples', type=int, default=16)
+    ap.add_argument('--rounds', type=int, default=3)
+    ap.add_argument('--timeout', type=float, default=60.0)
+    ap.add_argument('--workers', type=int, default=1)
+    ap.add_argument('--completion', default='mirror')
+    ap.add_argument('--gripper-samples', type=int, default=32)
+    ap.add_argument('--skip-scenes', action='store_true')
+    ap.add_argument('--out', default=str(RESULTS / 'scenes.json'))
+    args = ap.parse_args()
+    objects = list(OBJECTS[:args.objects])
+    t0 = time.monotonic()
+    report: dict = {'args': vars(args), 'objects': objects}
+    report['gripper'] = gripper_rate(objects, args.gripper_samples)
+    g = report['gripper']
+    print(f"parallel_jaw_like: {g['verified']}/{g['proposed']} proposals verified (paper)", flush=True)
+    if not args.skip_scenes:
+        rows = table_scenes(args.hands, objects, args)
+        report['rows'] = rows
+        report['summary'] = summarize(rows)
+        print(json.dumps(report['summary'], indent=1))
+    report['seconds'] = time.monotonic() - t0
+    with open(args.out, 'w') as f:
+        json.dump(report, f, indent=1, default=str)
+    print(f'wrote {args.out} in {report["seconds"]:.0f} s')
+
+
+if __name__ == '__main__':
+    main()
