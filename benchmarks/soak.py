@@ -279,12 +279,15 @@ def summarize(args, records: list[Record], samples: list[ProcSample], leaked: li
         for c in s.children:
             if c['kind'] == 'worker':
                 workers.setdefault(c['pid'], []).append((s.i, c['rss_mb']))
-    worker_slopes = {pid: slope_per_100([i for i, _ in v], [m for _, m in v]) for pid, v in workers.items()}
+    # each worker's own warm-up (its world takes the first object: ~+60 MB) is left out: its first quarter of samples
+    worker_slopes = {pid: slope_per_100([i for i, _ in v[len(v) // 4:]], [m for _, m in v[len(v) // 4:]])
+                     for pid, v in workers.items()}
     worker_slopes = {k: v for k, v in worker_slopes.items() if v is not None}
 
     def block(rs: list[Record]) -> dict:
         lat = [r.latency for r in rs if r.status >= 0 and r.kind == 'fast' and r.status != BUSY]
-        return {'requests': len(rs), 'fast_answered': len(lat),
+        return {'requests': len(rs), 'fast_answered': len(lat), 'hands': sorted({r.hand for r in rs}),
+                'busy': sum(r.status == BUSY for r in rs),
                 'fast_p50_s': float(np.percentile(lat, 50)) if lat else None,
                 'fast_p99_s': float(np.percentile(lat, 99)) if lat else None,
                 'all_p99_s': float(np.percentile([r.latency for r in rs if r.status >= 0], 99)) if rs else None}
@@ -492,7 +495,7 @@ def main() -> int:
     summary = summarize(args, records, sampler.samples, leaked, exit_code, shutdown_s, time.monotonic() - t_run,
                         stream_stats)
     summary['events'] = events
-    summary['streaming_plans'] = server.stderr().count('] streaming: ')
+    summary['streaming_plans'] = server.stderr().count(']: streaming: ')
     summary['node_tracebacks'] = server.stderr().count('Traceback')
     out.write_text(json.dumps(summary, indent=1))
     if args.figure:

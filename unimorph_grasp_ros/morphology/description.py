@@ -62,6 +62,8 @@ def _origin(el: etree._Element | None) -> np.ndarray:
         raise MalformedURDFError(f'non-numeric <origin>: {etree.tostring(el, encoding="unicode")}') from exc
     if len(xyz) != 3 or len(rpy) != 3:
         raise MalformedURDFError(f'<origin> needs 3 values in xyz and rpy: {etree.tostring(el, encoding="unicode")}')
+    if not np.isfinite(xyz + rpy).all():
+        raise MalformedURDFError(f'<origin> is not finite: {etree.tostring(el, encoding="unicode")[:200]}')
     T[:3, :3] = rpy_matrix(tuple(rpy))
     T[:3, 3] = xyz
     return T

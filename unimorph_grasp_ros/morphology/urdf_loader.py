@@ -18,7 +18,7 @@ from urllib.parse import unquote, urlparse
 import yourdfpy
 from lxml import etree
 
-from .errors import MalformedURDFError, MeshNotFoundError
+from .errors import MalformedURDFError, MeshNotFoundError, UnsupportedHandError
 from .tree import ACTUATED_TYPES
 
 _log = logging.getLogger(__name__)
@@ -100,8 +100,8 @@ def _check_numbers(root: etree._Element) -> None:
     for j in root.iterchildren('joint'):
         what = f'joint {j.get("name")!r}'
         axis = _numbers(j.find('axis'), 'xyz', what)
-        if axis and j.get('type') in ACTUATED_TYPES and not any(axis):
-            raise MalformedURDFError(f'{what}: <axis xyz="0 0 0"> has no direction')
+        if axis and j.get('type') in ACTUATED_TYPES and math.hypot(*axis) < 1e-6:
+            raise MalformedURDFError(f'{what}: <axis xyz="{j.find("axis").get("xyz")}"> has no direction')
         lim = j.find('limit')
         for attr in ('lower', 'upper', 'effort', 'velocity'):
             _numbers(lim, attr, what, count=1)
@@ -208,6 +208,9 @@ def _validate(root: etree._Element) -> None:
         children[c] = name
         if jtype not in (*ACTUATED_TYPES, 'fixed', 'floating', 'planar'):
             raise MalformedURDFError(f'joint {name!r} has unknown type {jtype!r}')
+        if jtype in ('floating', 'planar'):  # a free body inside the hand: FK and the simulation have no such joint
+            raise UnsupportedHandError(f'joint {name!r} is {jtype}: a hand may hold revolute, continuous, prismatic '
+                                       'and fixed joints (set hand_root_link below a floating base)')
         if jtype in ('revolute', 'prismatic'):
             lim = j.find('limit')
             if lim is None or lim.get('lower') is None or lim.get('upper') is None:
