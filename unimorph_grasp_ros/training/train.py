@@ -150,7 +150,7 @@ class Trainer:
                 sel = torch.nonzero((b.hand_idx.to(dev) == h) & near).squeeze(1)
                 g = self.geometry[h]
                 pts, _ = g.points(pos[sel].cpu(), None, q24[sel].cpu())
-                phys = physics_losses(pts.to(dev), obj_pts[sel], true_nrm[sel], g, w, index.knn(pts, sel.cpu()))
+                phys = physics_losses(pts.to(dev), obj_pts[sel], true_nrm[sel], g, w, index.knn(pts, sel.cpu()).to(dev))
                 for k in acc:
                     acc[k] = acc[k].index_put((sel,), phys[k])
             for k in acc:
