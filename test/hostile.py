@@ -386,3 +386,180 @@ def check_urdf(spec: dict, assets: dict[str, str]) -> str:
     assert np.isfinite(hand.lower).all() and np.isfinite(hand.upper).all() and (hand.lower <= hand.upper).all()
     assert np.isfinite(hand.surface.points).all() and np.isfinite(hand.surface.normals).all()
     return 'loaded'
+
+
+# -- the request property, with stand-ins for planner and verifier (they isolate the request rules and the loop) ---
+
+class InstantPlanner:
+    """num_samples candidates at once, each a zero pose of the hand."""
+
+    def __init__(self, joints: int):
+        self.joints = joints
+
+    def propose(self, hand, cloud, num_samples, seed, deadline=None):
+        from unimorph_grasp_ros.planning import PlannedGrasp
+
+        return [PlannedGrasp(np.zeros(3), np.array([0, 0, 0, 1.0]), np.zeros(self.joints), np.zeros(self.joints),
+                             score=-float(i)) for i in range(num_samples)]
+
+
+class _Verdict:
+    def __init__(self, index: int, success: bool, checked: bool = True):
+        self.index, self.success, self.checked = index, success, checked
+        self.displacement, self.quality = 0.001, 0.5
+
+
+class InstantVerifier:
+    """Every other candidate passes, at once."""
+
+    class config:  # noqa: N801  (the attributes the core reads)
+        profile = 'robust'
+        grasp_duration = 1.0
+
+    def __init__(self, joints: int):
+        self.joints = joints
+
+    def verify(self, candidates, stop_after=None, deadline=None, on_result=None):
+        out, passed = [], 0
+        for i in range(len(candidates)):
+            if stop_after is not None and passed >= stop_after:
+                out.append(_Verdict(i, False, checked=False))
+                continue
+            v = _Verdict(i, i % 2 == 0)
+            passed += v.success
+            out.append(v)
+            if on_result:
+                on_result(v)
+        return out
+
+    def commanded_postures(self, candidates):
+        return np.zeros((len(candidates), self.joints)), np.zeros((len(candidates), self.joints))
+
+    def set_object(self, obj):
+        pass
+
+    def close(self):
+        pass
+
+
+def instant_service():
+    """A GraspService on barrett_like with the stand-in planner and verifier."""
+    from unimorph_grasp_ros.grasp_service import GraspService, HandOptions
+    from unimorph_grasp_ros.grasp_service.hands import load_entry
+    from unimorph_grasp_ros.morphology import embedded_hands_dir
+
+    text = (embedded_hands_dir() / 'barrett_like.urdf').read_text()
+    joints = len(load_entry(text, HandOptions()).hand.joint_names)
+    svc = GraspService(lambda name: InstantPlanner(joints), lambda hand, profile, workers: InstantVerifier(joints))
+    assert svc.set_description(text, HandOptions()).loaded
+    return svc
+
+
+def request_is_invalid(spec: dict) -> bool:
+    """What the node must answer INVALID_REQUEST: a non-finite or negative timeout, an unknown planner or profile."""
+    from unimorph_grasp_ros.grasp_service.core import verifier_profiles
+    from unimorph_grasp_ros.planning import available_planners
+
+    fields = request_fields(spec)
+    t = spec['timeout']
+    return (not math.isfinite(t) or t < 0 or (fields['planner'] or 'optimization') not in available_planners()
+            or (fields['verifier_profile'] or 'robust') not in verifier_profiles())
+
+
+def check_request(service, spec: dict) -> str:
+    """One extreme request through the grasp service: INVALID_REQUEST exactly when it is invalid, else SUCCESS
+    or TIMEOUT with at most 256 grasps. Returns the status name."""
+    from unimorph_grasp_ros.clouds.preprocess import CloudConfig
+    from unimorph_grasp_ros.grasp_service import GraspRequest, Settings, Status
+
+    cloud = np.random.default_rng(0).normal(size=(256, 3)) * 0.03
+    job = service.begin()
+    with job:
+        out = service.plan(job, GraspRequest(cloud=cloud, **request_fields(spec)),
+                           Settings(cloud=CloudConfig(voxel_size=0.0)))
+    if request_is_invalid(spec):
+        assert out.status == Status.INVALID_REQUEST and out.message.startswith('invalid request: '), out.message
+    else:
+        assert out.status in (Status.SUCCESS, Status.TIMEOUT), out.message
+        assert len(out.grasps) <= 256
+    return out.status.name
+
+
+# -- over the wire: the client process and the properties of its answers -------------------------------------------
+
+WIRE_NODE = {'verifier.workers': 2, 'timeout': 3.0, 'num_samples': 4, 'num_grasps': 1, 'max_points': 1024}
+SLACK = 2.0  # s: every answer within its deadline + SLACK
+WAIT_LIMIT = 4.0  # s: requests with a longer deadline go as goals and are cancelled after CANCEL_AFTER
+CANCEL_AFTER = 1.0
+HAND_ERRORS = ('MalformedURDFError', 'MeshNotFoundError', 'MeshTooLargeError', 'UnsupportedHandError')
+
+
+def fuzz_client(log_dir: Path):
+    """The fuzz client process (test/load_tools.py fuzz-client), speaking ClientProc's JSON-lines protocol."""
+    import queue
+    import sys
+
+    from node_harness import TOOLS, ClientProc, Proc
+
+    class FuzzClientProc(ClientProc):
+        def __init__(self):
+            Proc.__init__(self, [sys.executable, str(TOOLS.parent / 'load_tools.py'), 'fuzz-client'], log_dir,
+                          'fuzz_client', stdin=True)
+            self._out.close()
+            self.p.stdout = None
+            self._lines = queue.Queue()
+            self._reader = None
+    return FuzzClientProc()
+
+
+def _answered(out: dict, deadline: float) -> float:
+    """The answer came in time and is not an internal failure; returns the time over the deadline (s)."""
+    assert 'error' not in out and not out.get('lost'), out
+    assert out['latency'] <= deadline + SLACK, f'{out["latency"]:.2f} s > {deadline} + {SLACK} s: {out}'
+    if out['status'] == 7:
+        assert not out['message'].startswith('planning failed'), out['message']
+    return out['latency'] - deadline
+
+
+def check_wire_cloud(client, spec) -> tuple[int, float]:
+    """(status, seconds over the deadline) of a hostile cloud in a 2 s request."""
+    out = client.send('cloud', spec=spec, wait=30)
+    over = _answered(out, 2.0)
+    assert out['status'] in (0, 3, 5, 7), out
+    return out['status'], over
+
+
+def effective_timeout(t: float, default: float = WIRE_NODE['timeout']) -> float | None:
+    """The deadline the node gives a request with `timeout` (None: invalid, answered at once)."""
+    if not math.isfinite(t) or t < 0:
+        return None
+    return min(max(t or default, 0.01), 3600.0)
+
+
+def check_wire_request(client, spec) -> tuple[int, float]:
+    """(status, seconds over the deadline, or after the cancel) of an extreme request."""
+    eff = effective_timeout(spec['timeout'])
+    if eff is not None and eff > WAIT_LIMIT:
+        out = client.send('request', request=spec, via='action', cancel_after=CANCEL_AFTER, wait=60)
+        assert 'error' not in out and not out.get('lost'), out
+        if out['status'] == 7:
+            assert not out['message'].startswith('planning failed'), out['message']
+        if out.get('after_cancel') is None:  # answered before the cancel: within the cancel time then
+            assert out['latency'] <= CANCEL_AFTER + SLACK, out
+            return out['status'], 0.0
+        assert out['after_cancel'] <= SLACK, out
+        return out['status'], out['after_cancel']
+    out = client.send('request', request=spec, via='service', wait=60)
+    over = _answered(out, eff or 0.0)
+    assert out['status'] in (0, 5, 7, 8), out
+    assert (out['status'] == 8) == request_is_invalid(spec), out
+    return out['status'], over
+
+
+def check_wire_urdf(client, spec, assets) -> tuple[str, float]:
+    """(outcome, seconds) of a mutated URDF published on robot_description: a hand status within 10 s."""
+    out = client.send('urdf', text=build_urdf(spec, assets), wait=30)
+    assert 'state' in out and not out.get('lost'), out  # (a rejection's reason is in out['error'])
+    assert out['latency'] <= 10.0, out
+    assert out['state'] == 0 or out['error_type'] in HAND_ERRORS, out
+    return ('loaded' if out['state'] == 0 else out['error_type']), out['latency']

@@ -6,9 +6,7 @@ service. Every case ends in a result or one of the node's own errors, within a b
 
 from __future__ import annotations
 
-import math
 import time
-from dataclasses import dataclass
 
 import hostile
 import numpy as np
@@ -16,10 +14,8 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 
 from unimorph_grasp_ros.clouds.preprocess import CloudConfig
-from unimorph_grasp_ros.grasp_service import GraspRequest, GraspService, HandOptions, Settings, Status
-from unimorph_grasp_ros.grasp_service.core import verifier_profiles
+from unimorph_grasp_ros.grasp_service import HandOptions
 from unimorph_grasp_ros.morphology import embedded_hands_dir
-from unimorph_grasp_ros.planning import PlannedGrasp, available_planners
 
 pytestmark = pytest.mark.timeout(600)
 FUZZ = settings(max_examples=150, derandomize=True, database=None, deadline=None,
@@ -164,91 +160,14 @@ def test_a_loop_below_the_hand_root_of_a_full_description_is_refused():
 
 # -- requests ----------------------------------------------------------------------------------------------------------
 
-@dataclass
-class _Verdict:
-    index: int
-    success: bool
-    checked: bool = True
-    displacement: float = 0.001
-    quality: float = 0.5
-
-
-class InstantPlanner:
-    """Stand-in planner (isolates the request rules and the search loop): num_samples candidates at once."""
-
-    def __init__(self, joints: int):
-        self.joints = joints
-
-    def propose(self, hand, cloud, num_samples, seed, deadline=None):
-        return [PlannedGrasp(np.zeros(3), np.array([0, 0, 0, 1.0]), np.zeros(self.joints), np.zeros(self.joints),
-                             score=-float(i)) for i in range(num_samples)]
-
-
-class InstantVerifier:
-    """Stand-in verifier: every other candidate passes, at once."""
-
-    class config:  # noqa: N801  (the attributes the core reads)
-        profile = 'robust'
-        grasp_duration = 1.0
-
-    def __init__(self, joints: int):
-        self.joints = joints
-
-    def verify(self, candidates, stop_after=None, deadline=None, on_result=None):
-        out, passed = [], 0
-        for i in range(len(candidates)):
-            if stop_after is not None and passed >= stop_after:
-                out.append(_Verdict(i, False, checked=False))
-                continue
-            v = _Verdict(i, i % 2 == 0)
-            passed += v.success
-            out.append(v)
-            if on_result:
-                on_result(v)
-        return out
-
-    def commanded_postures(self, candidates):
-        return np.zeros((len(candidates), self.joints)), np.zeros((len(candidates), self.joints))
-
-    def set_object(self, obj):
-        pass
-
-    def close(self):
-        pass
-
-
 @pytest.fixture(scope='module')
 def service():
-    hand_text = (embedded_hands_dir() / 'barrett_like.urdf').read_text()
-    from unimorph_grasp_ros.grasp_service.hands import load_entry
-    joints = len(load_entry(hand_text, HandOptions()).hand.joint_names)
-    svc = GraspService(lambda name: InstantPlanner(joints), lambda hand, profile, workers: InstantVerifier(joints))
-    assert svc.set_description(hand_text, HandOptions()).loaded
+    svc = hostile.instant_service()
     yield svc
     svc.close()
-
-
-def _expected_invalid(spec: dict) -> bool:
-    t = spec['timeout']
-    planner = hostile.request_fields(spec)['planner'] or 'optimization'
-    profile = hostile.request_fields(spec)['verifier_profile'] or 'robust'
-    return (not math.isfinite(t) or t < 0 or planner not in available_planners()
-            or profile not in verifier_profiles())
 
 
 @FUZZ
 @given(spec=hostile.request_specs())
 def test_extreme_requests_get_a_status_in_bounded_time(service, spec):
-    cloud = np.random.default_rng(0).normal(size=(256, 3)) * 0.03
-    job = service.begin()
-    t0 = time.monotonic()
-    with job:
-        out = service.plan(job, GraspRequest(cloud=cloud, **hostile.request_fields(spec)),
-                           Settings(cloud=CloudConfig(voxel_size=0.0)))
-    dt = time.monotonic() - t0
-    if _expected_invalid(spec):
-        assert out.status == Status.INVALID_REQUEST and out.message.startswith('invalid request: '), out.message
-    else:
-        assert out.status in (Status.SUCCESS, Status.TIMEOUT), out.message
-        assert len(out.grasps) <= 256
-    assert dt < CASE_S, f'{dt:.1f} s'
+    assert _timed(hostile.check_request, service, spec) in ('SUCCESS', 'TIMEOUT', 'INVALID_REQUEST')
