@@ -31,14 +31,14 @@ MAX_DATA = 4 * 1024 * 1024  # bytes a drawn cloud may carry (the explicit 5 M po
 def cloud_specs(draw) -> dict:
     """A layout (xyz of one datatype, extra fields, padding, byte order, organised or not), points of a pattern,
     and one corruption of the message's bookkeeping."""
-    xyz_type = draw(st.sampled_from(DATATYPES))
+    xyz_type = draw(st.sampled_from(DATATYPES) | st.sampled_from([7, 8]))  # float coordinates: ~half
     extra = draw(st.lists(st.tuples(st.sampled_from(['rgb', 'intensity', 'normal_x', 'ring', '', 'x\u00e9']),
                                     st.sampled_from(DATATYPES), st.integers(1, 3)), max_size=3))
     return {
         'xyz_type': xyz_type, 'extra': extra, 'pad': draw(st.integers(0, 16)), 'row_pad': draw(st.integers(0, 32)),
         'bigendian': draw(st.booleans()), 'height': draw(st.sampled_from([1, 1, 1, 2, 3])),
-        'n': draw(st.sampled_from([0, 1, 3, 16, 31, 32, 33, 100, 1000, 5000])),
-        'pattern': draw(st.sampled_from(PATTERNS)),
+        'n': draw(st.sampled_from([0, 1, 3, 16, 31, 32, 33, 100, 1000, 5000]) | st.sampled_from([200, 1000, 3000])),
+        'pattern': draw(st.sampled_from(PATTERNS) | st.just('object')),  # a plausible object: ~half
         'corruption': draw(st.sampled_from(CORRUPTIONS) | st.just('none')),  # intact layouts: ~half
         'lie': draw(st.integers(-3, 2**32 - 1)), 'shuffle_fields': draw(st.booleans()),
         'seed': draw(st.integers(0, 2**31))}
