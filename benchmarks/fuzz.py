@@ -69,11 +69,13 @@ class Tally:
         out = {'cases': len(self.times), 'failures': len(self.failures), 'outcomes': dict(self.outcomes),
                'seconds_per_case': {'mean': float(t.mean()), 'p50': float(np.percentile(t, 50)),
                                     'p99': float(np.percentile(t, 99)), 'max': float(t.max())},
-               'total_seconds': float(t.sum()), 'failure_examples': self.failures[:20]}
+               'total_seconds': float(t.sum()), 'failure_examples': self.failures[:20],
+               'times': [round(float(x), 4) for x in self.times]}
         if self.over:
             o = np.asarray(self.over)
             out['seconds_over_deadline'] = {'p50': float(np.percentile(o, 50)), 'p99': float(np.percentile(o, 99)),
                                             'max': float(o.max())}
+            out['over'] = [round(float(x), 4) for x in self.over]
         return out
 
 
@@ -173,13 +175,49 @@ def hands(n: dict[str, int], seed_value: int, work: Path) -> dict:
     return {'urdf': tally.summary()}
 
 
+def figure(path: Path, results: dict) -> None:
+    """Per-case time (CDF) of every boundary/input over all seeds, and the wire answers' time over the deadline."""
+    import matplotlib
+    matplotlib.use('Agg')
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(1, 2, figsize=(11, 4))
+    for b, seeds in results.items():
+        for name in ('cloud', 'urdf', 'request'):
+            times = [t for r in seeds.values() for t in (r.get(name) or {}).get('times', [])]
+            fails = sum((r.get(name) or {}).get('failures', 0) for r in seeds.values())
+            if times:
+                x = np.sort(np.maximum(times, 1e-5))
+                ax[0].plot(x, np.arange(1, len(x) + 1) / len(x), label=f'{b}/{name}: {len(x)} cases, {fails} failed')
+            over = [t for r in seeds.values() for t in (r.get(name) or {}).get('over', [])]
+            if over and b == 'wire':
+                x = np.sort(over)
+                ax[1].plot(x, np.arange(1, len(x) + 1) / len(x), label=f'{name}: max {x[-1]:+.2f} s')
+    ax[0].set_xscale('log')
+    ax[0].set_xlabel('seconds per case')
+    ax[0].set_ylabel('share of cases')
+    ax[0].legend(fontsize=7)
+    ax[1].axvline(2.0, color='tab:red', ls='--', lw=1, label='deadline + 2 s')
+    ax[1].set_xlabel('answer time minus deadline (s; after a cancel for long goals)')
+    ax[1].set_title('over the wire')
+    ax[1].legend(fontsize=7)
+    fig.tight_layout()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=90)
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument('--boundary', nargs='+', choices=list(MIX), default=['library'])
     ap.add_argument('--cases', type=int, default=1000, help='cases per boundary, split by MIX')
     ap.add_argument('--seed', type=int, default=1)
     ap.add_argument('--out', default=str(RESULTS / 'fuzz.json'))
+    ap.add_argument('--figure', default=str(REPO / 'docs' / 'figures' / 'fuzz.png'), help="'' = none")
+    ap.add_argument('--figure-only', action='store_true', help='redraw the figure from --out and exit')
     args = ap.parse_args()
+    if args.figure_only:
+        figure(Path(args.figure), json.loads(Path(args.out).read_text()))
+        return 0
     work = REPO / 'out' / 'fuzz'
     work.mkdir(parents=True, exist_ok=True)
     out_path = Path(args.out)
@@ -198,6 +236,8 @@ def main() -> int:
         print(json.dumps({b: {k: {kk: v[kk] for kk in ('cases', 'failures', 'outcomes', 'seconds_per_case')}
                               for k, v in res.items() if isinstance(v, dict) and 'cases' in v}}, indent=1),
               flush=True)
+    if args.figure:
+        figure(Path(args.figure), results)
     total = sum(v['cases'] for b in results.values() for s in b.values() for v in s.values()
                 if isinstance(v, dict) and 'cases' in v)
     print(f'fuzz: {total} cases in {out_path} over all runs; {failures} failures in this one', flush=True)

@@ -110,7 +110,8 @@ def pointcloud2_to_xyz(msg: PointCloud2, skip_nonfinite: bool = True) -> np.ndar
         col = pts[c]
         if col.ndim != 1:
             raise CloudFormatError(f'field {c!r} has count > 1')
-        xyz[:, i] = col
+        with np.errstate(invalid='ignore', over='ignore'):  # non-finite values are dropped below, not warned about
+            xyz[:, i] = col
     if skip_nonfinite:
         xyz = xyz[np.isfinite(xyz).all(axis=1)]
     return xyz

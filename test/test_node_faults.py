@@ -42,6 +42,14 @@ PARAMS = {'verifier.workers': 2, 'voxel_size': 0.0, 'max_points': 1024, 'verifie
 LONG = {'num_grasps': 40, 'num_samples': 16, 'timeout': 25.0, 'verify': True, 'seed': 3}
 
 
+def record(name: str, **values) -> None:
+    """Measurements for benchmarks/faults.py: appended to $UNIMORPH_FAULTS_OUT (JSON lines) when it is set."""
+    out = os.environ.get('UNIMORPH_FAULTS_OUT')
+    if out:
+        with open(out, 'a') as f:
+            f.write(json.dumps({'fault': name, **values}) + '\n')
+
+
 def hand_file(name: str) -> Path:
     return embedded_hands_dir() / f'{name}.urdf'
 
@@ -174,6 +182,8 @@ def test_a_corrupt_checkpoint_is_reported_at_start_and_optimization_serves(serve
     ok = client.send('call', request={'planner': 'optimization', 'num_grasps': 1, 'num_samples': 8, 'timeout': 60.0,
                                       'verify': True}, cloud=str(cloud_file))
     assert ok['status'] == OK and ok['grasps'] and all(g['verified'] for g in ok['grasps']), ok['message']
+    record('corrupt_checkpoint', diffusion_status=res['status'], diffusion_seconds=res['client_seconds'],
+           optimization_status=ok['status'], optimization_seconds=ok['client_seconds'], message=res['message'])
 
 
 def test_an_unwritable_cache_folder_does_not_matter(server, broken_home):
@@ -185,12 +195,16 @@ def test_a_worker_killed_mid_request_is_replaced(server, client, cloud_file):
     before = workers(server)
     t, out = in_background(client.send, 'call', request=LONG, cloud=str(cloud_file), wait=120)
     victim = busy_worker(before)
+    t_kill = time.monotonic()
     os.kill(victim, signal.SIGKILL)
     t.join(120)
     res = out[0]
+    t_answer = time.monotonic() - t_kill
     assert res['status'] in (OK, 5) or (res['status'] == FAILED and 'worker' in res['message']), res['message']
     assert not gone_within(before, 5.0), 'workers of the broken pool are still running'
     after = workers(server)
+    record('worker_killed', status=res['status'], message=res['message'], request_seconds=res['client_seconds'],
+           kill_to_answer_seconds=t_answer, fresh_workers_seconds=time.monotonic() - t_kill)
     assert not set(after) & set(before)
     again = client.send('call', request={'num_grasps': 1, 'num_samples': 8, 'timeout': 60.0, 'verify': True},
                         cloud=str(cloud_file))
@@ -210,7 +224,10 @@ def test_a_urdf_update_mid_request_finishes_on_the_old_hand(server, client, desc
     assert st.get('state') == 'loaded', st
     assert res['hand_name'] == 'barrett_like' and res['status'] in (OK, 5), res
     assert all(g['verified'] for g in res['grasps'])
+    t_done = time.monotonic()
     assert not gone_within(old, 10.0), 'the old hand\'s workers outlived the request that held them'
+    record('urdf_update', status=res['status'], hand=res['hand_name'], request_seconds=res['client_seconds'],
+           old_workers_gone_seconds=time.monotonic() - t_done)
     nxt = client.send('call', request={'num_grasps': 1, 'num_samples': 8, 'timeout': 60.0, 'verify': True},
                       cloud=str(cloud_file))
     assert nxt['hand_name'] == 'allegro_like' and nxt['status'] in (OK, FAILED), nxt['message']
@@ -228,11 +245,14 @@ def test_a_cloud_flood_keeps_the_latest_and_memory_bounded(server, client, cloud
         end = time.monotonic() + 30.0  # a new DDS participant takes seconds to be discovered
         while client.send('call', request=quick)['status'] == NO_CLOUD and time.monotonic() < end:
             time.sleep(0.2)
-        end = time.monotonic() + 10.0
-        answers = []
+        t0 = time.monotonic()
+        end = t0 + 10.0
+        answers, trace = [], []
         while time.monotonic() < end:  # requests on the flooded topic's cloud, memory sampled between them
             answers.append(client.send('call', request=quick))
-            peak = max(peak, proc_stats.sample(server.p.pid).rss_mb)
+            rss = proc_stats.sample(server.p.pid).rss_mb
+            trace.append((time.monotonic() - t0, rss))
+            peak = max(peak, rss)
     finally:
         flood.stop(signal.SIGINT)
     done = json.loads([ln for ln in flood.stdout().splitlines() if '"done"' in ln][-1])
@@ -242,6 +262,9 @@ def test_a_cloud_flood_keeps_the_latest_and_memory_bounded(server, client, cloud
     last = client.send('call', request={'num_grasps': 1, 'num_samples': 4, 'timeout': 5.0, 'verify': False})
     assert last['status'] == OK, last['message']
     stamp = last['grasps'][0]['stamp'][0]
+    record('cloud_flood', rate=done['rate'], published=done['published'], rss_before=before, rss_peak=peak,
+           rss_trace=trace, requests=len(answers), request_seconds=[a['client_seconds'] for a in answers],
+           stamp_lag=done['last_stamp'] - stamp)
     assert done['last_stamp'] - 10 <= stamp <= done['last_stamp'], (stamp, done)  # one of the latest, not an old one
 
 
@@ -256,7 +279,9 @@ def test_sigint_mid_request_leaves_no_process_behind(server, client, cloud_file)
         rc = server.p.wait(5.0)
     except subprocess.TimeoutExpired:
         rc = None
+    t_exit = time.monotonic() - t0
     left = gone_within(tree + [server.p.pid], max(0.0, 5.0 - (time.monotonic() - t0)))
+    record('sigint', exit_code=rc, exit_seconds=t_exit, tree_gone_seconds=time.monotonic() - t0, tree=len(tree))
     assert rc == 0 and not left, f'exit {rc} after {time.monotonic() - t0:.1f} s; left: {left}'
     assert 'Traceback' not in server.stderr(), server.stderr()[-3000:]
 
@@ -275,6 +300,7 @@ def test_a_missing_checkpoint_for_the_default_planner_then_sigterm_mid_request(r
         assert c.send('wait_hand', state='loaded', sha1=sha, wait=120).get('state') == 'loaded'
         res = c.send('call', request={'num_grasps': 1, 'timeout': 20.0}, cloud=str(cloud_file))
         assert res['status'] == FAILED and str(missing) in res['message'] and 'optimization' in res['message'], res
+        record('missing_checkpoint', status=res['status'], seconds=res['client_seconds'], message=res['message'])
         tree = proc_stats.descendants(srv.p.pid)
         pids = workers(srv)
         in_background(c.send, 'call', request={**LONG, 'planner': 'optimization'}, cloud=str(cloud_file), wait=60)
@@ -285,7 +311,9 @@ def test_a_missing_checkpoint_for_the_default_planner_then_sigterm_mid_request(r
             rc = srv.p.wait(5.0)
         except subprocess.TimeoutExpired:
             rc = None
+        t_exit = time.monotonic() - t0
         left = gone_within(tree + [srv.p.pid], max(0.0, 5.0 - (time.monotonic() - t0)))
+        record('sigterm', exit_code=rc, exit_seconds=t_exit, tree_gone_seconds=time.monotonic() - t0, tree=len(tree))
         assert rc == 0 and not left, f'exit {rc} after {time.monotonic() - t0:.1f} s; left: {left}'
         assert 'Traceback' not in srv.stderr(), srv.stderr()[-3000:]
     finally:

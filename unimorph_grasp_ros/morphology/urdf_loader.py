@@ -229,6 +229,8 @@ def _validate(root: etree._Element) -> None:
                                  'accepted (for a whole robot, set hand_root_link to the hand\'s root link)')
     for j in root.findall('joint'):
         mimic = j.find('mimic')
+        if mimic is not None and mimic.get('joint') == j.get('name'):
+            raise MalformedURDFError(f'joint {j.get("name")!r} mimics itself')
         if mimic is not None and mimic.get('joint') not in actuated:
             raise MalformedURDFError(f'joint {j.get("name")!r} mimics {mimic.get("joint")!r}, which is not an '
                                      'actuated joint of the hand')
