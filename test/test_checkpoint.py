@@ -47,3 +47,25 @@ def test_swapping_the_object_moves_the_samples_by_centimetres(model, name):
     assert shift.mean() > 0.015, f'{name}: the wrist moved {1000 * shift.mean():.1f} mm on average'
     # and in the right direction: the wrist keeps farther from the centre of the larger object
     assert (out[0].norm(dim=-1) > out[1].norm(dim=-1)).float().mean() > 0.8
+
+
+@pytest.mark.parametrize('name', EMBEDDED_HANDS)
+def test_pure_samples_pass_the_verifier(name):
+    """The paper's method, no refinement: 32 samples (penetration-guided, docs/evaluation.md) on a held-out box
+    sized for the hand; measured with the shipped weights 4-5 of 32 pass the paper protocol per hand, the test
+    asks for one (the benchmark, not this test, is where the rate is reported)."""
+    from unimorph_grasp_ros.physics import GraspCandidate, Verifier, VerifierConfig, make_object
+    from unimorph_grasp_ros.planning.diffusion import DiffusionPlanner
+    from unimorph_grasp_ros.synthesis.catalog import object_scale, sample_cloud, scaled_mesh, split_of
+    from unimorph_grasp_ros.synthesis.handinfo import hand_info
+
+    torch.set_num_threads(2)
+    assert split_of('box_04') == 'test'
+    hand = load_hand(embedded_hands_dir() / f'{name}.urdf')
+    mesh = scaled_mesh('box_04', object_scale('box_04', hand_info(hand).object_size()))
+    cloud = sample_cloud(mesh, 2048, 0)[0].astype(float)
+    grasps = DiffusionPlanner(refine_steps=0, guidance=1000.0).propose(hand, cloud, 32, 0)
+    with Verifier(hand, make_object(mesh), VerifierConfig.from_profile('paper')) as verifier:
+        passed = sum(r.success for r in verifier.verify([GraspCandidate(g.position, g.quaternion, g.joints)
+                                                          for g in grasps]))
+    assert passed >= 1, f'{name}: no pure sample of 32 held the box'

@@ -113,7 +113,9 @@ class DiffusionPlanner:
         return out
 
     def _guidance(self, geom: HandGeometry, mask, lo, hi, obj_pts, obj_nrm):
-        """Physics-guided sampling: x0-hat moved by -guidance x the gradient of SPF + ERF + SRF."""
+        """Physics-guided sampling: x0-hat moved by -guidance x the gradient of the penetration terms (ERF + SRF).
+        SPF is left out: its pull (the gradient of sqrt(d) grows without bound near the surface) drove samples
+        into the object, and the verifier's squeeze closes the last millimetres anyway (docs/evaluation.md)."""
         w = self.weights
 
         def guide(x0: torch.Tensor) -> torch.Tensor:
@@ -121,7 +123,7 @@ class DiffusionPlanner:
             t_prime, q = decode(x, mask, lo, hi)
             pts, _ = geom.points(t_prime, None, q)
             phys = physics_losses(pts, obj_pts, obj_nrm, geom, w)
-            e = (w.spf * phys['spf'] + w.erf * phys['erf'] + w.srf * phys['srf']).sum()
+            e = (w.erf * phys['erf'] + w.srf * phys['srf']).sum()
             (g,) = torch.autograd.grad(e, x)
             return -self.guidance * g
         return guide
