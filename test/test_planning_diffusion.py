@@ -48,7 +48,7 @@ def test_planner_ranks_touching_first_and_honours_the_cone(tiny_checkpoint):
 
     hand = load_hand(embedded_hands_dir() / 'barrett_like.urdf', num_surface_points=256)
     cloud = trimesh.sample.sample_surface(trimesh.creation.box(extents=(0.06, 0.05, 0.08)), 512, seed=0)[0] + 0.3
-    planner = DiffusionPlanner(checkpoint=tiny_checkpoint, steps=4)
+    planner = DiffusionPlanner(checkpoint=tiny_checkpoint, steps=4, refine_steps=0)
     plain = planner.propose(hand, cloud, 6, seed=0)
     assert len(plain) == 6 and all(np.isfinite(g.metrics['gap']) for g in plain)
     scores = [g.score for g in plain]
@@ -68,8 +68,9 @@ def test_refinement_and_guidance_run_and_cuda_is_checked(tiny_checkpoint):
     cloud = trimesh.sample.sample_surface(trimesh.creation.box(extents=(0.06, 0.05, 0.08)), 512, seed=0)[0]
     refined = DiffusionPlanner(checkpoint=tiny_checkpoint, steps=4, refine_steps=5).propose(hand, cloud, 6, seed=0)
     assert len(refined) == 6 and {'energy', 'plausible'} <= set(refined[0].metrics)
-    guided = DiffusionPlanner(checkpoint=tiny_checkpoint, steps=4, guidance=0.5).propose(hand, cloud, 4, seed=0)
-    plain = DiffusionPlanner(checkpoint=tiny_checkpoint, steps=4).propose(hand, cloud, 4, seed=0)
+    guided = DiffusionPlanner(checkpoint=tiny_checkpoint, steps=4, refine_steps=0, guidance=50.0).propose(
+        hand, cloud, 4, seed=0)
+    plain = DiffusionPlanner(checkpoint=tiny_checkpoint, steps=4, refine_steps=0).propose(hand, cloud, 4, seed=0)
     assert not np.allclose(sorted(g.score for g in guided), sorted(g.score for g in plain))
     if not torch.cuda.is_available():  # the node's `device` parameter: a clear error, not a silent CPU fallback
         with pytest.raises(ValueError, match='no CUDA device'):
@@ -82,7 +83,7 @@ def test_a_support_plane_keeps_approaches_off_the_table(tiny_checkpoint):
     hand = load_hand(embedded_hands_dir() / 'barrett_like.urdf', num_surface_points=256)
     cloud = trimesh.sample.sample_surface(trimesh.creation.box(extents=(0.06, 0.05, 0.08)), 512, seed=0)[0]
     plane = SupportPlane(np.array([0.0, 0.0, 1.0]), 0.04)  # the table under the box, z = -0.04
-    grasps = DiffusionPlanner(checkpoint=tiny_checkpoint, steps=3).propose(hand, cloud, 12, seed=2,
+    grasps = DiffusionPlanner(checkpoint=tiny_checkpoint, steps=3, refine_steps=0).propose(hand, cloud, 12, seed=2,
                                                                           support_plane=plane)
     R = Rotation.from_quat([g.quaternion for g in grasps]).as_matrix()
     down = (R @ hand_info(hand).approach_axis) @ np.array([0.0, 0.0, -1.0])

@@ -17,7 +17,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument('--urdf', required=True, help='hand URDF file')
     p.add_argument('--object', required=True, metavar='MESH_OR_CLOUD',
                    help='object mesh (.obj/.stl/.ply ...) or point cloud (.npy/.npz/.xyz/.txt/.csv/.pcd, .ply cloud)')
-    p.add_argument('--planner', default='diffusion', help='planner name (diffusion, optimization)')
+    p.add_argument('--planner', default='optimization',
+                   help='planner name: optimization (the node default, measured best) or diffusion')
     p.add_argument('--checkpoint', default=None, help='diffusion weights (default: the shipped checkpoint)')
     p.add_argument('--num-samples', type=int, default=64, help='candidates proposed')
     p.add_argument('--num-grasps', type=int, default=5, help='verified grasps wanted')

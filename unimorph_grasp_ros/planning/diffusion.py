@@ -43,11 +43,12 @@ class DiffusionPlanner:
     """Samples n canonical poses for (hand, cloud), decodes them to the hand's joints, ranks by physics energy.
 
     `refine_steps` > 0 continues each sample with that many noise-free steps of the optimization planner's grasp
-    energy; 0 is the paper's method (pure sampling). `guidance` > 0 steps each x0-hat down the SPF/ERF/SRF energy
-    during sampling. The defaults are the measured best for the node (docs/evaluation.md)."""
+    energy; 0 is the paper's method (pure sampling). `guidance` > 0 steps each x0-hat out of penetration during
+    sampling (helps pure sampling, hurts before refinement). The defaults are the measured best for the node
+    (docs/evaluation.md: 50 refinement steps, no guidance)."""
 
     def __init__(self, checkpoint: str | Path | None = None, steps: int = 20, guidance: float = 0.0,
-                 eta: float = 0.0, refine_steps: int = 0, max_cloud_points: int = 2048, device: str = 'cpu'):
+                 eta: float = 0.0, refine_steps: int = 50, max_cloud_points: int = 2048, device: str = 'cpu'):
         self.device = torch.device(device)
         if self.device.type == 'cuda' and not torch.cuda.is_available():
             raise ValueError(f'device {device!r} requested but torch sees no CUDA device: use device "cpu"')
