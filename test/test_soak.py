@@ -11,10 +11,18 @@ import subprocess
 import sys
 
 import pytest
+import torch
 from node_harness import REPO
+
+from unimorph_grasp_ros.server import EXECUTOR_THREADS
 
 pytestmark = pytest.mark.timeout(400)
 RSS_GROWTH_MB = 150.0  # measured growth over such runs: 10-60 MB (the second hand's model and caches included)
+# Threads the node creates lazily, so a short warm-up may not have seen them yet: the executor's pool grows to
+# EXECUTOR_THREADS as callbacks overlap, and each thread that first runs torch gets its own intra-op team
+# (torch.get_num_threads() - 1 helpers); the object-field builder is one more such thread. Anything beyond is a leak.
+# (The 1000-request soak plateaus at 28-29 threads on 2 cores: docs/reliability.md.)
+LAZY_THREADS = (EXECUTOR_THREADS + 1) * torch.get_num_threads()
 
 
 def test_mini_soak(tmp_path):
@@ -32,7 +40,7 @@ def test_mini_soak(tmp_path):
     assert s['node_tracebacks'] == 0, report
     assert s['statuses'].get('SUCCESS', 0) >= 15, report
     assert s['node_rss_mb']['last'] - s['node_rss_mb']['after_warmup'] < RSS_GROWTH_MB, report
-    assert s['node_threads']['last'] <= s['node_threads']['after_warmup'] + 3, report
+    assert s['node_threads']['max'] <= s['node_threads']['after_warmup'] + LAZY_THREADS, report
     assert s['node_fds']['last'] <= s['node_fds']['after_warmup'] + 5, report
     assert s['workers_at_end'] == 2 and s['streamer']['published'] > 0, report
     assert proc.returncode == 0, proc.stdout[-3000:]

@@ -45,6 +45,7 @@ from .grasp_service.core import verifier_profiles
 from .grasp_service.scene_input import scene_problem, scene_settings
 
 NODE_NAME = 'unimorph_grasp'
+EXECUTOR_THREADS = 4  # callbacks run concurrently: a plan never blocks cancels, parameters or the cloud topic
 INF = float('inf')
 LATCHED = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL, reliability=ReliabilityPolicy.RELIABLE)
 
@@ -479,7 +480,7 @@ def main(args: list[str] | None = None) -> None:
             rclpy.logging.get_logger(NODE_NAME).fatal(f'cannot start: {exc}')
             rclpy.try_shutdown()
             raise SystemExit(1) from None
-        executor = MultiThreadedExecutor(num_threads=4)
+        executor = MultiThreadedExecutor(num_threads=EXECUTOR_THREADS)
         executor.add_node(node)
         executor.spin()  # an exception from a callback ends the node with its traceback (a bug, not a status)
     except (KeyboardInterrupt, ExternalShutdownException):
