@@ -13,6 +13,7 @@ Gripper rate: for parallel_jaw_like, the share of the optimization planner's pro
 paper profile.
 
   source scripts/env.sh && nice -n 10 python benchmarks/bench_scenes.py [--hands ...] [--objects 10]
+      [--completion mirror none ...] [--skip-gripper | --skip-scenes] [--out FILE]
 """
 
 from __future__ import annotations
@@ -20,13 +21,14 @@ from __future__ import annotations
 import argparse
 import json
 import time
+from pathlib import Path
 
 import numpy as np
 from startup import RESULTS
 
 from unimorph_grasp_ros.clouds.preprocess import CloudConfig
 from unimorph_grasp_ros.grasp_service import GraspRequest, GraspService, HandOptions, Settings
-from unimorph_grasp_ros.grasp_service.scene_input import SceneSettings
+from unimorph_grasp_ros.grasp_service.scene_input import COMPLETION_MODES, SceneSettings
 from unimorph_grasp_ros.morphology import EMBEDDED_GRIPPERS, EMBEDDED_HANDS, embedded_hands_dir, load_hand
 from unimorph_grasp_ros.physics import GraspCandidate, Verifier, VerifierConfig, make_object
 from unimorph_grasp_ros.physics.camera import render_table_scene
@@ -69,8 +71,9 @@ def table_scenes(hands: list[str], objects: list[str], args) -> list[dict]:
     svc = GraspService(make_planner)
     base = dict(verifier_workers=args.workers, timeout=args.timeout, max_rounds=args.rounds,
                 verifier_profile=args.profile, num_grasps=args.grasps, num_samples=args.samples)
-    single = Settings(**base, cloud=CloudConfig(remove_table=True, voxel_size=0.003),
-                      scene=SceneSettings(completion=args.completion))
+    singles = {mode: Settings(**base, cloud=CloudConfig(remove_table=True, voxel_size=0.003),
+                              scene=SceneSettings(completion=mode, shadow_depth=args.shadow_depth))
+               for mode in args.completion}
     full = Settings(**base, cloud=CloudConfig(voxel_size=0.003))
     try:
         for hand_name in hands:
@@ -78,14 +81,18 @@ def table_scenes(hands: list[str], objects: list[str], args) -> list[dict]:
             assert st.loaded, st.error
             hand = load_hand(embedded_hands_dir() / f'{hand_name}.urdf')
             size = hand_info(hand).object_size()
-            for k, oid in enumerate(objects):
+            for oid in objects:
+                k = OBJECTS.index(oid)  # the view and seeds of an object do not depend on which others run
                 mesh = scaled_mesh(oid, object_scale(oid, size))
                 view = render_table_scene(mesh, distance=0.5, elevation=np.radians(45), azimuth=0.7 * k, seed=k)
-                sv = _plan(svc, single, cloud=view.points, seed=k + 1)
+                by_mode = {mode: _check(hand, _plan(svc, single, cloud=view.points, seed=k + 1), view, args.profile)
+                           for mode, single in singles.items()}
                 fc = _plan(svc, full, cloud=view.mesh.sample(2048), seed=k + 1,
                            support_plane=tuple(view.table_plane))
-                row = {'hand': hand_name, 'object': oid, 'single': _check(hand, sv, view, args.profile),
+                row = {'hand': hand_name, 'object': oid, 'single': by_mode[args.completion[0]],
                        'full': _check(hand, fc, view, args.profile), 'object_points': int(view.object_mask.sum())}
+                if len(by_mode) > 1:
+                    row['single_by_completion'] = by_mode
                 rows.append(row)
                 print(json.dumps({k2: v for k2, v in row.items()}, default=str)[:400], flush=True)
     finally:
@@ -115,14 +122,19 @@ def gripper_rate(objects: list[str], samples: int) -> dict:
     return out
 
 
-def summarize(rows: list[dict]) -> dict:
+def summarize(rows: list[dict], mode: str | None = None) -> dict:
+    """Per hand and 'all': single view (the first --completion, or `mode`) against full clouds."""
+    def pick(r, key):
+        return r['single_by_completion'][mode] if key == 'single' and mode is not None else r[key]
+
     def agg(sel, key):
-        ret = sum(r[key]['returned'] for r in sel)
-        return {'cases': len(sel), 'returned': ret, 'crossing': sum(r[key]['crossing'] for r in sel),
-                'true_success': sum(r[key]['true_success'] for r in sel),
-                'true_rate': (sum(r[key]['true_success'] for r in sel) / ret) if ret else None,
-                'seconds_median': float(np.median([r[key]['seconds'] for r in sel])) if sel else None,
-                'seconds_mean': float(np.mean([r[key]['seconds'] for r in sel])) if sel else None}
+        checks = [pick(r, key) for r in sel]
+        ret = sum(c['returned'] for c in checks)
+        return {'cases': len(sel), 'returned': ret, 'crossing': sum(c['crossing'] for c in checks),
+                'true_success': sum(c['true_success'] for c in checks),
+                'true_rate': (sum(c['true_success'] for c in checks) / ret) if ret else None,
+                'seconds_median': float(np.median([c['seconds'] for c in checks])) if sel else None,
+                'seconds_mean': float(np.mean([c['seconds'] for c in checks])) if sel else None}
     out = {}
     for hand in sorted({r['hand'] for r in rows}) + ['all']:
         sel = [r for r in rows if hand in ('all', r['hand'])]
@@ -137,30 +149,51 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split('\n')[0])
     ap.add_argument('--hands', nargs='+', default=[*EMBEDDED_HANDS, *EMBEDDED_GRIPPERS])
     ap.add_argument('--objects', type=int, default=len(OBJECTS))
+    ap.add_argument('--object-ids', nargs='+', choices=OBJECTS,
+                    help='these test objects instead of the first --objects (same views as in the full run)')
+    ap.add_argument('--shadow-depth', type=float, default=SceneSettings().shadow_depth,
+                    help="shadow completions' depth cap, times the cloud's larger extent across the view")
     ap.add_argument('--profile', default='paper')
     ap.add_argument('--grasps', type=int, default=2)
     ap.add_argument('--samples', type=int, default=16)
     ap.add_argument('--rounds', type=int, default=3)
     ap.add_argument('--timeout', type=float, default=60.0)
     ap.add_argument('--workers', type=int, default=1)
-    ap.add_argument('--completion', default='mirror')
+    ap.add_argument('--completion', nargs='+', default=[SceneSettings().completion], choices=COMPLETION_MODES,
+                    help='single-view completion modes; several are compared on the same scenes (the first one '
+                         'fills `single`, each one `by_completion`)')
     ap.add_argument('--gripper-samples', type=int, default=32)
     ap.add_argument('--skip-scenes', action='store_true')
+    ap.add_argument('--skip-gripper', action='store_true', help='keep the gripper entry of --out as it is')
     ap.add_argument('--out', default=str(RESULTS / 'scenes.json'))
     args = ap.parse_args()
-    objects = list(OBJECTS[:args.objects])
+    objects = list(args.object_ids or OBJECTS[:args.objects])
     t0 = time.monotonic()
     report: dict = {'args': vars(args), 'objects': objects}
-    report['gripper'] = gripper_rate(objects, args.gripper_samples)
-    g = report['gripper']
-    print(f"parallel_jaw_like: {g['verified']}/{g['proposed']} proposals verified (paper)", flush=True)
-    if not args.skip_scenes:
+    out = Path(args.out)
+    previous = json.loads(out.read_text()) if out.is_file() else {}
+    if args.skip_gripper:
+        if 'gripper' in previous:  # the gripper entry of the file stays, with the arguments it was measured with
+            report['gripper'] = previous['gripper']
+            report['gripper_args'] = previous.get('gripper_args', previous.get('args'))
+    else:
+        report['gripper'] = gripper_rate(objects, args.gripper_samples)
+        report['gripper_args'] = vars(args)
+        g = report['gripper']
+        print(f"parallel_jaw_like: {g['verified']}/{g['proposed']} proposals verified (paper)", flush=True)
+    if args.skip_scenes:
+        for key in ('rows', 'summary', 'by_completion'):  # the scenes of the file stay
+            if key in previous:
+                report[key] = previous[key]
+    else:
         rows = table_scenes(args.hands, objects, args)
         report['rows'] = rows
         report['summary'] = summarize(rows)
-        print(json.dumps(report['summary'], indent=1))
+        if len(args.completion) > 1:
+            report['by_completion'] = {mode: summarize(rows, mode) for mode in args.completion}
+        print(json.dumps(report.get('by_completion', report['summary']), indent=1))
     report['seconds'] = time.monotonic() - t0
-    with open(args.out, 'w') as f:
+    with open(out, 'w') as f:
         json.dump(report, f, indent=1, default=str)
     print(f'wrote {args.out} in {report["seconds"]:.0f} s')
 

@@ -11,7 +11,12 @@ from scipy.spatial.transform import Rotation
 
 import msg_adapters as ma
 from unimorph_grasp_ros.clouds.preprocess import CloudConfig
-from unimorph_grasp_ros.clouds.viewpoint import mirror_completion, orient_toward, single_view_fraction
+from unimorph_grasp_ros.clouds.viewpoint import (
+    mirror_completion,
+    orient_toward,
+    shadow_completion,
+    single_view_fraction,
+)
 from unimorph_grasp_ros.grasp_service import GraspRequest, GraspService, HandOptions, Settings, Status
 from unimorph_grasp_ros.grasp_service.request import InvalidRequest
 from unimorph_grasp_ros.grasp_service.scene_input import (
@@ -188,6 +193,58 @@ def test_mirror_completion_of_a_can_seen_from_the_side():
     full, _ = mirror_completion(front, -np.tile([0, 0, 1.0], (len(front), 1)), np.zeros(3))
     assert full[:, 2].max() > 0.52  # the back is there
     assert np.median(np.abs(trimesh.proximity.signed_distance(can, full[len(front):][::5]))) < 0.006
+
+
+@pytest.fixture(scope='module')
+def box_view():
+    """A 6 x 4 x 8 cm box on a table seen from 50 cm, 45 degrees above the table, turned so three faces show."""
+    return render_table_scene(trimesh.creation.box(extents=[0.06, 0.04, 0.08]), distance=0.5,
+                              elevation=np.radians(45), azimuth=0.4, seed=3)
+
+
+def test_shadow_completion_fills_the_hidden_half_of_a_box_and_stops_at_the_table(box_view):
+    from scipy.spatial import cKDTree
+
+    seen, plane = box_view.object_points, box_view.table_plane
+    shadow = shadow_completion(seen, np.zeros(3), plane)
+    assert len(shadow.volume) > len(seen) and 0.002 < shadow.pitch < 0.01
+    # every point of the true box's faces turned away from the camera has a completed point within a cell
+    pts, face = box_view.mesh.sample(4000, return_index=True)
+    hidden = np.einsum('ij,ij->i', box_view.mesh.face_normals[face], pts) > 0
+    assert hidden.sum() > 1000
+    gap = cKDTree(np.vstack([seen, shadow.volume])).query(pts[hidden])[0]
+    assert np.percentile(gap, 99) < shadow.pitch and gap.max() < 1.5 * shadow.pitch
+    # and so has the box's inside: the shadow is a volume, not a second shell
+    gap = cKDTree(np.vstack([seen, shadow.volume])).query(trimesh.sample.volume_mesh(box_view.mesh, 2000))[0]
+    assert gap.max() < shadow.pitch
+    # nothing below the support plane; without a plane the rays go on to the depth cap, under the table
+    assert (shadow.volume @ plane[:3] + plane[3]).min() > -1e-9
+    assert (shadow_completion(seen, np.zeros(3)).volume @ plane[:3] + plane[3]).min() < -0.02
+    # the far surface faces away from the sensor, and lies at most the cap behind the seen points
+    assert (np.einsum('ij,ij->i', shadow.back_normals, shadow.back) > 0).all()
+    assert np.linalg.norm(shadow.back, axis=1).max() < np.linalg.norm(seen, axis=1).max() + 0.08
+    # a shallower cap, a shallower shadow
+    assert len(shadow_completion(seen, np.zeros(3), plane, depth_scale=0.3).volume) < len(shadow.volume)
+    again = shadow_completion(seen, np.zeros(3), plane)
+    assert np.array_equal(again.volume, shadow.volume) and np.array_equal(again.back, shadow.back)
+
+
+def test_completion_modes_of_a_single_view(box_view):
+    seen, plane = box_view.object_points, Scene(SupportPlane.from_coefficients(box_view.table_plane))
+    by_mode = {mode: scene_cloud(seen, None, seen, plane, SceneSettings(completion=mode))
+               for mode in ('none', 'mirror', 'shadow', 'mirror_shadow')}
+    assert by_mode['none'].completed == 0 and len(by_mode['none'].object_points) == len(seen)
+    for mode, out in by_mode.items():
+        assert out.single_view and out.planner_cloud.shape[1] == 6 and out.object_points.shape[1] == 3
+        assert out.completion == (mode if mode != 'none' else 'none')
+        np.testing.assert_array_equal(out.object_points[:len(seen)], seen)  # the seen points come first
+    mirror, shadow, both = by_mode['mirror'], by_mode['shadow'], by_mode['mirror_shadow']
+    # plan on the mirror, check collisions against the mirror and the shadow
+    np.testing.assert_array_equal(both.planner_cloud, mirror.planner_cloud)
+    assert len(both.object_points) == len(mirror.object_points) + len(shadow.object_points) - len(seen)
+    # the shadow mode plans on the seen surface and the shadow's far side (normals away from the camera)
+    back = shadow.planner_cloud[len(seen):]
+    assert len(back) > 0 and (np.einsum('ij,ij->i', back[:, 3:], back[:, :3]) > 0).all()
 
 
 # -- end to end through the grasp service --------------------------------------------------------------------------

@@ -11,9 +11,18 @@ that fingers can pinch) and to planners (a shell has no inside): `mirror_complet
 most everyday objects satisfy, a symmetry plane across the line of sight (cans, bottles, boxes, balls): the seen
 surface is mirrored about the plane perpendicular to the viewing direction at the depth where the object's middle
 would be if it were as deep as it is narrow across the view. docs/scenes.md measures what that buys.
+
+Mirroring is optimistic: where the object is not symmetric, the verifier is shown empty space where the real back
+is, and passes grasps whose fingers start inside it. `shadow_completion` is the conservative counterpart, the usual
+rule for collision checks from a partial view: everything behind the seen surface along the camera rays (its
+"shadow") counts as occupied, up to the support plane (an object standing on it ends there) and at most a bounded
+depth (the object's larger extent across the view: nothing that wide is much deeper than that), so a grasp that
+passes does not rely on empty space nobody saw.
 """
 
 from __future__ import annotations
+
+from typing import NamedTuple
 
 import numpy as np
 from scipy.spatial import cKDTree
@@ -78,6 +87,18 @@ def transfer_normals(source: np.ndarray, source_normals: np.ndarray, target: np.
     return n / np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-12)
 
 
+def _view_frame(pts: np.ndarray, vp: np.ndarray) -> tuple[np.ndarray, np.ndarray, float, float]:
+    """Viewing direction v (viewpoint -> centroid), each point's depth along v, and the cloud's smaller and larger
+    extent across v (along the principal axes of its projection)."""
+    v = pts.mean(0) - vp
+    v /= max(np.linalg.norm(v), 1e-12)
+    depth = (pts - vp) @ v
+    across = pts - np.outer(depth, v)
+    across -= across.mean(0)
+    ext = np.ptp(across @ np.linalg.svd(across, full_matrices=False)[2][:2].T, axis=0)
+    return v, depth, float(np.min(ext)), float(np.max(ext))
+
+
 def mirror_completion(points: np.ndarray, normals: np.ndarray, viewpoint: np.ndarray,
                       plane: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
     """(points, normals) of the seen surface plus its mirror image behind it (module docstring).
@@ -89,12 +110,7 @@ def mirror_completion(points: np.ndarray, normals: np.ndarray, viewpoint: np.nda
     pts = np.asarray(points, dtype=np.float64)[:, :3]
     nrm = np.asarray(normals, dtype=np.float64)
     vp = np.asarray(viewpoint, dtype=np.float64)
-    v = pts.mean(0) - vp
-    v /= max(np.linalg.norm(v), 1e-12)
-    depth = (pts - vp) @ v
-    across = pts - np.outer(depth, v)
-    across -= across.mean(0)
-    width = float(np.min(np.ptp(across @ np.linalg.svd(across, full_matrices=False)[2][:2].T, axis=0)))
+    v, depth, width, _ = _view_frame(pts, vp)
     mirror = float(np.percentile(depth, 2.0)) + 0.5 * width
     front = depth < mirror
     back = pts[front] + 2.0 * (mirror - depth[front])[:, None] * v
@@ -104,3 +120,52 @@ def mirror_completion(points: np.ndarray, normals: np.ndarray, viewpoint: np.nda
         above = back @ pl[:3] + pl[3] >= 0.0
         back, back_n = back[above], back_n[above]
     return np.concatenate([pts, back]), np.concatenate([nrm, back_n])
+
+
+class Shadow(NamedTuple):
+    """The occluded volume behind a seen surface (`shadow_completion`)."""
+
+    volume: np.ndarray  # (M, 3) ray samples filling it, one per cell of a `pitch` grid (seen points not included)
+    back: np.ndarray  # (K, 3) where the rays end at the depth cap (its far surface; ends on the plane left out)
+    back_normals: np.ndarray  # (K, 3) along the rays, away from the sensor (outward at the far surface)
+    pitch: float
+
+
+def shadow_completion(points: np.ndarray, viewpoint: np.ndarray, plane: np.ndarray | None = None,
+                      depth_scale: float = 1.0, pitch: float | None = None) -> Shadow:
+    """The volume a sensor at `viewpoint` cannot see behind `points`, taken as occupied (module docstring).
+
+    Each point's ray (viewpoint -> point) is followed behind it for `depth_scale` times the cloud's larger extent
+    across the viewing direction, or until it meets `plane` (a, b, c, d, normal toward free space, the support),
+    whichever is first; the samples are thinned to one per cell of a `pitch` grid (default: the larger of twice
+    the point spacing and 1/24 of the cloud's extent), so the volume has a bounded number of points; every sample
+    lies on a ray behind its seen point, never in front of the seen surface nor below the plane. Deterministic: no
+    random draws, the result depends only on the inputs."""
+    pts = np.asarray(points, dtype=np.float64)[:, :3]
+    vp = np.asarray(viewpoint, dtype=np.float64)
+    _, _, _, wide = _view_frame(pts, vp)
+    cap = float(depth_scale) * wide
+    if pitch is None:
+        pitch = max(2.0 * _spacing(pts), float(np.max(np.ptp(pts, axis=0))) / 24.0)
+    rel = pts - vp
+    u = rel / np.maximum(np.linalg.norm(rel, axis=1, keepdims=True), 1e-12)
+    length = np.full(len(pts), cap)
+    on_plane = np.zeros(len(pts), dtype=bool)
+    if plane is not None:
+        pl = np.asarray(plane, dtype=np.float64)
+        n = pl[:3] / np.linalg.norm(pl[:3])
+        height = (pts @ pl[:3] + pl[3]) / np.linalg.norm(pl[:3])  # above the plane
+        down = -(u @ n)  # how fast a ray sinks toward the plane per metre
+        t_plane = np.where(down > 1e-9, np.maximum(height, 0.0) / np.maximum(down, 1e-9), np.inf)
+        on_plane = t_plane < cap
+        length = np.minimum(length, t_plane)
+    steps = np.arange(1, int(np.ceil(cap / (0.5 * pitch))) + 1) * 0.5 * pitch  # half a cell: no cell skipped
+    t = np.minimum(steps[None, :], length[:, None])  # (N, S): the last samples sit at the ray's end
+    samples = (pts[:, None, :] + t[..., None] * u[:, None, :]).reshape(-1, 3)
+    samples = samples[(t > 0).reshape(-1)]  # a point on (or below) the plane has no shadow
+    # one sample per cell, not the cell's centre: centres would stand up to a cell proud of the seen surface
+    _, first = np.unique(np.floor(samples / pitch).astype(np.int64), axis=0, return_index=True)
+    volume = samples[np.sort(first)]
+    far = ~on_plane & (length > 0)
+    back = pts[far] + length[far, None] * u[far]
+    return Shadow(volume, back, u[far], float(pitch))

@@ -378,7 +378,8 @@ def _scene_note(scene: Scene, seen: SceneCloud, s: SearchResult) -> str:
     if seen.normals == 'fields':
         parts.append("normals from the cloud's fields")
     if seen.single_view:
-        parts.append('single view' + (f', {seen.completed} hidden-side points mirrored in' if seen.completed else ''))
+        how = 'mirrored in' if seen.completion == 'mirror' else f'added ({seen.completion})'
+        parts.append('single view' + (f', {seen.completed} hidden-side points {how}' if seen.completed else ''))
     if s.num_dropped:
         parts.append(f'{s.num_dropped} candidates dropped by the scene')
     return f' ({"; ".join(parts)})' if parts else ''

@@ -8,8 +8,11 @@ Rules (docs/scenes.md):
 - Normals: a cloud's own normal fields win (flipped toward the viewpoint when it is a single view); otherwise,
   when the cloud is one sensor's view from the viewpoint (the request's, else the cloud frame's origin, where a
   camera driver puts the sensor), normals are estimated and turned toward the sensor, and the hidden back is
-  mirrored in (clouds.viewpoint) for planners and the verifier's collision shape alike; any other cloud goes on
-  as before (points only, the planners' own normal rule).
+  filled in (clouds.viewpoint) by `single_view.completion`: 'mirror' (the seen surface mirrored behind itself,
+  for planners and the verifier's collision shape alike), 'shadow' (the occluded volume behind the seen surface
+  taken as occupied, for both), 'mirror_shadow' (planners get the mirror, the verifier the mirror and the
+  shadow: plan on a guess, check collisions against everything nobody saw), 'none' (the front shell alone); any
+  other cloud goes on as before (points only, the planners' own normal rule).
 """
 
 from __future__ import annotations
@@ -21,12 +24,18 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..clouds.normals import estimate_normals
-from ..clouds.viewpoint import is_single_view, mirror_completion, orient_toward, transfer_normals
+from ..clouds.viewpoint import (
+    is_single_view,
+    mirror_completion,
+    orient_toward,
+    shadow_completion,
+    transfer_normals,
+)
 from ..planning.scene import Scene, SupportPlane, approach_cone
 from .request import InvalidRequest
 
 NORMALS_MODES = ('auto', 'viewpoint', 'centroid')
-COMPLETION_MODES = ('mirror', 'none')
+COMPLETION_MODES = ('mirror', 'none', 'shadow', 'mirror_shadow')
 
 
 @dataclass(frozen=True)
@@ -41,6 +50,7 @@ class SceneSettings:
     approach_standoff: float = 0.0
     normals: str = 'auto'
     completion: str = 'mirror'
+    shadow_depth: float = 1.0  # the shadow's depth cap, times the cloud's larger extent across the view
 
 
 def scene_settings(values: dict) -> SceneSettings:
@@ -116,7 +126,8 @@ class SceneCloud:
     object_points: np.ndarray  # (M, 3) the verifier's collision shape is built from
     single_view: bool = False
     normals: str = 'none'  # 'fields' (the cloud's own), 'viewpoint', 'none' (the planner's own rule)
-    completed: int = 0  # points mirrored in behind the seen surface
+    completed: int = 0  # points added behind the seen surface (the verifier's shape; see `completion`)
+    completion: str = 'none'  # how: one of COMPLETION_MODES
     notes: list[str] = field(default_factory=list)
 
 
@@ -141,10 +152,20 @@ def scene_cloud(raw_points: np.ndarray, raw_normals: np.ndarray | None, prepared
     if single:
         normals = orient_toward(prepared, normals, vp)
     out = SceneCloud(np.hstack([prepared, normals]), prepared, single, source)
-    if single and settings.completion == 'mirror':
-        plane = None if scene.support_plane is None else scene.support_plane.coefficients
+    if not single or settings.completion == 'none':
+        return out
+    plane = None if scene.support_plane is None else scene.support_plane.coefficients
+    planner, solid = out.planner_cloud, prepared
+    if settings.completion in ('mirror', 'mirror_shadow'):
         pts, nrm = mirror_completion(prepared, normals, vp, plane)
-        out.planner_cloud, out.object_points, out.completed = np.hstack([pts, nrm]), pts, len(pts) - len(prepared)
+        planner, solid = np.hstack([pts, nrm]), pts
+    if settings.completion in ('shadow', 'mirror_shadow'):
+        shadow = shadow_completion(prepared, vp, plane, depth_scale=settings.shadow_depth)
+        if settings.completion == 'shadow':  # planners get the shadow's far surface, facing away from the sensor
+            planner = np.vstack([planner, np.hstack([shadow.back, shadow.back_normals])])
+        solid = np.vstack([solid, shadow.volume])
+    out.planner_cloud, out.object_points = planner, solid
+    out.completed, out.completion = len(solid) - len(prepared), settings.completion
     return out
 
 
