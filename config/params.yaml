@@ -57,7 +57,8 @@
       standoff: 0.0         # m of free approach before the grasp; 0 = not checked
     single_view:
       normals: auto         # auto | viewpoint | centroid (clouds without normal fields)
-      completion: mirror    # mirror | none: the hidden side of a single-view cloud
+      completion: mirror_shadow  # mirror_shadow | mirror | shadow | none: the hidden side of a single-view cloud
+      shadow_depth: 1.0     # occluded volume's depth cap, x the cloud's larger extent across the view
     markers:
       max_grasps: 10
       alpha: 0.6

@@ -153,7 +153,7 @@ def test_camera_view_is_a_single_view_with_normals_toward_the_sensor(view):
     assert single_view_fraction(view.mesh.sample(3000), np.zeros(3)) < 0.7  # all round: the back is hidden
     heights = view.points[~view.object_mask] @ view.table_plane[:3] + view.table_plane[3]
     assert np.abs(heights).max() < 0.01  # the table pixels lie on the reported plane (noise included)
-    seen = scene_cloud(obj, None, obj, Scene(), SceneSettings())
+    seen = scene_cloud(obj, None, obj, Scene(), SceneSettings(completion='mirror'))
     assert seen.single_view and seen.normals == 'viewpoint' and seen.completed > 0
     n = seen.planner_cloud[:len(obj), 3:]
     assert (np.einsum('ij,ij->i', n, -obj) > 0).mean() == 1.0  # every normal faces the camera at the origin
@@ -227,6 +227,16 @@ def test_shadow_completion_fills_the_hidden_half_of_a_box_and_stops_at_the_table
     assert len(shadow_completion(seen, np.zeros(3), plane, depth_scale=0.3).volume) < len(shadow.volume)
     again = shadow_completion(seen, np.zeros(3), plane)
     assert np.array_equal(again.volume, shadow.volume) and np.array_equal(again.back, shadow.back)
+
+
+def test_scene_settings_defaults_match_the_node_parameters():
+    from unimorph_grasp_ros.grasp_service.scene_input import COMPLETION_MODES, scene_problem, scene_settings
+    from unimorph_grasp_ros.server import PARAMETERS
+
+    values = {p.name: p.default for p in PARAMETERS}
+    assert scene_settings(values) == SceneSettings() and scene_problem(values) == ''
+    assert SceneSettings().completion == 'mirror_shadow' and set(COMPLETION_MODES) >= {'mirror', 'none', 'shadow'}
+    assert 'single_view.completion must be one of' in scene_problem({**values, 'single_view.completion': 'hull'})
 
 
 def test_completion_modes_of_a_single_view(box_view):

@@ -114,8 +114,11 @@ PARAMETERS: list[ParamSpec] = [
               '(0 = not checked)', (0.0, 1.0)),
     ParamSpec('single_view.normals', 'auto', 'normals of clouds without normal fields: "auto" (turned toward the '
               'viewpoint when the cloud is one sensor\'s view), "viewpoint" (always), "centroid" (never)'),
-    ParamSpec('single_view.completion', 'mirror', 'hidden side of a single-view cloud: "mirror" (mirrored in for '
-              'planners and the verifier) or "none"'),
+    ParamSpec('single_view.completion', 'mirror_shadow', 'hidden side of a single-view cloud: "mirror_shadow" '
+              '(planners get it mirrored in, the verifier also takes the occluded volume behind the seen surface as '
+              'occupied), "mirror" (mirrored in for both), "shadow" (occluded volume for both) or "none"'),
+    ParamSpec('single_view.shadow_depth', 1.0, 'depth cap of the occluded volume, times the cloud\'s larger extent '
+              'across the view (it also ends at the support plane)', (0.05, 10.0)),
     ParamSpec('markers.max_grasps', 10, 'grasps drawn on ~/markers', (0, 256)),
     ParamSpec('markers.alpha', 0.6, 'marker opacity', (0.0, 1.0)),
 ]

@@ -49,7 +49,7 @@ class SceneSettings:
     approach_half_angle: float = 0.0
     approach_standoff: float = 0.0
     normals: str = 'auto'
-    completion: str = 'mirror'
+    completion: str = 'mirror_shadow'  # measured best on table scenes (docs/scenes.md)
     shadow_depth: float = 1.0  # the shadow's depth cap, times the cloud's larger extent across the view
 
 
@@ -60,7 +60,7 @@ def scene_settings(values: dict) -> SceneSettings:
         plane_tolerance=float(values['support_plane.tolerance']), approach_axis=tuple(values['approach_cone.axis']),
         approach_half_angle=float(values['approach_cone.half_angle']),
         approach_standoff=float(values['approach_cone.standoff']), normals=values['single_view.normals'],
-        completion=values['single_view.completion'])
+        completion=values['single_view.completion'], shadow_depth=float(values['single_view.shadow_depth']))
 
 
 def scene_problem(values: dict) -> str:
