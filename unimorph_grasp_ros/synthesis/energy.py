@@ -186,14 +186,16 @@ def self_penetration(info: HandInfo, state: HandState, subset: torch.Tensor, arg
     """Sum and max (B,) of depths of hand points behind the nearest point of another, non-adjacent body;
     `arg` as in `penetration`."""
     p, n = state.pen[:, subset], state.pen_normals[:, subset]
+    body = info.pen.group[subset]
+    allowed = info.nonadjacent[body][:, body]  # (S, S)
     if arg is None:
-        body = info.pen.group[subset]
-        allowed = info.nonadjacent[body][:, body]  # (S, S)
         arg = _nearest(p, p, torch.where(allowed, 0.0, 1e3))
     bi = torch.arange(p.shape[0])[:, None]
     rel = p - p[bi, arg]
     s = (rel * n[bi, arg]).sum(-1)
-    depth = torch.relu(-s) * _within(rel, reach)
+    # a point whose body has no non-adjacent body (a gripper's palm) found its own body: that is no contact
+    pair_ok = allowed[torch.arange(len(body))[None], arg]
+    depth = torch.relu(-s) * _within(rel, reach) * pair_ok
     return depth.sum(-1), depth.max(-1).values, arg
 
 

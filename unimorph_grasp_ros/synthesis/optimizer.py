@@ -16,6 +16,7 @@ import numpy as np
 import torch
 
 from ..morphology.rotations import matrix_to_quaternion, rot6d_to_matrix
+from .antipodal import antipodal_poses, open_posture
 from .energy import SCENE_TERMS, TERMS, EnergyWeights, GraspEnergy, ObjectField, SceneTerms
 from .handinfo import HandInfo
 
@@ -36,6 +37,9 @@ class OptimizerConfig:
     finger_keep: float = 0.8  # probability that a non-thumb finger must touch
     palm_contact: float = 0.25  # probability that the palm must touch
     weights: EnergyWeights = field(default_factory=EnergyWeights)
+    # two-finger hands start from antipodal point pairs of the cloud with the wrist held there while the jaws
+    # close (synthesis.antipodal; measured in docs/scenes.md)
+    antipodal: bool = True
     # torch intra-op threads while optimizing (restored after): the ops are small, so more threads only spin
     # (measured in docs/synthesis.md)
     threads: int = 1
@@ -131,6 +135,26 @@ def contact_groups(info: HandInfo, n: int, cfg: OptimizerConfig, g: torch.Genera
     return torch.cat([keep, palm], 1)
 
 
+def antipodal_start(info: HandInfo, field: ObjectField, t: torch.Tensor, R: torch.Tensor, q: torch.Tensor,
+                    g: torch.Generator, keep_faces: bool, scene: SceneTerms | None = None):
+    """Two-finger hands: replace the starting hands by antipodal ones (synthesis.antipodal) where the cloud has
+    pairs the jaws can span; returns (t, R, q, held). `keep_faces`: the wrist rotations came from the caller (an
+    approach cone), so each candidate keeps its approach direction and gets a pair across it."""
+    rng = np.random.default_rng(int(torch.randint(2 ** 31, (1,), generator=g)))
+    a = torch.as_tensor(info.approach_axis, dtype=R.dtype)
+    faces = (R @ a).double().numpy() if keep_faces else None
+    plane = None
+    if scene is not None and scene.plane_normal is not None:
+        plane = (np.asarray(scene.plane_normal, dtype=float), float(scene.plane_offset), scene.plane_margin)
+    R2, t2, ok = antipodal_poses(info, field.points.double().numpy(), field.normals.double().numpy(), len(t), rng,
+                                 faces, plane=plane)
+    held = torch.as_tensor(ok)
+    R = torch.where(held[:, None, None], torch.as_tensor(R2, dtype=R.dtype), R)
+    t = torch.where(held[:, None], torch.as_tensor(t2, dtype=t.dtype), t)
+    q = torch.where(held[:, None], open_posture(info)[None].to(q.dtype), q)  # jaws open around the pair
+    return t, R, q, held
+
+
 Init = tuple[torch.Tensor, torch.Tensor, torch.Tensor]  # root translation (n, 3), rotation (n, 3, 3), DoFs (n, D)
 
 
@@ -157,8 +181,11 @@ def _optimize(info: HandInfo, field: ObjectField, n: int, seed: int, cfg: Optimi
     t0 = time.monotonic()
     g = torch.Generator().manual_seed(int(seed))
     energy = GraspEnergy(info, field, cfg.weights, seed=int(seed), scene=scene)
+    held = torch.zeros(n, dtype=torch.bool)  # candidates whose wrist stays at its start (antipodal ones)
     if init is None:
         t, R, q = initial_poses(info, field, n, cfg, g, rotations)
+        if cfg.antipodal and len(info.fingers) == 2:
+            t, R, q, held = antipodal_start(info, field, t, R, q, g, rotations is not None, scene)
     else:
         t, R, q = (torch.as_tensor(x, dtype=torch.float32) for x in init)
         if len(t) != n or R.shape != (n, 3, 3) or q.shape != (n, len(info.rest)):
@@ -170,6 +197,7 @@ def _optimize(info: HandInfo, field: ObjectField, n: int, seed: int, cfg: Optimi
     unit = info.dof_scale  # the joints are optimized in units of this (rad, or `length` m for prismatic)
     lo_u, hi_u = info.lower / unit, info.upper / unit
     params = [t.clone().requires_grad_(), r6.clone().requires_grad_(), (q / unit).clone().requires_grad_()]
+    t_held, r6_held = t[held].clone(), r6[held].clone()
     lrs = (cfg.lr_t, cfg.lr_r, cfg.lr_q)
     opt = torch.optim.Adam([{'params': [p], 'lr': lr} for p, lr in zip(params, lrs)])
     cut = max(int(cfg.noise_until * cfg.steps), 1)
@@ -184,6 +212,8 @@ def _optimize(info: HandInfo, field: ObjectField, n: int, seed: int, cfg: Optimi
                 for p, lr in zip(params, lrs):
                     p.add_(torch.randn(p.shape, generator=g) * lr * scale)
             params[2].copy_(torch.maximum(torch.minimum(params[2], hi_u), lo_u))
+            if held.any():
+                params[0][held], params[1][held] = t_held, r6_held
         if deadline is not None and time.monotonic() > deadline:
             break
     with torch.no_grad():
