@@ -87,11 +87,14 @@ class NoiseSchedule:
     def sample(self, net: Callable[[torch.Tensor, torch.Tensor], torch.Tensor], shape: tuple[int, ...],
                steps: int | None = None, eta: float = 0.0, generator: torch.Generator | None = None,
                guidance: Callable[[torch.Tensor, torch.Tensor], torch.Tensor] | None = None,
-               clip_x0: float | None = None, x_T: torch.Tensor | None = None) -> torch.Tensor:
+               clip_x0: float | None = None, x_T: torch.Tensor | None = None,
+               stop: Callable[[], bool] | None = None) -> torch.Tensor:
         """DDIM (eta=0, deterministic) or ancestral DDPM-like (eta=1) sampling over `steps` timesteps.
 
         `net(x_t, t)` is the network output (read by `self.prediction`); `guidance(x0_hat, t)` optionally returns a
         correction added to x0_hat (physics-guided sampling: minus a step along the gradient of the physics energy).
+        `stop()` is asked after every denoiser pass: True ends sampling with the current x0 estimate (a deadline or
+        a cancel: one pass is the longest wait).
         """
         device = generator.device if generator is not None else None
         x = torch.randn(shape, generator=generator, device=device) if x_T is None else x_T
@@ -107,7 +110,7 @@ class NoiseSchedule:
                     x0 = x0 + guidance(x0, tt)
             if clip_x0 is not None or guidance is not None:
                 eps = (x - ab.sqrt() * x0) / (1 - ab).sqrt()
-            if i == len(ts) - 1:
+            if i == len(ts) - 1 or (stop is not None and stop()):
                 return x0
             ab_prev = self.alpha_bar[ts[i + 1] - 1]
             sigma = eta * ((1 - ab_prev) / (1 - ab) * (1 - ab / ab_prev)).sqrt()

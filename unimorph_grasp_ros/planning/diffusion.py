@@ -7,6 +7,7 @@ optionally refined by the optimization planner's grasp energy, ranked, and given
 
 from __future__ import annotations
 
+import time
 from pathlib import Path
 
 import numpy as np
@@ -89,9 +90,18 @@ class DiffusionPlanner:
         guide = self._guidance(geom, mask, lo, hi, obj_pts, obj_nrm) if self.guidance > 0 else None
         dev = self.device
         gen = torch.Generator(device=dev).manual_seed(int(seed))
+        cut: list[bool] = []  # set when sampling was stopped before its last pass
+
+        def stop() -> bool:
+            if deadline is not None and time.monotonic() > deadline:
+                cut.append(True)
+            return bool(cut)
         x0 = self.model.sample(geom, morph.map(lambda a: a.to(dev)), pts.to(dev), nrm.to(dev), R.to(dev),
                                steps=self.steps, eta=self.eta, generator=gen,
-                               guidance=None if guide is None else (lambda x, t: guide(x.cpu()).to(dev))).cpu()
+                               guidance=None if guide is None else (lambda x, t: guide(x.cpu()).to(dev)),
+                               stop=stop).cpu()
+        if cut:
+            return []  # the deadline came mid-denoising: an unfinished estimate is not a proposal
         t_prime, q24 = decode(x0, mask, lo, hi)
         joints = hand.expand_mimic(np.clip(hand.canonical_to_joints(q24.double().numpy()), hand.lower, hand.upper))
         position = world_position(t_prime.double(), torch.as_tensor(centre), R.double()).numpy()
