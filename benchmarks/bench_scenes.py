@@ -100,14 +100,19 @@ def table_scenes(hands: list[str], objects: list[str], args) -> list[dict]:
     return rows
 
 
-def gripper_rate(objects: list[str], samples: int) -> dict:
-    hand = load_hand(embedded_hands_dir() / 'parallel_jaw_like.urdf')
+def gripper_rate(objects: list[str], samples: int, name: str = 'parallel_jaw_like', antipodal: bool = True) -> dict:
+    """Share of the optimization planner's proposals (full clouds) that pass the paper profile, for one gripper;
+    `antipodal=False` measures the random starts the two-finger hands had before (synthesis.antipodal)."""
+    from unimorph_grasp_ros.synthesis.optimizer import OptimizerConfig
+
+    hand = load_hand(embedded_hands_dir() / f'{name}.urdf')
     planner = make_planner('optimization')
+    planner.config = OptimizerConfig(antipodal=antipodal)
     size = hand_info(hand).object_size()
     out = {'proposed': 0, 'verified': 0, 'plausible_proposed': 0, 'plausible_verified': 0, 'per_object': {}}
     for k, oid in enumerate(objects):
         mesh = scaled_mesh(oid, object_scale(oid, size))
-        pts = np.asarray(mesh.sample(2048))
+        pts = np.asarray(mesh.sample(2048, seed=k))
         cands = planner.propose(hand, pts, samples, k + 1)
         with Verifier(hand, make_object(mesh), VerifierConfig.paper()) as v:
             res = v.verify([GraspCandidate(g.position, g.quaternion, g.joints) for g in cands])
@@ -118,7 +123,7 @@ def gripper_rate(objects: list[str], samples: int) -> dict:
         out['plausible_proposed'] += sum(plaus)
         out['plausible_verified'] += sum(o for o, p in zip(ok, plaus) if p)
         out['per_object'][oid] = [int(sum(ok)), len(ok)]
-        print(oid, sum(ok), '/', len(ok), flush=True)
+        print(name, 'antipodal' if antipodal else 'random starts', oid, sum(ok), '/', len(ok), flush=True)
     return out
 
 
@@ -175,12 +180,17 @@ def main() -> None:
     if args.skip_gripper:
         if 'gripper' in previous:  # the gripper entry of the file stays, with the arguments it was measured with
             report['gripper'] = previous['gripper']
+            if 'grippers' in previous:
+                report['grippers'] = previous['grippers']
             report['gripper_args'] = previous.get('gripper_args', previous.get('args'))
     else:
-        report['gripper'] = gripper_rate(objects, args.gripper_samples)
+        report['grippers'] = {f'{name}/{"antipodal" if anti else "random"}': gripper_rate(objects, args.gripper_samples,
+                                                                                          name, anti)
+                              for name in EMBEDDED_GRIPPERS for anti in (True, False)}
+        report['gripper'] = report['grippers']['parallel_jaw_like/antipodal']  # the issue's target
         report['gripper_args'] = vars(args)
-        g = report['gripper']
-        print(f"parallel_jaw_like: {g['verified']}/{g['proposed']} proposals verified (paper)", flush=True)
+        for key, g in report['grippers'].items():
+            print(f"{key}: {g['verified']}/{g['proposed']} proposals verified (paper)", flush=True)
     if args.skip_scenes:
         for key in ('rows', 'summary', 'by_completion'):  # the scenes of the file stay
             if key in previous:
