@@ -72,7 +72,8 @@ def table_scenes(hands: list[str], objects: list[str], args) -> list[dict]:
     base = dict(verifier_workers=args.workers, timeout=args.timeout, max_rounds=args.rounds,
                 verifier_profile=args.profile, num_grasps=args.grasps, num_samples=args.samples)
     singles = {mode: Settings(**base, cloud=CloudConfig(remove_table=True, voxel_size=0.003),
-                              scene=SceneSettings(completion=mode, shadow_depth=args.shadow_depth))
+                              scene=SceneSettings(completion=mode, shadow_depth=args.shadow_depth,
+                                                  shadow_bound=args.shadow_bound))
                for mode in args.completion}
     full = Settings(**base, cloud=CloudConfig(voxel_size=0.003))
     try:
@@ -156,6 +157,7 @@ def main() -> None:
     ap.add_argument('--objects', type=int, default=len(OBJECTS))
     ap.add_argument('--object-ids', nargs='+', choices=OBJECTS,
                     help='these test objects instead of the first --objects (same views as in the full run)')
+    ap.add_argument('--shadow-bound', default=SceneSettings().shadow_bound, choices=('ray', 'back'))
     ap.add_argument('--shadow-depth', type=float, default=SceneSettings().shadow_depth,
                     help="shadow completions' depth cap, times the cloud's larger extent across the view")
     ap.add_argument('--profile', default='paper')

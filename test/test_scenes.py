@@ -229,6 +229,34 @@ def test_shadow_completion_fills_the_hidden_half_of_a_box_and_stops_at_the_table
     assert np.array_equal(again.volume, shadow.volume) and np.array_equal(again.back, shadow.back)
 
 
+def test_shadow_bounded_at_the_mirrors_back_covers_the_box_and_ends_at_one_depth(box_view):
+    """bound='back': every ray ends at one depth along the view (the mirror's guess of the back: nearest depth +
+    the smaller extent across the view), so a shadow cast by a tall object's top does not reach far behind it."""
+    from scipy.spatial import cKDTree
+
+    seen, plane = box_view.object_points, box_view.table_plane
+    ray = shadow_completion(seen, np.zeros(3), plane)
+    back = shadow_completion(seen, np.zeros(3), plane, bound='back')
+    v = seen.mean(0) / np.linalg.norm(seen.mean(0))
+    depth = seen @ v
+    # the smaller extent across the view, as the mirror measures it
+    across = seen - np.outer(depth, v)
+    across -= across.mean(0)
+    narrow = np.ptp(across @ np.linalg.svd(across, full_matrices=False)[2][:2].T, axis=0).min()
+    limit = np.percentile(depth, 2.0) + narrow
+    assert (back.volume @ v).max() <= limit + 1e-6 < (ray.volume @ v).max()
+    assert len(back.volume) < len(ray.volume) and (back.volume @ plane[:3] + plane[3]).min() > -1e-9
+    # seen obliquely the box is deeper than it is narrow: 1.0 leaves its far corner out (17 % of its inside,
+    # measured), 1.5 covers it as the ray-bounded shadow does
+    inside = trimesh.sample.volume_mesh(box_view.mesh, 2000)
+    gap = cKDTree(np.vstack([seen, back.volume])).query(inside)[0]
+    assert 0.05 < (gap > back.pitch).mean() < 0.3
+    deeper = shadow_completion(seen, np.zeros(3), plane, depth_scale=1.5, bound='back')
+    assert cKDTree(np.vstack([seen, deeper.volume])).query(inside)[0].max() < deeper.pitch
+    with pytest.raises(ValueError, match='bound'):
+        shadow_completion(seen, np.zeros(3), plane, bound='far')
+
+
 def test_scene_settings_defaults_match_the_node_parameters():
     from unimorph_grasp_ros.grasp_service.scene_input import COMPLETION_MODES, scene_problem, scene_settings
     from unimorph_grasp_ros.server import PARAMETERS

@@ -132,7 +132,7 @@ class Shadow(NamedTuple):
 
 
 def shadow_completion(points: np.ndarray, viewpoint: np.ndarray, plane: np.ndarray | None = None,
-                      depth_scale: float = 1.0, pitch: float | None = None) -> Shadow:
+                      depth_scale: float = 1.0, pitch: float | None = None, bound: str = 'ray') -> Shadow:
     """The volume a sensor at `viewpoint` cannot see behind `points`, taken as occupied (module docstring).
 
     Each point's ray (viewpoint -> point) is followed behind it for `depth_scale` times the cloud's larger extent
@@ -140,16 +140,23 @@ def shadow_completion(points: np.ndarray, viewpoint: np.ndarray, plane: np.ndarr
     whichever is first; the samples are thinned to one per cell of a `pitch` grid (default: the larger of twice
     the point spacing and 1/24 of the cloud's extent), so the volume has a bounded number of points; every sample
     lies on a ray behind its seen point, never in front of the seen surface nor below the plane. Deterministic: no
-    random draws, the result depends only on the inputs."""
+    random draws, the result depends only on the inputs. `bound='back'` ends every ray at one depth along the view
+    instead, the mirror's guess of the back (nearest depth + `depth_scale` x the smaller extent across the view):
+    the shadow a tall object's top casts then stops where its back is guessed to be, not a cap length behind it."""
     pts = np.asarray(points, dtype=np.float64)[:, :3]
     vp = np.asarray(viewpoint, dtype=np.float64)
-    _, _, _, wide = _view_frame(pts, vp)
+    v, depth, narrow, wide = _view_frame(pts, vp)
     cap = float(depth_scale) * wide
     if pitch is None:
         pitch = max(2.0 * _spacing(pts), float(np.max(np.ptp(pts, axis=0))) / 24.0)
     rel = pts - vp
     u = rel / np.maximum(np.linalg.norm(rel, axis=1, keepdims=True), 1e-12)
     length = np.full(len(pts), cap)
+    if bound == 'back':  # every ray ends at one depth along v: the mirror's guess of the back, scaled
+        back_depth = float(np.percentile(depth, 2.0)) + float(depth_scale) * narrow
+        length = np.clip((back_depth - depth) / np.maximum(u @ v, 1e-3), 0.0, cap)
+    elif bound != 'ray':
+        raise ValueError(f"shadow bound must be 'ray' or 'back', got {bound!r}")
     on_plane = np.zeros(len(pts), dtype=bool)
     if plane is not None:
         pl = np.asarray(plane, dtype=np.float64)

@@ -51,6 +51,7 @@ class SceneSettings:
     normals: str = 'auto'
     completion: str = 'mirror_shadow'  # measured best on table scenes (docs/scenes.md)
     shadow_depth: float = 1.0  # the shadow's depth cap, times the cloud's larger extent across the view
+    shadow_bound: str = 'ray'  # 'ray': the cap from each seen point; 'back': rays end at the mirror's back x depth
 
 
 def scene_settings(values: dict) -> SceneSettings:
@@ -160,7 +161,7 @@ def scene_cloud(raw_points: np.ndarray, raw_normals: np.ndarray | None, prepared
         pts, nrm = mirror_completion(prepared, normals, vp, plane)
         planner, solid = np.hstack([pts, nrm]), pts
     if settings.completion in ('shadow', 'mirror_shadow'):
-        shadow = shadow_completion(prepared, vp, plane, depth_scale=settings.shadow_depth)
+        shadow = shadow_completion(prepared, vp, plane, depth_scale=settings.shadow_depth, bound=settings.shadow_bound)
         if settings.completion == 'shadow':  # planners get the shadow's far surface, facing away from the sensor
             planner = np.vstack([planner, np.hstack([shadow.back, shadow.back_normals])])
         solid = np.vstack([solid, shadow.volume])
