@@ -117,3 +117,23 @@ def test_a_gripper_palm_is_not_inside_itself():
                                        torch.arange(len(info.pen.points)))[1]) for q in (0.0, 0.02, 0.04, -0.004)}
     assert depth[0.0] == depth[0.02] == depth[0.04] == 0.0
     assert depth[-0.004] > 0.002  # the jaws pushed through each other (beyond the limit) still count
+
+
+def test_a_passed_deadline_costs_no_optimizer_step():
+    """The fuzzer's tiny-timeout requests with 8192 samples were answered 2.2-4.3 s late on a loaded machine: the
+    step loop asked the deadline only after a step (256 candidates: about a second each, loaded), and the planner
+    optimized on a cached field after its deadline. Now the loop asks before each step, the planner returns none."""
+    import time
+
+    from unimorph_grasp_ros.planning.optimization import OptimizationPlanner
+
+    info = _info('barrett_like')
+    pts, nrm = _box_cloud((0.05, 0.05, 0.07))
+    field = ObjectField.from_cloud(pts, nrm, resolution=24)
+    late = optimize(info, field, 6, 1, OptimizerConfig(), deadline=time.monotonic() - 1.0)
+    start = optimize(info, field, 6, 1, OptimizerConfig(steps=0))
+    assert np.allclose(late.position, start.position) and np.allclose(late.joints, start.joints)
+    planner = OptimizationPlanner()
+    cloud = np.hstack([pts, nrm])
+    assert planner.propose(info.hand, cloud, 64, 1, deadline=time.monotonic() + 600.0)  # builds the field
+    assert planner.propose(info.hand, cloud, 64, 1, deadline=time.monotonic() - 1.0) == []  # cached field, too late

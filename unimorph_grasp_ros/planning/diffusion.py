@@ -72,6 +72,8 @@ class DiffusionPlanner:
         """See planning.interface.Planner. Rotations are drawn inside `approach`; with only a `support_plane`,
         inside the half-space cone of approaches from the free side (PLANE_CONE around minus its normal), so no
         hand is asked to reach up through the table."""
+        if deadline is not None and time.monotonic() > deadline:
+            return []  # not even one denoiser pass fits (a pass of 256 samples takes about a second)
         if approach is None and support_plane is not None:
             approach = ApproachCone(-np.asarray(support_plane.normal, dtype=float), PLANE_CONE)
         morph, geom = self._hand(hand)

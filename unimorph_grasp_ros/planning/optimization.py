@@ -84,8 +84,8 @@ class OptimizationPlanner:
         info = hand_info(hand)
         pts, normals = cloud_points_normals(cloud, self.max_cloud_points, seed)
         field = object_field(pts, normals, deadline)
-        if field is None:  # the deadline passed (or the request was cancelled) before the field was ready
-            return []
+        if field is None or (deadline is not None and time.monotonic() > deadline):
+            return []  # the deadline passed (or the request was cancelled) before any step could be taken
         n = max(int(num_samples), 1)
         scene, rotations = optimizer_scene(hand, n, seed, support_plane, approach)
         cands = optimize(info, field, n, seed, self.config, deadline=deadline, scene=scene, rotations=rotations)

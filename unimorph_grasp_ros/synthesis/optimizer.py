@@ -202,6 +202,8 @@ def _optimize(info: HandInfo, field: ObjectField, n: int, seed: int, cfg: Optimi
     opt = torch.optim.Adam([{'params': [p], 'lr': lr} for p, lr in zip(params, lrs)])
     cut = max(int(cfg.noise_until * cfg.steps), 1)
     for step in range(cfg.steps):
+        if deadline is not None and time.monotonic() > deadline:
+            break  # asked before each step: a deadline that passed while the caller waited costs no step
         opt.zero_grad(set_to_none=True)
         terms, _ = energy.terms(params[0], params[1], params[2] * unit, groups)
         energy.total(terms).sum().backward()
@@ -214,8 +216,6 @@ def _optimize(info: HandInfo, field: ObjectField, n: int, seed: int, cfg: Optimi
             params[2].copy_(torch.maximum(torch.minimum(params[2], hi_u), lo_u))
             if held.any():
                 params[0][held], params[1][held] = t_held, r6_held
-        if deadline is not None and time.monotonic() > deadline:
-            break
     with torch.no_grad():
         terms, diag = energy.terms(params[0], params[1], params[2] * unit, groups, exact=True)
         total = energy.total(terms)
