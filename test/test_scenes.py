@@ -265,6 +265,7 @@ def test_scene_settings_defaults_match_the_node_parameters():
     assert scene_settings(values) == SceneSettings() and scene_problem(values) == ''
     assert SceneSettings().completion == 'mirror_shadow' and set(COMPLETION_MODES) >= {'mirror', 'none', 'shadow'}
     assert 'single_view.completion must be one of' in scene_problem({**values, 'single_view.completion': 'hull'})
+    assert 'single_view.shadow_bound must be one of' in scene_problem({**values, 'single_view.shadow_bound': 'x'})
 
 
 def test_completion_modes_of_a_single_view(box_view):

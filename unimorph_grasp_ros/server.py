@@ -119,6 +119,9 @@ PARAMETERS: list[ParamSpec] = [
               'occupied), "mirror" (mirrored in for both), "shadow" (occluded volume for both) or "none"'),
     ParamSpec('single_view.shadow_depth', 1.0, 'depth cap of the occluded volume, times the cloud\'s larger extent '
               'across the view (it also ends at the support plane)', (0.05, 10.0)),
+    ParamSpec('single_view.shadow_bound', 'ray', 'where the occluded volume\'s rays end: "ray" (the depth cap behind '
+              'each seen point) or "back" (all at the mirror\'s guessed back: nearest depth + shadow_depth x the '
+              'smaller extent across the view)'),
     ParamSpec('markers.max_grasps', 10, 'grasps drawn on ~/markers', (0, 256)),
     ParamSpec('markers.alpha', 0.6, 'marker opacity', (0.0, 1.0)),
 ]

@@ -35,6 +35,7 @@ from ..planning.scene import Scene, SupportPlane, approach_cone
 from .request import InvalidRequest
 
 NORMALS_MODES = ('auto', 'viewpoint', 'centroid')
+SHADOW_BOUNDS = ('ray', 'back')
 COMPLETION_MODES = ('mirror', 'none', 'shadow', 'mirror_shadow')
 
 
@@ -61,7 +62,8 @@ def scene_settings(values: dict) -> SceneSettings:
         plane_tolerance=float(values['support_plane.tolerance']), approach_axis=tuple(values['approach_cone.axis']),
         approach_half_angle=float(values['approach_cone.half_angle']),
         approach_standoff=float(values['approach_cone.standoff']), normals=values['single_view.normals'],
-        completion=values['single_view.completion'], shadow_depth=float(values['single_view.shadow_depth']))
+        completion=values['single_view.completion'], shadow_depth=float(values['single_view.shadow_depth']),
+        shadow_bound=values['single_view.shadow_bound'])
 
 
 def scene_problem(values: dict) -> str:
@@ -71,6 +73,8 @@ def scene_problem(values: dict) -> str:
         return f'single_view.normals must be one of {NORMALS_MODES}, got {values["single_view.normals"]!r}'
     if values['single_view.completion'] not in COMPLETION_MODES:
         return f'single_view.completion must be one of {COMPLETION_MODES}, got {values["single_view.completion"]!r}'
+    if values['single_view.shadow_bound'] not in SHADOW_BOUNDS:
+        return f'single_view.shadow_bound must be one of {SHADOW_BOUNDS}, got {values["single_view.shadow_bound"]!r}'
     if len(values['support_plane.coef']) != 4 or len(values['approach_cone.axis']) != 3:
         return 'support_plane.coef needs 4 values (a b c d) and approach_cone.axis 3 (x y z)'
     try:
