@@ -88,7 +88,7 @@ def table_scenes(hands: list[str], objects: list[str], args) -> list[dict]:
                 view = render_table_scene(mesh, distance=0.5, elevation=np.radians(45), azimuth=0.7 * k, seed=k)
                 by_mode = {mode: _check(hand, _plan(svc, single, cloud=view.points, seed=k + 1), view, args.profile)
                            for mode, single in singles.items()}
-                fc = _plan(svc, full, cloud=view.mesh.sample(2048), seed=k + 1,
+                fc = _plan(svc, full, cloud=view.mesh.sample(2048, seed=k), seed=k + 1,
                            support_plane=tuple(view.table_plane))
                 row = {'hand': hand_name, 'object': oid, 'single': by_mode[args.completion[0]],
                        'full': _check(hand, fc, view, args.profile), 'object_points': int(view.object_mask.sum())}

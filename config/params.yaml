@@ -58,8 +58,8 @@
     single_view:
       normals: auto         # auto | viewpoint | centroid (clouds without normal fields)
       completion: mirror_shadow  # mirror_shadow | mirror | shadow | none: the hidden side of a single-view cloud
-      shadow_depth: 1.0     # occluded volume's depth cap, x the cloud's larger extent across the view
-      shadow_bound: ray     # ray | back: rays end the cap behind each seen point, or all at the guessed back
+      shadow_depth: 1.0     # occluded depth: back = nearest + this x smaller extent across the view; ray: x larger
+      shadow_bound: back    # back | ray: all rays end at the guessed back, or the cap behind each seen point
     markers:
       max_grasps: 10
       alpha: 0.6

@@ -305,10 +305,10 @@ def _plan(svc, hand: str, settings: Settings, **request):
 def test_table_scene_through_the_service(service, view):
     """The camera's whole view (table included): table removal finds the plane, it becomes the support plane, and
     no returned grasp has a hand collision point below it; with a cone every approach lies inside it."""
-    # completion 'mirror': with the default mirror_shadow (depth cap 1.0) the top-down jaws must close through the
-    # can's shadow and no candidate passes (0 of 3232); a known limit of the default, docs/scenes.md
-    settings = Settings(verifier_workers=2, timeout=240.0, cloud=CloudConfig(remove_table=True, voxel_size=0.003),
-                        scene=SceneSettings(completion='mirror'))
+    # the defaults (mirror_shadow, shadow bounded at the guessed back): with the shadow's rays running a cap length
+    # behind every seen point (bound 'ray'), the top-down jaws had to close through the can's shadow and none of
+    # 3232 candidates passed (docs/scenes.md)
+    settings = Settings(verifier_workers=2, timeout=240.0, cloud=CloudConfig(remove_table=True, voxel_size=0.003))
     cone_axis = -view.table_plane[:3]  # straight down onto the table
     out = _plan(service, 'parallel_jaw_like', settings, cloud=view.points, num_grasps=2, num_samples=32, seed=3,
                 approach_axis=tuple(cone_axis), approach_half_angle=np.radians(50))

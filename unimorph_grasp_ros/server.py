@@ -117,9 +117,10 @@ PARAMETERS: list[ParamSpec] = [
     ParamSpec('single_view.completion', 'mirror_shadow', 'hidden side of a single-view cloud: "mirror_shadow" '
               '(planners get it mirrored in, the verifier also takes the occluded volume behind the seen surface as '
               'occupied), "mirror" (mirrored in for both), "shadow" (occluded volume for both) or "none"'),
-    ParamSpec('single_view.shadow_depth', 1.0, 'depth cap of the occluded volume, times the cloud\'s larger extent '
-              'across the view (it also ends at the support plane)', (0.05, 10.0)),
-    ParamSpec('single_view.shadow_bound', 'ray', 'where the occluded volume\'s rays end: "ray" (the depth cap behind '
+    ParamSpec('single_view.shadow_depth', 1.0, 'depth of the occluded volume: with shadow_bound "back", times the '
+              'cloud\'s smaller extent across the view beyond its nearest depth; with "ray", times its larger extent '
+              'behind each seen point (it also ends at the support plane)', (0.05, 10.0)),
+    ParamSpec('single_view.shadow_bound', 'back', 'where the occluded volume\'s rays end: "ray" (the depth cap behind '
               'each seen point) or "back" (all at the mirror\'s guessed back: nearest depth + shadow_depth x the '
               'smaller extent across the view)'),
     ParamSpec('markers.max_grasps', 10, 'grasps drawn on ~/markers', (0, 256)),

@@ -51,8 +51,8 @@ class SceneSettings:
     approach_standoff: float = 0.0
     normals: str = 'auto'
     completion: str = 'mirror_shadow'  # measured best on table scenes (docs/scenes.md)
-    shadow_depth: float = 1.0  # the shadow's depth cap, times the cloud's larger extent across the view
-    shadow_bound: str = 'ray'  # 'ray': the cap from each seen point; 'back': rays end at the mirror's back x depth
+    shadow_depth: float = 1.0  # the shadow's depth (see shadow_bound and clouds.viewpoint.shadow_completion)
+    shadow_bound: str = 'back'  # 'back': rays end at the mirror's guessed back; 'ray': a cap behind each seen point
 
 
 def scene_settings(values: dict) -> SceneSettings:
