@@ -14,6 +14,8 @@
     seed: 0
     anytime:
       max_rounds: 0         # proposal rounds per request at most; 0 = until num_grasps passed or the deadline
+    optimization:
+      steps: 75             # Adam steps per round (read at start-up); the library's default is 150
     device: cpu             # learned planners only
     checkpoint: ''          # learned planners only; empty = the shipped checkpoint
     verifier:

@@ -201,10 +201,12 @@ def test_no_hand_before_any_robot_description(client):
 
 
 def test_parameters_have_descriptions_and_ranges(client):
-    out = client.send('describe_params', names=['num_samples', 'timeout', 'verifier.profile', 'cloud_topic'])
+    out = client.send('describe_params', names=['num_samples', 'timeout', 'verifier.profile', 'cloud_topic',
+                                                'optimization.steps'])
     d = {x['name']: x for x in out['descriptors']}
     assert all(x['description'] for x in d.values())
     assert d['num_samples']['integer_range'] == [[1, 8192]]
+    assert d['optimization.steps']['read_only'] and d['optimization.steps']['integer_range'] == [[1, 2000]]
     assert d['timeout']['floating_point_range'][0][1] == 3600.0
     assert d['cloud_topic']['read_only']
     res = client.send('set_params', params={'num_samples': 0, 'max_points': 1})['results']

@@ -74,6 +74,9 @@ PARAMETERS: list[ParamSpec] = [
     ParamSpec('seed', 0, 'random seed when a request says 0', (0, 2**31 - 1)),
     ParamSpec('anytime.max_rounds', 0, 'proposal rounds per request at most (0 = until num_grasps passed or the '
               'deadline)', (0, 100_000)),
+    ParamSpec('optimization.steps', 75, 'Adam steps per round of the optimization planner: 75 halves the time to 5 '
+              'robust grasps against the library\'s 150 (benchmarks/bench_latency_steps.py, docs/node.md)', (1, 2000),
+              read_only=True),
     ParamSpec('device', 'cpu', 'torch device for learned planners ("cpu", "cuda")', read_only=True),
     ParamSpec('checkpoint', '', 'model checkpoint for learned planners (empty = the one the package ships)',
               read_only=True),
@@ -286,6 +289,8 @@ class GraspServer(Node):
 
     def _make_planner(self, name: str) -> planning.Planner:
         kwargs = {'device': self._p('device'), 'checkpoint': self._p('checkpoint') or None}
+        if name == 'optimization':
+            kwargs['steps'] = self._p('optimization.steps')
         accepted = _constructor_params(name)
         return planning.make_planner(name, **{k: v for k, v in kwargs.items() if k in accepted and v is not None})
 
