@@ -38,6 +38,8 @@ from std_msgs.msg import Header
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 sys.path.insert(0, str(Path(__file__).resolve().parent))
+from ros_tools import serve_commands  # noqa: E402
+
 import msg_adapters as ma  # noqa: E402
 
 
@@ -199,21 +201,8 @@ class FuzzClient:
 def fuzz_client(target: str) -> None:
     rclpy.init()
     client = FuzzClient(target)
-    print(json.dumps({'ready': True}), flush=True)
     try:
-        for line in sys.stdin:
-            if not line.strip():
-                continue
-            cmd = json.loads(line)
-            if cmd['op'] == 'quit':
-                break
-            try:
-                out = getattr(client, 'op_' + cmd['op'])(cmd)
-            except Exception as exc:  # noqa: BLE001  reported to the test, which fails with the reason
-                out = {'error': f'{type(exc).__name__}: {exc}'}
-            print(json.dumps(out), flush=True)
-    except KeyboardInterrupt:
-        pass
+        serve_commands(client)
     finally:
         client.executor.shutdown(timeout_sec=1.0)
         client.node.destroy_node()

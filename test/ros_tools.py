@@ -337,13 +337,9 @@ class Client(Node):
                                 for d in resp.descriptors]}
 
 
-def run_client(target: str, cloud_topic: str) -> None:
-    rclpy.init()
-    node = Client(target, cloud_topic)
-    executor = MultiThreadedExecutor(num_threads=3)
-    executor.add_node(node)
-    spinner = threading.Thread(target=executor.spin, daemon=True)
-    spinner.start()
+def serve_commands(handler) -> None:
+    """Say ready, then answer JSON commands from stdin (one per line) with `handler.op_<op>(cmd)` as JSON on stdout
+    until 'quit', end of input or Ctrl-C; an exception becomes {'error': ...} for the test to report."""
     print(json.dumps({'ready': True}), flush=True)
     try:
         for line in sys.stdin:
@@ -353,12 +349,23 @@ def run_client(target: str, cloud_topic: str) -> None:
             if cmd['op'] == 'quit':
                 break
             try:
-                out = getattr(node, 'op_' + cmd['op'])(cmd)
+                out = getattr(handler, 'op_' + cmd['op'])(cmd)
             except Exception as exc:  # noqa: BLE001  reported to the test, which fails with the reason
                 out = {'error': f'{type(exc).__name__}: {exc}'}
             print(json.dumps(out), flush=True)
     except KeyboardInterrupt:
         pass
+
+
+def run_client(target: str, cloud_topic: str) -> None:
+    rclpy.init()
+    node = Client(target, cloud_topic)
+    executor = MultiThreadedExecutor(num_threads=3)
+    executor.add_node(node)
+    spinner = threading.Thread(target=executor.spin, daemon=True)
+    spinner.start()
+    try:
+        serve_commands(node)
     finally:
         executor.shutdown(timeout_sec=1.0)
         node.destroy_node()
