@@ -112,10 +112,7 @@ def initial_poses(info: HandInfo, field: ObjectField, n: int, cfg: OptimizerConf
     P = torch.as_tensor(info.palm_center, dtype=torch.float32)
     t = palm_world - (R @ P)
     close_lim = torch.where(info.closing > 0, info.upper, info.lower)
-    open_lim = torch.where(info.closing > 0, info.lower, info.upper)
-    # a joint whose rest posture is (nearly) its closed limit, as a gripper closed at 0, starts from its open limit
-    closed_at_rest = (close_lim - info.rest).abs() < 0.1 * (info.upper - info.lower)
-    start = torch.where(closed_at_rest, open_lim, info.rest)
+    start = open_posture(info)  # rest, or the open limit for a joint resting closed (a gripper closed at 0)
     frac = cfg.flex[0] + (cfg.flex[1] - cfg.flex[0]) * torch.rand(n, len(info.rest), generator=g)
     q = start + frac * (close_lim - start)
     q = q + cfg.jitter * (info.upper - info.lower) * torch.randn(q.shape, generator=g)
