@@ -6,10 +6,11 @@ import numpy as np
 import pytest
 import torch
 import trimesh
+from scipy.spatial import cKDTree
 
 from unimorph_grasp_ros.morphology import embedded_hands_dir, load_hand
 from unimorph_grasp_ros.synthesis import GraspEnergy, ObjectField, OptimizerConfig, hand_info
-from unimorph_grasp_ros.synthesis.energy import force_closure
+from unimorph_grasp_ros.synthesis.energy import _grid_points, _signed_distance, force_closure
 from unimorph_grasp_ros.synthesis.optimizer import contact_groups, initial_poses
 
 BOX = (0.08, 0.06, 0.05)
@@ -49,6 +50,26 @@ def test_field_is_a_signed_distance(box_field):
     assert 0.3 < far[0] < far[1]
     n = box_field.normal(torch.tensor([[0.04, 0.0, 0.0], [0.0, 0.0, -0.025]])).numpy()
     np.testing.assert_allclose(n, [[1, 0, 0], [0, 0, -1]], atol=0.1)
+
+
+def test_narrow_band_field_is_the_full_field_near_the_surface():
+    """The grid is computed exactly only near the surface (the rest interpolated from half the resolution): there
+    it must equal the full computation, and the far field must still be a distance (sign and size)."""
+    mesh = trimesh.creation.box(extents=BOX)
+    pts, faces = trimesh.sample.sample_surface(mesh, 4000, seed=1)
+    nrm = mesh.face_normals[faces]
+    field = ObjectField.from_cloud(pts, nrm)
+    x = _grid_points(pts.min(0) - 0.04, pts.max(0) + 0.04, 64)
+    tree = cKDTree(pts)
+    full = _signed_distance(x, pts, nrm, tree, float(np.median(tree.query(pts, k=2)[0][:, 1])))
+    got = field.sd_grid[0, 0].numpy().ravel()
+    near = np.abs(full) < 0.01
+    assert near.sum() > 10_000
+    np.testing.assert_allclose(got[near], full[near], atol=1e-6)
+    far = np.flatnonzero(np.abs(full) > 0.01)[::20]
+    exact = -trimesh.proximity.signed_distance(mesh, x[far])
+    assert np.mean(np.sign(got[far]) == np.sign(exact)) > 0.99
+    assert np.abs(got[far] - exact).max() < 0.01
 
 
 def _descend(energy: GraspEnergy, params: list[torch.Tensor], groups: torch.Tensor, term: str, steps: int,

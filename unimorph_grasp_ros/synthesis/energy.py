@@ -20,6 +20,7 @@ from dataclasses import dataclass
 import numpy as np
 import torch
 import torch.nn.functional as F
+from scipy.ndimage import map_coordinates
 from scipy.spatial import cKDTree
 
 from ..morphology.rotations import rot6d_to_matrix
@@ -42,24 +43,31 @@ class ObjectField:
     @classmethod
     def from_cloud(cls, points: np.ndarray, normals: np.ndarray, resolution: int = 64,
                    margin: float = 0.04) -> ObjectField:
-        """Grid over the cloud's box plus `margin`; sign from normal votes of the 8 nearest points."""
+        """Grid over the cloud's box plus `margin`; sign from normal votes of the 8 nearest points.
+
+        Narrow band: the field is computed exactly on a grid of half the resolution, interpolated, and computed
+        exactly again wherever the interpolated distance is within two coarse cells of the surface. Far from the
+        surface the distance is smooth, so interpolating it changes nothing the energy sees; it cuts the kNN
+        queries (the build's whole cost: 1 s of a 2048-point request, per new cloud) 4-5x. Measured on 6 test
+        objects: identical within 1 cm of the surface, and fewer wrong signs than the full grid (docs/synthesis.md)."""
         points = np.asarray(points, dtype=np.float64)
         normals = np.asarray(normals, dtype=np.float64)
         normals = normals / np.maximum(np.linalg.norm(normals, axis=1, keepdims=True), 1e-12)
         lo, hi = points.min(0) - margin, points.max(0) + margin
-        axes = [np.linspace(lo[i], hi[i], resolution) for i in range(3)]
-        zz, yy, xx = np.meshgrid(axes[2], axes[1], axes[0], indexing='ij')
-        x = np.stack([xx, yy, zz], -1).reshape(-1, 3)
         tree = cKDTree(points)
         spacing = float(np.median(tree.query(points, k=2)[0][:, 1]))
-        d, idx = tree.query(x, k=8)
-        plane = np.einsum('nkj,nkj->nk', x[:, None] - points[idx], normals[idx])
-        w = 1.0 / (d ** 2 + spacing ** 2)
-        s = (w * plane).sum(1) / w.sum(1)
-        h = 2.0 * max(spacing, 1e-4)
-        blend = np.clip((d[:, 0] - h) / h, 0.0, 1.0)
-        sd = np.sign(s) * ((1 - blend) * np.abs(s) + blend * d[:, 0])
-        sd = sd.reshape(zz.shape)
+        x = _grid_points(lo, hi, resolution)
+        coarse = (resolution + 1) // 2
+        if coarse < 8:
+            sd = _signed_distance(x, points, normals, tree, spacing)
+        else:
+            sd_coarse = _signed_distance(_grid_points(lo, hi, coarse), points, normals, tree, spacing)
+            f = np.arange(resolution) * (coarse - 1) / (resolution - 1)
+            sd = map_coordinates(sd_coarse.reshape((coarse,) * 3), np.meshgrid(f, f, f, indexing='ij'),
+                                 order=1).ravel()
+            band = np.abs(sd) < 2.0 * np.linalg.norm((hi - lo) / (coarse - 1)) + 4.0 * max(spacing, 1e-4)
+            sd[band] = _signed_distance(x[band], points, normals, tree, spacing)
+        sd = sd.reshape((resolution,) * 3)
         cell = (hi - lo) / (resolution - 1)
         gz, gy, gx = np.gradient(sd, cell[2], cell[1], cell[0])
         g = np.stack([gx, gy, gz], 0)
@@ -85,6 +93,27 @@ class ObjectField:
         with torch.no_grad():
             out, _ = self._sample(self.n_grid, x.reshape(-1, 3))
             return F.normalize(out.T, dim=-1).view(x.shape)
+
+
+def _grid_points(lo: np.ndarray, hi: np.ndarray, resolution: int) -> np.ndarray:
+    """(resolution^3, 3) grid points, z slowest and x fastest (the layout grid_sample reads)."""
+    axes = [np.linspace(lo[i], hi[i], resolution) for i in range(3)]
+    zz, yy, xx = np.meshgrid(axes[2], axes[1], axes[0], indexing='ij')
+    return np.stack([xx, yy, zz], -1).reshape(-1, 3)
+
+
+def _signed_distance(x: np.ndarray, points: np.ndarray, normals: np.ndarray, tree: cKDTree,
+                     spacing: float) -> np.ndarray:
+    """Signed distance at x (n, 3): near the cloud the distance-weighted distance to the tangent planes of the 8
+    nearest points, blending into the distance to the nearest point beyond two point spacings; the sign is the
+    planes' vote."""
+    d, idx = tree.query(x, k=8)
+    plane = np.einsum('nkj,nkj->nk', x[:, None] - points[idx], normals[idx])
+    w = 1.0 / (d ** 2 + spacing ** 2)
+    s = (w * plane).sum(1) / w.sum(1)
+    h = 2.0 * max(spacing, 1e-4)
+    blend = np.clip((d[:, 0] - h) / h, 0.0, 1.0)
+    return np.sign(s) * ((1 - blend) * np.abs(s) + blend * d[:, 0])
 
 
 @dataclass
