@@ -63,6 +63,9 @@ def _check(hand, out, view, profile: str) -> dict:
     with Verifier(hand, true, VerifierConfig.from_profile(profile)) as v:
         res = v.verify([GraspCandidate(g.position, g.quaternion, g.joints) for g in grasps])
     row['true_success'] = int(sum(r.success for r in res))
+    # why each grasp that passed on what the planner saw fails on the real object: a start inside the real (unseen)
+    # back ('penetrating', with the depth) or the object slipping out ('failed', with the phase)
+    row['true_failures'] = [f'{r.status}: {r.reason}' for r in res if not r.success]
     return row
 
 
@@ -73,7 +76,7 @@ def table_scenes(hands: list[str], objects: list[str], args) -> list[dict]:
                 verifier_profile=args.profile, num_grasps=args.grasps, num_samples=args.samples)
     singles = {mode: Settings(**base, cloud=CloudConfig(remove_table=True, voxel_size=0.003),
                               scene=SceneSettings(completion=mode, shadow_depth=args.shadow_depth,
-                                                  shadow_bound=args.shadow_bound))
+                                                  shadow_bound=args.shadow_bound, mirror_frame=args.mirror_frame))
                for mode in args.completion}
     full = Settings(**base, cloud=CloudConfig(voxel_size=0.003))
     try:
@@ -160,6 +163,7 @@ def main() -> None:
     ap.add_argument('--shadow-bound', default=SceneSettings().shadow_bound, choices=('ray', 'back'))
     ap.add_argument('--shadow-depth', type=float, default=SceneSettings().shadow_depth,
                     help="shadow completions' depth cap, times the cloud's larger extent across the view")
+    ap.add_argument('--mirror-frame', default=SceneSettings().mirror_frame, choices=('auto', 'view', 'upright'))
     ap.add_argument('--profile', default='paper')
     ap.add_argument('--grasps', type=int, default=2)
     ap.add_argument('--samples', type=int, default=16)

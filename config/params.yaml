@@ -62,6 +62,7 @@
       completion: mirror_shadow  # mirror_shadow | mirror | shadow | none: the hidden side of a single-view cloud
       shadow_depth: 1.0     # occluded depth: back = nearest + this x smaller extent across the view; ray: x larger
       shadow_bound: back    # back | ray: all rays end at the guessed back, or the cap behind each seen point
+      mirror_frame: auto    # auto | view | upright: the back's symmetry plane (upright needs a support plane)
     markers:
       max_grasps: 10
       alpha: 0.6

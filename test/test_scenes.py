@@ -12,7 +12,9 @@ from scipy.spatial.transform import Rotation
 import msg_adapters as ma
 from unimorph_grasp_ros.clouds.preprocess import CloudConfig
 from unimorph_grasp_ros.clouds.viewpoint import (
+    contradicted_fraction,
     mirror_completion,
+    mirror_frame,
     orient_toward,
     shadow_completion,
     single_view_fraction,
@@ -195,6 +197,36 @@ def test_mirror_completion_of_a_can_seen_from_the_side():
     assert np.median(np.abs(trimesh.proximity.signed_distance(can, full[len(front):][::5]))) < 0.006
 
 
+def test_upright_mirror_where_the_view_allows_it(view, box_view):
+    """With a table the back's symmetry plane can stand upright (exact for a can); 'auto' takes it only where the
+    camera would have seen few of its points, and keeps the view mirror for a box seen corner-on (its horizontal
+    extent across the view is deeper than the box). Measured: can 1.0 mm median error upright vs 8.5 mm view."""
+    vp = np.zeros(3)
+    errors = {}
+    for name, scene in (('can', view), ('box', box_view)):
+        seen, plane = scene.object_points, scene.table_plane
+        normals = orient_toward(seen, np.tile([0, 0, -1.0], (len(seen), 1)), vp)
+        for choice in ('view', 'upright'):
+            frame = mirror_frame(seen, vp, plane, choice)
+            assert frame.kind == choice
+            back = mirror_completion(seen, normals, vp, plane, frame)[0][len(seen):]
+            errors[name, choice] = np.median(np.abs(trimesh.proximity.signed_distance(scene.mesh, back[::5])))
+            errors[name, choice, 'ruled out'] = contradicted_fraction(seen, back, vp)
+    assert errors['can', 'upright'] < 0.002 < 0.005 < errors['can', 'view']
+    assert errors['can', 'upright', 'ruled out'] < 0.01 and errors['box', 'upright', 'ruled out'] > 0.05
+    assert mirror_frame(view.object_points, vp, view.table_plane).kind == 'upright'
+    assert mirror_frame(box_view.object_points, vp, box_view.table_plane).kind == 'view'
+    assert mirror_frame(view.object_points, vp).kind == 'view'  # no table, no upright
+    with pytest.raises(ValueError, match='mirror frame'):
+        mirror_frame(view.object_points, vp, view.table_plane, 'sideways')
+    # the view rules out what lies in front of the seen surface, never the seen surface itself
+    seen = view.object_points
+    assert contradicted_fraction(seen, seen, vp) == 0.0 and contradicted_fraction(seen, 0.95 * seen, vp) == 1.0
+    # the grasp service reports which guess it used
+    got = scene_cloud(seen, None, seen, Scene(SupportPlane.from_coefficients(view.table_plane)), SceneSettings())
+    assert got.mirror_frame == 'upright'
+
+
 @pytest.fixture(scope='module')
 def box_view():
     """A 6 x 4 x 8 cm box on a table seen from 50 cm, 45 degrees above the table, turned so three faces show."""
@@ -269,6 +301,7 @@ def test_scene_settings_defaults_match_the_node_parameters():
     assert SceneSettings().completion == 'mirror_shadow' and set(COMPLETION_MODES) >= {'mirror', 'none', 'shadow'}
     assert 'single_view.completion must be one of' in scene_problem({**values, 'single_view.completion': 'hull'})
     assert 'single_view.shadow_bound must be one of' in scene_problem({**values, 'single_view.shadow_bound': 'x'})
+    assert 'single_view.mirror_frame must be one of' in scene_problem({**values, 'single_view.mirror_frame': 'x'})
 
 
 def test_completion_modes_of_a_single_view(box_view):

@@ -126,6 +126,9 @@ PARAMETERS: list[ParamSpec] = [
     ParamSpec('single_view.shadow_bound', 'back', 'where the occluded volume\'s rays end: "ray" (the depth cap behind '
               'each seen point) or "back" (all at the mirror\'s guessed back: nearest depth + shadow_depth x the '
               'smaller extent across the view)'),
+    ParamSpec('single_view.mirror_frame', 'auto', 'where the hidden back is guessed: "view" (mirror perpendicular to '
+              'the viewing direction), "upright" (perpendicular to the support plane and the view\'s horizontal '
+              'direction: exact for cans and bottles), "auto" (upright unless the view rules out its back)'),
     ParamSpec('markers.max_grasps', 10, 'grasps drawn on ~/markers', (0, 256)),
     ParamSpec('markers.alpha', 0.6, 'marker opacity', (0.0, 1.0)),
 ]

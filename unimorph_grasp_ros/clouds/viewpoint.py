@@ -10,7 +10,12 @@ The hidden back matters to the simulation check (a collision shape from the fron
 that fingers can pinch) and to planners (a shell has no inside): `mirror_completion` adds it under the assumption
 most everyday objects satisfy, a symmetry plane across the line of sight (cans, bottles, boxes, balls): the seen
 surface is mirrored about the plane perpendicular to the viewing direction at the depth where the object's middle
-would be if it were as deep as it is narrow across the view. docs/scenes.md measures what that buys.
+would be if it were as deep as it is narrow across the view. With a support plane the symmetry plane can be
+upright instead (`mirror_frame`): the mirror perpendicular to the table and to the view's horizontal direction, at
+half the object's width along the table, which is exact for anything turned on a lathe or extruded upward (cans,
+bottles, cups). Which one applies is decided by what the camera saw: a mirrored point that would have been in
+plain view (nothing seen in front of it along its line of sight) contradicts the view, and the upright mirror is
+used only when almost none of its points do. docs/scenes.md measures what that buys.
 
 Mirroring is optimistic: where the object is not symmetric, the verifier is shown empty space where the real back
 is, and passes grasps whose fingers start inside it. `shadow_completion` is the conservative counterpart, the usual
@@ -99,19 +104,85 @@ def _view_frame(pts: np.ndarray, vp: np.ndarray) -> tuple[np.ndarray, np.ndarray
     return v, depth, float(np.min(ext)), float(np.max(ext))
 
 
-def mirror_completion(points: np.ndarray, normals: np.ndarray, viewpoint: np.ndarray,
-                      plane: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
-    """(points, normals) of the seen surface plus its mirror image behind it (module docstring).
+class MirrorFrame(NamedTuple):
+    """Where the hidden back is guessed to be: depth along `direction` from the viewpoint, the seen surface's
+    nearest depth, and the object's width across (its guessed depth along `direction`)."""
 
-    The mirror is perpendicular to the viewing direction v (viewpoint -> centroid), at the depth of the nearest
-    points plus half the object's smaller extent across v; points deeper than the mirror (a top face seen
-    obliquely) are not mirrored. `plane` (a, b, c, d with the normal toward free space, the support) drops mirrored
-    points below it."""
+    direction: np.ndarray  # (3,) unit
+    near: float  # m, 2nd percentile of the seen points' depth along `direction`
+    width: float  # m
+    kind: str  # 'view' | 'upright'
+
+    def depth(self, points: np.ndarray, viewpoint: np.ndarray) -> np.ndarray:
+        return (np.asarray(points, dtype=np.float64) - viewpoint) @ self.direction
+
+
+FRAMES = ('auto', 'view', 'upright')
+UPRIGHT_MAX_CONTRADICTED = 0.05  # share of the upright mirror's points the view may rule out (docs/scenes.md)
+
+
+def mirror_frame(points: np.ndarray, viewpoint: np.ndarray, plane: np.ndarray | None = None,
+                 choice: str = 'auto') -> MirrorFrame:
+    """The frame of the mirror (module docstring). 'view': perpendicular to the viewing direction, as deep as the
+    cloud is narrow across the view; 'upright' (needs `plane`): perpendicular to the table and to the view's
+    horizontal direction, as deep as the cloud is wide along the table; 'auto': upright where the view contradicts
+    at most UPRIGHT_MAX_CONTRADICTED of its mirrored points, else view."""
+    if choice not in FRAMES:
+        raise ValueError(f'mirror frame must be one of {FRAMES}, got {choice!r}')
     pts = np.asarray(points, dtype=np.float64)[:, :3]
-    nrm = np.asarray(normals, dtype=np.float64)
     vp = np.asarray(viewpoint, dtype=np.float64)
-    v, depth, width, _ = _view_frame(pts, vp)
-    mirror = float(np.percentile(depth, 2.0)) + 0.5 * width
+    v, depth, narrow, _ = _view_frame(pts, vp)
+    view = MirrorFrame(v, float(np.percentile(depth, 2.0)), narrow, 'view')
+    if choice == 'view' or plane is None:
+        return view
+    n = np.asarray(plane[:3], dtype=np.float64)
+    n = n / np.linalg.norm(n)
+    h = v - (v @ n) * n
+    if np.linalg.norm(h) < 0.1:  # looking nearly straight down: no horizontal direction to mirror along
+        return view
+    h /= np.linalg.norm(h)
+    upright = MirrorFrame(h, float(np.percentile((pts - vp) @ h, 2.0)), float(np.ptp(pts @ np.cross(n, h))),
+                          'upright')
+    if choice == 'upright':
+        return upright
+    back, _ = _mirrored(pts, np.zeros_like(pts), vp, upright, plane)
+    return upright if contradicted_fraction(pts, back, vp) <= UPRIGHT_MAX_CONTRADICTED else view
+
+
+def contradicted_fraction(seen: np.ndarray, guessed: np.ndarray, viewpoint: np.ndarray,
+                          tolerance: float = 0.005) -> float:
+    """Share of `guessed` points the view rules out: along its line of sight nothing was seen at or before it
+    (within `tolerance`), so the sensor would have seen the point itself. Lines of sight are binned two point
+    spacings wide (an angular depth buffer of the seen points, nearest depth per bin)."""
+    if len(guessed) == 0:
+        return 0.0
+    vp = np.asarray(viewpoint, dtype=np.float64)
+    rel_s = np.asarray(seen, dtype=np.float64)[:, :3] - vp
+    rel_g = np.asarray(guessed, dtype=np.float64)[:, :3] - vp
+    r_s, r_g = np.linalg.norm(rel_s, axis=1), np.linalg.norm(rel_g, axis=1)
+    axis = rel_s.mean(0) / max(np.linalg.norm(rel_s.mean(0)), 1e-12)
+    e1 = np.cross(axis, [1.0, 0.0, 0.0] if abs(axis[0]) < 0.9 else [0.0, 1.0, 0.0])
+    e1 /= np.linalg.norm(e1)
+    e2 = np.cross(axis, e1)
+    step = 2.0 * _spacing(rel_s) / max(float(np.median(r_s)), 1e-6)
+
+    def bins(rel: np.ndarray, r: np.ndarray) -> np.ndarray:
+        u = rel / np.maximum(r, 1e-12)[:, None]
+        ang = np.stack([np.arctan2(u @ e1, u @ axis), np.arctan2(u @ e2, u @ axis)], 1)
+        return np.floor(ang / step).astype(np.int64)
+
+    keys, inverse = np.unique(np.concatenate([bins(rel_s, r_s), bins(rel_g, r_g)]), axis=0, return_inverse=True)
+    inverse = inverse.ravel()
+    nearest = np.full(len(keys), np.inf)
+    np.minimum.at(nearest, inverse[:len(rel_s)], r_s)
+    return float(np.mean(nearest[inverse[len(rel_s):]] > r_g + tolerance))
+
+
+def _mirrored(pts: np.ndarray, nrm: np.ndarray, vp: np.ndarray, frame: MirrorFrame,
+              plane: np.ndarray | None) -> tuple[np.ndarray, np.ndarray]:
+    depth = frame.depth(pts, vp)
+    mirror = frame.near + 0.5 * frame.width
+    v = frame.direction
     front = depth < mirror
     back = pts[front] + 2.0 * (mirror - depth[front])[:, None] * v
     back_n = nrm[front] - 2.0 * (nrm[front] @ v)[:, None] * v
@@ -119,6 +190,22 @@ def mirror_completion(points: np.ndarray, normals: np.ndarray, viewpoint: np.nda
         pl = np.asarray(plane, dtype=np.float64)
         above = back @ pl[:3] + pl[3] >= 0.0
         back, back_n = back[above], back_n[above]
+    return back, back_n
+
+
+def mirror_completion(points: np.ndarray, normals: np.ndarray, viewpoint: np.ndarray,
+                      plane: np.ndarray | None = None,
+                      frame: MirrorFrame | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """(points, normals) of the seen surface plus its mirror image behind it (module docstring).
+
+    The mirror is perpendicular to `frame.direction` (default the view frame: the viewing direction, viewpoint ->
+    centroid) at the depth of the nearest points plus half the object's width; points deeper than the mirror (a
+    top face seen obliquely) are not mirrored. `plane` (a, b, c, d with the normal toward free space, the support)
+    drops mirrored points below it."""
+    pts = np.asarray(points, dtype=np.float64)[:, :3]
+    nrm = np.asarray(normals, dtype=np.float64)
+    vp = np.asarray(viewpoint, dtype=np.float64)
+    back, back_n = _mirrored(pts, nrm, vp, frame or mirror_frame(pts, vp, choice='view'), plane)
     return np.concatenate([pts, back]), np.concatenate([nrm, back_n])
 
 
@@ -132,7 +219,8 @@ class Shadow(NamedTuple):
 
 
 def shadow_completion(points: np.ndarray, viewpoint: np.ndarray, plane: np.ndarray | None = None,
-                      depth_scale: float = 1.0, pitch: float | None = None, bound: str = 'ray') -> Shadow:
+                      depth_scale: float = 1.0, pitch: float | None = None, bound: str = 'ray',
+                      frame: MirrorFrame | None = None) -> Shadow:
     """The volume a sensor at `viewpoint` cannot see behind `points`, taken as occupied (module docstring).
 
     Each point's ray (viewpoint -> point) is followed behind it for `depth_scale` times the cloud's larger extent
@@ -141,8 +229,9 @@ def shadow_completion(points: np.ndarray, viewpoint: np.ndarray, plane: np.ndarr
     the point spacing and 1/24 of the cloud's extent), so the volume has a bounded number of points; every sample
     lies on a ray behind its seen point, never in front of the seen surface nor below the plane. Deterministic: no
     random draws, the result depends only on the inputs. `bound='back'` ends every ray at one depth along the view
-    instead, the mirror's guess of the back (nearest depth + `depth_scale` x the smaller extent across the view):
-    the shadow a tall object's top casts then stops where its back is guessed to be, not a cap length behind it."""
+    instead, the mirror's guess of the back (nearest depth + `depth_scale` x the width, both along the mirror
+    `frame`'s direction; default the view frame, where the width is the smaller extent across the view): the
+    shadow a tall object's top casts then stops where its back is guessed to be, not a cap length behind it."""
     pts = np.asarray(points, dtype=np.float64)[:, :3]
     vp = np.asarray(viewpoint, dtype=np.float64)
     v, depth, narrow, wide = _view_frame(pts, vp)
@@ -152,9 +241,10 @@ def shadow_completion(points: np.ndarray, viewpoint: np.ndarray, plane: np.ndarr
     rel = pts - vp
     u = rel / np.maximum(np.linalg.norm(rel, axis=1, keepdims=True), 1e-12)
     length = np.full(len(pts), cap)
-    if bound == 'back':  # every ray ends at one depth along v: the mirror's guess of the back, scaled
-        back_depth = float(np.percentile(depth, 2.0)) + float(depth_scale) * narrow
-        length = np.clip((back_depth - depth) / np.maximum(u @ v, 1e-3), 0.0, cap)
+    if bound == 'back':  # every ray ends at one depth along the frame: the mirror's guess of the back, scaled
+        frame = frame or MirrorFrame(v, float(np.percentile(depth, 2.0)), narrow, 'view')
+        back_depth = frame.near + float(depth_scale) * frame.width
+        length = np.clip((back_depth - frame.depth(pts, vp)) / np.maximum(u @ frame.direction, 1e-3), 0.0, cap)
     elif bound != 'ray':
         raise ValueError(f"shadow bound must be 'ray' or 'back', got {bound!r}")
     on_plane = np.zeros(len(pts), dtype=bool)

@@ -379,7 +379,8 @@ def _scene_note(scene: Scene, seen: SceneCloud, s: SearchResult) -> str:
         parts.append("normals from the cloud's fields")
     if seen.single_view:
         how = 'mirrored in' if seen.completion == 'mirror' else f'added ({seen.completion})'
-        parts.append('single view' + (f', {seen.completed} hidden-side points {how}' if seen.completed else ''))
+        back = f', back guessed {seen.mirror_frame}' if seen.completed and seen.mirror_frame else ''
+        parts.append('single view' + (f', {seen.completed} hidden-side points {how}{back}' if seen.completed else ''))
     if s.num_dropped:
         parts.append(f'{s.num_dropped} candidates dropped by the scene')
     return f' ({"; ".join(parts)})' if parts else ''

@@ -25,8 +25,10 @@ import numpy as np
 
 from ..clouds.normals import estimate_normals
 from ..clouds.viewpoint import (
+    FRAMES,
     is_single_view,
     mirror_completion,
+    mirror_frame,
     orient_toward,
     shadow_completion,
     transfer_normals,
@@ -53,6 +55,7 @@ class SceneSettings:
     completion: str = 'mirror_shadow'  # measured best on table scenes (docs/scenes.md)
     shadow_depth: float = 1.0  # the shadow's depth (see shadow_bound and clouds.viewpoint.shadow_completion)
     shadow_bound: str = 'back'  # 'back': rays end at the mirror's guessed back; 'ray': a cap behind each seen point
+    mirror_frame: str = 'auto'  # 'auto' | 'view' | 'upright' (clouds.viewpoint.mirror_frame; docs/scenes.md)
 
 
 def scene_settings(values: dict) -> SceneSettings:
@@ -63,7 +66,7 @@ def scene_settings(values: dict) -> SceneSettings:
         approach_half_angle=float(values['approach_cone.half_angle']),
         approach_standoff=float(values['approach_cone.standoff']), normals=values['single_view.normals'],
         completion=values['single_view.completion'], shadow_depth=float(values['single_view.shadow_depth']),
-        shadow_bound=values['single_view.shadow_bound'])
+        shadow_bound=values['single_view.shadow_bound'], mirror_frame=values['single_view.mirror_frame'])
 
 
 def scene_problem(values: dict) -> str:
@@ -75,6 +78,8 @@ def scene_problem(values: dict) -> str:
         return f'single_view.completion must be one of {COMPLETION_MODES}, got {values["single_view.completion"]!r}'
     if values['single_view.shadow_bound'] not in SHADOW_BOUNDS:
         return f'single_view.shadow_bound must be one of {SHADOW_BOUNDS}, got {values["single_view.shadow_bound"]!r}'
+    if values['single_view.mirror_frame'] not in FRAMES:
+        return f'single_view.mirror_frame must be one of {FRAMES}, got {values["single_view.mirror_frame"]!r}'
     if len(values['support_plane.coef']) != 4 or len(values['approach_cone.axis']) != 3:
         return 'support_plane.coef needs 4 values (a b c d) and approach_cone.axis 3 (x y z)'
     try:
@@ -133,6 +138,7 @@ class SceneCloud:
     normals: str = 'none'  # 'fields' (the cloud's own), 'viewpoint', 'none' (the planner's own rule)
     completed: int = 0  # points added behind the seen surface (the verifier's shape; see `completion`)
     completion: str = 'none'  # how: one of COMPLETION_MODES
+    mirror_frame: str = ''  # the back's guess: 'view' or 'upright' (clouds.viewpoint.mirror_frame)
     notes: list[str] = field(default_factory=list)
 
 
@@ -161,11 +167,14 @@ def scene_cloud(raw_points: np.ndarray, raw_normals: np.ndarray | None, prepared
         return out
     plane = None if scene.support_plane is None else scene.support_plane.coefficients
     planner, solid = out.planner_cloud, prepared
+    frame = mirror_frame(prepared, vp, plane, settings.mirror_frame)
+    out.mirror_frame = frame.kind
     if settings.completion in ('mirror', 'mirror_shadow'):
-        pts, nrm = mirror_completion(prepared, normals, vp, plane)
+        pts, nrm = mirror_completion(prepared, normals, vp, plane, frame)
         planner, solid = np.hstack([pts, nrm]), pts
     if settings.completion in ('shadow', 'mirror_shadow'):
-        shadow = shadow_completion(prepared, vp, plane, depth_scale=settings.shadow_depth, bound=settings.shadow_bound)
+        shadow = shadow_completion(prepared, vp, plane, depth_scale=settings.shadow_depth, bound=settings.shadow_bound,
+                                   frame=frame)
         if settings.completion == 'shadow':  # planners get the shadow's far surface, facing away from the sensor
             planner = np.vstack([planner, np.hstack([shadow.back, shadow.back_normals])])
         solid = np.vstack([solid, shadow.volume])
