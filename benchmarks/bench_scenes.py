@@ -76,7 +76,8 @@ def table_scenes(hands: list[str], objects: list[str], args) -> list[dict]:
                 verifier_profile=args.profile, num_grasps=args.grasps, num_samples=args.samples)
     singles = {mode: Settings(**base, cloud=CloudConfig(remove_table=True, voxel_size=0.003),
                               scene=SceneSettings(completion=mode, shadow_depth=args.shadow_depth,
-                                                  shadow_bound=args.shadow_bound, mirror_frame=args.mirror_frame))
+                                                  shadow_bound=args.shadow_bound, mirror_frame=args.mirror_frame,
+                                                  lean_check=not args.no_lean_check))
                for mode in args.completion}
     full = Settings(**base, cloud=CloudConfig(voxel_size=0.003))
     try:
@@ -164,12 +165,13 @@ def main() -> None:
     ap.add_argument('--shadow-depth', type=float, default=SceneSettings().shadow_depth,
                     help="shadow completions' depth cap, times the cloud's larger extent across the view")
     ap.add_argument('--mirror-frame', default=SceneSettings().mirror_frame, choices=('auto', 'view', 'upright'))
+    ap.add_argument('--no-lean-check', action='store_true', help='verify single views on mirror + shadow only')
     ap.add_argument('--profile', default='paper')
-    ap.add_argument('--grasps', type=int, default=2)
+    ap.add_argument('--grasps', type=int, default=4)
     ap.add_argument('--samples', type=int, default=16)
     ap.add_argument('--rounds', type=int, default=3)
     ap.add_argument('--timeout', type=float, default=60.0)
-    ap.add_argument('--workers', type=int, default=1)
+    ap.add_argument('--workers', type=int, default=2)
     ap.add_argument('--completion', nargs='+', default=[SceneSettings().completion], choices=COMPLETION_MODES,
                     help='single-view completion modes; several are compared on the same scenes (the first one '
                          'fills `single`, each one `by_completion`)')

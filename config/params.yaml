@@ -63,6 +63,7 @@
       shadow_depth: 1.0     # occluded depth: back = nearest + this x smaller extent across the view; ray: x larger
       shadow_bound: back    # back | ray: all rays end at the guessed back, or the cap behind each seen point
       mirror_frame: auto    # auto | view | upright: the back's symmetry plane (upright needs a support plane)
+      lean_check: true      # mirror_shadow: a grasp must also hold the mirror alone
     markers:
       max_grasps: 10
       alpha: 0.6

@@ -147,6 +147,37 @@ def test_verifier_refuses_a_hand_that_starts_below_the_plane():
     assert obj.on_plane([0, 0, 1, 0.02]).key != obj.key
 
 
+def test_a_grasp_must_also_hold_each_alternative_shape():
+    """Verifier alternatives (a single view's lean guess of its back): a grasp passes only if it also holds them,
+    and the verdict says which shape it failed on; perturbed re-runs are counted apart from them."""
+    hand = load_hand(embedded_hands_dir() / 'parallel_jaw_like.urdf')
+    obj = make_object(trimesh.creation.box(extents=(0.04, 0.05, 0.05)), mass=0.1)
+    thin = make_object(trimesh.creation.box(extents=(0.015, 0.05, 0.05)), mass=0.1, name='thin box')
+    q = hand.joints_from_dict({'left_jaw_joint': 0.018})
+    grasp = GraspCandidate(np.array([0, 0, -0.075]), np.array([0, 0, 0, 1.0]), q)  # jaws around the box
+    for workers in (1, 2):
+        with Verifier(hand, obj, VerifierConfig.robust(), workers=workers) as v:
+            alone = v.verify([grasp])[0]
+            v.set_object(obj, (obj,))
+            same = v.verify([grasp])[0]
+            v.set_object(obj, (thin,))
+            lean = v.verify([grasp])[0]
+        assert alone.success and same.success and len(same.runs) == len(alone.runs) + 1
+        assert len(same.perturbation_success) == len(alone.perturbation_success) == 4
+        assert not lean.success and lean.status == 'failed' and lean.reason.startswith('on the thin box:')
+        assert lean.runs[-1].shape == 'thin box' and all(lean.perturbation_success)
+
+
+def test_mirror_shadow_gives_the_verifier_a_lean_guess_too(box_view):
+    seen, scene = box_view.object_points, Scene(SupportPlane.from_coefficients(box_view.table_plane))
+    both = scene_cloud(seen, None, seen, scene, SceneSettings())
+    mirror = scene_cloud(seen, None, seen, scene, SceneSettings(completion='mirror'))
+    np.testing.assert_array_equal(both.lean_points, mirror.object_points)
+    assert len(both.lean_points) < len(both.object_points)
+    assert scene_cloud(seen, None, seen, scene, SceneSettings(lean_check=False)).lean_points is None
+    assert mirror.lean_points is None
+
+
 # -- single views -----------------------------------------------------------------------------------------------------
 def test_camera_view_is_a_single_view_with_normals_toward_the_sensor(view):
     obj = view.object_points

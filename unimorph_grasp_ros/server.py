@@ -129,6 +129,8 @@ PARAMETERS: list[ParamSpec] = [
     ParamSpec('single_view.mirror_frame', 'auto', 'where the hidden back is guessed: "view" (mirror perpendicular to '
               'the viewing direction), "upright" (perpendicular to the support plane and the view\'s horizontal '
               'direction: exact for cans and bottles), "auto" (upright unless the view rules out its back)'),
+    ParamSpec('single_view.lean_check', True, 'with completion "mirror_shadow", a verified grasp must also hold the '
+              'mirror completion alone (the union with the shadow gives fingers more to hold than is there)'),
     ParamSpec('markers.max_grasps', 10, 'grasps drawn on ~/markers', (0, 256)),
     ParamSpec('markers.alpha', 0.6, 'marker opacity', (0.0, 1.0)),
 ]

@@ -263,9 +263,20 @@ class GraspService:
                 if lease is None:
                     return None
                 leases.append(lease)
+                lean = seen.lean_points
                 cloud_key = hashlib.sha1(np.ascontiguousarray(seen.object_points).tobytes()
+                                         + (b'' if lean is None else b'lean' + np.ascontiguousarray(lean).tobytes())
                                          + repr(None if plane is None else plane.tolist()).encode()).hexdigest()
-                lease.set_object(cloud_key, lambda: _make_object(seen.object_points).on_plane(plane))
+
+                def make():
+                    obj = _make_object(seen.object_points).on_plane(plane)
+                    try:
+                        alt = None if lean is None else _make_object(lean, 'mirror alone').on_plane(plane)
+                    except ValueError:  # a flat front shell: the union above is all there is to check
+                        alt = None
+                    return obj if alt is None else (obj, (alt,))
+
+                lease.set_object(cloud_key, make)
                 return lease.verifier
 
             if plan.verify:  # start (or keep warming) the verifier now; the first round proposes meanwhile
@@ -349,12 +360,12 @@ def verifier_profiles() -> tuple[str, ...]:
     return tuple(inspect.getmodule(VerifierConfig).PROFILES)
 
 
-def _make_object(points: np.ndarray):
+def _make_object(points: np.ndarray, name: str | None = None):
     """The verifier's collision object; a cloud no solid can be built from (flat, a line, degenerate) says so."""
     from ..physics import make_object
 
     try:
-        return make_object(points)
+        return make_object(points, name=name)
     except Exception as exc:  # noqa: BLE001  qhull and friends raise assorted errors with pages of detail
         extent = np.ptp(points, axis=0)
         detail = str(exc).strip().splitlines()[0][:200] if str(exc).strip() else type(exc).__name__

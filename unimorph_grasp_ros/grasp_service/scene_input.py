@@ -56,6 +56,7 @@ class SceneSettings:
     shadow_depth: float = 1.0  # the shadow's depth (see shadow_bound and clouds.viewpoint.shadow_completion)
     shadow_bound: str = 'back'  # 'back': rays end at the mirror's guessed back; 'ray': a cap behind each seen point
     mirror_frame: str = 'auto'  # 'auto' | 'view' | 'upright' (clouds.viewpoint.mirror_frame; docs/scenes.md)
+    lean_check: bool = True  # mirror_shadow: a grasp must also hold the mirror alone (docs/scenes.md)
 
 
 def scene_settings(values: dict) -> SceneSettings:
@@ -66,7 +67,8 @@ def scene_settings(values: dict) -> SceneSettings:
         approach_half_angle=float(values['approach_cone.half_angle']),
         approach_standoff=float(values['approach_cone.standoff']), normals=values['single_view.normals'],
         completion=values['single_view.completion'], shadow_depth=float(values['single_view.shadow_depth']),
-        shadow_bound=values['single_view.shadow_bound'], mirror_frame=values['single_view.mirror_frame'])
+        shadow_bound=values['single_view.shadow_bound'], mirror_frame=values['single_view.mirror_frame'],
+        lean_check=bool(values['single_view.lean_check']))
 
 
 def scene_problem(values: dict) -> str:
@@ -139,6 +141,7 @@ class SceneCloud:
     completed: int = 0  # points added behind the seen surface (the verifier's shape; see `completion`)
     completion: str = 'none'  # how: one of COMPLETION_MODES
     mirror_frame: str = ''  # the back's guess: 'view' or 'upright' (clouds.viewpoint.mirror_frame)
+    lean_points: np.ndarray | None = None  # (L, 3) a second, leaner guess the verifier also checks (or None)
     notes: list[str] = field(default_factory=list)
 
 
@@ -178,6 +181,10 @@ def scene_cloud(raw_points: np.ndarray, raw_normals: np.ndarray | None, prepared
         if settings.completion == 'shadow':  # planners get the shadow's far surface, facing away from the sensor
             planner = np.vstack([planner, np.hstack([shadow.back, shadow.back_normals])])
         solid = np.vstack([solid, shadow.volume])
+        if settings.completion == 'mirror_shadow' and settings.lean_check:
+            # the union is conservative for where fingers may start, and generous for what they can hold on to
+            # (behind the mirror there is often nothing): the grasp must also hold the mirror alone
+            out.lean_points = pts
     out.planner_cloud, out.object_points = planner, solid
     out.completed, out.completion = len(solid) - len(prepared), settings.completion
     return out

@@ -49,9 +49,15 @@ class Lease:
         self.verifier = entry.verifier
 
     def set_object(self, key: str, make: Callable[[], Any]) -> None:
-        """Point the verifier at an object (built by `make` only when `key` differs from the one it holds)."""
+        """Point the verifier at an object (built by `make` only when `key` differs from the one it holds); `make`
+        returns the object, or (object, alternatives): other shapes a grasp must also hold (Verifier.set_object)."""
         if self._entry.object_key != key:
-            self.verifier.set_object(make())
+            made = make()
+            obj, alternatives = made if isinstance(made, tuple) else (made, ())
+            if alternatives:
+                self.verifier.set_object(obj, alternatives)
+            else:
+                self.verifier.set_object(obj)
             self._entry.object_key = key
 
     def release(self) -> None:

@@ -36,6 +36,7 @@ class Verifier:
     def __init__(self, hand: Hand, obj: SimObject, config: VerifierConfig | None = None, workers: int = 1):
         self.hand = hand
         self.obj = obj
+        self.alternatives: tuple[SimObject, ...] = ()
         self.config = config or VerifierConfig.robust()
         self.workers = max(1, int(workers))
         self.parts = build_parts(hand, self.config)
@@ -63,9 +64,12 @@ class Verifier:
         else:
             self.pool  # noqa: B018 (the property starts the pool)
 
-    def set_object(self, obj: SimObject) -> None:
-        """Check later candidates against `obj`; the hand stays loaded in every world (keep one Verifier per hand)."""
+    def set_object(self, obj: SimObject, alternatives: tuple[SimObject, ...] = ()) -> None:
+        """Check later candidates against `obj`; the hand stays loaded in every world (keep one Verifier per hand).
+        A grasp that passes on `obj` must also hold each of `alternatives` (other guesses of the same object, e.g.
+        of a single view's hidden back; one nominal run each) to pass."""
         self.obj = obj
+        self.alternatives = tuple(alternatives)
 
     def close(self) -> None:
         if self._pool is not None:
@@ -128,7 +132,7 @@ class Verifier:
             if self._done(passed, stop_after, deadline):
                 break
             self.world.set_object(self.obj)
-            out[task.index] = run_task(self.world, task)
+            out[task.index] = run_task(self.world, task, alternatives=self.alternatives)
             passed += self._report(task.index, out[task.index], on_result)
         return out
 
@@ -173,13 +177,14 @@ class Verifier:
         for t in tasks:
             t.generation = gen
         obj = self.obj.for_worker()
+        alts = tuple(a.for_worker() for a in self.alternatives)
         pending = deque(tasks)
         inflight: deque = deque()
         lookahead = 2 * pool.workers
         try:
             while pending or inflight:
                 while pending and len(inflight) < lookahead and not self._done(passed, stop_after, deadline):
-                    inflight.append(pool.submit(pending.popleft(), obj))
+                    inflight.append(pool.submit(pending.popleft(), obj, alts))
                 if not inflight:
                     break
                 # results are taken in order (determinism); waiting in short slices lets a deadline or a cancel

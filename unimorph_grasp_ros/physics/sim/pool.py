@@ -50,12 +50,12 @@ def _init_worker(parts: HandParts, cfg: VerifierConfig, generation) -> None:
     _GENERATION = generation
 
 
-def _run(task: SimTask, obj: SimObject) -> tuple[int, list[RunRecord]]:
+def _run(task: SimTask, obj: SimObject, alternatives: tuple = ()) -> tuple[int, list[RunRecord]]:
     def cancelled() -> bool:
         return _GENERATION.value != task.generation
 
     _WORLD.set_object(obj)  # a no-op unless the caller switched objects
-    return task.index, run_task(_WORLD, task, cancelled)
+    return task.index, run_task(_WORLD, task, cancelled, alternatives)
 
 
 def _ping() -> int:
@@ -110,8 +110,8 @@ class WorldPool:
         self.generation.value += 1
         return self.generation.value
 
-    def submit(self, task: SimTask, obj: SimObject) -> Future:
-        return self.executor.submit(_run, task, obj)
+    def submit(self, task: SimTask, obj: SimObject, alternatives: tuple = ()) -> Future:
+        return self.executor.submit(_run, task, obj, alternatives)
 
     def close(self) -> None:
         self.new_generation()  # running tasks stop at their next checkpoint

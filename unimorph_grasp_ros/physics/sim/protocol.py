@@ -162,13 +162,22 @@ def run_once(world: World, task: SimTask, wrist: np.ndarray, check_penetration: 
     return rec
 
 
-def run_task(world: World, task: SimTask, cancelled=None) -> list[RunRecord]:
-    """The nominal run, then (if it passed) the perturbed re-runs, stopping at the first failure."""
+def run_task(world: World, task: SimTask, cancelled=None, alternatives: tuple = ()) -> list[RunRecord]:
+    """The nominal run, then (if it passed) the perturbed re-runs, stopping at the first failure; then, if all
+    passed, one nominal run on each of `alternatives` (SimObjects: other guesses of the same object's shape, e.g.
+    the hidden back of a single view), stopping at the first failure. The world holds the last object run."""
     try:
         runs = [run_once(world, task, task.wrist, True, cancelled)]
         if runs[0].status == 'success':
             for offset in task.perturbations:
                 runs.append(run_once(world, task, perturb(task.wrist, offset), False, cancelled))
+                if runs[-1].status != 'success':
+                    break
+        if all(r.status == 'success' for r in runs):
+            for alt in alternatives:
+                world.set_object(alt)
+                runs.append(run_once(world, task, task.wrist, True, cancelled))
+                runs[-1].shape = alt.name
                 if runs[-1].status != 'success':
                     break
     except Aborted as exc:

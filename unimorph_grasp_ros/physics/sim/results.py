@@ -57,6 +57,7 @@ class RunRecord:
     seconds: float = 0.0
     steps: int = 0  # control periods simulated (a cost measure free of machine load)
     reason: str = ''
+    shape: str = ''  # '' = the object; else the name of an alternative shape the grasp must also hold
 
     @property
     def worst_displacement(self) -> float:
@@ -119,12 +120,14 @@ class VerificationResult:
             worst = max(r.worst_displacement for r in runs)
             quality = float(np.clip(1.0 - worst / threshold, 0.0, 1.0))
         status = 'success' if success else ('penetrating' if nominal.status == 'penetrating' else 'failed')
-        reason = nominal.reason or next((f'perturbed run {i}: {r.reason or r.status}' for i, r in enumerate(runs[1:])
-                                         if r.status != 'success'), '')
+        perturbed = [r for r in runs[1:] if not r.shape]
+        reason = nominal.reason or next((f'on the {r.shape}: {r.reason or r.status}' if r.shape else
+                                         f'perturbed run {perturbed.index(r)}: {r.reason or r.status}'
+                                         for r in runs[1:] if r.status != 'success'), '')
         return cls(index, status, success, nominal.displacement, nominal.phase_displacements, nominal.rotation_deg,
                    nominal.grasp_displacement, nominal.contacts, nominal.contact_links, nominal.penetration,
                    nominal.penetration_links, quality, nominal.early_exit,
-                   tuple(r.status == 'success' for r in runs[1:]), nominal.grasp_joints, nominal.object_pose,
+                   tuple(r.status == 'success' for r in perturbed), nominal.grasp_joints, nominal.object_pose,
                    sum(r.seconds for r in runs), profile, reason, runs)
 
 
