@@ -128,6 +128,7 @@ class Client(Node):
                                  lambda m: self._rec('joint_states', m), 10)
         self.create_subscription(MarkerArray, f'/{target}/markers', lambda m: self._rec('markers', m), LATCHED)
         self.late: dict[str, list] = {}
+        self._late_subscriptions: list = []  # see op_late_subscribe
 
     def _on_status(self, msg: HandStatus) -> None:
         with self.lock:
@@ -302,13 +303,20 @@ class Client(Node):
         """Subscribe now (after results were published) and report what arrives: the latched last result."""
         types = {'grasps': GraspArray, 'grasp_poses': PoseArray, 'markers': MarkerArray, 'hand_status': HandStatus}
         got: dict[str, list] = {t: [] for t in cmd['topics']}
-        subs = [self.create_subscription(types[t], f'/{self.target}/{t}', got[t].append,
-                                         LATCHED if cmd.get('latched', True) else 10) for t in cmd['topics']]
+        active = [True]
+
+        def keep(topic: str):
+            return lambda msg: got[topic].append(msg) if active[0] else None
+
+        # kept, not destroyed: destroying a subscription from this thread while the executor waits on it in the
+        # spin thread kills the spin thread (rclpy InvalidHandle, seen in CI); they go with the node
+        self._late_subscriptions += [self.create_subscription(types[t], f'/{self.target}/{t}', keep(t),
+                                                              LATCHED if cmd.get('latched', True) else 10)
+                                     for t in cmd['topics']]
         end = time.monotonic() + cmd.get('wait', 20)
         while time.monotonic() < end and not all(got.values()):
             time.sleep(0.05)
-        for sub in subs:
-            self.destroy_subscription(sub)
+        active[0] = False
         out = {}
         for t, msgs in got.items():
             out[t] = {'received': len(msgs)}
