@@ -1,14 +1,14 @@
-#!/usr/bin/env python3
-"""Latency of 5 robust-verified grasps against the optimization planner's steps and round size (issue 12).
+"""Latency of 5 robust-verified grasps against the optimization planner's steps, round size and pipelining (issue 12).
 
 The node's requests (docs/node.md "Latency"): a 2048-point cloud of a test-split object scaled to 8 cm, 5 grasps,
 robust profile, 2 verifier workers, through the node's core (grasp_service.GraspService, the code the node runs,
-without DDS; DDS adds ~10 ms). For each (steps, num_samples) configuration and embedded hand, `--repeats` requests
-(one object each, seeded as bench_node_latency). One round of the optimizer costs about the same whatever the
-candidate count at these sizes, and verification stops once 5 passed, so fewer steps or fewer samples per round
-trade yield per round for time per round; this measures which way the sum goes.
+without DDS; DDS adds ~10 ms). A configuration is `steps:samples[:part_size[:prefetch]]` (anytime.search: a round
+verified in parts of `part_size`, the next part proposed while the verifier checks one when prefetch is 1). For each
+embedded hand and each of `--repeats` requests (one object each, seeded as bench_node_latency), every configuration
+runs the same request back to back, in an order that rotates per request: this machine's speed drifts between runs,
+so configurations are compared on the same requests at the same time.
 
-  source scripts/env.sh && python benchmarks/bench_latency_steps.py [--configs 150:64 75:64 75:32] [--repeats 5]
+  source scripts/env.sh && python benchmarks/bench_latency_steps.py [--configs 75:64 75:64:32:1] [--repeats 5]
 """
 
 from __future__ import annotations
@@ -22,71 +22,108 @@ import numpy as np
 from startup import EMBEDDED_HANDS, RESULTS
 
 from unimorph_grasp_ros.grasp_service import GraspRequest, GraspService, HandOptions, Settings
+from unimorph_grasp_ros.grasp_service.verifiers import default_factory
 from unimorph_grasp_ros.morphology import embedded_hands_dir
-from unimorph_grasp_ros.planning import make_planner
+from unimorph_grasp_ros.physics import Verifier, VerifierConfig
+from unimorph_grasp_ros.planning import make_planner, optimization
 from unimorph_grasp_ros.synthesis.catalog import objects_in_split, sample_cloud, scaled_mesh
 
 
-def run(steps: int, samples: int, hands: list[str], clouds: list[np.ndarray], timeout: float) -> list[dict]:
-    svc = GraspService(lambda name: make_planner(name, steps=steps))
-    settings = Settings(verifier_workers=2, timeout=timeout, num_samples=samples)
+def parse(cfg: str) -> tuple[int, int, int, bool, int | None]:
+    """steps:samples[:part_size[:prefetch[:settle_window]]]; settle_window absent = the verifier's default."""
+    f = [int(x) for x in cfg.split(':')]
+    window = f[4] if len(f) > 4 else None
+    f += [0, 0][:max(0, 4 - len(f))]
+    return f[0], f[1], f[2], bool(f[3]), window
+
+
+def verifier_factory(window: int | None):
+    if window is None:
+        return default_factory
+
+    def make(hand, profile, workers):
+        v = Verifier(hand, None, VerifierConfig.from_profile(profile, settle_window=window), workers=workers)
+        if workers > 1:
+            v.start()
+        return v
+    return make
+
+
+def run(configs: list[str], hands: list[str], clouds: list[np.ndarray], timeout: float) -> list[dict]:
+    services = {}
     rows = []
     try:
+        for cfg in configs:
+            steps, window = parse(cfg)[0], parse(cfg)[4]
+            services[cfg] = GraspService(lambda name, steps=steps: make_planner(name, steps=steps),
+                                         verifier_factory(window))
         for hand in hands:
-            st = svc.set_description((embedded_hands_dir() / f'{hand}.urdf').read_text(), HandOptions())
-            assert st.loaded, st.error
+            for svc in services.values():
+                st = svc.set_description((embedded_hands_dir() / f'{hand}.urdf').read_text(), HandOptions())
+                assert st.loaded, st.error
             for i, cloud in enumerate(clouds):
-                job = svc.begin()
-                t0 = time.monotonic()
-                with job:
-                    out = svc.plan(job, GraspRequest(cloud=cloud, num_grasps=5, num_samples=samples, seed=1 + i),
-                                   settings)
-                rows.append({'steps': steps, 'samples': samples, 'hand': hand, 'request': i,
-                             'seconds': time.monotonic() - t0, 'status': out.status.name, 'grasps': len(out.grasps),
-                             'rounds': out.rounds, 'sampling': out.time_sampling,
-                             'verification': out.time_verification})
-                r = rows[-1]
-                print(f"{steps:>4} steps {samples:>3} samples {hand:>13} #{i}: {r['seconds']:5.2f} s {r['status']} "
-                      f"{r['grasps']} grasps, {r['rounds']} rounds ({r['sampling']:.2f} s sampling, "
-                      f"{r['verification']:.2f} s verification)", flush=True)
+                for c in range(len(configs)):
+                    cfg = configs[(c + i) % len(configs)]
+                    steps, samples, part, prefetch, window = parse(cfg)
+                    svc = services[cfg]
+                    settings = Settings(verifier_workers=2, timeout=timeout, num_samples=samples, part_size=part,
+                                        prefetch=prefetch)
+                    optimization._FIELD_CACHE.clear()  # every request pays for its cloud's field, as a new cloud
+                    job = svc.begin()
+                    t0 = time.monotonic()
+                    with job:
+                        out = svc.plan(job, GraspRequest(cloud=cloud, num_grasps=5, num_samples=samples, seed=1 + i),
+                                       settings)
+                    rows.append({'config': cfg, 'steps': steps, 'samples': samples, 'part_size': part,
+                                 'prefetch': prefetch, 'settle_window': window, 'hand': hand, 'request': i,
+                                 'seconds': time.monotonic() - t0, 'status': out.status.name,
+                                 'grasps': len(out.grasps), 'rounds': out.rounds, 'sampling': out.time_sampling,
+                                 'verification': out.time_verification, 'candidates': out.num_candidates})
+                    r = rows[-1]
+                    print(f"{cfg:>12} {hand:>13} #{i}: {r['seconds']:5.2f} s {r['status']} {r['grasps']} grasps, "
+                          f"{r['rounds']} rounds, {r['candidates']} proposed ({r['sampling']:.2f} s sampling, "
+                          f"{r['verification']:.2f} s verification)", flush=True)
     finally:
-        svc.close()
+        for svc in services.values():
+            svc.close()
     return rows
 
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument('--configs', nargs='+', default=['150:64', '75:64', '75:32', '40:32'],
-                    help='steps:num_samples per round')
+    ap.add_argument('--configs', nargs='+', default=['75:64:0:0:0', '75:64', '75:64:0:1', '75:64:32:1', '75:64:16:1'],
+                    help='steps:num_samples[:part_size[:prefetch 0|1[:settle_window]]] per configuration')
     ap.add_argument('--hands', nargs='+', default=list(EMBEDDED_HANDS))
     ap.add_argument('--repeats', type=int, default=5)
     ap.add_argument('--timeout', type=float, default=60.0)
-    ap.add_argument('--out', default=str(RESULTS / 'latency_steps.json'))
+    ap.add_argument('--out', default=str(RESULTS / 'latency_pipeline.json'))
     args = ap.parse_args()
     test_objects = [o.object_id for o in objects_in_split('test')]
     objects = [test_objects[i % len(test_objects)] for i in range(args.repeats)]
     clouds = [sample_cloud(scaled_mesh(o, 0.08), 2048, seed=i)[0].astype(np.float64) for i, o in enumerate(objects)]
-    rows = []
-    for cfg in args.configs:
-        steps, samples = (int(x) for x in cfg.split(':'))
-        rows += run(steps, samples, args.hands, clouds, args.timeout)
+    rows = run(args.configs, args.hands, clouds, args.timeout)
     summary = []
     for cfg in args.configs:
-        steps, samples = (int(x) for x in cfg.split(':'))
+        steps, samples, part, prefetch, window = parse(cfg)
         for hand in args.hands:
-            sel = [r for r in rows if (r['steps'], r['samples'], r['hand']) == (steps, samples, hand)]
+            sel = [r for r in rows if (r['config'], r['hand']) == (cfg, hand)]
             t = [r['seconds'] for r in sel]
-            summary.append({'steps': steps, 'samples': samples, 'hand': hand, 'p50': float(np.median(t)),
+            summary.append({'config': cfg, 'steps': steps, 'samples': samples, 'part_size': part,
+                            'prefetch': prefetch, 'settle_window': window, 'hand': hand, 'p50': float(np.median(t)),
+                            'mean': float(np.mean(t)),
                             'p95': float(np.percentile(t, 95)), 'complete': sum(r['grasps'] == 5 for r in sel),
                             'requests': len(sel), 'rounds': float(np.mean([r['rounds'] for r in sel]))})
     meta = {'objects': objects, 'cpu_count': os.cpu_count(), 'load_average_1min_at_end': os.getloadavg()[0],
             'profile': 'robust', 'workers': 2}
     with open(args.out, 'w') as f:
         json.dump({'meta': meta, 'summary': summary, 'rows': rows}, f, indent=1)
-    print('\n| steps | samples per round | hand | p50 (s) | p95 (s) | rounds (mean) | 5 of 5 |')
-    print('|---|---|---|---|---|---|---|')
+    print('\n| steps | samples per round | part size | prefetch | settle window | hand | p50 (s) | p95 (s) | mean (s) '
+          '| rounds (mean) | 5 of 5 |')
+    print('|---|---|---|---|---|---|---|---|---|---|---|')
     for s in summary:
-        print(f"| {s['steps']} | {s['samples']} | {s['hand']} | {s['p50']:.2f} | {s['p95']:.2f} | {s['rounds']:.1f} | "
+        window = 'default' if s['settle_window'] is None else s['settle_window']
+        print(f"| {s['steps']} | {s['samples']} | {s['part_size'] or 'round'} | {'yes' if s['prefetch'] else 'no'} | "
+              f"{window} | {s['hand']} | {s['p50']:.2f} | {s['p95']:.2f} | {s['mean']:.2f} | {s['rounds']:.1f} | "
               f"{s['complete']}/{s['requests']} |")
 
 

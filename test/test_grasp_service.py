@@ -126,13 +126,13 @@ class FakeVerifier:
 
     @property
     def _metrics(self):
-        return self.planner.last_metrics
+        return self.planner.metrics[len(self.batches) - 1]  # batches come in the order they were proposed
 
 
 class RecordingPlanner(FakePlanner):
     def propose(self, *a, **kw):
         out = super().propose(*a, **kw)
-        self.last_metrics = [g.metrics for g in out]
+        self.metrics = getattr(self, 'metrics', []) + [[g.metrics for g in out]]
         return out
 
 
@@ -198,6 +198,50 @@ def test_a_lazy_verifier_is_started_only_when_a_round_needs_it():
     res = _run(planner, start)
     assert len(calls) == 1 and len(res.grasps) == 3 and res.verifier is not None
     assert _run(planner, lambda: None, deadline=Deadline.after(60)).stop == 'deadline'
+
+
+def test_parts_of_a_round_are_seeded_like_planner_chunks_and_prefetch_changes_nothing_but_timing():
+    passing = {(1, 0), (3, 1), (4, 0)}  # call index (part), candidate
+    runs = {}
+    for prefetch in (False, True):
+        planner = RecordingPlanner(passing)
+        res = search(planner, None, np.zeros((10, 3)), 3, 4, seed=11, verifier=FakeVerifier(planner), part_size=2,
+                     prefetch=prefetch)
+        runs[prefetch] = (res, planner)
+        rs0, rs1 = round_seed(11, 0), round_seed(11, 1)
+        assert planner.seeds[:5] == [rs0, round_seed(rs0, 1001), rs1, round_seed(rs1, 1001), round_seed(11, 2)]
+        assert res.stop == 'complete' and res.rounds == 3 and res.num_candidates == 10
+    a, b = runs[False][0], runs[True][0]
+    assert [g.metrics for g in a.grasps] == [g.metrics for g in b.grasps] and a.num_checked == b.num_checked
+    assert len(runs[False][1].seeds) == 5 and len(runs[True][1].seeds) >= 5  # a part proposed ahead at the end
+
+
+def test_prefetch_proposes_the_next_part_while_the_verifier_checks_and_cancels_it_when_done():
+    class Timed(RecordingPlanner):
+        def propose(self, *a, **kw):
+            self.starts = getattr(self, 'starts', []) + [time.monotonic()]
+            self.seconds = 0.3 if len(self.starts) == 1 else 5.0  # the part proposed ahead would take long
+            return super().propose(*a, **kw)
+
+    planner = Timed({(0, 0), (0, 1)}, seconds=0.3)
+    verifier = FakeVerifier(planner, seconds=0.1)
+    verified_at = []
+    res = search(planner, None, np.zeros((10, 3)), 2, 4, seed=3, verifier=verifier, part_size=2, prefetch=True,
+                 progress=lambda p: verified_at.append(time.monotonic()) if p.num_verified else None)
+    assert res.stop == 'complete' and len(res.grasps) == 2
+    assert len(planner.starts) == 2 and planner.starts[1] < verified_at[0]  # part 2 started before part 1 was checked
+    assert planner.deadlines[1].cancelled  # the part nobody needed was cancelled ...
+    assert time.monotonic() < planner.starts[1] + 2.5  # ... and not waited for (it would have taken 5 s)
+
+
+def test_a_cancel_reaches_a_part_proposed_ahead():
+    planner = RecordingPlanner(set(), seconds=30.0)
+    deadline = Deadline.after(60)
+    threading.Timer(0.3, deadline.cancel).start()
+    t0 = time.monotonic()
+    res = search(planner, None, np.zeros((10, 3)), 2, 4, seed=3, verifier=FakeVerifier(planner), deadline=deadline,
+                 part_size=2, prefetch=True)
+    assert res.stop == 'cancelled' and time.monotonic() - t0 < 1.0 and all(d.cancelled for d in planner.deadlines)
 
 
 # -- deadline ----------------------------------------------------------------------------------------------------------
@@ -323,5 +367,8 @@ def test_settings_defaults_match_the_node_parameters():
     assert (s.num_grasps, s.num_samples, s.timeout, s.planner, s.verifier_profile) == (
         params['num_grasps'].default, params['num_samples'].default, params['timeout'].default,
         params['planner'].default, params['verifier.profile'].default)
+    assert (s.max_rounds, s.part_size, s.prefetch) == (params['anytime.max_rounds'].default,
+                                                       params['anytime.part_size'].default,
+                                                       params['anytime.prefetch'].default)
     assert s.num_grasps_range == params['num_grasps'].range and s.timeout_range == params['timeout'].range
     assert isinstance(s.cloud, CloudConfig)

@@ -24,6 +24,7 @@ class Deadline(float):
     """time.monotonic() seconds, or +inf for none; compares as already passed once cancelled."""
 
     _event: threading.Event
+    _parent: float | None = None
 
     def __new__(cls, at: float = math.inf) -> Deadline:
         self = super().__new__(cls, at)
@@ -34,29 +35,43 @@ class Deadline(float):
     def after(cls, seconds: float) -> Deadline:
         return cls(time.monotonic() + seconds)
 
+    @classmethod
+    def within(cls, parent: float | None) -> Deadline:
+        """A deadline at `parent`'s time (None: none) that a cancel of `parent` also ends, and that can be cancelled
+        alone: how a search stops work it started on speculation without cancelling the request."""
+        child = cls(math.inf if parent is None else float(parent))
+        child._parent = parent
+        return child
+
     # -- cancel -----------------------------------------------------------------------------------------------
     def cancel(self) -> None:
         self._event.set()
 
     @property
     def cancelled(self) -> bool:
-        return self._event.is_set()
+        return self._event.is_set() or bool(getattr(self._parent, 'cancelled', False))
 
     def passed(self) -> bool:
         """Cancelled, or the time has come."""
-        return self._event.is_set() or time.monotonic() >= float(self)
+        return self.cancelled or time.monotonic() >= float(self)
 
     def remaining(self) -> float:
         """Seconds left (0 once passed or cancelled)."""
-        return 0.0 if self._event.is_set() else max(0.0, float(self) - time.monotonic())
+        return 0.0 if self.cancelled else max(0.0, float(self) - time.monotonic())
 
     def wait(self, seconds: float) -> bool:
-        """Sleep up to `seconds`, waking at once on a cancel; True if cancelled."""
-        return self._event.wait(max(0.0, min(seconds, self.remaining())))
+        """Sleep up to `seconds`, waking at once on a cancel (within 50 ms on a parent's); True if cancelled."""
+        end = time.monotonic() + max(0.0, min(seconds, self.remaining()))
+        while True:
+            left = end - time.monotonic()
+            if self._event.wait(max(0.0, min(left, 0.05 if self._parent is not None else left))) or self.cancelled:
+                return True
+            if left <= 0.05 or self._parent is None:
+                return self.cancelled
 
     # -- comparisons: a cancelled deadline lies in the past ------------------------------------------------------
     def _value(self) -> float:
-        return -math.inf if self._event.is_set() else float(self)
+        return -math.inf if self.cancelled else float(self)
 
     def __lt__(self, other: object) -> bool:
         return self._value() < other  # type: ignore[operator]

@@ -74,6 +74,10 @@ PARAMETERS: list[ParamSpec] = [
     ParamSpec('seed', 0, 'random seed when a request says 0', (0, 2**31 - 1)),
     ParamSpec('anytime.max_rounds', 0, 'proposal rounds per request at most (0 = until num_grasps passed or the '
               'deadline)', (0, 100_000)),
+    ParamSpec('anytime.part_size', 0, 'candidates per part of a round, each verified as it comes (0 = the whole '
+              'round at once)', (0, 8192)),
+    ParamSpec('anytime.prefetch', False, 'propose the next part while the verifier checks the current one (one '
+              'part ahead, cancelled when not needed)'),
     ParamSpec('optimization.steps', 75, 'Adam steps per round of the optimization planner: 75 halves the time to 5 '
               'robust grasps against the library\'s 150 (benchmarks/bench_latency_steps.py, docs/node.md)', (1, 2000),
               read_only=True),
@@ -268,7 +272,8 @@ class GraspServer(Node):
             seed=self._p('seed'), planner=self._p('planner'), verifier_profile=self._p('verifier.profile'),
             verifier_workers=self._workers(), num_grasps_range=SPECS['num_grasps'].range,
             num_samples_range=SPECS['num_samples'].range, timeout_range=SPECS['timeout'].range,
-            max_rounds=self._p('anytime.max_rounds'), cloud=cloud,
+            max_rounds=self._p('anytime.max_rounds'), part_size=self._p('anytime.part_size'),
+            prefetch=self._p('anytime.prefetch'), cloud=cloud,
             approach_distance=(self._p('approach.desired_distance'), self._p('approach.min_distance')),
             retreat_distance=(self._p('retreat.desired_distance'), self._p('retreat.min_distance')),
             cloud_topic=self._p('cloud_topic'), scene=scene_settings(self._values()))

@@ -12,10 +12,12 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable
+from concurrent.futures import Future, ThreadPoolExecutor
 from dataclasses import dataclass
 
 import numpy as np
 
+from ..deadline import Deadline
 from ..morphology import Hand
 from ..planning import PlannedGrasp, Planner
 from ..planning.scene import Scene, filter_grasps, propose_in_scene
@@ -64,14 +66,22 @@ def _stop_reason(deadline: float | None) -> str:
 
 def search(planner: Planner, hand: Hand, cloud: np.ndarray, num_grasps: int, num_samples: int, seed: int, *,
            verifier=None, deadline: float | None = None, max_rounds: int = 0,
-           progress: Callable[[Progress], None] | None = None, scene: Scene | None = None) -> SearchResult:
+           progress: Callable[[Progress], None] | None = None, scene: Scene | None = None,
+           part_size: int = 0, prefetch: bool = False) -> SearchResult:
     """Rounds of propose (+ verify, when `verifier` is given) until `num_grasps` grasps are in hand.
 
     Round k proposes with `round_seed(seed, k)`; the verifier stops each round once the missing number passed.
     `verifier` may also be a callable that returns it (or None: cancelled while it started), called before the
     first verification, so that starting the verifier's workers overlaps the first proposal. Stops early on the
     deadline (or a cancel, through a cancellable Deadline), after `max_rounds` rounds (0 = no limit), or when a
-    round proposes nothing (the planner has nothing more to offer)."""
+    round proposes nothing (the planner has nothing more to offer).
+
+    A round is proposed in parts of `part_size` candidates (0: the whole round, in planner calls of at most
+    MAX_PROPOSAL_BATCH) and each part is verified as it comes, best first within the part. With `prefetch` the
+    next part is proposed on a helper thread while the verifier checks the current one: the optimizer runs on one
+    core while the verifier's workers wait, and the first grasps need only the first part's proposals. A part
+    proposed ahead and not needed is cancelled; the result is the same as without `prefetch` (parts are verified
+    in the same order), only sooner."""
     res = SearchResult(grasps=[])
     found: list[PlannedGrasp] = []
     last_report = [0.0]
@@ -84,44 +94,53 @@ def search(planner: Planner, hand: Hand, cloud: np.ndarray, num_grasps: int, num
         progress(Progress(stage, res.rounds, res.num_candidates, res.num_checked, len(current),
                           sorted(current, key=lambda g: -g.score)[:num_grasps]))
 
-    while True:
-        if len(found) >= num_grasps:
-            res.stop = 'complete'
-            break
-        if _passed(deadline):
-            res.stop = _stop_reason(deadline)
-            break
-        if max_rounds and res.rounds >= max_rounds:
-            res.stop = 'max_rounds'
-            break
-        res.rounds += 1
-        report(PROPOSING, found, force=True)
-        t0 = time.monotonic()
-        candidates = propose_chunked(planner, hand, cloud, num_samples, round_seed(seed, res.rounds - 1), deadline,
-                                     scene)
-        res.num_candidates += len(candidates)
-        if not candidates:
-            res.time_sampling += time.monotonic() - t0
-            res.stop = _stop_reason(deadline) if _passed(deadline) else 'exhausted'
-            break
-        if scene is not None and not scene.empty:
-            candidates, dropped = filter_grasps(hand, candidates, scene, cloud)
-            res.num_dropped += dropped.dropped
-        res.time_sampling += time.monotonic() - t0
-        if not candidates:
-            continue  # nothing of this round fits the scene; the next round proposes afresh
-        if verifier is None:
-            found += candidates
-            continue
-        if not hasattr(verifier, 'verify'):
-            verifier = verifier()
-            if verifier is None:
+    parts = Proposals(planner, hand, cloud, num_samples, seed, deadline, scene, part_size, max_rounds,
+                      prefetch and verifier is not None)
+    round_size = 0  # candidates the current round has proposed so far
+    try:
+        while True:
+            if len(found) >= num_grasps:
+                res.stop = 'complete'
+                break
+            if _passed(deadline):
                 res.stop = _stop_reason(deadline)
                 break
-        report(VERIFYING, found, force=True)
-        t1 = time.monotonic()
-        found += _verify_round(verifier, candidates, found, num_grasps, deadline, res, report)
-        res.time_verification += time.monotonic() - t1
+            if parts.done:
+                res.stop = 'max_rounds'
+                break
+            if parts.next_part_starts_round:
+                res.rounds += 1
+                round_size = 0
+            report(PROPOSING, found, force=True)
+            part = parts.take()
+            res.time_sampling += part.seconds
+            res.num_candidates += len(part.candidates)
+            round_size += len(part.candidates)
+            if part.last_of_round and round_size == 0:
+                res.stop = _stop_reason(deadline) if _passed(deadline) else 'exhausted'
+                break
+            candidates = part.candidates
+            if scene is not None and not scene.empty and candidates:
+                t0 = time.monotonic()
+                candidates, dropped = filter_grasps(hand, candidates, scene, cloud)
+                res.num_dropped += dropped.dropped
+                res.time_sampling += time.monotonic() - t0
+            if not candidates:
+                continue  # nothing of this part fits the scene; the next part proposes afresh
+            if verifier is None:
+                found += candidates
+                continue
+            if not hasattr(verifier, 'verify'):
+                verifier = verifier()
+                if verifier is None:
+                    res.stop = _stop_reason(deadline)
+                    break
+            report(VERIFYING, found, force=True)
+            t1 = time.monotonic()
+            found += _verify_round(verifier, candidates, found, num_grasps, deadline, res, report)
+            res.time_verification += time.monotonic() - t1
+    finally:
+        parts.close()
     found.sort(key=lambda g: -g.score)
     res.grasps = found[:num_grasps]
     res.num_verified = len(found) if verifier is not None else 0
@@ -129,19 +148,77 @@ def search(planner: Planner, hand: Hand, cloud: np.ndarray, num_grasps: int, num
     return res
 
 
-def propose_chunked(planner: Planner, hand: Hand, cloud: np.ndarray, num_samples: int, seed: int,
-                    deadline: float | None, scene: Scene | None = None) -> list[PlannedGrasp]:
-    """`num_samples` candidates in calls of at most MAX_PROPOSAL_BATCH; the first call uses `seed` (so a round of
-    up to MAX_PROPOSAL_BATCH is exactly one planner call), later ones derived seeds. Stops between calls once the
-    deadline passed, with what was proposed so far."""
-    out: list[PlannedGrasp] = []
-    for chunk, start in enumerate(range(0, max(int(num_samples), 1), MAX_PROPOSAL_BATCH)):
-        if chunk and _passed(deadline):
-            break
-        n = min(MAX_PROPOSAL_BATCH, int(num_samples) - start) if num_samples > 0 else num_samples
-        out += propose_in_scene(planner, hand, cloud, n, seed if chunk == 0 else round_seed(seed, 1000 + chunk),
-                                deadline, scene)
-    return out
+@dataclass
+class Part:
+    round: int
+    index: int  # within the round
+    candidates: list[PlannedGrasp]
+    last_of_round: bool
+    seconds: float  # planner time (on the helper thread with prefetch: it overlaps verification)
+
+
+class Proposals:
+    """The search's stream of proposal parts: round k, part j proposes with `round_seed(seed, k)` for j = 0 and
+    `round_seed(round_seed(seed, k), 1000 + j)` after (as `propose_chunked`), at most `max_rounds` rounds. With
+    `prefetch`, the part after the one taken is proposed at once on a helper thread, under a deadline of its own
+    that `close` cancels (and a cancel of the request's ends)."""
+
+    def __init__(self, planner: Planner, hand: Hand, cloud: np.ndarray, num_samples: int, seed: int,
+                 deadline: float | None, scene: Scene | None, part_size: int, max_rounds: int, prefetch: bool):
+        self.planner, self.hand, self.cloud, self.scene = planner, hand, cloud, scene
+        self.num_samples, self.seed, self.max_rounds = int(num_samples), int(seed), int(max_rounds)
+        size = min(int(part_size), MAX_PROPOSAL_BATCH) if part_size > 0 else MAX_PROPOSAL_BATCH
+        self.sizes = [min(size, self.num_samples - s) for s in range(0, max(self.num_samples, 1), size)] \
+            if self.num_samples > 0 else [self.num_samples]
+        self.deadline = Deadline.within(deadline)
+        self._order = self._plan()
+        self._upcoming = next(self._order, None)
+        self._executor = ThreadPoolExecutor(max_workers=1, thread_name_prefix='proposals') if prefetch else None
+        self._ahead: Future | None = None
+        self._start_ahead()
+
+    @property
+    def done(self) -> bool:
+        """Every part of `max_rounds` rounds was taken."""
+        return self._upcoming is None
+
+    @property
+    def next_part_starts_round(self) -> bool:
+        return self._upcoming is not None and self._upcoming[1] == 0
+
+    def _plan(self):
+        k = 0
+        while not self.max_rounds or k < self.max_rounds:
+            rs = round_seed(self.seed, k)
+            for j, n in enumerate(self.sizes):
+                yield k, j, n, rs if j == 0 else round_seed(rs, 1000 + j)
+            k += 1
+
+    def _propose(self, k: int, j: int, n: int, s: int) -> Part:
+        t0 = time.monotonic()
+        out = [] if (j and _passed(self.deadline)) else propose_in_scene(self.planner, self.hand, self.cloud, n, s,
+                                                                           self.deadline, self.scene)
+        return Part(k, j, out, j == len(self.sizes) - 1, time.monotonic() - t0)
+
+    def _start_ahead(self) -> None:
+        if self._executor is not None and self._upcoming is not None:
+            self._ahead = self._executor.submit(self._propose, *self._upcoming)
+
+    def take(self) -> Part:
+        """The next part (waiting for it if it is being proposed ahead); the one after starts at once."""
+        if self._ahead is not None:
+            part, self._ahead = self._ahead.result(), None
+        else:
+            part = self._propose(*self._upcoming)
+        self._upcoming = next(self._order, None)
+        self._start_ahead()
+        return part
+
+    def close(self) -> None:
+        """Cancel and wait for a part proposed ahead (the planner stops at its next deadline check)."""
+        self.deadline.cancel()
+        if self._executor is not None:
+            self._executor.shutdown(wait=True, cancel_futures=True)
 
 
 def _verify_round(verifier, candidates: list[PlannedGrasp], found: list[PlannedGrasp], num_grasps: int,

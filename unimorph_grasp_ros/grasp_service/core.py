@@ -292,7 +292,7 @@ class GraspService:
             search_result = search(planner, entry.hand, seen.planner_cloud, plan.num_grasps, plan.num_samples,
                                    plan.seed, verifier=lease_verifier if plan.verify else None, deadline=deadline,
                                    max_rounds=settings.max_rounds, progress=progress if feedback else None,
-                                   scene=scene)
+                                   scene=scene, part_size=settings.part_size, prefetch=settings.prefetch)
             result.grasps = make_executable(entry, search_result.grasps, centre, request_id,
                                             settings.approach_distance, settings.retreat_distance,
                                             search_result.verifier)

@@ -69,6 +69,10 @@ class VerifierConfig:
     settle_speed: float = 5e-4  # m/s (object; angular limit = settle_speed / 5 cm)
     settle_joint_speed: float = 0.01  # rad/s
     settle_periods: int = 5
+    # ... or, for a trembling grasp, the drift of the mean positions over this many periods below this speed
+    # (sim/settle.py; 0 = speeds only; measured in docs/verifier.md)
+    settle_window: int = 20
+    settle_window_speed: float = 1e-3  # m/s (points of the object; joints: settle_joint_speed)
     # robustness: k re-runs with the wrist perturbed; all must pass
     perturbations: int = 0
     perturb_translation: float = 0.001

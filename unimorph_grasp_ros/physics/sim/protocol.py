@@ -23,6 +23,7 @@ from scipy.spatial.transform import Rotation
 
 from .config import VerifierConfig
 from .results import RunRecord
+from .settle import SettleDetector
 from .world import World
 
 FORCE_DIRECTIONS = np.array([[1, 0, 0], [0, 1, 0], [0, 0, 1], [-1, 0, 0], [0, -1, 0], [0, 0, -1]], dtype=float)
@@ -108,14 +109,13 @@ def run_once(world: World, task: SimTask, wrist: np.ndarray, check_penetration: 
         return float(np.linalg.norm(world.object_position() - ref)) > cfg.early_exit_distance and not world.in_contact()
 
     rec = RunRecord('failed', depth, tuple(links))
-    still, grasp_steps = 0, cfg.grasp_steps
+    settle = SettleDetector(world, cfg)
+    grasp_steps = cfg.grasp_steps
     for s in range(1, cfg.grasp_steps + 1):
         world.step()
-        if cfg.skip_settled:
-            still = still + 1 if world.at_rest(cfg.settle_speed, cfg.settle_joint_speed) else 0
-            if still >= cfg.settle_periods:
-                grasp_steps = s
-                break
+        if cfg.skip_settled and settle.update():
+            grasp_steps = s
+            break
         if checkpoint(s, start):
             rec.early_exit, rec.reason = True, 'object lost during the squeeze'
             rec.grasp_displacement = float(np.linalg.norm(world.object_position() - start))
@@ -136,14 +136,12 @@ def run_once(world: World, task: SimTask, wrist: np.ndarray, check_penetration: 
     steps = grasp_steps
     for k, direction in enumerate(FORCE_DIRECTIONS):
         force = direction * magnitude
-        still = 0
+        settle.reset()
         for s in range(1, cfg.force_steps + 1):
             world.step(force)
             steps += 1
-            if cfg.skip_settled:
-                still = still + 1 if world.at_rest(cfg.settle_speed, cfg.settle_joint_speed) else 0
-                if still >= cfg.settle_periods:
-                    break
+            if cfg.skip_settled and settle.update():
+                break
             if checkpoint(s, ref):
                 phases[k] = float(np.linalg.norm(world.object_position() - ref))
                 rec.phase_displacements, rec.displacement = tuple(phases), phases[k]

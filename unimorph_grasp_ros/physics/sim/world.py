@@ -267,6 +267,20 @@ class World:
                 return False
         return True
 
+    def rest_state(self) -> np.ndarray:
+        """Where things are, for the settle window: the object's COM and two points 5 cm from it along its own x
+        and y axes (so rotation counts as the motion of a point 5 cm out, as in `at_rest`), then every joint."""
+        c = self.client
+        p, q = pb.getBasePositionAndOrientation(self.object_uid, physicsClientId=c)
+        R = np.asarray(pb.getMatrixFromQuaternion(q)).reshape(3, 3)
+        p = np.asarray(p)
+        out = [p, p + 0.05 * R[:, 0], p + 0.05 * R[:, 1]]
+        for body in self.chains.values():
+            idx = list(body.joint_index.values())
+            if idx:
+                out.append(np.array([s[0] for s in pb.getJointStates(body.uid, idx, physicsClientId=c)]))
+        return np.concatenate(out)
+
     def in_contact(self) -> bool:
         return any(pt[2] in self.hand_uids
                    for pt in pb.getContactPoints(bodyA=self.object_uid, physicsClientId=self.client))
