@@ -14,8 +14,8 @@
     seed: 0
     anytime:
       max_rounds: 0         # proposal rounds per request at most; 0 = until num_grasps passed or the deadline
-      part_size: 0          # candidates per part of a round, each verified as it comes; 0 = the whole round
-      prefetch: false       # propose the next part while the verifier checks the current one
+      part_size: 16         # candidates per part of a round, each verified as it comes; 0 = the whole round
+      prefetch: true        # propose the next part while the verifier checks the current one
     optimization:
       steps: 75             # Adam steps per round (read at start-up); the library's default is 150
     device: cpu             # learned planners only

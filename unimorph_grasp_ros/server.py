@@ -74,9 +74,10 @@ PARAMETERS: list[ParamSpec] = [
     ParamSpec('seed', 0, 'random seed when a request says 0', (0, 2**31 - 1)),
     ParamSpec('anytime.max_rounds', 0, 'proposal rounds per request at most (0 = until num_grasps passed or the '
               'deadline)', (0, 100_000)),
-    ParamSpec('anytime.part_size', 0, 'candidates per part of a round, each verified as it comes (0 = the whole '
-              'round at once)', (0, 8192)),
-    ParamSpec('anytime.prefetch', False, 'propose the next part while the verifier checks the current one (one '
+    ParamSpec('anytime.part_size', 16, 'candidates per part of a round, each verified as it comes (0 = the whole '
+              'round at once); 16 with prefetch measured best (bench_latency_steps.py, docs/node.md Latency)',
+              (0, 8192)),
+    ParamSpec('anytime.prefetch', True, 'propose the next part while the verifier checks the current one (one '
               'part ahead, cancelled when not needed)'),
     ParamSpec('optimization.steps', 75, 'Adam steps per round of the optimization planner: 75 halves the time to 5 '
               'robust grasps against the library\'s 150 (benchmarks/bench_latency_steps.py, docs/node.md)', (1, 2000),

@@ -78,8 +78,8 @@ class Settings:
     num_samples_range: tuple[int, int] = (1, 8192)
     timeout_range: tuple[float, float] = (0.01, 3600.0)
     max_rounds: int = 0  # 0 = until num_grasps passed or the deadline
-    part_size: int = 0  # candidates per verified part of a round (0 = the whole round; anytime.search)
-    prefetch: bool = False  # propose the next part while the verifier checks this one
+    part_size: int = 16  # candidates per verified part of a round (0 = the whole round; anytime.search)
+    prefetch: bool = True  # propose the next part while the verifier checks this one
     cloud: CloudConfig = field(default_factory=CloudConfig)
     approach_distance: tuple[float, float] = (0.10, 0.05)  # desired, min [m]
     retreat_distance: tuple[float, float] = (0.10, 0.05)
