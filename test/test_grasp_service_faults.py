@@ -13,7 +13,7 @@ import pytest
 from unimorph_grasp_ros.clouds.preprocess import CloudConfig
 from unimorph_grasp_ros.deadline import Deadline
 from unimorph_grasp_ros.grasp_service import GraspRequest, GraspService, HandOptions, Settings, Status
-from unimorph_grasp_ros.grasp_service.anytime import MAX_PROPOSAL_BATCH, propose_chunked
+from unimorph_grasp_ros.grasp_service.anytime import MAX_PROPOSAL_BATCH, search
 from unimorph_grasp_ros.model.checkpoint import CheckpointError, load_model
 from unimorph_grasp_ros.morphology import embedded_hands_dir
 from unimorph_grasp_ros.planning import PlannedGrasp
@@ -92,22 +92,33 @@ def test_other_planner_errors_are_not_taken_for_a_missing_checkpoint():
     svc.close()
 
 
+def _one_round(planner, num_samples: int, seed: int, deadline=None, part_size: int = 0):
+    return search(planner, None, None, num_samples, num_samples, seed, deadline=deadline, max_rounds=1,
+                  part_size=part_size)
+
+
 def test_a_huge_round_is_proposed_in_bounded_chunks():
     planner = CountingPlanner()
-    out = propose_chunked(planner, None, None, 1000, seed=7, deadline=None)
-    assert len(out) == 1000
+    out = _one_round(planner, 1000, seed=7)
+    assert len(out.grasps) == 1000 and out.rounds == 1
     assert [n for n, _ in planner.calls] == [256, 256, 256, 232] and MAX_PROPOSAL_BATCH == 256
     assert planner.calls[0][1] == 7 and len({s for _, s in planner.calls}) == 4
     small = CountingPlanner()
-    propose_chunked(small, None, None, 64, seed=3, deadline=None)
-    assert small.calls == [(64, 3)]  # a normal round is one call with the round's seed, as before
+    _one_round(small, 64, seed=3)
+    assert small.calls == [(64, 3)]  # a round of up to 256 is one call with the round's seed
+    parts = CountingPlanner()
+    _one_round(parts, 64, seed=3, part_size=16)
+    assert [n for n, _ in parts.calls] == [16] * 4 and parts.calls[0][1] == 3  # parts: the same seeds as chunks
+    big = CountingPlanner()
+    _one_round(big, 1000, seed=3, part_size=10_000)
+    assert [n for n, _ in big.calls] == [256, 256, 256, 232]  # parts never exceed the batch bound
 
 
 def test_the_deadline_stops_between_chunks():
     planner = CountingPlanner(seconds=0.2)
     t0 = time.monotonic()
-    out = propose_chunked(planner, None, None, 8192, seed=1, deadline=Deadline.after(0.3))
-    assert len(planner.calls) == 2 and len(out) == 512 and time.monotonic() - t0 < 1.0
+    out = _one_round(planner, 8192, seed=1, deadline=Deadline.after(0.3))
+    assert len(planner.calls) == 2 and len(out.grasps) == 512 and time.monotonic() - t0 < 1.0
 
 
 @pytest.mark.parametrize('points', [
