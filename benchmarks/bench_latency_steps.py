@@ -21,20 +21,24 @@ import time
 import numpy as np
 from startup import EMBEDDED_HANDS, RESULTS
 
-from unimorph_grasp_ros.grasp_service import GraspRequest, GraspService, HandOptions, Settings
+from unimorph_grasp_ros.grasp_service import GraspRequest, GraspService, HandOptions, Settings, anytime
 from unimorph_grasp_ros.grasp_service.verifiers import default_factory
 from unimorph_grasp_ros.morphology import embedded_hands_dir
 from unimorph_grasp_ros.physics import Verifier, VerifierConfig
 from unimorph_grasp_ros.planning import make_planner, optimization
 from unimorph_grasp_ros.synthesis.catalog import objects_in_split, sample_cloud, scaled_mesh
 
+DEFAULT_NICENESS = anytime.PREFETCH_NICENESS
 
-def parse(cfg: str) -> tuple[int, int, int, bool, int | None]:
-    """steps:samples[:part_size[:prefetch[:settle_window]]]; settle_window absent = the verifier's default."""
+
+def parse(cfg: str) -> tuple[int, int, int, bool, int | None, int | None]:
+    """steps:samples[:part_size[:prefetch[:settle_window[:niceness]]]]; settle_window and niceness absent or -1 =
+    the library's defaults (niceness: of the thread proposing ahead, anytime.PREFETCH_NICENESS)."""
     f = [int(x) for x in cfg.split(':')]
-    window = f[4] if len(f) > 4 else None
+    window = f[4] if len(f) > 4 and f[4] >= 0 else None
+    nice = f[5] if len(f) > 5 and f[5] >= 0 else None
     f += [0, 0][:max(0, 4 - len(f))]
-    return f[0], f[1], f[2], bool(f[3]), window
+    return f[0], f[1], f[2], bool(f[3]), window, nice
 
 
 def verifier_factory(window: int | None):
@@ -64,7 +68,8 @@ def run(configs: list[str], hands: list[str], clouds: list[np.ndarray], timeout:
             for i, cloud in enumerate(clouds):
                 for c in range(len(configs)):
                     cfg = configs[(c + i) % len(configs)]
-                    steps, samples, part, prefetch, window = parse(cfg)
+                    steps, samples, part, prefetch, window, nice = parse(cfg)
+                    anytime.PREFETCH_NICENESS = DEFAULT_NICENESS if nice is None else nice
                     svc = services[cfg]
                     settings = Settings(verifier_workers=2, timeout=timeout, num_samples=samples, part_size=part,
                                         prefetch=prefetch)
@@ -75,7 +80,8 @@ def run(configs: list[str], hands: list[str], clouds: list[np.ndarray], timeout:
                         out = svc.plan(job, GraspRequest(cloud=cloud, num_grasps=5, num_samples=samples, seed=1 + i),
                                        settings)
                     rows.append({'config': cfg, 'steps': steps, 'samples': samples, 'part_size': part,
-                                 'prefetch': prefetch, 'settle_window': window, 'hand': hand, 'request': i,
+                                 'prefetch': prefetch, 'settle_window': window, 'niceness': nice, 'hand': hand,
+                                 'request': i,
                                  'seconds': time.monotonic() - t0, 'status': out.status.name,
                                  'grasps': len(out.grasps), 'rounds': out.rounds, 'sampling': out.time_sampling,
                                  'verification': out.time_verification, 'candidates': out.num_candidates})
@@ -104,12 +110,13 @@ def main() -> None:
     rows = run(args.configs, args.hands, clouds, args.timeout)
     summary = []
     for cfg in args.configs:
-        steps, samples, part, prefetch, window = parse(cfg)
+        steps, samples, part, prefetch, window, nice = parse(cfg)
         for hand in args.hands:
             sel = [r for r in rows if (r['config'], r['hand']) == (cfg, hand)]
             t = [r['seconds'] for r in sel]
             summary.append({'config': cfg, 'steps': steps, 'samples': samples, 'part_size': part,
-                            'prefetch': prefetch, 'settle_window': window, 'hand': hand, 'p50': float(np.median(t)),
+                            'prefetch': prefetch, 'settle_window': window, 'niceness': nice, 'hand': hand,
+                            'p50': float(np.median(t)),
                             'mean': float(np.mean(t)),
                             'p95': float(np.percentile(t, 95)), 'complete': sum(r['grasps'] == 5 for r in sel),
                             'requests': len(sel), 'rounds': float(np.mean([r['rounds'] for r in sel]))})
@@ -117,13 +124,14 @@ def main() -> None:
             'profile': 'robust', 'workers': 2}
     with open(args.out, 'w') as f:
         json.dump({'meta': meta, 'summary': summary, 'rows': rows}, f, indent=1)
-    print('\n| steps | samples per round | part size | prefetch | settle window | hand | p50 (s) | p95 (s) | mean (s) '
-          '| rounds (mean) | 5 of 5 |')
-    print('|---|---|---|---|---|---|---|---|---|---|---|')
+    print('\n| steps | samples per round | part size | prefetch | settle window | niceness | hand | p50 (s) | p95 (s) '
+          '| mean (s) | rounds (mean) | 5 of 5 |')
+    print('|---|---|---|---|---|---|---|---|---|---|---|---|')
     for s in summary:
         window = 'default' if s['settle_window'] is None else s['settle_window']
         print(f"| {s['steps']} | {s['samples']} | {s['part_size'] or 'round'} | {'yes' if s['prefetch'] else 'no'} | "
-              f"{window} | {s['hand']} | {s['p50']:.2f} | {s['p95']:.2f} | {s['mean']:.2f} | {s['rounds']:.1f} | "
+              f"{window} | {'default' if s['niceness'] is None else s['niceness']} | {s['hand']} | {s['p50']:.2f} | "
+              f"{s['p95']:.2f} | {s['mean']:.2f} | {s['rounds']:.1f} | "
               f"{s['complete']}/{s['requests']} |")
 
 

@@ -5,6 +5,8 @@ test_grasp_service_real.py runs the same core with the real planner and pybullet
 from __future__ import annotations
 
 import math
+import os
+import sys
 import threading
 import time
 from dataclasses import dataclass
@@ -242,6 +244,23 @@ def test_a_cancel_reaches_a_part_proposed_ahead():
     res = search(planner, None, np.zeros((10, 3)), 2, 4, seed=3, verifier=FakeVerifier(planner), deadline=deadline,
                  part_size=2, prefetch=True)
     assert res.stop == 'cancelled' and time.monotonic() - t0 < 1.0 and all(d.cancelled for d in planner.deadlines)
+
+
+@pytest.mark.skipif(not sys.platform.startswith('linux'), reason='threads are reniced alone on Linux only')
+def test_the_thread_proposing_ahead_runs_at_lower_priority_than_the_rest():
+    from unimorph_grasp_ros.grasp_service.anytime import PREFETCH_NICENESS
+
+    class Nice(RecordingPlanner):
+        def propose(self, *a, **kw):
+            tid = threading.get_native_id()
+            self.nice = getattr(self, 'nice', []) + [(tid, os.getpriority(os.PRIO_PROCESS, tid))]
+            return super().propose(*a, **kw)
+
+    planner = Nice({(0, 0), (1, 0)})
+    base = os.getpriority(os.PRIO_PROCESS, threading.get_native_id())
+    search(planner, None, np.zeros((10, 3)), 2, 4, seed=3, verifier=FakeVerifier(planner), part_size=2, prefetch=True)
+    assert PREFETCH_NICENESS > 0 and {n for _, n in planner.nice} == {min(base + PREFETCH_NICENESS, 19)}
+    assert os.getpriority(os.PRIO_PROCESS, threading.get_native_id()) == base  # the caller's thread is untouched
 
 
 # -- deadline ----------------------------------------------------------------------------------------------------------

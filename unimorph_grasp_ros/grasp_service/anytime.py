@@ -10,6 +10,9 @@ are dropped before verification, whatever the planner (planning.scene).
 
 from __future__ import annotations
 
+import os
+import sys
+import threading
 import time
 from collections.abc import Callable
 from concurrent.futures import Future, ThreadPoolExecutor
@@ -30,6 +33,10 @@ PROGRESS_PERIOD_S = 0.2  # progress reports at most this often, except when a gr
 #: shadow_like candidates took 1.5 GB and 3.8 s per energy evaluation on the loaded 2-core machine), so a request
 #: for 8192 samples must not become one batch.
 MAX_PROPOSAL_BATCH = 256
+#: niceness of the thread that proposes a part ahead (Linux schedules threads, so only it is lowered): the part in
+#: hand is being verified and gives grasps sooner, so its worker processes come first and the speculative part takes
+#: what they leave (measured in docs/node.md "Latency"; 0 = same priority)
+PREFETCH_NICENESS = 10
 
 
 @dataclass
@@ -173,7 +180,9 @@ class Proposals:
         self.deadline = Deadline.within(deadline)
         self._order = self._plan()
         self._upcoming = next(self._order, None)
-        self._executor = ThreadPoolExecutor(max_workers=1, thread_name_prefix='proposals') if prefetch else None
+        self._executor = ThreadPoolExecutor(max_workers=1, thread_name_prefix='proposals',
+                                            initializer=_lower_priority, initargs=(PREFETCH_NICENESS,)) \
+            if prefetch else None
         self._ahead: Future | None = None
         self._start_ahead()
 
@@ -219,6 +228,16 @@ class Proposals:
         self.deadline.cancel()
         if self._executor is not None:
             self._executor.shutdown(wait=True, cancel_futures=True)
+
+
+def _lower_priority(niceness: int) -> None:
+    """Raise this thread's niceness (a no-op where threads cannot be reniced alone or niceness is 0)."""
+    if niceness > 0 and hasattr(os, 'setpriority') and sys.platform.startswith('linux'):
+        try:
+            tid = threading.get_native_id()
+            os.setpriority(os.PRIO_PROCESS, tid, os.getpriority(os.PRIO_PROCESS, tid) + niceness)
+        except OSError:
+            pass
 
 
 def _verify_round(verifier, candidates: list[PlannedGrasp], found: list[PlannedGrasp], num_grasps: int,
