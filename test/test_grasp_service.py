@@ -236,6 +236,21 @@ def test_prefetch_proposes_the_next_part_while_the_verifier_checks_and_cancels_i
     assert time.monotonic() < planner.starts[1] + 2.5  # ... and not waited for (it would have taken 5 s)
 
 
+def test_with_prefetch_the_verifier_gets_ready_while_the_first_part_is_proposed():
+    planner = RecordingPlanner({(0, 0)}, seconds=0.5)
+    started = []
+
+    def start():
+        started.append(time.monotonic())
+        return FakeVerifier(planner)
+    t0 = time.monotonic()
+    res = search(planner, None, np.zeros((10, 3)), 1, 2, seed=3, verifier=start, part_size=2, prefetch=True)
+    assert res.stop == 'complete' and len(started) == 1 and started[0] - t0 < 0.4  # not after the 0.5 s proposal
+    none = search(planner, None, np.zeros((10, 3)), 1, 2, seed=3, verifier=lambda: None, part_size=2, prefetch=True,
+                  deadline=Deadline.after(60))
+    assert none.stop == 'deadline' and none.grasps == [] and none.verifier is None
+
+
 def test_a_cancel_reaches_a_part_proposed_ahead():
     planner = RecordingPlanner(set(), seconds=30.0)
     deadline = Deadline.after(60)

@@ -79,7 +79,8 @@ def search(planner: Planner, hand: Hand, cloud: np.ndarray, num_grasps: int, num
 
     Round k proposes with `round_seed(seed, k)`; the verifier stops each round once the missing number passed.
     `verifier` may also be a callable that returns it (or None: cancelled while it started), called before the
-    first verification, so that starting the verifier's workers overlaps the first proposal. Stops early on the
+    first verification (with `prefetch`, at once, while the helper proposes the first part), so that starting the
+    verifier's workers and building its object overlap the first proposal. Stops early on the
     deadline (or a cancel, through a cancellable Deadline), after `max_rounds` rounds (0 = no limit), or when a
     round proposes nothing (the planner has nothing more to offer).
 
@@ -105,6 +106,11 @@ def search(planner: Planner, hand: Hand, cloud: np.ndarray, num_grasps: int, num
                       prefetch and verifier is not None)
     round_size = 0  # candidates the current round has proposed so far
     try:
+        if parts.ahead and verifier is not None and not hasattr(verifier, 'verify'):
+            verifier = verifier()  # the first part is being proposed on the helper: get the verifier ready meanwhile
+            if verifier is None:
+                res.stop = _stop_reason(deadline)
+                return _finish(res, found, num_grasps, None)
         while True:
             if len(found) >= num_grasps:
                 res.stop = 'complete'
@@ -148,6 +154,10 @@ def search(planner: Planner, hand: Hand, cloud: np.ndarray, num_grasps: int, num
             res.time_verification += time.monotonic() - t1
     finally:
         parts.close()
+    return _finish(res, found, num_grasps, verifier)
+
+
+def _finish(res: SearchResult, found: list[PlannedGrasp], num_grasps: int, verifier) -> SearchResult:
     found.sort(key=lambda g: -g.score)
     res.grasps = found[:num_grasps]
     res.num_verified = len(found) if verifier is not None else 0
@@ -185,6 +195,11 @@ class Proposals:
             if prefetch else None
         self._ahead: Future | None = None
         self._start_ahead()
+
+    @property
+    def ahead(self) -> bool:
+        """Parts are proposed on the helper thread (the first one is under way)."""
+        return self._executor is not None
 
     @property
     def done(self) -> bool:
