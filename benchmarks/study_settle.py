@@ -25,6 +25,7 @@ from unimorph_grasp_ros.planning import make_planner
 from unimorph_grasp_ros.synthesis.catalog import objects_in_split, sample_cloud, scaled_mesh
 
 VARIANTS = {'full runs': {'skip_settled': False}, 'speeds only': {'settle_window': 0}, 'default': {}}
+EXTRA = {'window 10': {'settle_window': 10}, 'window 14': {'settle_window': 14}}  # --extra: shorter windows
 
 
 def verdicts(hand, obj, cands, cfg: VerifierConfig, workers: int) -> list[dict]:
@@ -42,8 +43,10 @@ def main() -> None:
     ap.add_argument('--objects', type=int, default=4)
     ap.add_argument('--per-object', type=int, default=32)
     ap.add_argument('--workers', type=int, default=2)
+    ap.add_argument('--extra', action='store_true', help='also the shorter windows of EXTRA')
     ap.add_argument('--out', default=str(RESULTS / 'verifier' / 'settle.json'))
     args = ap.parse_args()
+    variants = {**VARIANTS, **(EXTRA if args.extra else {})}
     planner = make_planner('optimization', steps=75)
     objects = [o.object_id for o in objects_in_split('test')][:args.objects]
     rows = []
@@ -57,16 +60,16 @@ def main() -> None:
             obj = make_object(cloud)
             for profile in args.profiles:
                 base = VerifierConfig.from_profile(profile)
-                out = {k: verdicts(hand, obj, cands, base.replace(**ch), args.workers) for k, ch in VARIANTS.items()}
+                out = {k: verdicts(hand, obj, cands, base.replace(**ch), args.workers) for k, ch in variants.items()}
                 for j in range(len(cands)):
                     rows.append({'hand': hand_name, 'object': oid, 'profile': profile, 'candidate': j,
-                                 **{k: out[k][j] for k in VARIANTS}})
+                                 **{k: out[k][j] for k in variants}})
                 sel = [r for r in rows if (r['hand'], r['object'], r['profile']) == (hand_name, oid, profile)]
                 print(f'{time.monotonic() - t0:6.0f} s {profile} {hand_name} {oid}: passes '
-                      + ', '.join(f'{k} {sum(r[k]["success"] for r in sel)}' for k in VARIANTS)
-                      + ' | CPU ' + ', '.join(f'{k} {sum(r[k]["seconds"] for r in sel):.1f} s' for k in VARIANTS),
+                      + ', '.join(f'{k} {sum(r[k]["success"] for r in sel)}' for k in variants)
+                      + ' | CPU ' + ', '.join(f'{k} {sum(r[k]["seconds"] for r in sel):.1f} s' for k in variants),
                       flush=True)
-    summary = summarize(rows, args.profiles, args.hands)
+    summary = summarize(rows, args.profiles, args.hands, [k for k in variants if k != 'full runs'])
     for s in summary:
         print(json.dumps(s))
     with open(args.out, 'w') as f:
@@ -75,7 +78,7 @@ def main() -> None:
     print('wrote', args.out)
 
 
-def summarize(rows: list[dict], profiles: list[str], hands: list[str]) -> list[dict]:
+def summarize(rows: list[dict], profiles: list[str], hands: list[str], variants: list[str]) -> list[dict]:
     out = []
     for profile in profiles:
         for hand in [*hands, 'all']:
@@ -85,7 +88,7 @@ def summarize(rows: list[dict], profiles: list[str], hands: list[str]) -> list[d
             row = {'profile': profile, 'hand': hand, 'candidates': len(sel),
                    'full_passes': sum(r['full runs']['success'] for r in sel)}
             cpu_full = sum(r['full runs']['seconds'] for r in sel)
-            for k in ('speeds only', 'default'):
+            for k in variants:
                 agree = [r[k]['success'] == r['full runs']['success'] for r in sel]
                 both = [r for r in sel if None not in (r[k]['displacement'], r['full runs']['displacement'])
                         and r[k]['status'] != 'penetrating']
