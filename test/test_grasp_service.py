@@ -226,7 +226,7 @@ def test_prefetch_proposes_the_next_part_while_the_verifier_checks_and_cancels_i
             return super().propose(*a, **kw)
 
     planner = Timed({(0, 0), (0, 1)}, seconds=0.3)
-    verifier = FakeVerifier(planner, seconds=0.1)
+    verifier = FakeVerifier(planner, seconds=0.3)  # long enough for the helper thread to have started part 2
     verified_at = []
     res = search(planner, None, np.zeros((10, 3)), 2, 4, seed=3, verifier=verifier, part_size=2, prefetch=True,
                  progress=lambda p: verified_at.append(time.monotonic()) if p.num_verified else None)
