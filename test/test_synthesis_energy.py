@@ -70,6 +70,7 @@ def test_narrow_band_field_is_the_full_field_near_the_surface():
     exact = -trimesh.proximity.signed_distance(mesh, x[far])
     assert np.mean(np.sign(got[far]) == np.sign(exact)) > 0.99
     assert np.abs(got[far] - exact).max() < 0.01
+    assert torch.equal(ObjectField.from_cloud(pts, nrm, workers=-1).sd_grid, field.sd_grid)  # threads change nothing
 
 
 def _descend(energy: GraspEnergy, params: list[torch.Tensor], groups: torch.Tensor, term: str, steps: int,

@@ -54,7 +54,7 @@ def object_field(points: np.ndarray, normals: np.ndarray, deadline: float | None
     if future is None:
         while len(_FIELD_CACHE) >= 2:
             _FIELD_CACHE.pop(next(iter(_FIELD_CACHE)))
-        future = _FIELD_CACHE[key] = _FIELD_BUILDER.submit(ObjectField.from_cloud, points, normals)
+        future = _FIELD_CACHE[key] = _FIELD_BUILDER.submit(ObjectField.from_cloud, points, normals, workers=-1)
     while True:
         try:
             return future.result(timeout=0.05)

@@ -42,8 +42,9 @@ class ObjectField:
 
     @classmethod
     def from_cloud(cls, points: np.ndarray, normals: np.ndarray, resolution: int = 64,
-                   margin: float = 0.04) -> ObjectField:
-        """Grid over the cloud's box plus `margin`; sign from normal votes of the 8 nearest points.
+                   margin: float = 0.04, workers: int = 1) -> ObjectField:
+        """Grid over the cloud's box plus `margin`; sign from normal votes of the 8 nearest points. `workers`:
+        threads of the kNN queries (-1 = every core: the node builds the field while nothing else runs).
 
         Narrow band: the field is computed exactly on a grid of half the resolution, interpolated, and computed
         exactly again wherever the interpolated distance is within two coarse cells of the surface. Far from the
@@ -59,14 +60,14 @@ class ObjectField:
         x = _grid_points(lo, hi, resolution)
         coarse = (resolution + 1) // 2
         if coarse < 8:
-            sd = _signed_distance(x, points, normals, tree, spacing)
+            sd = _signed_distance(x, points, normals, tree, spacing, workers)
         else:
-            sd_coarse = _signed_distance(_grid_points(lo, hi, coarse), points, normals, tree, spacing)
+            sd_coarse = _signed_distance(_grid_points(lo, hi, coarse), points, normals, tree, spacing, workers)
             f = np.arange(resolution) * (coarse - 1) / (resolution - 1)
             sd = map_coordinates(sd_coarse.reshape((coarse,) * 3), np.meshgrid(f, f, f, indexing='ij'),
                                  order=1).ravel()
             band = np.abs(sd) < 2.0 * np.linalg.norm((hi - lo) / (coarse - 1)) + 4.0 * max(spacing, 1e-4)
-            sd[band] = _signed_distance(x[band], points, normals, tree, spacing)
+            sd[band] = _signed_distance(x[band], points, normals, tree, spacing, workers)
         sd = sd.reshape((resolution,) * 3)
         cell = (hi - lo) / (resolution - 1)
         gz, gy, gx = np.gradient(sd, cell[2], cell[1], cell[0])
@@ -103,11 +104,11 @@ def _grid_points(lo: np.ndarray, hi: np.ndarray, resolution: int) -> np.ndarray:
 
 
 def _signed_distance(x: np.ndarray, points: np.ndarray, normals: np.ndarray, tree: cKDTree,
-                     spacing: float) -> np.ndarray:
+                     spacing: float, workers: int = 1) -> np.ndarray:
     """Signed distance at x (n, 3): near the cloud the distance-weighted distance to the tangent planes of the 8
     nearest points, blending into the distance to the nearest point beyond two point spacings; the sign is the
     planes' vote."""
-    d, idx = tree.query(x, k=8)
+    d, idx = tree.query(x, k=8, workers=workers)
     plane = np.einsum('nkj,nkj->nk', x[:, None] - points[idx], normals[idx])
     w = 1.0 / (d ** 2 + spacing ** 2)
     s = (w * plane).sum(1) / w.sum(1)
