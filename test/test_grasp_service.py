@@ -86,7 +86,7 @@ class FakePlanner:
             if deadline is not None and time.monotonic() > deadline:
                 break
             time.sleep(0.01)
-        return [PlannedGrasp(np.zeros(3), np.array([0, 0, 0, 1.0]), np.zeros(2), np.zeros(2), score=-i,
+        return [PlannedGrasp(np.array([r, i, 0.0]), np.array([0, 0, 0, 1.0]), np.zeros(2), np.zeros(2), score=-i,
                              metrics={'round': r, 'i': i, 'pass': (r, i) in self.passing})
                 for i in range(num_samples)]
 
@@ -112,23 +112,19 @@ class FakeVerifier:
     def verify(self, candidates, stop_after=None, deadline=None, on_result=None):
         self.batches.append(len(candidates))
         out, passed = [], 0
-        metrics = self._metrics
+        metrics = [self.planner.metrics[int(c.position[0])][int(c.position[1])] for c in candidates]
         for i in range(len(candidates)):
             if (stop_after is not None and passed >= stop_after) or (deadline is not None
                                                                      and time.monotonic() >= deadline):
                 out.append(_Verdict(i, False, checked=False))
                 continue
             time.sleep(self.seconds)
-            v = _Verdict(i, metrics[i]['pass'], quality=0.9 - 0.01 * i)
+            v = _Verdict(i, metrics[i]['pass'], quality=0.9 - 0.01 * metrics[i]['i'])
             passed += v.success
             out.append(v)
             if on_result is not None:
                 on_result(v)
         return out
-
-    @property
-    def _metrics(self):
-        return self.planner.metrics[len(self.batches) - 1]  # batches come in the order they were proposed
 
 
 class RecordingPlanner(FakePlanner):
