@@ -31,22 +31,26 @@ from unimorph_grasp_ros.synthesis.catalog import objects_in_split, sample_cloud,
 DEFAULT_NICENESS = anytime.PREFETCH_NICENESS
 
 
-def parse(cfg: str) -> tuple[int, int, int, bool, int | None, int | None]:
-    """steps:samples[:part_size[:prefetch[:settle_window[:niceness]]]]; settle_window and niceness absent or -1 =
-    the library's defaults (niceness: of the thread proposing ahead, anytime.PREFETCH_NICENESS)."""
+def parse(cfg: str) -> tuple[int, int, int, bool, int | None, int | None, bool]:
+    """steps:samples[:part_size[:prefetch[:settle_window[:niceness[:refill]]]]]; settle_window and niceness absent
+    or -1 = the library's defaults (niceness: of the thread proposing ahead, anytime.PREFETCH_NICENESS); refill 0 =
+    the verifier's look-ahead counts finished tasks too (Verifier.refill_behind_head, the rule before)."""
     f = [int(x) for x in cfg.split(':')]
     window = f[4] if len(f) > 4 and f[4] >= 0 else None
     nice = f[5] if len(f) > 5 and f[5] >= 0 else None
+    refill = not (len(f) > 6 and f[6] == 0)
     f += [0, 0][:max(0, 4 - len(f))]
-    return f[0], f[1], f[2], bool(f[3]), window, nice
+    return f[0], f[1], f[2], bool(f[3]), window, nice, refill
 
 
-def verifier_factory(window: int | None):
-    if window is None:
+def verifier_factory(window: int | None, refill: bool = True):
+    if window is None and refill:
         return default_factory
 
     def make(hand, profile, workers):
-        v = Verifier(hand, None, VerifierConfig.from_profile(profile, settle_window=window), workers=workers)
+        changes = {} if window is None else {'settle_window': window}
+        v = Verifier(hand, None, VerifierConfig.from_profile(profile, **changes), workers=workers)
+        v.refill_behind_head = refill
         if workers > 1:
             v.start()
         return v
@@ -58,9 +62,9 @@ def run(configs: list[str], hands: list[str], clouds: list[np.ndarray], timeout:
     rows = []
     try:
         for cfg in configs:
-            steps, window = parse(cfg)[0], parse(cfg)[4]
+            steps, window, refill = parse(cfg)[0], parse(cfg)[4], parse(cfg)[6]
             services[cfg] = GraspService(lambda name, steps=steps: make_planner(name, steps=steps),
-                                         verifier_factory(window))
+                                         verifier_factory(window, refill))
         for hand in hands:
             for svc in services.values():
                 st = svc.set_description((embedded_hands_dir() / f'{hand}.urdf').read_text(), HandOptions())
@@ -68,7 +72,7 @@ def run(configs: list[str], hands: list[str], clouds: list[np.ndarray], timeout:
             for i, cloud in enumerate(clouds):
                 for c in range(len(configs)):
                     cfg = configs[(c + i) % len(configs)]
-                    steps, samples, part, prefetch, window, nice = parse(cfg)
+                    steps, samples, part, prefetch, window, nice, _ = parse(cfg)
                     anytime.PREFETCH_NICENESS = DEFAULT_NICENESS if nice is None else nice
                     svc = services[cfg]
                     settings = Settings(verifier_workers=2, timeout=timeout, num_samples=samples, part_size=part,
@@ -110,13 +114,13 @@ def main() -> None:
     rows = run(args.configs, args.hands, clouds, args.timeout)
     summary = []
     for cfg in args.configs:
-        steps, samples, part, prefetch, window, nice = parse(cfg)
+        steps, samples, part, prefetch, window, nice, refill = parse(cfg)
         for hand in args.hands:
             sel = [r for r in rows if (r['config'], r['hand']) == (cfg, hand)]
             t = [r['seconds'] for r in sel]
             summary.append({'config': cfg, 'steps': steps, 'samples': samples, 'part_size': part,
-                            'prefetch': prefetch, 'settle_window': window, 'niceness': nice, 'hand': hand,
-                            'p50': float(np.median(t)),
+                            'prefetch': prefetch, 'settle_window': window, 'niceness': nice, 'refill': refill,
+                            'hand': hand, 'p50': float(np.median(t)),
                             'mean': float(np.mean(t)),
                             'p95': float(np.percentile(t, 95)), 'complete': sum(r['grasps'] == 5 for r in sel),
                             'requests': len(sel), 'rounds': float(np.mean([r['rounds'] for r in sel]))})
@@ -124,13 +128,14 @@ def main() -> None:
             'profile': 'robust', 'workers': 2}
     with open(args.out, 'w') as f:
         json.dump({'meta': meta, 'summary': summary, 'rows': rows}, f, indent=1)
-    print('\n| steps | samples per round | part size | prefetch | settle window | niceness | hand | p50 (s) | p95 (s) '
-          '| mean (s) | rounds (mean) | 5 of 5 |')
-    print('|---|---|---|---|---|---|---|---|---|---|---|---|')
+    print('\n| steps | samples per round | part size | prefetch | settle window | niceness | refill | hand | p50 (s) '
+          '| p95 (s) | mean (s) | rounds (mean) | 5 of 5 |')
+    print('|---|---|---|---|---|---|---|---|---|---|---|---|---|')
     for s in summary:
         window = 'default' if s['settle_window'] is None else s['settle_window']
         print(f"| {s['steps']} | {s['samples']} | {s['part_size'] or 'round'} | {'yes' if s['prefetch'] else 'no'} | "
-              f"{window} | {'default' if s['niceness'] is None else s['niceness']} | {s['hand']} | {s['p50']:.2f} | "
+              f"{window} | {'default' if s['niceness'] is None else s['niceness']} | "
+              f"{'yes' if s.get('refill', True) else 'no'} | {s['hand']} | {s['p50']:.2f} | "
               f"{s['p95']:.2f} | {s['mean']:.2f} | {s['rounds']:.1f} | "
               f"{s['complete']}/{s['requests']} |")
 

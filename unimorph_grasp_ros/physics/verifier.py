@@ -11,7 +11,7 @@ from __future__ import annotations
 import time
 from collections import deque
 from collections.abc import Callable
-from concurrent.futures import wait
+from concurrent.futures import FIRST_COMPLETED, wait
 from concurrent.futures.process import BrokenProcessPool
 
 import numpy as np
@@ -42,6 +42,7 @@ class Verifier:
         self.parts = build_parts(hand, self.config)
         self._world: World | None = None
         self._pool: WorldPool | None = None
+        self.refill_behind_head = True  # False: the look-ahead counts finished tasks too (the rule before; for A/B)
 
     # -- lifecycle ---------------------------------------------------------------------------------------
     @property
@@ -183,13 +184,19 @@ class Verifier:
         lookahead = 2 * pool.workers
         try:
             while pending or inflight:
-                while pending and len(inflight) < lookahead and not self._done(passed, stop_after, deadline):
+                # the look-ahead bounds the tasks not yet finished: finished ones waiting behind a long task at the
+                # head (a passing candidate's 5 runs) no longer hold a worker idle (`refill_behind_head`)
+                busy = sum(not f.done() for f in inflight) if self.refill_behind_head else len(inflight)
+                while pending and busy < lookahead and not self._done(passed, stop_after, deadline):
                     inflight.append(pool.submit(pending.popleft(), obj, alts))
+                    busy += 1
                 if not inflight:
                     break
                 # results are taken in order (determinism); waiting in short slices lets a deadline or a cancel
                 # end the batch without waiting for the task at the head to finish
-                if not wait([inflight[0]], timeout=POLL_S).done:
+                if not inflight[0].done():
+                    waiting = [f for f in inflight if not f.done()] if self.refill_behind_head else [inflight[0]]
+                    wait(waiting, timeout=POLL_S, return_when=FIRST_COMPLETED)
                     if self._done(passed, stop_after, deadline):
                         break
                     continue
