@@ -276,6 +276,20 @@ def test_the_thread_proposing_ahead_runs_at_lower_priority_than_the_rest():
 
 # -- deadline ----------------------------------------------------------------------------------------------------------
 
+def test_a_child_deadline_ends_with_its_parent_or_alone():
+    parent = Deadline.after(60)
+    child = Deadline.within(parent)
+    assert float(child) == float(parent) and not child.cancelled
+    assert child.wait(0.05) is False  # times out, not cancelled
+    threading.Timer(0.1, parent.cancel).start()
+    t0 = time.monotonic()
+    assert child.wait(5.0) is True and time.monotonic() - t0 < 1.0  # woken by the parent's cancel
+    assert child.cancelled and time.monotonic() > child
+    alone = Deadline.within(None)
+    alone.cancel()
+    assert alone.cancelled and not Deadline.within(Deadline.after(60)).cancelled
+
+
 def test_a_cancelled_deadline_compares_as_passed_and_pickles_as_its_time():
     import pickle
 

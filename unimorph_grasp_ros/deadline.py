@@ -61,13 +61,15 @@ class Deadline(float):
 
     def wait(self, seconds: float) -> bool:
         """Sleep up to `seconds`, waking at once on a cancel (within 50 ms on a parent's); True if cancelled."""
-        end = time.monotonic() + max(0.0, min(seconds, self.remaining()))
-        while True:
+        end = time.monotonic() + min(seconds, self.remaining())
+        step = 0.05 if self._parent is not None else math.inf  # a parent's cancel sets no event of ours
+        while not self.cancelled:
             left = end - time.monotonic()
-            if self._event.wait(max(0.0, min(left, 0.05 if self._parent is not None else left))) or self.cancelled:
+            if left <= 0:
+                return False
+            if self._event.wait(min(left, step)):
                 return True
-            if left <= 0.05 or self._parent is None:
-                return self.cancelled
+        return True
 
     # -- comparisons: a cancelled deadline lies in the past ------------------------------------------------------
     def _value(self) -> float:

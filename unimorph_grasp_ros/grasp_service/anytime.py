@@ -167,8 +167,6 @@ def _finish(res: SearchResult, found: list[PlannedGrasp], num_grasps: int, verif
 
 @dataclass
 class Part:
-    round: int
-    index: int  # within the round
     candidates: list[PlannedGrasp]
     last_of_round: bool
     seconds: float  # planner time (on the helper thread with prefetch: it overlaps verification)
@@ -176,7 +174,7 @@ class Part:
 
 class Proposals:
     """The search's stream of proposal parts: round k, part j proposes with `round_seed(seed, k)` for j = 0 and
-    `round_seed(round_seed(seed, k), 1000 + j)` after (as `propose_chunked`), at most `max_rounds` rounds. With
+    `round_seed(round_seed(seed, k), 1000 + j)` after, at most `max_rounds` rounds. With
     `prefetch`, the part after the one taken is proposed at once on a helper thread, under a deadline of its own
     that `close` cancels (and a cancel of the request's ends)."""
 
@@ -222,7 +220,7 @@ class Proposals:
         t0 = time.monotonic()
         out = [] if (j and _passed(self.deadline)) else propose_in_scene(self.planner, self.hand, self.cloud, n, s,
                                                                            self.deadline, self.scene)
-        return Part(k, j, out, j == len(self.sizes) - 1, time.monotonic() - t0)
+        return Part(out, j == len(self.sizes) - 1, time.monotonic() - t0)
 
     def _start_ahead(self) -> None:
         if self._executor is not None and self._upcoming is not None:

@@ -261,11 +261,14 @@ class World:
         lin, ang = pb.getBaseVelocity(self.object_uid, physicsClientId=c)
         if np.dot(lin, lin) > speed * speed or np.dot(ang, ang) > (speed / 0.05) ** 2:
             return False
+        return all(max(abs(s[1]) for s in states) <= joint_speed for states in self._chain_joint_states())
+
+    def _chain_joint_states(self):
+        """pybullet joint states (position, velocity, ...) of each finger chain's actuated joints."""
         for body in self.chains.values():
             idx = list(body.joint_index.values())
-            if idx and max(abs(s[1]) for s in pb.getJointStates(body.uid, idx, physicsClientId=c)) > joint_speed:
-                return False
-        return True
+            if idx:
+                yield pb.getJointStates(body.uid, idx, physicsClientId=self.client)
 
     def rest_state(self) -> np.ndarray:
         """Where things are, for the settle window: the object's COM and two points 5 cm from it along its own x
@@ -275,10 +278,7 @@ class World:
         R = np.asarray(pb.getMatrixFromQuaternion(q)).reshape(3, 3)
         p = np.asarray(p)
         out = [p, p + 0.05 * R[:, 0], p + 0.05 * R[:, 1]]
-        for body in self.chains.values():
-            idx = list(body.joint_index.values())
-            if idx:
-                out.append(np.array([s[0] for s in pb.getJointStates(body.uid, idx, physicsClientId=c)]))
+        out += [np.array([s[0] for s in states]) for states in self._chain_joint_states()]
         return np.concatenate(out)
 
     def in_contact(self) -> bool:
