@@ -85,3 +85,30 @@ def test_vendor_mesh_hulls_are_thinned(tmp_path):
     assert all('hull_' in c.urdf or '<mesh' not in c.urdf for c in parts.chains)
     unsimplified = build_parts(hand, VerifierConfig.paper(hand_hull_vertices=None))
     assert not unsimplified.meshes
+
+
+def test_rest_reading_gives_the_object_points_joints_and_the_speed_test():
+    """The settle tests' one read per period (world.rest_reading) against pybullet's own matrix and velocities."""
+    hand = load_hand(embedded_hands_dir() / 'barrett_like.urdf')
+    cfg = VerifierConfig.robust()
+    world = World(build_parts(hand, cfg), cfg, make_object(trimesh.creation.box(extents=(0.03, 0.04, 0.05))))
+    world.reset_object()
+    c, uid = world.client, world.object_uid
+    quat = Rotation.from_rotvec((0.4, -0.7, 1.1)).as_quat()
+    pb.resetBasePositionAndOrientation(uid, (0.01, 0.02, -0.03), quat.tolist(), physicsClientId=c)
+    q = np.linspace(0.1, 0.5, len(hand.joint_names))
+    world.set_joints(q)
+    rest, x = world.rest_reading(cfg.settle_speed, cfg.settle_joint_speed)
+    R = np.asarray(pb.getMatrixFromQuaternion(quat.tolist())).reshape(3, 3)
+    p = np.array([0.01, 0.02, -0.03])
+    np.testing.assert_allclose(x[:9], np.concatenate([p, p + 0.05 * R[:, 0], p + 0.05 * R[:, 1]]), atol=1e-12)
+    chained = [k for _, _, k in world.joint_slots]
+    np.testing.assert_allclose(x[9:], q[chained], atol=1e-12)
+    assert rest  # everything was just placed at rest
+    pb.resetBaseVelocity(uid, (0, 0, 0), (0, 0, 2 * cfg.settle_speed / 0.05), physicsClientId=c)
+    assert not world.rest_reading(cfg.settle_speed, cfg.settle_joint_speed)[0]  # spinning counts
+    pb.resetBaseVelocity(uid, (0, 0, 0), (0, 0, 0), physicsClientId=c)
+    body, idx, k = world.joint_slots[-1]
+    pb.resetJointState(body.uid, idx, float(q[k]), 2 * cfg.settle_joint_speed, physicsClientId=c)
+    assert not world.rest_reading(cfg.settle_speed, cfg.settle_joint_speed)[0]  # a moving finger counts
+    world.close()

@@ -62,6 +62,7 @@ class World:
         for body in self.chains.values():
             for name, idx in body.joint_index.items():
                 self.joint_slots.append((body, idx, parts.joint_names.index(name)))
+        self._chain_joints = [(b.uid, list(b.joint_index.values())) for b in self.chains.values() if b.joint_index]
         self.hand_uids = {b.uid for b in (*self.statics.values(), *self.chains.values())}
         self.link_name = {(b.uid, i): n for b in (*self.statics.values(), *self.chains.values())
                           for i, n in b.link_names.items()}
@@ -254,32 +255,32 @@ class World:
                 out.append((self.link_name.get((pt[2], pt[4]), '?'), float(pt[9])))
         return out
 
-    def at_rest(self, speed: float, joint_speed: float) -> bool:
-        """Object slower than `speed` (m/s, and `speed` / 0.05 m in rad/s) and every joint slower than
-        `joint_speed` (rad/s)."""
+    def rest_reading(self, speed: float, joint_speed: float) -> tuple[bool, np.ndarray]:
+        """What the settle tests need every control period, from one read of the object and of each chain:
+        - at rest: object slower than `speed` (m/s, and `speed` / 0.05 m in rad/s) and every joint slower than
+          `joint_speed` (rad/s);
+        - where things are: the object's COM and two points 5 cm from it along its own x and y axes (so rotation
+          counts as the motion of a point 5 cm out, as in the speed test), then every joint.
+        Plain floats until the one array: this runs ~10^4 times per request (a third of the settle cost before)."""
         c = self.client
+        (px, py, pz), (x, y, z, w) = pb.getBasePositionAndOrientation(self.object_uid, physicsClientId=c)
         lin, ang = pb.getBaseVelocity(self.object_uid, physicsClientId=c)
-        if np.dot(lin, lin) > speed * speed or np.dot(ang, ang) > (speed / 0.05) ** 2:
-            return False
-        return all(max(abs(s[1]) for s in states) <= joint_speed for states in self._chain_joint_states())
+        rest = (lin[0] * lin[0] + lin[1] * lin[1] + lin[2] * lin[2] <= speed * speed
+                and ang[0] * ang[0] + ang[1] * ang[1] + ang[2] * ang[2] <= (speed / 0.05) ** 2)
+        r = 0.05  # the rotation's first two columns, scaled to the 5 cm lever
+        out = [px, py, pz,
+               px + r * (1 - 2 * (y * y + z * z)), py + r * 2 * (x * y + z * w), pz + r * 2 * (x * z - y * w),
+               px + r * 2 * (x * y - z * w), py + r * (1 - 2 * (x * x + z * z)), pz + r * 2 * (y * z + x * w)]
+        for states in self._chain_joint_states():
+            for s in states:
+                out.append(s[0])
+                rest = rest and abs(s[1]) <= joint_speed
+        return rest, np.array(out)
 
     def _chain_joint_states(self):
         """pybullet joint states (position, velocity, ...) of each finger chain's actuated joints."""
-        for body in self.chains.values():
-            idx = list(body.joint_index.values())
-            if idx:
-                yield pb.getJointStates(body.uid, idx, physicsClientId=self.client)
-
-    def rest_state(self) -> np.ndarray:
-        """Where things are, for the settle window: the object's COM and two points 5 cm from it along its own x
-        and y axes (so rotation counts as the motion of a point 5 cm out, as in `at_rest`), then every joint."""
-        c = self.client
-        p, q = pb.getBasePositionAndOrientation(self.object_uid, physicsClientId=c)
-        R = np.asarray(pb.getMatrixFromQuaternion(q)).reshape(3, 3)
-        p = np.asarray(p)
-        out = [p, p + 0.05 * R[:, 0], p + 0.05 * R[:, 1]]
-        out += [np.array([s[0] for s in states]) for states in self._chain_joint_states()]
-        return np.concatenate(out)
+        for uid, idx in self._chain_joints:
+            yield pb.getJointStates(uid, idx, physicsClientId=self.client)
 
     def in_contact(self) -> bool:
         return any(pt[2] in self.hand_uids
