@@ -2,7 +2,7 @@
 
 The node's requests (docs/node.md "Latency"): a 2048-point cloud of a test-split object scaled to 8 cm, 5 grasps,
 robust profile, 2 verifier workers, through the node's core (grasp_service.GraspService, the code the node runs,
-without DDS; DDS adds ~10 ms). A configuration is `steps:samples[:part_size[:prefetch]]` (anytime.search: a round
+without DDS; DDS adds ~10 ms; the verifier is started when the hand arrives, as the node does). A configuration is `steps:samples[:part_size[:prefetch]]` (anytime.search: a round
 verified in parts of `part_size`, the next part proposed while the verifier checks one when prefetch is 1). For each
 embedded hand and each of `--repeats` requests (one object each, seeded as bench_node_latency), every configuration
 runs the same request back to back, in an order that rotates per request: this machine's speed drifts between runs,
@@ -66,8 +66,9 @@ def run(configs: list[str], hands: list[str], clouds: list[np.ndarray], timeout:
             services[cfg] = GraspService(lambda name, steps=steps: make_planner(name, steps=steps),
                                          verifier_factory(window, refill))
         for hand in hands:
-            for svc in services.values():
-                st = svc.set_description((embedded_hands_dir() / f'{hand}.urdf').read_text(), HandOptions())
+            for svc in services.values():  # the verifier starts with the hand, as the node's does (`warm`)
+                st = svc.set_description((embedded_hands_dir() / f'{hand}.urdf').read_text(), HandOptions(),
+                                         warm=('robust', 2))
                 assert st.loaded, st.error
             for i, cloud in enumerate(clouds):
                 for c in range(len(configs)):
