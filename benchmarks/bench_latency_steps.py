@@ -2,8 +2,9 @@
 
 The node's requests (docs/node.md "Latency"): a 2048-point cloud of a test-split object scaled to 8 cm, 5 grasps,
 robust profile, 2 verifier workers, through the node's core (grasp_service.GraspService, the code the node runs,
-without DDS; DDS adds ~10 ms; the verifier is started when the hand arrives, as the node does). A configuration is `steps:samples[:part_size[:prefetch]]` (anytime.search: a round
-verified in parts of `part_size`, the next part proposed while the verifier checks one when prefetch is 1). For each
+without DDS; DDS adds ~10 ms; the verifier is started when the hand arrives, as the node does). A configuration is
+`steps:samples[:part_size[:prefetch]]` (anytime.search: a round verified in parts of `part_size`, the next part
+proposed while the verifier checks one when prefetch is 1). For each
 embedded hand and each of `--repeats` requests (one object each, seeded as bench_node_latency), every configuration
 runs the same request back to back, in an order that rotates per request: this machine's speed drifts between runs,
 so configurations are compared on the same requests at the same time.
