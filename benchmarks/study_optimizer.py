@@ -10,7 +10,7 @@ from the validation split by default, so that the latency benchmarks' test objec
 A variant is `name` or `name:field=value,field=value` with OptimizerConfig fields, `weights.X` for EnergyWeights.
 
   source scripts/env.sh && python benchmarks/study_optimizer.py --variants base palm:palm_contact=0.6 \
-      fc5:weights.fc=5 [--objects 6] [--parts 2] [--split val]
+      fc5:weights.fc=5 [--objects 6] [--skip 0] [--parts 2] [--split val]
 """
 
 from __future__ import annotations
@@ -55,14 +55,16 @@ def main() -> None:
     ap.add_argument('--objects', type=int, default=6)
     ap.add_argument('--parts', type=int, default=2, help='node-seeded parts of 16 per (hand, object)')
     ap.add_argument('--split', default='val')
+    ap.add_argument('--skip', type=int, default=0, help='objects of the split to skip (a fresh set for a rerun)')
     ap.add_argument('--steps', type=int, default=75)
     ap.add_argument('--workers', type=int, default=2)
     ap.add_argument('--out', default=str(RESULTS / 'optimizer_variants.json'))
     args = ap.parse_args()
     variants = dict(variant_config(v, args.steps) for v in args.variants)
     planners = {k: make_planner('optimization', config=c) for k, c in variants.items()}
-    objects = [o.object_id for o in objects_in_split(args.split)][:args.objects]
-    clouds = [sample_cloud(scaled_mesh(o, 0.08), 2048, seed=i)[0].astype(np.float64) for i, o in enumerate(objects)]
+    objects = [o.object_id for o in objects_in_split(args.split)][args.skip:args.skip + args.objects]
+    clouds = [sample_cloud(scaled_mesh(o, 0.08), 2048, seed=args.skip + i)[0].astype(np.float64)
+              for i, o in enumerate(objects)]
     rows = []
     t0 = time.monotonic()
     for hand_name in args.hands:
@@ -71,7 +73,7 @@ def main() -> None:
             for i, (oid, cloud) in enumerate(zip(objects, clouds)):
                 verifier.set_object(make_object(cloud))
                 object_field(*cloud_points_normals(cloud, 2048, 0))  # built once per cloud, outside the timing
-                rs = round_seed(1 + i, 0)
+                rs = round_seed(1 + args.skip + i, 0)
                 for name, planner in planners.items():  # variants back to back on the same cloud
                     for j in range(args.parts):
                         t1 = time.process_time()
