@@ -112,3 +112,36 @@ def test_rest_reading_gives_the_object_points_joints_and_the_speed_test():
     pb.resetJointState(body.uid, idx, float(q[k]), 2 * cfg.settle_joint_speed, physicsClientId=c)
     assert not world.rest_reading(cfg.settle_speed, cfg.settle_joint_speed)[0]  # a moving finger counts
     world.close()
+
+
+def test_a_run_gives_what_a_fresh_world_gives_whatever_ran_before():
+    """Optimizer candidates on a test object where, before every run started from the state saved after loading the
+    hand, candidate 22's third perturbed run ended 5 control periods earlier after candidate 4 or 11 had run
+    (the solver's warm-start state of the joints survived the object's re-creation). Every run's record must equal
+    the fresh world's, after another task and twice in a row."""
+    from unimorph_grasp_ros.physics import GraspCandidate
+    from unimorph_grasp_ros.physics.sim.protocol import run_task
+    from unimorph_grasp_ros.physics.task_builder import make_tasks
+    from unimorph_grasp_ros.planning import make_planner
+    from unimorph_grasp_ros.synthesis.catalog import objects_in_split, sample_cloud, scaled_mesh
+
+    hand = load_hand(embedded_hands_dir() / 'barrett_like.urdf')
+    cfg = VerifierConfig.robust()
+    parts = build_parts(hand, cfg)
+    oid = [o.object_id for o in objects_in_split('test')][1]
+    cloud = sample_cloud(scaled_mesh(oid, 0.08), 2048, seed=1)[0].astype(np.float64)
+    grasps = make_planner('optimization', steps=75).propose(hand, cloud, 32, 2)
+    obj = make_object(cloud).for_worker()
+    tasks = make_tasks(hand, parts, obj, [GraspCandidate(g.position, g.quaternion, g.joints) for g in grasps], cfg)
+
+    def record(world, task):
+        return [(r.status, r.steps, r.displacement, r.grasp_joints) for r in run_task(world, task)]
+
+    fresh = World(parts, cfg, obj)
+    want = record(fresh, tasks[22])
+    fresh.close()
+    for before in (4, 11, 22):
+        world = World(parts, cfg, obj)
+        record(world, tasks[before])
+        assert record(world, tasks[22]) == want, before
+        world.close()

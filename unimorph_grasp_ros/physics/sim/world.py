@@ -2,10 +2,13 @@
 
 Between grasps only states are reset, so one worker pays the URDF load once; `set_object` swaps the object
 (its collision shape is built once per object and kept) without touching the hand; an object on a support plane
-brings the plane as a static body that collides with the hand only. The object body is re-created for
-every run (from cached collision shapes, ~0.1 ms) so that no contact cache survives from the previous grasp:
-the same task gives bit-identical results whatever ran before it. Hand parts never collide with each other
-(pybullet's default for one body without self-collision); hand and object do.
+brings the plane as a static body that collides with the hand only. Every run starts from the state saved right
+after the hand was loaded (`pb.restoreState`), with object and plane bodies re-created from cached collision
+shapes: re-creating the object alone dropped its contact caches but not the solver's warm-start state of the
+hand's joints, and a task's run could end a few control periods differently after some other tasks (measured: one
+run of ~500, after 2 of 31 predecessors; docs/verifier.md). Now the same task gives bit-identical results whatever
+ran before it (tested), the results a fresh world gives. Hand parts never collide with each other (pybullet's
+default for one body without self-collision); hand and object do.
 """
 
 from __future__ import annotations
@@ -70,7 +73,10 @@ class World:
         self.object_uid: int | None = None
         self.object_key: str | None = None
         self.plane_uid: int | None = None
+        self.plane: np.ndarray | None = None
+        self._plane_shapes: dict[tuple, int] = {}
         self._shapes: dict[str, tuple] = {}
+        self._loaded_state = pb.saveState(physicsClientId=c)  # the hand alone, before any run: see reset_object
         if obj is not None:
             self.set_object(obj)
 
@@ -111,24 +117,34 @@ class World:
         self.object_shape, self.object_com, self.object_inertia_quat, self.object_inertia_diag = self._shapes[obj.key]
         self.mass = obj.mass(self.cfg.object_density, self.cfg.object_mass)
         self.object_key = obj.key
-        self._set_plane(getattr(obj, 'support_plane', None))
-        if self.object_uid is not None:
-            pb.removeBody(self.object_uid, physicsClientId=self.client)
-            self.object_uid = None
+        self._set_plane(getattr(obj, 'support_plane', None))  # also takes the last run's object body out
 
     def _set_plane(self, plane: np.ndarray | None) -> None:
-        """The support plane as a static body (hand collisions only), or none."""
+        """The support plane of the following runs (a static body colliding with the hand only), or none."""
+        self._remove_scene()
+        self.plane = None if plane is None else np.asarray(plane, dtype=float)
+        self._add_plane()
+
+    def _add_plane(self) -> None:
         c = self.client
-        if self.plane_uid is not None:
-            pb.removeBody(self.plane_uid, physicsClientId=c)
-            self.plane_uid = None
-        if plane is None:
+        if self.plane is None:
             return
-        n = np.asarray(plane[:3], dtype=float)
-        shape = pb.createCollisionShape(pb.GEOM_PLANE, planeNormal=n.tolist(), physicsClientId=c)
-        self.plane_uid = pb.createMultiBody(0, shape, basePosition=(-float(plane[3]) * n).tolist(), physicsClientId=c)
+        n = self.plane[:3]
+        key = tuple(n.tolist())
+        if key not in self._plane_shapes:
+            self._plane_shapes[key] = pb.createCollisionShape(pb.GEOM_PLANE, planeNormal=list(key), physicsClientId=c)
+        origin = (-float(self.plane[3]) * n).tolist()
+        self.plane_uid = pb.createMultiBody(0, self._plane_shapes[key], basePosition=origin, physicsClientId=c)
         pb.setCollisionFilterGroupMask(self.plane_uid, -1, PLANE_GROUP, HAND_GROUP, physicsClientId=c)
         pb.changeDynamics(self.plane_uid, -1, lateralFriction=self.cfg.hand_friction, physicsClientId=c)
+
+    def _remove_scene(self) -> None:
+        """Object and plane bodies out of the world (their collision shapes stay cached)."""
+        c = self.client
+        for uid in (self.object_uid, self.plane_uid):
+            if uid is not None:
+                pb.removeBody(uid, physicsClientId=c)
+        self.object_uid = self.plane_uid = None
 
     def plane_penetration(self) -> tuple[float, list[str]]:
         """Deepest hand overlap with the support plane (m, >= 0) and the links below it (0, [] without a plane)."""
@@ -166,10 +182,12 @@ class World:
 
     # -- per run ---------------------------------------------------------------------------------------
     def reset_object(self) -> None:
-        """Fresh object body at its own frame (= world), at rest: drops every contact cache of the last run."""
+        """The world as loaded (hand state and the solver's warm-start data restored), then a fresh plane and object
+        body at its own frame (= world), at rest: nothing of the last run survives."""
         c, cfg = self.client, self.cfg
-        if self.object_uid is not None:
-            pb.removeBody(self.object_uid, physicsClientId=c)
+        self._remove_scene()
+        pb.restoreState(self._loaded_state, physicsClientId=c)
+        self._add_plane()
         uid = pb.createMultiBody(self.mass, self.object_shape, basePosition=self.object_com.tolist(),
                                  baseInertialFramePosition=self.object_com.tolist(),
                                  baseInertialFrameOrientation=self.object_inertia_quat.tolist(), physicsClientId=c)
