@@ -6,7 +6,7 @@ cloud in the request (objects of the test split, one per repeat, seeded). Latenc
 call to answer, so it includes DDS transport and the node's preprocessing; the node's own split (sampling,
 verification) is reported too. Results: benchmarks/results/node_latency.json and a markdown table on stdout.
 
-  source scripts/env.sh && python benchmarks/bench_node_latency.py [--planners optimization] [--repeats 5]
+  source scripts/env.sh && python benchmarks/bench_node_latency.py [--planners optimization] [--repeats 10]
 """
 
 from __future__ import annotations
@@ -37,7 +37,8 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument('--planners', nargs='+', default=None, help='default: every registered planner that loads')
     ap.add_argument('--hands', nargs='+', default=list(EMBEDDED_HANDS))
-    ap.add_argument('--repeats', type=int, default=5)
+    ap.add_argument('--repeats', type=int, default=10,
+                    help='requests per (planner, hand), one test object each (5 flattered allegro_like: docs/node.md)')
     ap.add_argument('--num-grasps', type=int, default=5)
     ap.add_argument('--num-samples', type=int, default=64)
     ap.add_argument('--points', type=int, default=2048)
