@@ -20,14 +20,14 @@ import os
 import time
 
 import numpy as np
-from startup import EMBEDDED_HANDS, RESULTS
+from startup import EMBEDDED_HANDS, RESULTS, request_cloud
 
 from unimorph_grasp_ros.grasp_service import GraspRequest, GraspService, HandOptions, Settings, anytime
 from unimorph_grasp_ros.grasp_service.verifiers import default_factory
 from unimorph_grasp_ros.morphology import embedded_hands_dir
 from unimorph_grasp_ros.physics import Verifier, VerifierConfig
 from unimorph_grasp_ros.planning import make_planner, optimization
-from unimorph_grasp_ros.synthesis.catalog import objects_in_split, sample_cloud, scaled_mesh
+from unimorph_grasp_ros.synthesis.catalog import objects_in_split
 
 DEFAULT_NICENESS = anytime.PREFETCH_NICENESS
 
@@ -112,7 +112,7 @@ def main() -> None:
     args = ap.parse_args()
     test_objects = [o.object_id for o in objects_in_split('test')]
     objects = [test_objects[i % len(test_objects)] for i in range(args.repeats)]
-    clouds = [sample_cloud(scaled_mesh(o, 0.08), 2048, seed=i)[0].astype(np.float64) for i, o in enumerate(objects)]
+    clouds = [request_cloud(o, i) for i, o in enumerate(objects)]
     rows = run(args.configs, args.hands, clouds, args.timeout)
     summary = []
     for cfg in args.configs:

@@ -22,7 +22,7 @@ import time
 from pathlib import Path
 
 import numpy as np
-from startup import EMBEDDED_HANDS, REPO, RESULTS
+from startup import EMBEDDED_HANDS, REPO, RESULTS, request_cloud
 
 from unimorph_grasp_ros.local_dds import isolate_dds
 
@@ -59,13 +59,12 @@ def main() -> int:
     from unimorph_grasp_interfaces.msg import HandStatus
     from unimorph_grasp_interfaces.srv import GenerateGrasps
     from unimorph_grasp_ros.morphology import embedded_hands_dir
-    from unimorph_grasp_ros.synthesis.catalog import objects_in_split, sample_cloud, scaled_mesh
+    from unimorph_grasp_ros.synthesis.catalog import objects_in_split
 
     test_objects = [o.object_id for o in objects_in_split('test')]
     objects = [test_objects[i % len(test_objects)] for i in range(args.repeats)]
     exe = Path(get_package_prefix('unimorph_grasp_ros')) / 'lib' / 'unimorph_grasp_ros' / 'server'
-    clouds = [sample_cloud(scaled_mesh(o, 0.08), args.points, seed=i)[0].astype(np.float64)
-              for i, o in enumerate(objects)]
+    clouds = [request_cloud(o, i, args.points) for i, o in enumerate(objects)]
     log_path = REPO / 'out' / 'bench_node_latency.server.log'  # out/ is not committed
     log_path.parent.mkdir(parents=True, exist_ok=True)
     log = open(log_path, 'w')

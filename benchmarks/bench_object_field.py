@@ -16,12 +16,13 @@ import time
 import numpy as np
 import torch
 from scipy.spatial import cKDTree
+from startup import request_cloud
 
 from unimorph_grasp_ros.grasp_service import GraspRequest, GraspService, HandOptions, Settings
 from unimorph_grasp_ros.morphology import embedded_hands_dir
 from unimorph_grasp_ros.planning import make_planner, optimization
 from unimorph_grasp_ros.synthesis import energy
-from unimorph_grasp_ros.synthesis.catalog import objects_in_split, sample_cloud, scaled_mesh
+from unimorph_grasp_ros.synthesis.catalog import objects_in_split
 
 NARROW_BAND = energy.ObjectField.from_cloud.__func__
 
@@ -48,7 +49,7 @@ def main() -> None:
     ap.add_argument('--hands', nargs='+', default=['barrett_like', 'allegro_like'])
     args = ap.parse_args()
     objects = [o.object_id for o in objects_in_split('test')][:5]
-    clouds = [sample_cloud(scaled_mesh(o, 0.08), 2048, seed=i)[0].astype(np.float64) for i, o in enumerate(objects)]
+    clouds = [request_cloud(o, i) for i, o in enumerate(objects)]
     svc = GraspService(lambda name: make_planner(name, steps=75))
     settings = Settings(verifier_workers=2, timeout=60, num_samples=64)
     rows = []

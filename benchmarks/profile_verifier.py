@@ -19,13 +19,12 @@ import json
 import pstats
 import time
 
-import numpy as np
-from startup import EMBEDDED_HANDS, RESULTS
+from startup import EMBEDDED_HANDS, RESULTS, request_cloud
 
 from unimorph_grasp_ros.morphology import embedded_hands_dir, load_hand
 from unimorph_grasp_ros.physics import GraspCandidate, Verifier, VerifierConfig, make_object
 from unimorph_grasp_ros.planning import make_planner
-from unimorph_grasp_ros.synthesis.catalog import objects_in_split, sample_cloud, scaled_mesh
+from unimorph_grasp_ros.synthesis.catalog import objects_in_split
 
 
 def cumulative(stats: pstats.Stats, name: str) -> float:
@@ -50,7 +49,7 @@ def main() -> None:
         row = {'hand': hand_name, 'cpu_unprofiled': 0.0, 'cpu': 0.0, 'step_simulation': 0.0, 'settle': 0.0,
                'periods': 0, 'passed': 0, 'candidates': 0}
         for i, oid in enumerate(objects):
-            cloud = sample_cloud(scaled_mesh(oid, 0.08), 2048, seed=i)[0].astype(np.float64)
+            cloud = request_cloud(oid, i)
             grasps = planner.propose(hand, cloud, args.candidates, 1 + i)
             cands = [GraspCandidate(g.position, g.quaternion, g.joints) for g in grasps]
             verifier.set_object(make_object(cloud))

@@ -18,7 +18,8 @@ from unimorph_grasp_ros.morphology import EMBEDDED_HANDS, embedded_hands_dir  # 
 
 SHARED_HANDS = Path(os.environ.get('UNIMORPH_SHARED_DIR', REPO.parent / 'shared')) / 'hands'
 RESULTS = REPO / 'benchmarks' / 'results'
-__all__ = ['EMBEDDED_HANDS', 'REPO', 'RESULTS', 'SHARED_HANDS', 'VerifierCache', 'hand_path', 'table_cell']
+__all__ = ['EMBEDDED_HANDS', 'REPO', 'RESULTS', 'SHARED_HANDS', 'VerifierCache', 'hand_path', 'request_cloud',
+           'table_cell']
 
 
 def hand_path(name: str) -> Path | None:
@@ -27,6 +28,16 @@ def hand_path(name: str) -> Path | None:
         return embedded_hands_dir() / f'{name}.urdf'
     shared = SHARED_HANDS / name / f'{name}.urdf'
     return shared if shared.is_file() else None
+
+
+def request_cloud(object_id: str, seed: int, points: int = 2048):
+    """The cloud of the node's latency requests (docs/node.md "Latency"): `points` points (float64, (N, 3)) sampled
+    from the catalogue object's mesh scaled to 8 cm, seeded."""
+    import numpy as np
+
+    from unimorph_grasp_ros.synthesis.catalog import sample_cloud, scaled_mesh
+
+    return sample_cloud(scaled_mesh(object_id, 0.08), points, seed=seed)[0].astype(np.float64)
 
 
 def table_cell(value, spec: str) -> str:

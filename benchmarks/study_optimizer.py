@@ -20,15 +20,14 @@ import dataclasses
 import json
 import time
 
-import numpy as np
-from startup import EMBEDDED_HANDS, RESULTS
+from startup import EMBEDDED_HANDS, RESULTS, request_cloud
 
 from unimorph_grasp_ros.grasp_service.request import round_seed
 from unimorph_grasp_ros.morphology import embedded_hands_dir, load_hand
 from unimorph_grasp_ros.physics import GraspCandidate, Verifier, VerifierConfig, make_object
 from unimorph_grasp_ros.planning import make_planner
 from unimorph_grasp_ros.planning.optimization import cloud_points_normals, object_field
-from unimorph_grasp_ros.synthesis.catalog import objects_in_split, sample_cloud, scaled_mesh
+from unimorph_grasp_ros.synthesis.catalog import objects_in_split
 from unimorph_grasp_ros.synthesis.optimizer import OptimizerConfig
 
 
@@ -63,8 +62,7 @@ def main() -> None:
     variants = dict(variant_config(v, args.steps) for v in args.variants)
     planners = {k: make_planner('optimization', config=c) for k, c in variants.items()}
     objects = [o.object_id for o in objects_in_split(args.split)][args.skip:args.skip + args.objects]
-    clouds = [sample_cloud(scaled_mesh(o, 0.08), 2048, seed=args.skip + i)[0].astype(np.float64)
-              for i, o in enumerate(objects)]
+    clouds = [request_cloud(o, args.skip + i) for i, o in enumerate(objects)]
     rows = []
     t0 = time.monotonic()
     for hand_name in args.hands:

@@ -16,14 +16,13 @@ import argparse
 import json
 import time
 
-import numpy as np
-from startup import EMBEDDED_HANDS, RESULTS
+from startup import EMBEDDED_HANDS, RESULTS, request_cloud
 
 from unimorph_grasp_ros.grasp_service.request import round_seed
 from unimorph_grasp_ros.morphology import embedded_hands_dir, load_hand
 from unimorph_grasp_ros.physics import GraspCandidate, Verifier, VerifierConfig, make_object
 from unimorph_grasp_ros.planning import make_planner
-from unimorph_grasp_ros.synthesis.catalog import objects_in_split, sample_cloud, scaled_mesh
+from unimorph_grasp_ros.synthesis.catalog import objects_in_split
 
 # key(metrics) -> sort value, smaller first; the planner's own order is kept as 'planner' (plausible, then energy)
 ORDERS = {
@@ -67,7 +66,7 @@ def main() -> None:
         hand = load_hand(embedded_hands_dir() / f'{hand_name}.urdf')
         with Verifier(hand, None, VerifierConfig.robust(), workers=args.workers) as verifier:
             for i, oid in enumerate(objects):
-                cloud = sample_cloud(scaled_mesh(oid, 0.08), 2048, seed=i)[0].astype(np.float64)
+                cloud = request_cloud(oid, i)
                 verifier.set_object(make_object(cloud))
                 rs = round_seed(1 + i, 0)
                 parts = []

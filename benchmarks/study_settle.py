@@ -17,12 +17,12 @@ import json
 import time
 
 import numpy as np
-from startup import EMBEDDED_HANDS, RESULTS
+from startup import EMBEDDED_HANDS, RESULTS, request_cloud
 
 from unimorph_grasp_ros.morphology import embedded_hands_dir, load_hand
 from unimorph_grasp_ros.physics import GraspCandidate, Verifier, VerifierConfig, make_object
 from unimorph_grasp_ros.planning import make_planner
-from unimorph_grasp_ros.synthesis.catalog import objects_in_split, sample_cloud, scaled_mesh
+from unimorph_grasp_ros.synthesis.catalog import objects_in_split
 
 VARIANTS = {'full runs': {'skip_settled': False}, 'speeds only': {'settle_window': 0}, 'default': {}}
 EXTRA = {'window 10': {'settle_window': 10}, 'window 14': {'settle_window': 14}}  # --extra: shorter windows
@@ -54,7 +54,7 @@ def main() -> None:
     for hand_name in args.hands:
         hand = load_hand(embedded_hands_dir() / f'{hand_name}.urdf')
         for i, oid in enumerate(objects):
-            cloud = sample_cloud(scaled_mesh(oid, 0.08), 2048, seed=i)[0].astype(np.float64)
+            cloud = request_cloud(oid, i)
             grasps = planner.propose(hand, cloud, 64, 1 + i)[:args.per_object]
             cands = [GraspCandidate(g.position, g.quaternion, g.joints) for g in grasps]
             obj = make_object(cloud)

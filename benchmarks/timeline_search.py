@@ -14,14 +14,13 @@ from __future__ import annotations
 import argparse
 import time
 
-import numpy as np
-from startup import EMBEDDED_HANDS
+from startup import EMBEDDED_HANDS, request_cloud
 
 from unimorph_grasp_ros.grasp_service import anytime
 from unimorph_grasp_ros.morphology import embedded_hands_dir, load_hand
 from unimorph_grasp_ros.physics import Verifier, VerifierConfig, make_object
 from unimorph_grasp_ros.planning import make_planner, optimization
-from unimorph_grasp_ros.synthesis.catalog import objects_in_split, sample_cloud, scaled_mesh
+from unimorph_grasp_ros.synthesis.catalog import objects_in_split
 
 
 def main() -> None:
@@ -62,7 +61,7 @@ def main() -> None:
     objects = [o.object_id for o in objects_in_split('test')]
     try:
         for i in args.requests:
-            cloud = sample_cloud(scaled_mesh(objects[i], 0.08), 2048, seed=i)[0].astype(np.float64)
+            cloud = request_cloud(objects[i], i)
             verifier.set_object(make_object(cloud))
             optimization._FIELD_CACHE.clear()  # a new cloud, as in the node's requests
             events.clear()
