@@ -117,15 +117,12 @@ class World:
         self.object_shape, self.object_com, self.object_inertia_quat, self.object_inertia_diag = self._shapes[obj.key]
         self.mass = obj.mass(self.cfg.object_density, self.cfg.object_mass)
         self.object_key = obj.key
-        self._set_plane(getattr(obj, 'support_plane', None))  # also takes the last run's object body out
-
-    def _set_plane(self, plane: np.ndarray | None) -> None:
-        """The support plane of the following runs (a static body colliding with the hand only), or none."""
-        self._remove_scene()
+        self._remove_scene()  # the last run's bodies; reset_object makes this object's (and its plane's)
+        plane = getattr(obj, 'support_plane', None)
         self.plane = None if plane is None else np.asarray(plane, dtype=float)
-        self._add_plane()
 
     def _add_plane(self) -> None:
+        """The support plane (if the object stands on one) as a static body colliding with the hand only."""
         c = self.client
         if self.plane is None:
             return
