@@ -23,6 +23,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument('--physics-every', type=int, default=1, help='physics losses every k steps (they cost FK)')
     p.add_argument('--prediction', choices=('eps', 'x0', 'v'), default='v', help='what the denoiser outputs')
     p.add_argument('--min-snr-gamma', type=float, default=0.0, help='Min-SNR-gamma loss weighting (0 = off)')
+    p.add_argument('--max-t', type=int, default=0, help='train on timesteps 1..MAX_T only (a low-noise expert '
+                   'for the last denoising steps, docs/model.md); 0 = all')
     p.add_argument('--no-contact', action='store_true', help='ablation: no contact tokens')
     p.add_argument('--dim', type=int, default=128)
     p.add_argument('--seed', type=int, default=0)
@@ -92,7 +94,7 @@ def run(args: argparse.Namespace) -> int:
     print(f'{len(data)} grasps, {len(data.hands)} hands, {len(data.object_points)} object clouds', file=sys.stderr)
     cfg = TrainConfig(steps=args.steps, lr=args.lr, warmup=args.warmup, objects_per_batch=args.objects_per_batch,
                       grasps_per_object=args.grasps_per_object, seed=args.seed, physics_every=args.physics_every,
-                      min_snr_gamma=args.min_snr_gamma, device=args.device)
+                      min_snr_gamma=args.min_snr_gamma, max_t=args.max_t, device=args.device)
     model_cfg = ModelConfig(dim=args.dim, prediction=args.prediction, contact=not args.no_contact)
     trainer = Trainer(data, args.out, model_cfg, cfg, init=args.init)
     callback = _probe_callback(args) if args.probe_data else None

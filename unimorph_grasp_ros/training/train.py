@@ -35,6 +35,7 @@ class TrainConfig:
     physics_max_t: int = 50  # physics losses only where x0_hat is a grasp, not a mean (t <= this)
     min_snr_gamma: float = 0.0  # 0: plain MSE on the target; > 0: Min-SNR-gamma weighting
     antithetic: bool = True  # timesteps in pairs (t, T + 1 - t): lower-variance loss estimates
+    max_t: int = 0  # > 0: timesteps 1..max_t only (a low-noise expert, model/experts.py); 0: all of 1..T
     grad_clip: float = 1.0
     seed: int = 0
     checkpoint_every: int = 250
@@ -123,7 +124,8 @@ class Trainer:
         B = b.x0.shape[0]
         x0, mask, lo, hi = b.x0.to(dev), b.mask.to(dev), b.lower.to(dev), b.upper.to(dev)
         pm = pose_mask(mask).float()
-        t = (sample_timesteps(B, sched.T, self.cfg.antithetic) if t is None else t).to(dev)
+        t_top = min(self.cfg.max_t, sched.T) if self.cfg.max_t > 0 else sched.T
+        t = (sample_timesteps(B, t_top, self.cfg.antithetic) if t is None else t).to(dev)
         noise = (torch.randn(x0.shape) if noise is None else noise).to(dev) * pm
         x_t = sched.add_noise(x0, noise, t) * pm
         M = m.encode_hands(b.hands.map(lambda a: a.to(dev)))
