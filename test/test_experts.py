@@ -123,3 +123,14 @@ def test_an_expert_run_trains_on_its_range_only(tmp_path, monkeypatch):
     t = torch.cat(seen)
     assert len(seen) == 3 and t.min() >= 1 and t.max() <= 12
     assert torch.equal(t[:4] + t[4:8], torch.full((4,), 13))  # antithetic within the expert's range
+
+
+def test_loss_weight_options_change_only_what_they_name():
+    from unimorph_grasp_ros.commands.train import _loss_weights
+    from unimorph_grasp_ros.model.losses import LossWeights
+    w = _loss_weights(['erf=100', 'spf=0.5'])
+    assert (w.erf, w.spf) == (100.0, 0.5) and w.recon == LossWeights().recon and w.srf == LossWeights().srf
+    with pytest.raises(ValueError, match="no loss weight 'ref'"):
+        _loss_weights(['ref=1'])
+    with pytest.raises(ValueError, match='not a number'):
+        _loss_weights(['erf=lots'])

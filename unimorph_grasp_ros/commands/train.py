@@ -25,6 +25,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument('--min-snr-gamma', type=float, default=0.0, help='Min-SNR-gamma loss weighting (0 = off)')
     p.add_argument('--max-t', type=int, default=0, help='train on timesteps 1..MAX_T only (a low-noise expert '
                    'for the last denoising steps, docs/model.md); 0 = all')
+    p.add_argument('--loss-weight', action='append', default=[], metavar='NAME=VALUE',
+                   help='change a loss weight of model.losses.LossWeights, e.g. erf=100 (repeatable)')
     p.add_argument('--no-contact', action='store_true', help='ablation: no contact tokens')
     p.add_argument('--dim', type=int, default=128)
     p.add_argument('--seed', type=int, default=0)
@@ -80,6 +82,24 @@ def _meta(args: argparse.Namespace, trainer) -> dict:
             'steps': trainer.step, 'init': trainer.init, 'command': ' '.join(sys.argv)}
 
 
+def _loss_weights(items: list[str]):
+    """LossWeights with NAME=VALUE changes (a name it does not have, or a value that is no number, is an error)."""
+    from dataclasses import fields, replace
+
+    from ..model.losses import LossWeights
+    names = {f.name for f in fields(LossWeights)}
+    changes = {}
+    for item in items:
+        name, _, value = item.partition('=')
+        if name not in names:
+            raise ValueError(f'--loss-weight {item!r}: no loss weight {name!r} (one of {", ".join(sorted(names))})')
+        try:
+            changes[name] = float(value)
+        except ValueError:
+            raise ValueError(f'--loss-weight {item!r}: {value!r} is not a number') from None
+    return replace(LossWeights(), **changes)
+
+
 def run(args: argparse.Namespace) -> int:
     import torch
 
@@ -92,9 +112,14 @@ def run(args: argparse.Namespace) -> int:
         print(f'error: no training grasps in {args.data}', file=sys.stderr)
         return 2
     print(f'{len(data)} grasps, {len(data.hands)} hands, {len(data.object_points)} object clouds', file=sys.stderr)
+    try:
+        weights = _loss_weights(args.loss_weight)
+    except ValueError as exc:
+        print(f'error: {exc}', file=sys.stderr)
+        return 2
     cfg = TrainConfig(steps=args.steps, lr=args.lr, warmup=args.warmup, objects_per_batch=args.objects_per_batch,
                       grasps_per_object=args.grasps_per_object, seed=args.seed, physics_every=args.physics_every,
-                      min_snr_gamma=args.min_snr_gamma, max_t=args.max_t, device=args.device)
+                      min_snr_gamma=args.min_snr_gamma, max_t=args.max_t, device=args.device, losses=weights)
     model_cfg = ModelConfig(dim=args.dim, prediction=args.prediction, contact=not args.no_contact)
     trainer = Trainer(data, args.out, model_cfg, cfg, init=args.init)
     callback = _probe_callback(args) if args.probe_data else None

@@ -75,7 +75,7 @@ def _joint_rad(ps: ProbeSet, a: torch.Tensor, b: torch.Tensor) -> float:
 
 @torch.no_grad()
 def run_probe(model: UniMorphGrasp, ps: ProbeSet, ts: tuple[int, ...] = (5, 10, 40, 70), seed: int = 0,
-              samples: bool = True, steps: int = 20) -> dict[str, float]:
+              samples: bool = True, steps: int = 20, sample_swap: bool = True) -> dict[str, float]:
     was_training = model.training
     model.eval()
     b = ps.batch
@@ -100,7 +100,7 @@ def run_probe(model: UniMorphGrasp, ps: ProbeSet, ts: tuple[int, ...] = (5, 10, 
             out |= {f't{t_val}_{k}_undenoised': v for k, v in contact_stats(ps, x_t / ab.sqrt()).items()}
     out |= {f'data_{k}': v for k, v in contact_stats(ps, b.x0).items()}
     if samples:
-        out |= _sample_stats(model, ps, gen, steps)
+        out |= _sample_stats(model, ps, gen, steps, sample_swap)
     model.train(was_training)
     return out
 
@@ -124,15 +124,17 @@ def _ddim(model: UniMorphGrasp, ps: ProbeSet, x: torch.Tensor, group: torch.Tens
 
 
 @torch.no_grad()
-def _sample_stats(model: UniMorphGrasp, ps: ProbeSet, gen: torch.Generator, steps: int) -> dict[str, float]:
-    """Pure DDIM samples for each probe grasp's (hand, object, rotation): contact numbers, and how far the same
-    noise lands with another object's cloud (what decides whether a request's grasps fit its object)."""
+def _sample_stats(model: UniMorphGrasp, ps: ProbeSet, gen: torch.Generator, steps: int,
+                  swap: bool = True) -> dict[str, float]:
+    """Pure DDIM samples for each probe grasp's (hand, object, rotation): contact numbers, and (`swap`) how far
+    the same noise lands with another object's cloud (what decides whether a request's grasps fit its object)."""
     b = ps.batch
     x = torch.randn(b.x0.shape[0], X_DIM, generator=gen) * pose_mask(b.mask).float()
     x0 = _ddim(model, ps, x, b.group, steps)
-    other = _ddim(model, ps, x, (b.group + 1) % b.points.shape[0], steps)
-    return {f'sample_{k}': v for k, v in contact_stats(ps, x0).items()} | {
-        'sample_pos_err_mm': _pos_mm(x0, b.x0), 'sample_swap_mm': _pos_mm(x0, other)}
+    out = {f'sample_{k}': v for k, v in contact_stats(ps, x0).items()} | {'sample_pos_err_mm': _pos_mm(x0, b.x0)}
+    if swap:
+        out['sample_swap_mm'] = _pos_mm(x0, _ddim(model, ps, x, (b.group + 1) % b.points.shape[0], steps))
+    return out
 
 
 @torch.no_grad()
