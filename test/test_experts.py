@@ -134,3 +134,19 @@ def test_loss_weight_options_change_only_what_they_name():
         _loss_weights(['ref=1'])
     with pytest.raises(ValueError, match='not a number'):
         _loss_weights(['erf=lots'])
+
+
+def test_an_expert_run_continues_the_expert_of_a_pair_and_a_plain_run_its_base(tmp_path):
+    data = tiny_set()
+    base, low = _nets()
+    t = Trainer(data, tmp_path / 'b', SMALL, TrainConfig(steps=1))
+    t.model.load_state_dict(base.state_dict())
+    b_path = t.export(tmp_path / 'base.pt')
+    t.model.load_state_dict(low.state_dict())
+    pair = with_low_noise_expert(b_path, t.export(tmp_path / 'low.pt'), 20, tmp_path / 'pair.pt')
+    expert_run = Trainer(data, tmp_path / 'e', SMALL, TrainConfig(steps=1, max_t=20), init=pair)
+    plain_run = Trainer(data, tmp_path / 'p', SMALL, TrainConfig(steps=1), init=pair)
+    for k, v in low.state_dict().items():
+        assert torch.allclose(expert_run.model.state_dict()[k], v, atol=2e-3, rtol=1e-3)
+    for k, v in base.state_dict().items():
+        assert torch.allclose(plain_run.model.state_dict()[k], v, atol=2e-3, rtol=1e-3)

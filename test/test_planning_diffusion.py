@@ -11,7 +11,7 @@ from scipy.spatial.transform import Rotation
 from test_training import SMALL, tiny_set
 
 from unimorph_grasp_ros.morphology import embedded_hands_dir, load_hand
-from unimorph_grasp_ros.planning.diffusion import DiffusionPlanner, contact_gap
+from unimorph_grasp_ros.planning.diffusion import PURE_GUIDANCE, DiffusionPlanner, contact_gap
 from unimorph_grasp_ros.planning.rotations import ApproachCone, rotation_proposals, uniform_rotations
 from unimorph_grasp_ros.synthesis.handinfo import hand_info
 from unimorph_grasp_ros.training.train import TrainConfig, Trainer
@@ -70,8 +70,13 @@ def test_refinement_and_guidance_run_and_cuda_is_checked(tiny_checkpoint):
     assert len(refined) == 6 and {'energy', 'plausible'} <= set(refined[0].metrics)
     guided = DiffusionPlanner(checkpoint=tiny_checkpoint, steps=4, refine_steps=0, guidance=50.0).propose(
         hand, cloud, 4, seed=0)
-    plain = DiffusionPlanner(checkpoint=tiny_checkpoint, steps=4, refine_steps=0).propose(hand, cloud, 4, seed=0)
+    plain = DiffusionPlanner(checkpoint=tiny_checkpoint, steps=4, refine_steps=0, guidance=0.0).propose(
+        hand, cloud, 4, seed=0)
     assert not np.allclose(sorted(g.score for g in guided), sorted(g.score for g in plain))
+    # guidance by default only where it was measured to pay: pure sampling
+    assert DiffusionPlanner(checkpoint=tiny_checkpoint, refine_steps=0).guidance == PURE_GUIDANCE
+    assert DiffusionPlanner(checkpoint=tiny_checkpoint, refine_steps=5).guidance == 0.0
+    assert DiffusionPlanner(checkpoint=tiny_checkpoint, refine_steps=0, guidance=0).guidance == 0.0
     if not torch.cuda.is_available():  # the node's `device` parameter: a clear error, not a silent CPU fallback
         with pytest.raises(ValueError, match='no CUDA device'):
             DiffusionPlanner(checkpoint=tiny_checkpoint, device='cuda')

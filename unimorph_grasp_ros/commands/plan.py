@@ -24,6 +24,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument('--num-grasps', type=int, default=5, help='verified grasps wanted')
     p.add_argument('--refine-steps', type=int, default=None,
                    help='diffusion: grasp-energy refinement steps after sampling (default: the planner default)')
+    p.add_argument('--guidance', type=float, default=None,
+                   help='diffusion: physics guidance during sampling (default: 1000 without refinement, else 0)')
     p.add_argument('--no-verify', action='store_true', help='skip the pybullet check (ranked proposals only)')
     p.add_argument('--profile', choices=('robust', 'paper'), default='robust', help='verifier profile')
     p.add_argument('--points', type=int, default=2048, help='surface points sampled from a mesh object')
@@ -64,6 +66,8 @@ def run(args: argparse.Namespace) -> int:
         kwargs['checkpoint'] = args.checkpoint
         if args.refine_steps is not None:
             kwargs['refine_steps'] = args.refine_steps
+        if args.guidance is not None:
+            kwargs['guidance'] = args.guidance
     try:
         obj = make_object(args.object, scale=args.scale)
         cloud = object_cloud(obj, args.points, args.seed)

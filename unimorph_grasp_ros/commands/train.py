@@ -25,6 +25,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument('--min-snr-gamma', type=float, default=0.0, help='Min-SNR-gamma loss weighting (0 = off)')
     p.add_argument('--max-t', type=int, default=0, help='train on timesteps 1..MAX_T only (a low-noise expert '
                    'for the last denoising steps, docs/model.md); 0 = all')
+    p.add_argument('--base', default=None, help='with --max-t: the base network (an export) that the expert '
+                   'completes; exports then hold both (a planner checkpoint) and the probe samples with both')
     p.add_argument('--loss-weight', action='append', default=[], metavar='NAME=VALUE',
                    help='change a loss weight of model.losses.LossWeights, e.g. erf=100 (repeatable)')
     p.add_argument('--no-contact', action='store_true', help='ablation: no contact tokens')
@@ -60,8 +62,13 @@ def _probe_callback(args: argparse.Namespace):
     held_out = training_set(args.probe_data, args.probe_split)
     state: dict = {}
 
+    base = _base_network(args)
+
     def callback(trainer) -> dict:
         model = trainer.model.cpu()
+        if base is not None:  # an expert run: probe what the planner would run, the pair
+            from ..model.experts import NoiseExperts
+            model = NoiseExperts(base, model, args.max_t)
         if 'sets' not in state:
             state['sets'] = {'': probe_set(held_out, model), 'train_': probe_set(trainer.data, model, seed=4321)}
         out = {}
@@ -72,9 +79,28 @@ def _probe_callback(args: argparse.Namespace):
             out |= {k.replace('probe/', f'probe/{prefix}'): v for k, v in summary(res).items()}
         trainer.model.to(trainer.device)
         if args.export and args.export_every and trainer.step % args.export_every == 0:
-            trainer.export(args.export, _meta(args, trainer))
+            _export(args, trainer)
         return out
     return callback
+
+
+def _base_network(args: argparse.Namespace):
+    """The --base network of an expert run (None otherwise), in eval mode."""
+    if not (args.base and args.max_t):
+        return None
+    from ..model.checkpoint import load_model
+    from ..model.experts import NoiseExperts
+    base = load_model(args.base)
+    return base.base if isinstance(base, NoiseExperts) else base
+
+
+def _export(args: argparse.Namespace, trainer):
+    """The run's weights as a planner checkpoint: with --base and --max-t, the pair (base + this expert)."""
+    path = trainer.export(args.export, _meta(args, trainer))
+    if args.base and args.max_t:
+        from ..model.checkpoint import with_low_noise_expert
+        with_low_noise_expert(args.base, path, args.max_t, path)
+    return path
 
 
 def _meta(args: argparse.Namespace, trainer) -> dict:
@@ -112,6 +138,9 @@ def run(args: argparse.Namespace) -> int:
         print(f'error: no training grasps in {args.data}', file=sys.stderr)
         return 2
     print(f'{len(data)} grasps, {len(data.hands)} hands, {len(data.object_points)} object clouds', file=sys.stderr)
+    if args.base and not args.max_t:
+        print('error: --base names the network an expert completes: give --max-t too', file=sys.stderr)
+        return 2
     try:
         weights = _loss_weights(args.loss_weight)
     except ValueError as exc:
@@ -125,7 +154,7 @@ def run(args: argparse.Namespace) -> int:
     callback = _probe_callback(args) if args.probe_data else None
     trainer.fit(progress=not args.no_progress, callback=callback, callback_every=args.probe_every)
     if args.export:
-        path = trainer.export(args.export, _meta(args, trainer))
+        path = _export(args, trainer)
         print(f'wrote {path}', file=sys.stderr)
     last = trainer.history[-1] if trainer.history else {}
     print(json.dumps({'step': trainer.step, **{k: v for k, v in last.items() if k != 'step'}}))

@@ -31,6 +31,10 @@ from .rotations import ApproachCone, rotation_proposals
 __all__ = ['DEFAULT_CHECKPOINT', 'DiffusionPlanner', 'contact_gap', 'load_model']
 
 PLANE_CONE = np.deg2rad(75.0)  # approaches at most this far from straight down onto a support plane
+#: physics guidance of pure sampling (no refinement) unless one is given: measured to pay there at steps 500 and
+#: 6000 (pure success seen 9.6 -> 13.8 %, unseen 3.5 -> 6.2 %, real 0.8 -> 5.4 %; 3000 is worse) and to hurt
+#: before refinement, which then gets none (docs/evaluation.md "Sampling variants")
+PURE_GUIDANCE = 1000.0
 
 
 def contact_gap(hand_pts: torch.Tensor, obj_pts: torch.Tensor, k: int = 8) -> torch.Tensor:
@@ -45,18 +49,20 @@ class DiffusionPlanner:
 
     `refine_steps` > 0 continues each sample with that many noise-free steps of the optimization planner's grasp
     energy; 0 is the paper's method (pure sampling). `guidance` > 0 steps each x0-hat out of penetration during
-    sampling (helps pure sampling, hurts before refinement). The defaults are the measured best for the node
-    (docs/evaluation.md: 50 refinement steps, no guidance)."""
+    sampling (helps pure sampling, hurts before refinement); None = PURE_GUIDANCE without refinement, 0 with it.
+    The defaults are the measured best (docs/evaluation.md: 50 refinement steps for the node)."""
 
-    def __init__(self, checkpoint: str | Path | None = None, steps: int = 20, guidance: float = 0.0,
+    def __init__(self, checkpoint: str | Path | None = None, steps: int = 20, guidance: float | None = None,
                  eta: float = 0.0, refine_steps: int = 50, max_cloud_points: int = 2048, device: str = 'cpu'):
         self.device = torch.device(device)
         if self.device.type == 'cuda' and not torch.cuda.is_available():
             raise ValueError(f'device {device!r} requested but torch sees no CUDA device: use device "cpu"')
         # the network runs on `device`; FK, ranking, guidance and refinement stay on the CPU
         self.model = load_model(checkpoint).to(self.device)
-        self.steps, self.guidance, self.eta = steps, guidance, eta
         self.refine = OptimizerConfig(steps=int(refine_steps), noise=0.0) if refine_steps > 0 else None
+        if guidance is None:
+            guidance = PURE_GUIDANCE if self.refine is None else 0.0
+        self.steps, self.guidance, self.eta = steps, float(guidance), eta
         self.max_cloud_points = max_cloud_points
         self._hand_cache: dict[str, tuple[MorphologyBatch, HandGeometry]] = {}
         self.weights = LossWeights()

@@ -58,11 +58,15 @@ def sample_timesteps(B: int, T: int, antithetic: bool, generator: torch.Generato
     return torch.cat([half, T + 1 - half])[:B]
 
 
-def load_weights(path: str | Path) -> tuple[dict, dict]:
-    """State dict (fp32) and model config of an exported checkpoint or a run's last.pt."""
+def load_weights(path: str | Path, low_noise: bool = False) -> tuple[dict, dict]:
+    """State dict (fp32) and model config of an exported checkpoint or a run's last.pt; with `low_noise`, of the
+    file's low-noise expert when it has one (an expert run continues the expert, model/experts.py)."""
     ck = torch.load(path, map_location='cpu', weights_only=False)
+    if low_noise and ck.get('low_noise') is not None:
+        ck = ck['low_noise']
     state = {k: v.float() if v.is_floating_point() else v for k, v in ck['model'].items()}
-    return state, ck['model_config']
+    cfg = {k: v for k, v in ck['model_config'].items() if k != 'low_noise_max_t'}
+    return state, cfg
 
 
 class Trainer:
@@ -79,7 +83,7 @@ class Trainer:
         torch.manual_seed(self.cfg.seed)
         init_state = None
         if init is not None and not (self.out / 'last.pt').is_file():
-            init_state, init_cfg = load_weights(init)
+            init_state, init_cfg = load_weights(init, low_noise=self.cfg.max_t > 0)
             model_cfg = ModelConfig(**init_cfg)
         self.model = UniMorphGrasp(model_cfg)
         if init_state is not None:
