@@ -138,3 +138,14 @@ def test_probe_measures_denoising_and_object_swaps(tmp_path):
     one.object_idx[:] = 0
     ps1 = probe_set(one, trainer.model, objects=1, grasps_per_object=4)
     assert run_probe(trainer.model, ps1, ts=(40,), samples=False)['t40_swap_mm'] == 0.0
+
+
+def test_a_time_limit_ends_the_run_with_its_weights_saved(tmp_path):
+    data = tiny_set()
+    trainer = Trainer(data, tmp_path / 'run', SMALL, TrainConfig(steps=1000, objects_per_batch=2, grasps_per_object=4,
+                                                                  checkpoint_every=1000))
+    trainer.fit(progress=False, time_limit=1e-9)  # over before the first step: nothing trained, state saved
+    assert trainer.step == 0 and (tmp_path / 'run' / 'last.pt').is_file()
+    trainer.fit(progress=False, time_limit=1.0)
+    assert 0 < trainer.step < 1000
+    assert Trainer(data, tmp_path / 'run', SMALL, TrainConfig(steps=1000)).step == trainer.step  # resumable there

@@ -41,6 +41,10 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument('--probe-every', type=int, default=250)
     p.add_argument('--export', default=None, help='also write fp16 weights here at the end (planner checkpoint)')
     p.add_argument('--export-every', type=int, default=0, help='with --export: also export every k steps')
+    p.add_argument('--time-limit', type=float, default=0.0, metavar='SECONDS',
+                   help='stop (checkpoint, export) after this much training time (0 = no limit): budgeted runs')
+    p.add_argument('--cloud-points', type=int, default=2048, help='surface points per object cloud (the model '
+                   'draws its subsets from them; scripts/device_train.py packs 1024)')
     p.add_argument('--no-progress', action='store_true')
     p.set_defaults(func=run)
 
@@ -51,6 +55,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     q.add_argument('--objects', type=int, default=8)
     q.add_argument('--grasps-per-object', type=int, default=8)
     q.add_argument('--threads', type=int, default=os.cpu_count() or 1)
+    q.add_argument('--cloud-points', type=int, default=2048, help='surface points per object cloud')
     q.add_argument('--json', action='store_true', help='print the numbers as JSON')
     q.set_defaults(func=run_probe)
 
@@ -59,7 +64,7 @@ def _probe_callback(args: argparse.Namespace):
     """Probe held-out grasps (--probe-data) and, for the gap between them, as many training grasps."""
     from ..training.data import training_set
     from ..training.probe import format_probe, probe_set, run_probe, summary
-    held_out = training_set(args.probe_data, args.probe_split)
+    held_out = training_set(args.probe_data, args.probe_split, num_points=args.cloud_points)
     state: dict = {}
 
     base = _base_network(args)
@@ -133,7 +138,7 @@ def run(args: argparse.Namespace) -> int:
     from ..training.data import training_set
     from ..training.train import TrainConfig, Trainer
     torch.set_num_threads(args.threads)
-    data = training_set(args.data, 'train', min_quality=args.min_quality)
+    data = training_set(args.data, 'train', num_points=args.cloud_points, min_quality=args.min_quality)
     if len(data) == 0:
         print(f'error: no training grasps in {args.data}', file=sys.stderr)
         return 2
@@ -152,7 +157,8 @@ def run(args: argparse.Namespace) -> int:
     model_cfg = ModelConfig(dim=args.dim, prediction=args.prediction, contact=not args.no_contact)
     trainer = Trainer(data, args.out, model_cfg, cfg, init=args.init)
     callback = _probe_callback(args) if args.probe_data else None
-    trainer.fit(progress=not args.no_progress, callback=callback, callback_every=args.probe_every)
+    trainer.fit(progress=not args.no_progress, callback=callback, callback_every=args.probe_every,
+                time_limit=args.time_limit)
     if args.export:
         path = _export(args, trainer)
         print(f'wrote {path}', file=sys.stderr)
@@ -174,7 +180,7 @@ def run_probe(args: argparse.Namespace) -> int:
     except (OSError, ValueError) as exc:
         print(f'error: {exc}', file=sys.stderr)
         return 2
-    data = training_set(args.data, args.split)
+    data = training_set(args.data, args.split, num_points=args.cloud_points)
     if len(data) == 0:
         print(f'error: no {args.split} grasps in {args.data}', file=sys.stderr)
         return 2

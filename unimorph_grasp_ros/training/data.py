@@ -39,8 +39,7 @@ def object_cloud(object_id: str, scale: float, num_points: int) -> tuple[np.ndar
     """Seeded surface sample of a catalog object at a scale: points, the model's estimated normals, the mesh's
     normals. Cached on disk (UNIMORPH_CACHE, else ~/.cache/unimorph_grasp_ros/clouds): the normal estimate is
     ~0.2 s per cloud, minutes for a dataset, at every start of a training run."""
-    key = hashlib.sha1(f'{object_id}|{scale:.4f}|{num_points}|{INPUT_NORMALS}|{CLOUD_VERSION}'.encode()).hexdigest()
-    path = _cache_dir() / f'{key[:16]}.npz'
+    path = cloud_cache_path(object_id, scale, num_points)
     if path.is_file():
         try:
             with np.load(path) as z:
@@ -52,14 +51,25 @@ def object_cloud(object_id: str, scale: float, num_points: int) -> tuple[np.ndar
     out = (np.asarray(p, dtype=np.float32), estimate_normals(p, orientation=INPUT_NORMALS),
            np.asarray(n, dtype=np.float32))
     try:
-        path.parent.mkdir(parents=True, exist_ok=True)
-        tmp = path.with_name(f'.{path.name}.{os.getpid()}.tmp')
-        with open(tmp, 'wb') as f:
-            np.savez(f, points=out[0], normals=out[1], surface_normals=out[2])
-        os.replace(tmp, path)
+        write_cached_cloud(path, *out)
     except OSError:  # an unwritable cache only costs time
         pass
     return out
+
+
+def cloud_cache_path(object_id: str, scale: float, num_points: int) -> Path:
+    """Where object_cloud keeps (object, scale, size): also how scripts/device_train.py hands clouds to a machine
+    without the meshes."""
+    key = hashlib.sha1(f'{object_id}|{scale:.4f}|{num_points}|{INPUT_NORMALS}|{CLOUD_VERSION}'.encode()).hexdigest()
+    return _cache_dir() / f'{key[:16]}.npz'
+
+
+def write_cached_cloud(path: Path, points: np.ndarray, normals: np.ndarray, surface_normals: np.ndarray) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(f'.{path.name}.{os.getpid()}.tmp')
+    with open(tmp, 'wb') as f:
+        np.savez(f, points=points, normals=normals, surface_normals=surface_normals)
+    os.replace(tmp, path)
 
 
 CLOUD_VERSION = 1  # bump when sampling or normal estimation changes

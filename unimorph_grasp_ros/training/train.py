@@ -166,14 +166,20 @@ class Trainer:
         return out_d
 
     def fit(self, steps: int | None = None, progress: bool = True,
-            callback: Callable[[Trainer], dict | None] | None = None, callback_every: int = 0) -> list[dict]:
-        """Train to `steps`; `callback(trainer)` every `callback_every` steps may return numbers (e.g. the probe)
-        that are stored in the history."""
+            callback: Callable[[Trainer], dict | None] | None = None, callback_every: int = 0,
+            time_limit: float = 0.0) -> list[dict]:
+        """Train to `steps`, or for `time_limit` seconds of this call (> 0: then checkpoint and return, so a run
+        on a lent machine ends with its weights saved); `callback(trainer)` every `callback_every` steps may return
+        numbers (e.g. the probe) that are stored in the history."""
         steps = steps or self.cfg.steps
+        started = time.monotonic()
         self.model.train()
         bar = tqdm(total=steps, initial=self.step, disable=not progress, desc='train', dynamic_ncols=True)
         t0 = time.time() - (self.history[-1]['time'] if self.history else 0.0)
         while self.step < steps:
+            if time_limit > 0 and time.monotonic() - started > time_limit:
+                self.save()
+                break
             for g in self.opt.param_groups:
                 g['lr'] = _lr(self.step, self.cfg)
             batch = self.sampler(self.model.point_encoder)
