@@ -81,15 +81,21 @@ def test_the_pair_samples_differently_from_its_base_only_in_the_last_steps():
     assert torch.allclose(run(NoiseExperts(base, base, max_t=1), 2), run(base, 2), atol=1e-6)
 
 
-def test_one_file_round_trip_and_clear_errors(tmp_path):
-    data = tiny_set()
+def _pair_file(tmp_path, data, max_t: int):
+    """Exports of two different tiny networks and the one-file pair of them: (base, low, base path, pair path)."""
     base, low = _nets()
     trainer = Trainer(data, tmp_path / 'b', SMALL, TrainConfig(steps=1))
     trainer.model.load_state_dict(base.state_dict())
     b_path = trainer.export(tmp_path / 'base.pt')
     trainer.model.load_state_dict(low.state_dict())
-    l_path = trainer.export(tmp_path / 'low.pt')
-    pair = load_model(with_low_noise_expert(b_path, l_path, 15, tmp_path / 'pair.pt'))
+    pair = with_low_noise_expert(b_path, trainer.export(tmp_path / 'low.pt'), max_t, tmp_path / 'pair.pt')
+    return base, low, b_path, pair
+
+
+def test_one_file_round_trip_and_clear_errors(tmp_path):
+    data = tiny_set()
+    base, low, b_path, pair_path = _pair_file(tmp_path, data, 15)
+    pair = load_model(pair_path)
     assert isinstance(pair, NoiseExperts) and pair.max_t == 15 and not pair.training
     for k, v in base.state_dict().items():  # fp16 on disk: equal to fp16 rounding
         assert torch.allclose(pair.base.state_dict()[k], v, atol=2e-3, rtol=1e-3)
@@ -138,12 +144,7 @@ def test_loss_weight_options_change_only_what_they_name():
 
 def test_an_expert_run_continues_the_expert_of_a_pair_and_a_plain_run_its_base(tmp_path):
     data = tiny_set()
-    base, low = _nets()
-    t = Trainer(data, tmp_path / 'b', SMALL, TrainConfig(steps=1))
-    t.model.load_state_dict(base.state_dict())
-    b_path = t.export(tmp_path / 'base.pt')
-    t.model.load_state_dict(low.state_dict())
-    pair = with_low_noise_expert(b_path, t.export(tmp_path / 'low.pt'), 20, tmp_path / 'pair.pt')
+    base, low, _, pair = _pair_file(tmp_path, data, 20)
     expert_run = Trainer(data, tmp_path / 'e', SMALL, TrainConfig(steps=1, max_t=20), init=pair)
     plain_run = Trainer(data, tmp_path / 'p', SMALL, TrainConfig(steps=1), init=pair)
     for k, v in low.state_dict().items():

@@ -46,7 +46,6 @@ def _network(path: Path, cfg: dict, state: dict) -> UniMorphGrasp:
         raise CheckpointError(f'checkpoint {path} is model version {cfg.get("version", 1)}, this code runs '
                               f'version {MODEL_VERSION}: retrain or use a matching checkpoint')
     cfg.setdefault('support', False)  # exports made before the support embedding existed
-    cfg.pop('low_noise_max_t', None)
     model = UniMorphGrasp(ModelConfig(**cfg))
     try:
         model.load_state_dict({k: v.float() if v.is_floating_point() else v for k, v in state.items()})

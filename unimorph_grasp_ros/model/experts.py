@@ -52,6 +52,3 @@ class NoiseExperts(nn.Module):
                            self.base(x_t, t, cond[0], contact_feats, contact_slots))
 
     sample = UniMorphGrasp.sample
-
-    def config_dict(self) -> dict:
-        return self.base.config_dict() | {'low_noise_max_t': self.max_t}

@@ -65,8 +65,7 @@ def load_weights(path: str | Path, low_noise: bool = False) -> tuple[dict, dict]
     if low_noise and ck.get('low_noise') is not None:
         ck = ck['low_noise']
     state = {k: v.float() if v.is_floating_point() else v for k, v in ck['model'].items()}
-    cfg = {k: v for k, v in ck['model_config'].items() if k != 'low_noise_max_t'}
-    return state, cfg
+    return state, ck['model_config']
 
 
 class Trainer:
