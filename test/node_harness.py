@@ -182,11 +182,12 @@ class ClientProc(Proc):
         return self._next(timeout)
 
     def close(self) -> None:
+        """Quit; a client still blocked in a call (to a node a test killed) gets SIGINT after 2 s instead."""
         if self.alive():
             try:
                 self.p.stdin.write(b'{"op": "quit"}\n')
                 self.p.stdin.flush()
-                self.p.wait(10)
+                self.p.wait(2)
             except (BrokenPipeError, subprocess.TimeoutExpired):
                 pass
         self.stop()

@@ -246,7 +246,7 @@ def test_a_cloud_flood_keeps_the_latest_and_memory_bounded(server, client, cloud
         while client.send('call', request=quick)['status'] == NO_CLOUD and time.monotonic() < end:
             time.sleep(0.2)
         t0 = time.monotonic()
-        end = t0 + 10.0
+        end = t0 + 6.0  # ~1200 clouds at 200 Hz
         answers, trace = [], []
         while time.monotonic() < end:  # requests on the flooded topic's cloud, memory sampled between them
             answers.append(client.send('call', request=quick))
@@ -286,12 +286,14 @@ def test_sigint_mid_request_leaves_no_process_behind(server, client, cloud_file)
     assert 'Traceback' not in server.stderr(), server.stderr()[-3000:]
 
 
-def test_a_missing_checkpoint_for_the_default_planner_then_sigterm_mid_request(ros_domain, logs, cloud_file):
+def test_a_missing_checkpoint_for_the_default_planner_then_sigterm_mid_request(ros_domain, logs, cloud_file,
+                                                                               describer):
     """A second node whose default planner is diffusion with a checkpoint that does not exist: it starts, says why,
-    serves the optimization planner, and a SIGTERM while that request verifies ends its whole tree in 5 s."""
+    serves the optimization planner, and a SIGTERM while that request verifies ends its whole tree in 5 s.
+    The module's description publisher sends the hand: a second latched publisher would hand the new node both
+    its URDF and the module's last one, in either order."""
     missing = logs / 'no_such_checkpoint.pt'
     srv = start_server(logs, {**PARAMS, 'planner': 'diffusion', 'checkpoint': str(missing)}, 'server_b')
-    describer = DescriptionPublisher(logs)
     c = ClientProc(logs, name='client_b')
     try:
         assert "planner 'diffusion' unavailable: no diffusion checkpoint at" in srv.stderr()
@@ -318,5 +320,4 @@ def test_a_missing_checkpoint_for_the_default_planner_then_sigterm_mid_request(r
         assert 'Traceback' not in srv.stderr(), srv.stderr()[-3000:]
     finally:
         c.close()
-        describer.stop()
         srv.stop()

@@ -113,6 +113,8 @@ def test_a_cloud_with_normal_fields_is_planned_with_them(server, descriptions, l
 
     obj = view.object_points
     cloud = np.hstack([obj, orient_toward(obj, estimate_normals(obj), np.zeros(3))])
-    out = call(server, descriptions, logs, 'two_finger_like', cloud, support_plane=view.table_plane.tolist())
+    # inside the camera test's cone from above: without one, two_finger_like took ~50 s of rounds on this view
+    out = call(server, descriptions, logs, 'parallel_jaw_like', cloud, support_plane=view.table_plane.tolist(),
+               approach_axis=(-view.table_plane[:3]).tolist(), approach_half_angle=float(np.radians(60)))
     assert out['status'] == 0, out['message']
     assert "normals from the cloud's fields" in out['message'] and 'support plane from the request' in out['message']

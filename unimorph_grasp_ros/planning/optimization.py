@@ -13,7 +13,6 @@ from concurrent.futures import Future, ThreadPoolExecutor
 from concurrent.futures import TimeoutError as FutureTimeout
 
 import numpy as np
-import torch
 
 from ..clouds.normals import estimate_normals
 from ..morphology import Hand
@@ -73,9 +72,6 @@ class OptimizationPlanner:
     def __init__(self, steps: int = 150, max_cloud_points: int = 2048, config: OptimizerConfig | None = None):
         self.config = config or OptimizerConfig(steps=steps)
         self.max_cloud_points = max_cloud_points
-        # the first torch.optim.Adam of a process imports torch._dynamo (1-2 s, uninterruptible): pay it here, when
-        # the node starts, not inside the first request (where a cancel or a short timeout would wait for it)
-        torch.optim.Adam([torch.zeros(1, requires_grad=True)])
 
     def propose(self, hand: Hand, cloud: np.ndarray, num_samples: int, seed: int, deadline: float | None = None, *,
                 support_plane=None, approach=None) -> list[PlannedGrasp]:

@@ -16,6 +16,7 @@ import numpy as np
 import torch
 
 from ..morphology.rotations import matrix_to_quaternion, rot6d_to_matrix
+from .adam import Adam
 from .antipodal import antipodal_poses, open_posture
 from .energy import SCENE_TERMS, TERMS, EnergyWeights, GraspEnergy, ObjectField, SceneTerms
 from .handinfo import HandInfo
@@ -196,12 +197,12 @@ def _optimize(info: HandInfo, field: ObjectField, n: int, seed: int, cfg: Optimi
     params = [t.clone().requires_grad_(), r6.clone().requires_grad_(), (q / unit).clone().requires_grad_()]
     t_held, r6_held = t[held].clone(), r6[held].clone()
     lrs = (cfg.lr_t, cfg.lr_r, cfg.lr_q)
-    opt = torch.optim.Adam([{'params': [p], 'lr': lr} for p, lr in zip(params, lrs)])
+    opt = Adam(params, lrs)
     cut = max(int(cfg.noise_until * cfg.steps), 1)
     for step in range(cfg.steps):
         if deadline is not None and time.monotonic() > deadline:
             break  # asked before each step: a deadline that passed while the caller waited costs no step
-        opt.zero_grad(set_to_none=True)
+        opt.zero_grad()
         terms, _ = energy.terms(params[0], params[1], params[2] * unit, groups)
         energy.total(terms).sum().backward()
         opt.step()
