@@ -70,6 +70,24 @@ def test_every_target_splits_back_and_ddim_with_an_oracle_recovers_data(predicti
         assert torch.allclose(out, x0, atol=1e-3)
 
 
+def test_sampling_from_a_noised_guess_runs_only_the_low_steps():
+    """SDEdit: `start` < T denoises from x_T = the guess noised to `start`, over the timesteps <= start only."""
+    s = NoiseSchedule(100, 'v')
+    x0, eps = torch.randn(8, X_DIM), torch.randn(8, X_DIM)
+    seen = []
+
+    def oracle(x, tt):
+        seen.append(int(tt[0]))
+        ab = s.alpha_bar[tt - 1][:, None]
+        return s.target(x0, (x - ab.sqrt() * x0) / (1 - ab).sqrt(), tt)
+    x_start = s.add_noise(x0, eps, torch.full((8,), 40))
+    out = s.sample(oracle, (8, X_DIM), steps=20, x_T=x_start, start=40)
+    assert torch.allclose(out, x0, atol=1e-3)
+    assert seen == [t for t in s.ddim_timesteps(20) if t <= 40] and max(seen) <= 40
+    with pytest.raises(ValueError, match='needs x_T'):
+        s.sample(oracle, (8, X_DIM), steps=20, start=40)
+
+
 def test_min_snr_weights_are_bounded_and_favour_no_end():
     s = NoiseSchedule(100, 'v')
     t = torch.arange(1, 101)

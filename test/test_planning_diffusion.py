@@ -119,3 +119,35 @@ def test_denoising_stops_at_the_deadline(tiny_checkpoint):
     one_pass = time.monotonic() - t0
     full = planner.propose(hand, cloud, 8, seed=0, deadline=time.monotonic() + 600.0)
     assert len(full) == 8 and one_pass < 0.5 * (time.monotonic() - t0 - one_pass)
+
+
+def test_sampling_can_start_from_the_optimizers_hands(tiny_checkpoint):
+    """init_t > 0 noises the optimization planner's starting hands (palm toward the object) to that level and
+    denoises from there: at init_t = 1 the proposals are those hands (to the noise of one step), while pure
+    sampling from this barely trained network lands anywhere."""
+    from unimorph_grasp_ros.planning.optimization import object_field
+    from unimorph_grasp_ros.synthesis.optimizer import OptimizerConfig, initial_poses
+
+    hand = load_hand(embedded_hands_dir() / 'barrett_like.urdf', num_surface_points=256)
+    cloud = trimesh.sample.sample_surface(trimesh.creation.box(extents=(0.06, 0.05, 0.08)), 512, seed=0)[0]
+    with pytest.raises(ValueError, match='init_t'):
+        DiffusionPlanner(checkpoint=tiny_checkpoint, init_t=100)
+
+    def offsets(init_t: int) -> np.ndarray:
+        grasps = DiffusionPlanner(checkpoint=tiny_checkpoint, steps=10, refine_steps=0, guidance=0,
+                                  init_t=init_t).propose(hand, cloud, 8, seed=3)
+        assert len(grasps) == 8
+        for g in grasps:
+            assert np.all(g.joints >= hand.lower - 1e-6) and np.all(g.joints <= hand.upper + 1e-6)
+        R = Rotation.from_quat([g.quaternion for g in grasps]).as_matrix()
+        field = object_field(cloud, np.zeros_like(cloud) + [0.0, 0.0, 1.0])
+        start, _, _ = initial_poses(hand_info(hand), field, 8, OptimizerConfig(), torch.Generator().manual_seed(0),
+                                    R)
+        # the same rotations give the same palm placement along them whatever the stand-off drawn: compare the
+        # wrist's offset from that placement's line (the stand-off is along d = -R a)
+        d = -(R @ hand_info(hand).approach_axis)
+        rel = np.array([g.position for g in grasps]) - start.double().numpy()
+        return np.linalg.norm(rel - (rel * d).sum(1, keepdims=True) * d, axis=1)
+    near = offsets(1)  # measured 1.5-9 mm: one step's noise (2.5 mm per axis at t = 1) and the untrained output
+    assert np.median(near) < 0.01 and near.max() < 0.02
+    assert np.median(offsets(0)) > 0.05  # measured 0.12 m

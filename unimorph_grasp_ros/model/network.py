@@ -152,9 +152,9 @@ class UniMorphGrasp(nn.Module):
     @torch.no_grad()
     def sample(self, geometry: HandGeometry, morph: MorphologyBatch, points: torch.Tensor, normals: torch.Tensor,
                rotation: torch.Tensor, steps: int = 20, eta: float = 0.0, generator: torch.Generator | None = None,
-               guidance=None, x_T: torch.Tensor | None = None, stop=None) -> torch.Tensor:
+               guidance=None, x_T: torch.Tensor | None = None, stop=None, start: int | None = None) -> torch.Tensor:
         """Normalized poses x0 (n, 27) for one hand (batch 1), one centred cloud (N, 3) with normals, and the n
-        grasp rotations (n, 3, 3) to generate them for; `stop` as in the schedule's `sample`."""
+        grasp rotations (n, 3, 3) to generate them for; `stop`, `x_T` and `start` as in the schedule's `sample`."""
         n, dev = rotation.shape[0], rotation.device
         M = self.encode_hands(morph)
         objects = self.encode_objects(points[None], normals[None])
@@ -172,7 +172,7 @@ class UniMorphGrasp(nn.Module):
             feats, slots = contact_inputs([geometry], zeros, x, mask, lo, hi, obj_pts, obj_nrm, index)
             return self(x, t, cond, feats, slots) * pm
         x0 = self.schedule.sample(net, (n, X_DIM), steps=steps, eta=eta, generator=generator, guidance=guidance,
-                                  clip_x0=3.0, x_T=x_T, stop=stop)
+                                  clip_x0=3.0, x_T=x_T, stop=stop, start=start)
         return x0 * pm
 
     def config_dict(self) -> dict:

@@ -88,8 +88,11 @@ class NoiseSchedule:
                steps: int | None = None, eta: float = 0.0, generator: torch.Generator | None = None,
                guidance: Callable[[torch.Tensor, torch.Tensor], torch.Tensor] | None = None,
                clip_x0: float | None = None, x_T: torch.Tensor | None = None,
-               stop: Callable[[], bool] | None = None) -> torch.Tensor:
+               stop: Callable[[], bool] | None = None, start: int | None = None) -> torch.Tensor:
         """DDIM (eta=0, deterministic) or ancestral DDPM-like (eta=1) sampling over `steps` timesteps.
+
+        `start` < T begins at that noise level instead of pure noise (SDEdit, Meng et al. 2022): `x_T` is then the
+        caller's x_start (a guess noised to `start` by `add_noise`) and only the schedule's timesteps <= start run.
 
         `net(x_t, t)` is the network output (read by `self.prediction`); `guidance(x0_hat, t)` optionally returns a
         correction added to x0_hat (physics-guided sampling: minus a step along the gradient of the physics energy).
@@ -99,6 +102,10 @@ class NoiseSchedule:
         device = generator.device if generator is not None else None
         x = torch.randn(shape, generator=generator, device=device) if x_T is None else x_T
         ts = self.ddim_timesteps(steps or self.T)
+        if start is not None and start < self.T:
+            if x_T is None:
+                raise ValueError('start < T needs x_T: the guess noised to that level')
+            ts = [t for t in ts if t <= start] or [max(1, int(start))]
         for i, t in enumerate(ts):
             tt = torch.full((shape[0],), t, dtype=torch.long, device=x.device)
             x0, eps = self.split(x, net(x, tt), tt)

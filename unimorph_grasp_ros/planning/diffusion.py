@@ -17,11 +17,11 @@ from ..model.checkpoint import DEFAULT_CHECKPOINT, load_model
 from ..model.contact import HandGeometry
 from ..model.losses import LossWeights, physics_losses
 from ..model.network import INPUT_NORMALS, MorphologyBatch
-from ..model.pose import decode, world_position
+from ..model.pose import canonical_position, decode, encode, pose_mask, world_position
 from ..morphology import Hand
 from ..morphology.rotations import matrix_to_quaternion
 from ..synthesis.handinfo import hand_info
-from ..synthesis.optimizer import OptimizerConfig, optimize
+from ..synthesis.optimizer import OptimizerConfig, initial_poses, optimize
 from .interface import PlannedGrasp
 from .optimization import cloud_points_normals, object_field, planned_grasps
 from .pregrasp import object_in_root_frames, pre_grasp
@@ -50,10 +50,13 @@ class DiffusionPlanner:
     `refine_steps` > 0 continues each sample with that many noise-free steps of the optimization planner's grasp
     energy; 0 is the paper's method (pure sampling). `guidance` > 0 steps each x0-hat out of penetration during
     sampling (helps pure sampling, hurts before refinement); None = PURE_GUIDANCE without refinement, 0 with it.
+    `init_t` in 1..T-1 starts denoising at that noise level from the optimization planner's starting hands (palm
+    toward the object at a stand-off, fingers part-closed) noised to it (SDEdit) instead of from pure noise.
     The defaults are the measured best (docs/evaluation.md: 50 refinement steps for the node)."""
 
     def __init__(self, checkpoint: str | Path | None = None, steps: int = 20, guidance: float | None = None,
-                 eta: float = 0.0, refine_steps: int = 50, max_cloud_points: int = 2048, device: str = 'cpu'):
+                 eta: float = 0.0, refine_steps: int = 50, max_cloud_points: int = 2048, device: str = 'cpu',
+                 init_t: int = 0):
         self.device = torch.device(device)
         if self.device.type == 'cuda' and not torch.cuda.is_available():
             raise ValueError(f'device {device!r} requested but torch sees no CUDA device: use device "cpu"')
@@ -64,6 +67,10 @@ class DiffusionPlanner:
             guidance = PURE_GUIDANCE if self.refine is None else 0.0
         self.steps, self.guidance, self.eta = steps, float(guidance), eta
         self.max_cloud_points = max_cloud_points
+        T = self.model.schedule.T
+        if not 0 <= int(init_t) < T:
+            raise ValueError(f'init_t must be 0 (pure noise) or 1..{T - 1}, got {init_t}')
+        self.init_t = int(init_t)
         self._hand_cache: dict[str, tuple[MorphologyBatch, HandGeometry]] = {}
         self.weights = LossWeights()
 
@@ -104,10 +111,16 @@ class DiffusionPlanner:
             if deadline is not None and time.monotonic() > deadline:
                 cut.append(True)
             return bool(cut)
+        x_start = None
+        if self.init_t:
+            x_start = self._start(hand, pts_all, nrm_all, centre, R, mask, lo, hi, seed, deadline)
+            if x_start is None:
+                return []
+            x_start = x_start.to(dev)
         x0 = self.model.sample(geom, morph.map(lambda a: a.to(dev)), pts.to(dev), nrm.to(dev), R.to(dev),
                                steps=self.steps, eta=self.eta, generator=gen,
                                guidance=None if guide is None else (lambda x, t: guide(x.cpu()).to(dev)),
-                               stop=stop).cpu()
+                               stop=stop, x_T=x_start, start=self.init_t or None).cpu()
         if cut:
             return []  # the deadline came mid-denoising: an unfinished estimate is not a proposal
         t_prime, q24 = decode(x0, mask, lo, hi)
@@ -130,6 +143,21 @@ class DiffusionPlanner:
                                      'erf': float(phys['erf'][i]), 'srf': float(phys['srf'][i])}) for i in range(n)]
         out.sort(key=lambda g: -g.score)
         return out
+
+    def _start(self, hand: Hand, pts: np.ndarray, normals: np.ndarray, centre: np.ndarray, R: torch.Tensor,
+               mask, lo, hi, seed: int, deadline: float | None) -> torch.Tensor | None:
+        """x at noise level init_t: the optimizer's starting hands for these rotations, encoded and noised."""
+        field = object_field(pts, normals, deadline)
+        if field is None:
+            return None
+        info = hand_info(hand)
+        g = torch.Generator().manual_seed(int(seed) + 1)
+        t, _, q_dof = initial_poses(info, field, len(R), OptimizerConfig(), g, R.double().numpy())
+        q24 = torch.as_tensor(hand.joints_to_canonical(info.full_joints(q_dof).double().numpy()), dtype=torch.float32)
+        t_prime = canonical_position(t.float(), torch.as_tensor(centre, dtype=torch.float32), R)
+        x = encode(t_prime, q24, mask, lo, hi) * pose_mask(mask).float()
+        k = torch.full((len(R),), self.init_t, dtype=torch.long)
+        return self.model.schedule.add_noise(x, torch.randn(x.shape, generator=g), k)
 
     def _guidance(self, geom: HandGeometry, mask, lo, hi, obj_pts, obj_nrm):
         """Physics-guided sampling: x0-hat moved by -guidance x the gradient of the penetration terms (ERF + SRF).
