@@ -151,3 +151,21 @@ def test_sampling_can_start_from_the_optimizers_hands(tiny_checkpoint):
     near = offsets(1)  # measured 1.5-9 mm: one step's noise (2.5 mm per axis at t = 1) and the untrained output
     assert np.median(near) < 0.01 and near.max() < 0.02
     assert np.median(offsets(0)) > 0.05  # measured 0.12 m
+
+
+def test_a_re_rooted_hands_poses_come_back_for_the_urdfs_root(tiny_checkpoint):
+    """align_approach: a hand turned onto the training hands' mean is planned re-rooted and its wrist comes back
+    as the URDF root's, so a cone stated for the real palm still holds; a hand inside the spread is planned as
+    it is (the same proposals as without alignment)."""
+    hand = load_hand(embedded_hands_dir() / 'allegro_like.urdf', num_surface_points=256)
+    cloud = trimesh.sample.sample_surface(trimesh.creation.box(extents=(0.06, 0.05, 0.08)), 512, seed=0)[0]
+    cone = ApproachCone(np.array([0.0, 1.0, 0.0]), 0.3)
+    turned = DiffusionPlanner(checkpoint=tiny_checkpoint, steps=3, refine_steps=0, align_spread=0.0).propose(
+        hand, cloud, 8, seed=0, approach=cone)
+    assert len(turned) == 8 and all(len(g.joints) == len(hand.joint_names) for g in turned)
+    R = Rotation.from_quat([g.quaternion for g in turned]).as_matrix()
+    assert cone.contains(R @ hand_info(hand).approach_axis).all()
+    kept, plain = (DiffusionPlanner(checkpoint=tiny_checkpoint, steps=3, refine_steps=0, align_approach=a).propose(
+        hand, cloud, 8, seed=0) for a in (True, False))
+    assert all(np.array_equal(k.position, p.position) and np.array_equal(k.quaternion, p.quaternion)
+               for k, p in zip(kept, plain))

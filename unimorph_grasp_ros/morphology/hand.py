@@ -26,6 +26,7 @@ class Hand:
 
     def __init__(self, urdf: LoadedURDF, override: dict | None = None, num_surface_points: int = 1024):
         self.urdf = urdf
+        self.override = override  # kept so that a derived hand (planning.hand_frame) maps the same way
         self.tree = HandTree(urdf.model)
         self.mapping: CanonicalMapping = map_hand(self.tree, override)
         self.graph: MorphologyGraph = build_graph(self.tree, self.mapping)

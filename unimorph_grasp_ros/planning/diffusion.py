@@ -12,6 +12,7 @@ from pathlib import Path
 
 import numpy as np
 import torch
+from scipy.spatial.transform import Rotation
 
 from ..model.checkpoint import DEFAULT_CHECKPOINT, load_model
 from ..model.contact import HandGeometry
@@ -22,6 +23,7 @@ from ..morphology import Hand
 from ..morphology.rotations import matrix_to_quaternion
 from ..synthesis.handinfo import hand_info
 from ..synthesis.optimizer import OptimizerConfig, initial_poses, optimize
+from .hand_frame import TRAINING_SPREAD, reframed, root_pose
 from .interface import PlannedGrasp
 from .optimization import cloud_points_normals, object_field, planned_grasps
 from .pregrasp import object_in_root_frames, pre_grasp
@@ -52,11 +54,13 @@ class DiffusionPlanner:
     sampling (helps pure sampling, hurts before refinement); None = PURE_GUIDANCE without refinement, 0 with it.
     `init_t` in 1..T-1 starts denoising at that noise level from the optimization planner's starting hands (palm
     toward the object at a stand-off, fingers part-closed) noised to it (SDEdit) instead of from pure noise.
-    The defaults are the measured best (docs/evaluation.md: 50 refinement steps for the node)."""
+    `align_approach`: a hand whose palm faces more than `align_spread` from the training hands' mean is planned
+    re-rooted so that it faces that way (planning.hand_frame). The defaults are the measured best
+    (docs/evaluation.md: 50 refinement steps for the node)."""
 
     def __init__(self, checkpoint: str | Path | None = None, steps: int = 20, guidance: float | None = None,
                  eta: float = 0.0, refine_steps: int = 50, max_cloud_points: int = 2048, device: str = 'cpu',
-                 init_t: int = 0):
+                 init_t: int = 0, align_approach: bool = True, align_spread: float = TRAINING_SPREAD):
         self.device = torch.device(device)
         if self.device.type == 'cuda' and not torch.cuda.is_available():
             raise ValueError(f'device {device!r} requested but torch sees no CUDA device: use device "cpu"')
@@ -71,6 +75,8 @@ class DiffusionPlanner:
         if not 0 <= int(init_t) < T:
             raise ValueError(f'init_t must be 0 (pure noise) or 1..{T - 1}, got {init_t}')
         self.init_t = int(init_t)
+        self.align_approach, self.align_spread = bool(align_approach), float(align_spread)
+        self._reframed: dict[str, tuple[Hand, np.ndarray]] = {}
         self._hand_cache: dict[str, tuple[MorphologyBatch, HandGeometry]] = {}
         self.weights = LossWeights()
 
@@ -84,7 +90,24 @@ class DiffusionPlanner:
                 *, support_plane=None, approach: ApproachCone | None = None) -> list[PlannedGrasp]:
         """See planning.interface.Planner. Rotations are drawn inside `approach`; with only a `support_plane`,
         inside the half-space cone of approaches from the free side (PLANE_CONE around minus its normal), so no
-        hand is asked to reach up through the table."""
+        hand is asked to reach up through the table. With `align_approach` a hand whose palm faces outside the
+        training hands' spread is planned re-rooted (planning.hand_frame), its poses mapped back to its root."""
+        if not self.align_approach:
+            return self._propose(hand, cloud, num_samples, seed, deadline, support_plane=support_plane,
+                                 approach=approach)
+        if hand.hand_id not in self._reframed:
+            self._reframed[hand.hand_id] = reframed(hand, self.align_spread)
+        inner, R = self._reframed[hand.hand_id]
+        out = self._propose(inner, cloud, num_samples, seed, deadline, support_plane=support_plane, approach=approach)
+        if inner is hand:
+            return out
+        for g in out:
+            _, rot = root_pose(g.position, Rotation.from_quat(g.quaternion).as_matrix(), R)
+            g.quaternion = Rotation.from_matrix(rot).as_quat()
+        return out
+
+    def _propose(self, hand: Hand, cloud: np.ndarray, num_samples: int, seed: int, deadline: float | None = None,
+                 *, support_plane=None, approach: ApproachCone | None = None) -> list[PlannedGrasp]:
         if deadline is not None and time.monotonic() > deadline:
             return []  # not even one denoiser pass fits (a pass of 256 samples takes about a second)
         if approach is None and support_plane is not None:
