@@ -1,4 +1,6 @@
-"""`unimorph-grasp hand`: the installed console script prints the mapping, renders it, and fails clearly."""
+"""`unimorph-grasp hand`: the installed console script prints the mapping and renders it (one run of the script;
+the other checks call its `main` in this process, which saves the ~6 s start of a process that imports torch),
+and fails clearly."""
 
 from __future__ import annotations
 
@@ -8,6 +10,7 @@ import subprocess
 
 from conftest import REPO, shared_hand
 
+from unimorph_grasp_ros.cli import main
 from unimorph_grasp_ros.morphology import SLOT_NAMES
 
 
@@ -16,10 +19,9 @@ def _cli() -> str:
     return shutil.which('unimorph-grasp') or str(installed)
 
 
-def test_hand_json_lists_all_slots():
-    out = subprocess.run([_cli(), 'hand', str(shared_hand('allegro_hand')), '--json'], capture_output=True,
-                         text=True, check=True)
-    data = json.loads(out.stdout)
+def test_hand_json_lists_all_slots(capsys):
+    assert main(['hand', str(shared_hand('allegro_hand')), '--json']) == 0
+    data = json.loads(capsys.readouterr().out)
     assert data['dof'] == 16
     assert [s['slot'] for s in data['slots']] == SLOT_NAMES
     by_slot = {s['slot']: s for s in data['slots']}
@@ -36,10 +38,9 @@ def test_hand_table_and_png(tmp_path):
     assert png.stat().st_size > 10_000 and png.read_bytes()[:4] == b'\x89PNG'
 
 
-def test_unmappable_hand_exits_nonzero_with_reason(tmp_path):
+def test_unmappable_hand_exits_nonzero_with_reason(tmp_path, capsys):
     urdf = tmp_path / 'arm.urdf'
     urdf.write_text('<robot name="arm"><link name="a"/><link name="b"/><joint name="j" type="revolute">'
                     '<parent link="a"/><child link="b"/><limit lower="0" upper="1"/></joint></robot>')
-    out = subprocess.run([_cli(), 'hand', str(urdf)], capture_output=True, text=True)
-    assert out.returncode != 0
-    assert 'no branching' in out.stderr
+    assert main(['hand', str(urdf)]) != 0
+    assert 'no branching' in capsys.readouterr().err

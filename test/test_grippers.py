@@ -8,8 +8,6 @@ included), and a hand-built centred grasp of a box passes the force test in both
 from __future__ import annotations
 
 import json
-import shutil
-import subprocess
 
 import numpy as np
 import pytest
@@ -17,7 +15,6 @@ import pytorch_kinematics as pk
 import torch
 import trimesh
 import yourdfpy
-from conftest import REPO
 
 from unimorph_grasp_ros.morphology import EMBEDDED_GRIPPERS, embedded_hands_dir, load_hand
 from unimorph_grasp_ros.morphology.closing import closing_directions
@@ -29,11 +26,6 @@ PADS = {'two_finger_like': ('left_pad', 'right_pad'), 'parallel_jaw_like': ('lef
 
 def _path(name: str):
     return embedded_hands_dir() / f'{name}.urdf'
-
-
-def _cli() -> str:
-    installed = REPO / 'install/unimorph_grasp_ros/lib/unimorph_grasp_ros/unimorph-grasp'
-    return shutil.which('unimorph-grasp') or str(installed)
 
 
 @pytest.mark.parametrize('name', EMBEDDED_GRIPPERS)
@@ -51,12 +43,14 @@ def test_maps_to_thumb_and_one_finger(name):
 
 
 @pytest.mark.parametrize('name', EMBEDDED_GRIPPERS)
-def test_cli_hand_maps_the_gripper(name):
-    out = subprocess.run([_cli(), 'hand', str(_path(name)), '--json'], capture_output=True, text=True, check=True)
-    slots = {s['slot']: s['joint'] for s in json.loads(out.stdout)['slots'] if s['active']}
+def test_cli_hand_maps_the_gripper(name, capsys):
+    from unimorph_grasp_ros.cli import main  # the command's own entry, in this process (test_cli_hand runs the script)
+
+    assert main(['hand', str(_path(name)), '--json']) == 0
+    slots = {s['slot']: s['joint'] for s in json.loads(capsys.readouterr().out)['slots'] if s['active']}
     assert slots == {'THJ5': ACTUATED[name]}
-    table = subprocess.run([_cli(), 'hand', str(_path(name))], capture_output=True, text=True, check=True).stdout
-    assert 'mimic (coupled, not slots)' in table
+    assert main(['hand', str(_path(name))]) == 0
+    assert 'mimic (coupled, not slots)' in capsys.readouterr().out
 
 
 @pytest.mark.parametrize('name', EMBEDDED_GRIPPERS)
