@@ -108,7 +108,7 @@ def test_action_send_goal_with_feedback(ros2, launched):
 
 def test_topic_echo_started_after_the_result_gets_it(ros2, launched):
     """A late joiner by the CLI: ~/grasps is transient local, so `ros2 topic echo` started now sees the last result."""
-    out = ros2.run('topic', 'echo', '--once', '--no-daemon', '--spin-time', '3', '/unimorph_grasp/grasps',
+    out = ros2.run('topic', 'echo', '--once', '--no-daemon', '--spin-time', '5', '/unimorph_grasp/grasps',
                    'unimorph_grasp_interfaces/msg/GraspArray', timeout=90)
     assert out.returncode == 0, out.stderr
     assert f'hand_name: {HAND}' in out.stdout and 'grasp_posture' in out.stdout, out.stdout[-2000:]
@@ -117,17 +117,17 @@ def test_topic_echo_started_after_the_result_gets_it(ros2, launched):
 def test_ros2_run_and_parameters(ros2, logs):
     """`ros2 run unimorph_grasp_ros server`; parameters through `ros2 param`: a bad value is refused with its
     reason by the node's set-parameters check; SIGINT ends it with exit code 0. `--spin-time` is the discovery
-    window that `--no-daemon` verbs spin in full (5 s cost 5 s per call; 1 s missed the node 2 times in 6 here)."""
+    window that `--no-daemon` verbs spin in full: 5 s costs 5 s per call, but 1 s missed the node 2 times in 6."""
     server = ros2.start('run', 'run', 'unimorph_grasp_ros', 'server', '--ros-args', '-r', '__node:=cli_grasp',
                         '-p', 'verifier.workers:=1')
     try:
         wait_for_output(server, 'ready:', 120)
-        get = ros2.run('param', 'get', '--no-daemon', '--spin-time', '3', '/cli_grasp', 'planner')
+        get = ros2.run('param', 'get', '--no-daemon', '--spin-time', '5', '/cli_grasp', 'planner')
         assert get.returncode == 0 and 'String value is: optimization' in get.stdout, (get.stdout, get.stderr)
-        bad = ros2.run('param', 'set', '--no-daemon', '--spin-time', '3', '/cli_grasp', 'planner', 'magic')
+        bad = ros2.run('param', 'set', '--no-daemon', '--spin-time', '5', '/cli_grasp', 'planner', 'magic')
         assert "Setting parameter failed: unknown planner 'magic'" in bad.stdout + bad.stderr, (bad.stdout,
                                                                                                  bad.stderr)
-        good = ros2.run('param', 'set', '--no-daemon', '--spin-time', '3', '/cli_grasp', 'anytime.max_rounds', '3')
+        good = ros2.run('param', 'set', '--no-daemon', '--spin-time', '5', '/cli_grasp', 'anytime.max_rounds', '3')
         assert 'Set parameter successful' in good.stdout, (good.stdout, good.stderr)
     finally:
         rc = server.stop(signal.SIGINT, timeout=30)
