@@ -14,6 +14,7 @@ import argparse
 import json
 import os
 import re
+import signal
 import statistics
 import subprocess
 import sys
@@ -25,11 +26,10 @@ from startup import RESULTS
 
 from unimorph_grasp_ros.local_dds import isolated_ros_env, random_domain
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / 'test'))
-from node_harness import server_executable  # noqa: E402
-
 
 def command(preload: str, importtime: bool = False) -> list[str]:
+    from node_harness import server_executable  # test/ is on the path once startup is imported
+
     exe = str(server_executable())
     flags = ['-X', 'importtime'] if importtime else []
     if not preload:
@@ -54,7 +54,7 @@ def time_to_ready(cmd: list[str], env: dict[str, str], log: Path, timeout: float
                 time.sleep(0.02)
             raise TimeoutError(f'no ready line in {timeout} s')
         finally:
-            p.send_signal(2)
+            p.send_signal(signal.SIGINT)
             try:
                 p.wait(20)
             except subprocess.TimeoutExpired:
