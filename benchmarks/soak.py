@@ -47,7 +47,7 @@ OBJECT_CENTER = np.array([0.42, -0.07, 0.55])
 FRAME = 'camera_depth_optical_frame'
 NODE_PARAMS = {'verifier.workers': 2, 'voxel_size': 0.0, 'max_points': 1024, 'num_grasps': 1, 'num_samples': 4,
                'timeout': 3.0, 'verify': False, 'verifier.profile': 'paper'}
-BUSY, CANCELED = 6, 9
+NO_CLOUD, BUSY, CANCELED = 2, 6, 9
 
 
 @dataclass
@@ -132,6 +132,20 @@ class Client:
             if any(s == sha1 for _, _, s in self.statuses[-5:]):
                 return True
             time.sleep(0.05)
+        return False
+
+    def wait_cloud(self, seconds: float = 120.0) -> bool:
+        """Until the node has a streamed cloud: probe requests (not counted) while it still answers NO_CLOUD, so a
+        streamer that is slow to start (its imports, discovery on a loaded machine) does not turn the first
+        requests of the run into NO_CLOUD answers."""
+        end = time.monotonic() + seconds
+        while time.monotonic() < end and self.srv.wait_for_service(timeout_sec=max(0.1, end - time.monotonic())):
+            req = self.Request()
+            req.planner, req.num_samples, req.num_grasps, req.verify, req.timeout = 'optimization', 4, 1, False, 1.0
+            resp = self.wait(self.srv.call_async(req), 30)
+            if resp is not None and int(resp.status) not in (NO_CLOUD, BUSY):
+                return True
+            time.sleep(0.2)
         return False
 
     def set_param(self, name: str, value) -> bool:
@@ -428,6 +442,8 @@ def main() -> int:
         sha = describer.publish(embedded_hands_dir() / f'{HANDS[0]}.urdf')
         if not client.wait_hand(sha):
             raise RuntimeError('the node never reported the hand')
+        if not client.wait_cloud():
+            raise RuntimeError('the node never received a streamed cloud')
         for i in range(args.requests):
             if time.monotonic() - t_run > args.max_minutes * 60:
                 print(f'soak: --max-minutes reached after {i} requests', flush=True)
