@@ -104,10 +104,12 @@ def main() -> int:
                     parts.append({'object': objects[i], 'seconds': dt,
                                   'status': ma.status_name(r.status), 'grasps': len(r.grasps),
                                   'sampling': r.time_sampling, 'verification': r.time_verification,
+                                  'preprocess': r.time_preprocess, 'node_total': r.time_total,
                                   'candidates': r.num_candidates, 'rounds': r.rounds, 'message': r.message})
                     print(f'{planner:>12} {hand:>13} #{i} {parts[-1]["object"]:>8}: {dt:6.2f} s '
                           f'{parts[-1]["status"]} {len(r.grasps)} grasps in {r.rounds} rounds ({r.time_sampling:.2f} s '
-                          f'sampling, {r.time_verification:.2f} s verification)', flush=True)
+                          f'sampling, {r.time_verification:.2f} s verification; node {r.time_total:.2f} s, '
+                          f'preprocess {r.time_preprocess:.2f} s)', flush=True)
                 ok = [p for p in parts if p['status'] == 'SUCCESS' and p['grasps'] == args.num_grasps]
                 rows.append({'planner': planner, 'hand': hand, 'p50': percentile(lat, 50), 'p95': percentile(lat, 95),
                              'mean_sampling': float(np.mean([p['sampling'] for p in parts])),

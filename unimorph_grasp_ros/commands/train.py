@@ -30,6 +30,10 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument('--loss-weight', action='append', default=[], metavar='NAME=VALUE',
                    help='change a loss weight of model.losses.LossWeights, e.g. erf=100 (repeatable)')
     p.add_argument('--no-contact', action='store_true', help='ablation: no contact tokens')
+    p.add_argument('--root-variants', type=int, default=0, help='re-rooted copies of each training hand in random '
+                   'root frames (training/root_variants.py); 0 = the URDFs\' own frames only')
+    p.add_argument('--root-max-angle', type=float, default=90.0, help='degrees: the copies\' frames turn by up to this')
+    p.add_argument('--root-share', type=float, default=0.5, help='probability a batch\'s hand is drawn as a copy')
     p.add_argument('--dim', type=int, default=128)
     p.add_argument('--seed', type=int, default=0)
     p.add_argument('--min-quality', type=float, default=0.0, help='drop grasps with verifier quality below this')
@@ -56,6 +60,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     q.add_argument('--grasps-per-object', type=int, default=8)
     q.add_argument('--threads', type=int, default=os.cpu_count() or 1)
     q.add_argument('--cloud-points', type=int, default=2048, help='surface points per object cloud')
+    q.add_argument('--turned', type=float, default=0.0, metavar='DEG', help='probe every hand in a root frame '
+                   'turned by up to DEG degrees (a seeded copy per hand): does the model read the frame?')
     q.add_argument('--json', action='store_true', help='print the numbers as JSON')
     q.set_defaults(func=run_probe)
 
@@ -76,9 +82,11 @@ def _probe_callback(args: argparse.Namespace):
             model = NoiseExperts(base, model, args.max_t)
         if 'sets' not in state:
             state['sets'] = {'': probe_set(held_out, model), 'train_': probe_set(trainer.data, model, seed=4321)}
+            if args.root_variants:  # held-out hands in turned frames: is the frame read from the morphology?
+                state['sets']['turned_'] = _turned_set(held_out, model, args.root_max_angle)
         out = {}
         for prefix, ps in state['sets'].items():
-            res = run_probe(model, ps, samples=not prefix)
+            res = run_probe(model, ps, samples=prefix != 'train_')
             print(f'\n[probe step {trainer.step}{" training objects" if prefix else ""}]\n{format_probe(res)}',
                   file=sys.stderr, flush=True)
             out |= {k.replace('probe/', f'probe/{prefix}'): v for k, v in summary(res).items()}
@@ -87,6 +95,16 @@ def _probe_callback(args: argparse.Namespace):
             _export(args, trainer)
         return out
     return callback
+
+
+def _turned_set(data, model, max_angle: float, objects: int = 8, grasps_per_object: int = 8):
+    """The probe's grasps with every hand as a re-rooted copy turned by up to `max_angle` degrees (seeded)."""
+    import math
+
+    from ..training.probe import probe_set
+    from ..training.root_variants import with_root_variants
+    return probe_set(with_root_variants(data, 1, math.radians(max_angle), seed=99), model, objects,
+                     grasps_per_object, variant_share=1.0)
 
 
 def _base_network(args: argparse.Namespace):
@@ -109,7 +127,9 @@ def _export(args: argparse.Namespace, trainer):
 
 
 def _meta(args: argparse.Namespace, trainer) -> dict:
-    return {'data': str(args.data), 'grasps': len(trainer.data), 'hands': [h.hand_id for h in trainer.data.hands],
+    variants = trainer.data.root_variants
+    hands = trainer.data.hands[:len(variants)] if variants else trainer.data.hands
+    return {'data': str(args.data), 'grasps': len(trainer.data), 'hands': [h.hand_id for h in hands],
             'steps': trainer.step, 'init': trainer.init, 'command': ' '.join(sys.argv)}
 
 
@@ -153,7 +173,9 @@ def run(args: argparse.Namespace) -> int:
         return 2
     cfg = TrainConfig(steps=args.steps, lr=args.lr, warmup=args.warmup, objects_per_batch=args.objects_per_batch,
                       grasps_per_object=args.grasps_per_object, seed=args.seed, physics_every=args.physics_every,
-                      min_snr_gamma=args.min_snr_gamma, max_t=args.max_t, device=args.device, losses=weights)
+                      min_snr_gamma=args.min_snr_gamma, max_t=args.max_t, device=args.device, losses=weights,
+                      root_variants=args.root_variants, root_max_angle=args.root_max_angle,
+                      root_share=args.root_share)
     model_cfg = ModelConfig(dim=args.dim, prediction=args.prediction, contact=not args.no_contact)
     trainer = Trainer(data, args.out, model_cfg, cfg, init=args.init)
     callback = _probe_callback(args) if args.probe_data else None
@@ -184,6 +206,8 @@ def run_probe(args: argparse.Namespace) -> int:
     if len(data) == 0:
         print(f'error: no {args.split} grasps in {args.data}', file=sys.stderr)
         return 2
-    res = probe(model, probe_set(data, model, args.objects, args.grasps_per_object))
+    ps = (_turned_set(data, model, args.turned, args.objects, args.grasps_per_object) if args.turned > 0
+          else probe_set(data, model, args.objects, args.grasps_per_object))
+    res = probe(model, ps)
     print(json.dumps(res, indent=1) if args.json else format_probe(res))
     return 0

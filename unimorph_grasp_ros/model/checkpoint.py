@@ -20,7 +20,8 @@ class CheckpointError(ValueError):
 
 
 def load_model(path: str | Path | None = None) -> UniMorphGrasp | NoiseExperts:
-    """Weights exported by training/train.py (fp16 on disk, fp32 in memory), in eval mode."""
+    """Weights exported by training/train.py (fp16 on disk, fp32 in memory), in eval mode; the file's meta (what
+    it was trained on, e.g. 'training_frame') as the model's `meta`."""
     path = Path(path) if path else DEFAULT_CHECKPOINT
     if not path.is_file():
         raise FileNotFoundError(f'no diffusion checkpoint at {path}: train one (unimorph-grasp train) or use '
@@ -28,17 +29,20 @@ def load_model(path: str | Path | None = None) -> UniMorphGrasp | NoiseExperts:
     try:
         ck = torch.load(path, map_location='cpu', weights_only=False)
         cfg, state = dict(ck['model_config']), ck['model']
-        low = ck.get('low_noise')
+        low, meta = ck.get('low_noise'), dict(ck.get('meta') or {})
         low_parts = None if low is None else (dict(low['model_config']), low['model'], int(low['max_t']))
     except Exception as exc:  # noqa: BLE001 - any unreadable file is the same error to the caller
         raise CheckpointError(f'cannot read diffusion checkpoint {path}: {exc}') from exc
     base = _network(path, cfg, state)
     if low_parts is None:
-        return base.eval()
-    try:
-        return NoiseExperts(base, _network(path, low_parts[0], low_parts[1]), low_parts[2]).eval()
-    except ValueError as exc:
-        raise CheckpointError(f'checkpoint {path}: {exc}') from exc
+        model = base.eval()
+    else:
+        try:
+            model = NoiseExperts(base, _network(path, low_parts[0], low_parts[1]), low_parts[2]).eval()
+        except ValueError as exc:
+            raise CheckpointError(f'checkpoint {path}: {exc}') from exc
+    model.meta = meta
+    return model
 
 
 def _network(path: Path, cfg: dict, state: dict) -> UniMorphGrasp:

@@ -23,7 +23,7 @@ from ..morphology import Hand
 from ..morphology.rotations import matrix_to_quaternion
 from ..synthesis.handinfo import hand_info
 from ..synthesis.optimizer import OptimizerConfig, initial_poses, optimize
-from .hand_frame import TRAINING_SPREAD, reframed, root_pose
+from .hand_frame import TRAINING_APPROACH, TRAINING_SPREAD, reframed, root_pose
 from .interface import PlannedGrasp
 from .optimization import cloud_points_normals, object_field, planned_grasps
 from .pregrasp import object_in_root_frames, pre_grasp
@@ -54,13 +54,13 @@ class DiffusionPlanner:
     sampling (helps pure sampling, hurts before refinement); None = PURE_GUIDANCE without refinement, 0 with it.
     `init_t` in 1..T-1 starts denoising at that noise level from the optimization planner's starting hands (palm
     toward the object at a stand-off, fingers part-closed) noised to it (SDEdit) instead of from pure noise.
-    `align_approach`: a hand whose palm faces more than `align_spread` from the training hands' mean is planned
-    re-rooted so that it faces that way (planning.hand_frame). The defaults are the measured best
-    (docs/evaluation.md: 50 refinement steps for the node)."""
+    `align_approach`: a hand whose palm faces more than `align_spread` (None: the checkpoint's training spread)
+    from the training hands' mean is planned re-rooted so that it faces that way (planning.hand_frame). The
+    defaults are the measured best (docs/evaluation.md: 50 refinement steps for the node)."""
 
     def __init__(self, checkpoint: str | Path | None = None, steps: int = 20, guidance: float | None = None,
                  eta: float = 0.0, refine_steps: int = 50, max_cloud_points: int = 2048, device: str = 'cpu',
-                 init_t: int = 0, align_approach: bool = True, align_spread: float = TRAINING_SPREAD):
+                 init_t: int = 0, align_approach: bool = True, align_spread: float | None = None):
         self.device = torch.device(device)
         if self.device.type == 'cuda' and not torch.cuda.is_available():
             raise ValueError(f'device {device!r} requested but torch sees no CUDA device: use device "cpu"')
@@ -75,7 +75,11 @@ class DiffusionPlanner:
         if not 0 <= int(init_t) < T:
             raise ValueError(f'init_t must be 0 (pure noise) or 1..{T - 1}, got {init_t}')
         self.init_t = int(init_t)
-        self.align_approach, self.align_spread = bool(align_approach), float(align_spread)
+        frame = (getattr(self.model, 'meta', None) or {}).get('training_frame')  # exports since session 11
+        self.align_target = np.asarray(frame['approach']) if frame else TRAINING_APPROACH
+        default_spread = float(frame['spread']) if frame else TRAINING_SPREAD
+        self.align_approach = bool(align_approach)
+        self.align_spread = default_spread if align_spread is None else float(align_spread)
         self._reframed: dict[str, tuple[Hand, np.ndarray]] = {}
         self._hand_cache: dict[str, tuple[MorphologyBatch, HandGeometry]] = {}
         self.weights = LossWeights()
@@ -96,7 +100,7 @@ class DiffusionPlanner:
             return self._propose(hand, cloud, num_samples, seed, deadline, support_plane=support_plane,
                                  approach=approach)
         if hand.hand_id not in self._reframed:
-            self._reframed[hand.hand_id] = reframed(hand, self.align_spread)
+            self._reframed[hand.hand_id] = reframed(hand, self.align_spread, self.align_target)
         inner, R = self._reframed[hand.hand_id]
         out = self._propose(inner, cloud, num_samples, seed, deadline, support_plane=support_plane, approach=approach)
         if inner is hand:

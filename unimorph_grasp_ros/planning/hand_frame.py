@@ -13,25 +13,27 @@ network plans that hand, and each pose of the new root maps back to the URDF's r
 from __future__ import annotations
 
 import numpy as np
-from lxml import etree
 from scipy.spatial.transform import Rotation
 
-from ..morphology import Hand, load_hand
+from ..morphology import Hand
+from ..morphology.rerooting import FRAME_LINK, old_root_rotation, rerooted
 from ..synthesis.handinfo import hand_info
 
-FRAME_LINK = 'unimorph_grasp_frame'
+__all__ = ['FRAME_LINK', 'TRAINING_APPROACH', 'TRAINING_SPREAD', 'approach_alignment', 'reframed', 'root_pose']
 #: mean approach axis (root frame) of the 33 hands the shipped network trained on (the 3 embedded, random_hand
 #: 0-29); all of them lie within TRAINING_SPREAD of it (measured 1-37 degrees; test_hand_frame.py checks the
-#: embedded three and three random ones). A network trained on other hands needs these measured again.
+#: embedded three and three random ones). Checkpoints exported since carry their own (meta 'training_frame',
+#: training/root_variants.py); these are the fallback for the shipped file, which predates that.
 TRAINING_APPROACH = np.array([0.13444256, -0.47180216, 0.87139424])
 TRAINING_SPREAD = float(np.deg2rad(37.0))
 
 
-def approach_alignment(hand: Hand, spread: float = TRAINING_SPREAD) -> np.ndarray:
-    """(3, 3) R turning the hand's approach axis a onto TRAINING_APPROACH by the smallest rotation (R a = A), or
-    the identity when a is already within `spread` (rad) of it."""
+def approach_alignment(hand: Hand, spread: float = TRAINING_SPREAD,
+                       approach: np.ndarray = TRAINING_APPROACH) -> np.ndarray:
+    """(3, 3) R turning the hand's approach axis a onto the training mean `approach` by the smallest rotation
+    (R a = A), or the identity when a is already within `spread` (rad) of it."""
     a = hand_info(hand).approach_axis
-    A = TRAINING_APPROACH / np.linalg.norm(TRAINING_APPROACH)
+    A = np.asarray(approach, dtype=float) / np.linalg.norm(approach)
     angle = float(np.arccos(np.clip(a @ A, -1.0, 1.0)))
     if angle <= spread or angle < 1e-9:
         return np.eye(3)
@@ -41,29 +43,18 @@ def approach_alignment(hand: Hand, spread: float = TRAINING_SPREAD) -> np.ndarra
     return Rotation.from_rotvec(axis / np.linalg.norm(axis) * angle).as_matrix()
 
 
-def reframed(hand: Hand, spread: float = TRAINING_SPREAD) -> tuple[Hand, np.ndarray]:
+def reframed(hand: Hand, spread: float = TRAINING_SPREAD,
+             approach: np.ndarray = TRAINING_APPROACH) -> tuple[Hand, np.ndarray]:
     """(the hand to plan, R): the hand with a new root link FRAME_LINK above its root, R = the old root's
     orientation in the new root's frame (`approach_alignment`); the hand itself and the identity when there is
     nothing to turn. Joint names, their order and the canonical mapping are unchanged."""
-    R = approach_alignment(hand, spread)
+    R = approach_alignment(hand, spread, approach)
     if np.array_equal(R, np.eye(3)):
         return hand, R
-    root = etree.fromstring(hand.xml.encode())
-    joint = etree.Element('joint', name=f'{FRAME_LINK}_joint', type='fixed')
-    etree.SubElement(joint, 'parent', link=FRAME_LINK)
-    etree.SubElement(joint, 'child', link=hand.tree.root_link)
-    rpy = Rotation.from_matrix(R).as_euler('xyz')  # URDF rpy: fixed axes x, y, z
-    etree.SubElement(joint, 'origin', xyz='0 0 0', rpy=' '.join(f'{v:.12g}' for v in rpy))
-    root.insert(0, joint)
-    root.insert(0, etree.Element('link', name=FRAME_LINK))
-    new = load_hand(etree.tostring(root, encoding='unicode'), override=hand.override,
-                    num_surface_points=hand.num_surface_points)
-    if new.joint_names != hand.joint_names or new.mapping.slot_joint != hand.mapping.slot_joint:
-        raise ValueError(f're-rooting changed the joints or the canonical mapping of {hand.name!r}')
-    return new, R
+    return rerooted(hand, R), R
 
 
 def root_pose(position: np.ndarray, rotation: np.ndarray, R: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Pose of the URDF's root from the pose of the new root (positions (n, 3), rotations (n, 3, 3)): the fixed
     joint has no offset, so only the orientation changes."""
-    return np.asarray(position), np.asarray(rotation) @ R
+    return np.asarray(position), old_root_rotation(rotation, R)

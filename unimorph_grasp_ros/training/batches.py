@@ -35,6 +35,8 @@ class TrainingSet:
     rot6d: np.ndarray  # (G, 6)
     q24: np.ndarray  # (G, 24)
     surface_normals: list[np.ndarray] | None = None  # None: use object_normals
+    # per hand of the data: [(index into hands of a re-rooted copy, R), ...] (training/root_variants.py)
+    root_variants: list[list[tuple[int, np.ndarray]]] | None = None
 
     def __len__(self) -> int:
         return len(self.hand_idx)
@@ -92,12 +94,16 @@ class _Cycle:
 class ObjectGroupedSampler:
     """Batches of `objects_per_batch` objects x up to `grasps_per_object` of their grasps (fewer when an object
     has fewer: no grasp is repeated within a batch). Each draw of an object uses one of `subsets` random point
-    subsets of its cloud (kept with their FPS/kNN indices), so the encoder never sees just one fixed sample."""
+    subsets of its cloud (kept with their FPS/kNN indices), so the encoder never sees just one fixed sample. With
+    root variants in the data, each hand of a batch is, with probability `variant_share`, one random re-rooted copy
+    of itself for all its grasps in that batch (one copy per hand keeps the batch's distinct hands, and so the
+    morphology encoder's and the physics losses' work, as without)."""
 
     def __init__(self, data: TrainingSet, objects_per_batch: int = 16, grasps_per_object: int = 8,
-                 num_points: int = 1024, seed: int = 0, subsets: int = 4):
+                 num_points: int = 1024, seed: int = 0, subsets: int = 4, variant_share: float = 0.0):
         self.data, self.opb, self.gpo, self.num_points, self.subsets = (data, objects_per_batch, grasps_per_object,
                                                                          num_points, subsets)
+        self.variant_share = float(variant_share) if data.root_variants else 0.0
         self.rng = np.random.default_rng(seed)
         by_object = [np.flatnonzero(data.object_idx == o) for o in range(len(data.object_points))]
         self.objects = np.array([o for o, g in enumerate(by_object) if len(g)])
@@ -138,6 +144,18 @@ class ObjectGroupedSampler:
             cache.append((pts - c, nrm, encoder.indices((pts - c)[None]), c, true))
         return cache[k]
 
+    def _root_variants(self, hidx: torch.Tensor, R: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        """Hand indices and root orientations with some hands swapped for a re-rooted copy (Q' = Q R_v^T)."""
+        hidx, R = hidx.clone(), R.clone()
+        for h in torch.unique(hidx).tolist():
+            if self.rng.random() >= self.variant_share:
+                continue
+            copy, Rv = self.data.root_variants[h][int(self.rng.integers(len(self.data.root_variants[h])))]
+            sel = hidx == h
+            hidx[sel] = copy
+            R[sel] = R[sel] @ torch.as_tensor(Rv, dtype=R.dtype).T
+        return hidx, R
+
     def __call__(self, encoder: PointTransformerEncoder) -> Batch:
         d = self.data
         objs = self.objects[self.object_cycle.take(min(self.opb, len(self.objects)))]
@@ -153,9 +171,11 @@ class ObjectGroupedSampler:
         rows, groups = np.concatenate(rows), np.concatenate(groups)
         g = torch.as_tensor(groups)
         R = rot6d_to_matrix(torch.as_tensor(d.rot6d[rows], dtype=torch.float32))
+        hidx = torch.as_tensor(d.hand_idx[rows])
+        if self.variant_share > 0:
+            hidx, R = self._root_variants(hidx, R)
         centre = torch.stack(centres)[g]
         t_prime = canonical_position(torch.as_tensor(d.position[rows], dtype=torch.float32), centre, R)
-        hidx = torch.as_tensor(d.hand_idx[rows])
         uniq, hand_row = torch.unique(hidx, return_inverse=True)
         hands = MorphologyBatch.cat([self.morph[h] for h in uniq.tolist()])
         mask, lo, hi = hands.mask[hand_row], hands.lower[hand_row], hands.upper[hand_row]

@@ -39,9 +39,11 @@ class ProbeSet:
 
 
 def probe_set(data: TrainingSet, model: UniMorphGrasp, objects: int = 8, grasps_per_object: int = 8,
-              seed: int = 1234) -> ProbeSet:
-    """A fixed batch of grasps (same every call for the same data and seed)."""
-    sampler = ObjectGroupedSampler(data, objects, grasps_per_object, model.config.num_points, seed=seed, subsets=1)
+              seed: int = 1234, variant_share: float = 0.0) -> ProbeSet:
+    """A fixed batch of grasps (same every call for the same data and seed); with root variants in the data and
+    `variant_share` 1, every hand in one of its re-rooted copies (training/root_variants.py)."""
+    sampler = ObjectGroupedSampler(data, objects, grasps_per_object, model.config.num_points, seed=seed, subsets=1,
+                                   variant_share=variant_share)
     batch = sampler(model.point_encoder)
     used = set(batch.hand_idx.tolist())
     return ProbeSet(batch, [HandGeometry(h, model.config.hand_points) for h in data.hands],

@@ -21,6 +21,7 @@ from ..model.point_transformer import PointIndices
 from ..model.pose import decode, pose_mask
 from ..model.sdf import CloudIndex
 from .batches import Batch, ObjectGroupedSampler, TrainingSet
+from .root_variants import training_frame, with_root_variants
 
 
 @dataclass
@@ -36,6 +37,9 @@ class TrainConfig:
     min_snr_gamma: float = 0.0  # 0: plain MSE on the target; > 0: Min-SNR-gamma weighting
     antithetic: bool = True  # timesteps in pairs (t, T + 1 - t): lower-variance loss estimates
     max_t: int = 0  # > 0: timesteps 1..max_t only (a low-noise expert, model/experts.py); 0: all of 1..T
+    root_variants: int = 0  # > 0: that many re-rooted copies of each hand (training/root_variants.py)
+    root_max_angle: float = 90.0  # degrees: their root frames turned by up to this much
+    root_share: float = 0.5  # probability that a hand of a batch is drawn as one of its copies
     grad_clip: float = 1.0
     seed: int = 0
     checkpoint_every: int = 250
@@ -73,7 +77,10 @@ class Trainer:
                  cfg: TrainConfig | None = None, init: str | Path | None = None):
         """`init`: weights to start from when the run folder has no last.pt yet (e.g. the shipped checkpoint, so
         training continues from what is committed); its model config wins over `model_cfg`."""
-        self.data, self.cfg = data, cfg or TrainConfig()
+        self.cfg = cfg or TrainConfig()
+        self.data = with_root_variants(data, self.cfg.root_variants, math.radians(self.cfg.root_max_angle),
+                                       self.cfg.seed) if self.cfg.root_variants > 0 else data
+        data = self.data
         self.device = torch.device(self.cfg.device)
         if self.device.type == 'cuda' and not torch.cuda.is_available():
             raise ValueError(f'device {self.cfg.device!r} requested but torch sees no CUDA device')
@@ -90,7 +97,8 @@ class Trainer:
         self.model.to(self.device)
         self.opt = torch.optim.AdamW(self.model.parameters(), lr=self.cfg.lr, weight_decay=self.cfg.weight_decay)
         self.sampler = ObjectGroupedSampler(data, self.cfg.objects_per_batch, self.cfg.grasps_per_object,
-                                            self.model.config.num_points, seed=self.cfg.seed)
+                                            self.model.config.num_points, seed=self.cfg.seed,
+                                            variant_share=self.cfg.root_share)
         self.geometry = [HandGeometry(h, self.model.config.hand_points) for h in data.hands]
         self.weights = [torch.as_tensor(h.graph.loss_weights, dtype=torch.float32) for h in data.hands]
         self.step = 0
@@ -203,14 +211,15 @@ class Trainer:
         return self.history
 
     def export(self, path: str | Path, meta: dict | None = None) -> Path:
-        """Weights only, fp16 (half the size; the planner loads them back to fp32), plus the model config."""
+        """Weights only, fp16 (half the size; the planner loads them back to fp32), plus the model config and, in
+        the meta, the training hands' frame (the planner re-roots hands outside it: planning/hand_frame.py)."""
         path = Path(path)
         path.parent.mkdir(parents=True, exist_ok=True)
         state = {k: v.detach().cpu().half() if v.is_floating_point() else v.cpu()
                  for k, v in self.model.state_dict().items()}
         tmp = path.with_name(path.name + '.tmp')
         torch.save({'model': state, 'model_config': self.model.config_dict(), 'step': self.step,
-                    'meta': meta or {}}, tmp)
+                    'meta': (meta or {}) | {'training_frame': training_frame(self.data.hands)}}, tmp)
         os.replace(tmp, path)
         return path
 
