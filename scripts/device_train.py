@@ -98,10 +98,11 @@ sys.exit(code)
 """
 
 
-def run(out: Path, device: str, minutes: float, steps: int, probe_every: int) -> int:
+def run(out: Path, device: str, minutes: float, steps: int, probe_every: int, extra: list[str] = ()) -> int:
     """Unpack, train from the shipped weights for `minutes` (or `steps`), probe the export; results in `out`:
     export.pt (a planner checkpoint), history.json, probe.json. A cloud missing from the pack would be sampled
-    from its mesh, which the device does not have: counted here as a failure."""
+    from its mesh, which the device does not have: counted here as a failure. `extra`: more `unimorph-grasp train`
+    options (e.g. --root-variants 8: their copies take ~1.5 min to build before the first step)."""
     out.mkdir(parents=True, exist_ok=True)
     cache = os.environ.setdefault('UNIMORPH_CACHE', tempfile.mkdtemp(prefix='unimorph_cache_'))
     os.environ['PYTHONPATH'] = f'{PACK / "site"}:{ROOT}'
@@ -114,7 +115,7 @@ def run(out: Path, device: str, minutes: float, steps: int, probe_every: int) ->
              '--lr', '2e-4', '--objects-per-batch', '32', '--grasps-per-object', '16', '--device', device,
              '--export', str(out / 'export.pt'), '--export-every', str(probe_every), '--time-limit',
              str(60 * minutes), '--probe-data', 'data/grasps_val_v1', '--probe-every', str(probe_every),
-             '--no-progress']
+             '--no-progress', *extra]
     code = subprocess.run(cli + train, cwd=ROOT).returncode
     if code == 0:
         with open(out / 'probe.json', 'w') as f:
@@ -139,17 +140,17 @@ def main() -> int:
     ap.add_argument('--minutes', type=float, default=7.0, help='training time (run)')
     ap.add_argument('--steps', type=int, default=100000)
     ap.add_argument('--probe-every', type=int, default=500)
-    args = ap.parse_args()
+    args, extra = ap.parse_known_args()  # the rest goes to `unimorph-grasp train` (run, check)
     if args.what == 'pack':
         pack()
         return 0
     if args.what == 'unpack':
         return 0 if unpack() > 0 else 1
     if args.what == 'run':
-        return run(Path(args.out), args.device, args.minutes, args.steps, args.probe_every)
+        return run(Path(args.out), args.device, args.minutes, args.steps, args.probe_every, extra)
     with tempfile.TemporaryDirectory() as tmp:
         os.environ['UNIMORPH_CACHE'] = tmp
-        return run(Path(tmp) / 'out', 'cpu', 0.0, 2, 2)
+        return run(Path(tmp) / 'out', 'cpu', 0.0, 2, 2, extra)
 
 
 if __name__ == '__main__':
