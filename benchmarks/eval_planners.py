@@ -33,14 +33,31 @@ CLOUD_POINTS = 2048
 VERIFIERS = VerifierCache()
 
 
-def hands(unseen: list[int], seen: tuple[str, ...] = EMBEDDED_HANDS,
-          real: tuple[str, ...] = ()) -> list[tuple[str, str, str | Path]]:
-    """(label, group, URDF text or path) of the evaluated hands; real hands load from their folder (meshes)."""
+def hands(unseen: list[int], seen: tuple[str, ...] = EMBEDDED_HANDS, real: tuple[str, ...] = (),
+          turned: tuple[str, ...] = (), turn_angle: float = 75.0) -> list[tuple[str, str, str | Path]]:
+    """(label, group, URDF text or path) of the evaluated hands; real hands load from their folder (meshes);
+    `turned`: embedded hands under a new root link turned by `turn_angle` degrees about an axis seeded by the
+    hand's name (the same hand, another author's root frame: morphology/rerooting.py)."""
     from unimorph_grasp_ros.morphology.random_hand import random_hand
 
     out = [(h, 'seen', hand_path(h).read_text()) for h in seen]
     out += [(f'random_hand_{s}', 'unseen', random_hand(s)) for s in unseen]
-    return out + [(h, 'real', hand_path(h)) for h in real if hand_path(h) is not None]
+    out += [(h, 'real', hand_path(h)) for h in real if hand_path(h) is not None]
+    return out + [(f'{h}_turned{turn_angle:g}', 'turned', turned_hand(h, turn_angle)) for h in turned]
+
+
+def turned_hand(name: str, angle: float) -> str:
+    """URDF text of embedded hand `name` re-rooted by `angle` degrees about a seeded random axis."""
+    import zlib
+
+    from scipy.spatial.transform import Rotation
+
+    from unimorph_grasp_ros.morphology import load_hand
+    from unimorph_grasp_ros.morphology.rerooting import rerooted
+
+    axis = np.random.default_rng(zlib.crc32(name.encode())).normal(size=3)
+    R = Rotation.from_rotvec(axis / np.linalg.norm(axis) * np.radians(angle)).as_matrix()
+    return rerooted(load_hand(hand_path(name)), R).xml
 
 
 def evaluate_cell(planner, hand, object_id: str, samples: int, seed: int, workers: int) -> dict:
@@ -99,7 +116,8 @@ def run(args) -> int:
                       'unseen': args.unseen, 'command': ' '.join(sys.argv)}
     split = [o.object_id for o in objects_in_split('test')]
     test_objects = split[:: max(len(split) // args.objects, 1)][: args.objects]  # spread over the set's kinds
-    todo = [(p, h, o) for p in args.planners for h in hands(args.unseen, tuple(args.seen), tuple(args.real))
+    todo = [(p, h, o) for p in args.planners
+            for h in hands(args.unseen, tuple(args.seen), tuple(args.real), tuple(args.turned), args.turn_angle)
             for o in test_objects]
     done = sum(f'{p}|{h[0]}|{o}' in data['cells'] for p, h, o in todo)
     print(f'{len(todo)} cells, {done} cached', flush=True)
@@ -152,7 +170,7 @@ def summarize(data: dict) -> list[dict]:
         r['s_per_proposal'] = r['plan_seconds'] / max(r['proposed'], 1)
         r['s_per_verified'] = r['plan_seconds'] / r['paper'] if r['paper'] else None
         out.append(r)
-    order = {'seen': 0, 'unseen': 1, 'real': 2}
+    order = {'seen': 0, 'unseen': 1, 'real': 2, 'turned': 3}
     return sorted(out, key=lambda r: (order.get(r['group'], 3), r['hand'], r['planner']))
 
 
@@ -171,7 +189,7 @@ def report(path: Path = OUT / 'planners.json') -> str:
                      f'{100 * r["paper_rate"]:.1f} % ({r["paper"]}/{r["proposed"]}) | '
                      f'{100 * r["robust_rate"]:.1f} % ({r["robust"]}) | {table_cell(r["diversity_rad"], ".3f")} | '
                      f'{r["s_per_proposal"]:.3f} | {table_cell(r["s_per_verified"], ".2f")} |')
-    for group in ('seen', 'unseen', 'real'):
+    for group in ('seen', 'unseen', 'real', 'turned'):
         for planner in sorted({r['planner'] for r in rows}):
             sel = [r for r in rows if r['group'] == group and r['planner'] == planner]
             if sel:
@@ -222,6 +240,8 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument('--seen', nargs='*', default=list(EMBEDDED_HANDS), help='embedded hands')
     p.add_argument('--real', nargs='*', default=['barrett_hand', 'allegro_hand', 'shadow_hand'],
                    help='vendor-derived hands in ../shared/hands (zero-shot rows; skipped when absent)')
+    p.add_argument('--turned', nargs='*', default=[], help='embedded hands also evaluated in a turned root frame')
+    p.add_argument('--turn-angle', type=float, default=75.0, help='degrees, for --turned')
     p.add_argument('--out', default=None, help='results file (default benchmarks/results/eval/planners.json)')
     p.add_argument('--workers', type=int, default=2)
     p.add_argument('--threads', type=int, default=os.cpu_count() or 1)
