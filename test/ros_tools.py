@@ -151,12 +151,12 @@ class Client(Node):
             req.cloud = ma.xyz_to_pointcloud2(np.full((500, 3), np.nan), frame_id=spec.get('frame_id', 'object'))
         return req
 
-    def _await(self, future, wait: float):
+    def _await(self, future, wait: float, what: str = 'answer'):
         end = time.monotonic() + wait
         while not future.done() and time.monotonic() < end:
             time.sleep(0.01)
         if not future.done():
-            raise TimeoutError(f'no answer within {wait} s')
+            raise TimeoutError(f'no {what} within {wait} s')
         return future.result()
 
     def op_call(self, cmd: dict) -> dict:
@@ -263,22 +263,31 @@ class Client(Node):
                              'num_verified': f.num_verified, 'elapsed': f.elapsed, 'n_best': len(f.best_grasps),
                              'best_joint_names': [list(g.grasp_posture.joint_names) for g in f.best_grasps]})
             first_feedback.set()
-        handle = self._await(self.action.send_goal_async(goal, feedback_callback=on_feedback), 30)
+        handle = self._await(self.action.send_goal_async(goal, feedback_callback=on_feedback), 30, 'goal response')
         out: dict = {'accepted': bool(handle.accepted), 't_accept': time.monotonic() - t0, 'feedback': feedback}
         if not handle.accepted:
             return out
+        try:
+            return self._follow_goal(cmd, handle, out, feedback, first_feedback, t0)
+        except Exception as exc:
+            # a failed check must not leave the goal running: the node would answer BUSY to the next tests
+            handle.cancel_goal_async()
+            out['error'] = f'{type(exc).__name__}: {exc} (goal cancelled)'
+            return out
+
+    def _follow_goal(self, cmd: dict, handle, out: dict, feedback: list, first_feedback, t0: float) -> dict:
         result_future = handle.get_result_async()
         during = cmd.get('during') or {}
         if during and first_feedback.wait(60):
             out['during'] = {}
             if 'call' in during:
-                resp = self._await(self.srv.call_async(self._request(during['call'])), 60)
+                resp = self._await(self.srv.call_async(self._request(during['call'])), 60, 'service response')
                 out['during']['call'] = response_to_json(resp)
             if 'goal' in during:
                 g2 = PlanGrasps.Goal()
                 for name in PlanGrasps.Goal.get_fields_and_field_types():
                     setattr(g2, name, getattr(self._request(during['goal']), name))
-                h2 = self._await(self.action.send_goal_async(g2), 30)
+                h2 = self._await(self.action.send_goal_async(g2), 30, 'second goal response')
                 out['during']['goal_accepted'] = bool(h2.accepted)
         stage = {'preprocessing': 0, 'proposing': 1, 'verifying': 2}.get(cmd.get('cancel_on_stage', ''), None)
         n_cancel = cmd.get('cancel_after_feedback')
@@ -288,11 +297,12 @@ class Client(Node):
                 stage is not None and any(f['stage'] == stage for f in feedback))
             if want and 't_cancel' not in out:
                 out['t_cancel'] = time.monotonic() - t0
-                cancel = self._await(handle.cancel_goal_async(), 30)
+                cancel = self._await(handle.cancel_goal_async(), 30, 'cancel response')
                 out['cancel_accepted'] = len(cancel.goals_canceling) > 0
             time.sleep(0.01)
         if not result_future.done():
-            return {**out, 'error': 'no result'}
+            handle.cancel_goal_async()
+            return {**out, 'error': 'no result (goal cancelled)'}
         wrapped = result_future.result()
         out['t_result'] = time.monotonic() - t0
         out['goal_status'] = int(wrapped.status)
