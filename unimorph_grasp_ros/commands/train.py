@@ -87,7 +87,8 @@ def _probe_callback(args: argparse.Namespace):
         out = {}
         for prefix, ps in state['sets'].items():
             res = run_probe(model, ps, samples=prefix != 'train_')
-            print(f'\n[probe step {trainer.step}{" training objects" if prefix else ""}]\n{format_probe(res)}',
+            what = {'': '', 'train_': ' training objects', 'turned_': ' turned root frames'}[prefix]
+            print(f'\n[probe step {trainer.step}{what}]\n{format_probe(res)}',
                   file=sys.stderr, flush=True)
             out |= {k.replace('probe/', f'probe/{prefix}'): v for k, v in summary(res).items()}
         trainer.model.to(trainer.device)
