@@ -72,6 +72,22 @@ def _encoder():
     return UniMorphGrasp(SMALL).point_encoder
 
 
+def test_a_re_rooted_hand_can_be_re_rooted_again():
+    from scipy.spatial.transform import Rotation
+
+    from unimorph_grasp_ros.morphology import embedded_hands_dir, load_hand
+    from unimorph_grasp_ros.morphology.rerooting import rerooted
+    hand = load_hand(embedded_hands_dir() / 'barrett_like.urdf')
+    R1, R2 = (Rotation.from_euler('xyz', a).as_matrix() for a in ([0.4, 0.0, 0.2], [0.0, -0.7, 0.1]))
+    twice = rerooted(rerooted(hand, R1), R2)
+    assert twice.tree.root_link == f'{FRAME_LINK}_2' and twice.joint_names == hand.joint_names
+    q = torch.zeros(1, len(hand.joint_names))
+    a, b = hand.kinematics.forward(q)[0].double().numpy(), twice.kinematics.forward(q)[0].double().numpy()
+    names = twice.kinematics.link_names
+    for i, n in enumerate(hand.kinematics.link_names):  # the old root sits at R2 R1 in the newest root's frame
+        assert np.allclose(R2 @ R1 @ a[i, :3, 3], b[names.index(n), :3, 3], atol=1e-6)
+
+
 def test_exports_carry_the_training_frame_and_the_planner_uses_it(tmp_path):
     data = tiny_set(8)
     trainer = Trainer(data, tmp_path / 'run', SMALL, TrainConfig(steps=1, objects_per_batch=2, grasps_per_object=4,

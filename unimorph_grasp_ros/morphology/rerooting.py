@@ -19,8 +19,15 @@ FRAME_LINK = 'unimorph_grasp_frame'
 
 def rerooted(hand: Hand, R: np.ndarray, link: str = FRAME_LINK) -> Hand:
     """The hand under a new root `link` whose fixed joint (no offset) holds the old root at orientation R (3, 3)
-    in the new root's frame: a pose (p, Q) of the new root is the pose (p, Q R) of the old one (`old_root_rotation`)."""
+    in the new root's frame: a pose (p, Q) of the new root is the pose (p, Q R) of the old one (`old_root_rotation`).
+    A hand re-rooted before (its root already named `link`) gets `link`_2, _3, ...: names stay unique."""
     root = etree.fromstring(hand.xml.encode())
+    taken = {e.get('name') for e in root.iter('link', 'joint')}
+    base, k = link, 1
+    while link in taken or f'{link}_joint' in taken:
+        k += 1
+        link = f'{base}_{k}'
+
     joint = etree.Element('joint', name=f'{link}_joint', type='fixed')
     etree.SubElement(joint, 'parent', link=link)
     etree.SubElement(joint, 'child', link=hand.tree.root_link)
