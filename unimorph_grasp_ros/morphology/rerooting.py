@@ -27,7 +27,6 @@ def rerooted(hand: Hand, R: np.ndarray, link: str = FRAME_LINK) -> Hand:
     while link in taken or f'{link}_joint' in taken:
         k += 1
         link = f'{base}_{k}'
-
     joint = etree.Element('joint', name=f'{link}_joint', type='fixed')
     etree.SubElement(joint, 'parent', link=link)
     etree.SubElement(joint, 'child', link=hand.tree.root_link)
@@ -46,7 +45,3 @@ def old_root_rotation(rotation: np.ndarray, R: np.ndarray) -> np.ndarray:
     """Orientation(s) (..., 3, 3) of the URDF's root from those of the new root."""
     return np.asarray(rotation) @ R
 
-
-def new_root_rotation(rotation: np.ndarray, R: np.ndarray) -> np.ndarray:
-    """Orientation(s) (..., 3, 3) of the new root from those of the URDF's root (the inverse of old_root_rotation)."""
-    return np.asarray(rotation) @ np.asarray(R).T
