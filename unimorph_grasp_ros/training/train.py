@@ -78,9 +78,9 @@ class Trainer:
         """`init`: weights to start from when the run folder has no last.pt yet (e.g. the shipped checkpoint, so
         training continues from what is committed); its model config wins over `model_cfg`."""
         self.cfg = cfg or TrainConfig()
-        self.data = with_root_variants(data, self.cfg.root_variants, math.radians(self.cfg.root_max_angle),
-                                       self.cfg.seed) if self.cfg.root_variants > 0 else data
-        data = self.data
+        # K > 0 appends turned copies of every hand (seeded: a resumed run rebuilds the same); 0 returns data as is
+        data = self.data = with_root_variants(data, self.cfg.root_variants, math.radians(self.cfg.root_max_angle),
+                                              self.cfg.seed)
         self.device = torch.device(self.cfg.device)
         if self.device.type == 'cuda' and not torch.cuda.is_available():
             raise ValueError(f'device {self.cfg.device!r} requested but torch sees no CUDA device')
