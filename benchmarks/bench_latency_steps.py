@@ -26,22 +26,31 @@ from unimorph_grasp_ros.grasp_service import GraspRequest, GraspService, HandOpt
 from unimorph_grasp_ros.grasp_service.verifiers import default_factory
 from unimorph_grasp_ros.morphology import embedded_hands_dir
 from unimorph_grasp_ros.physics import Verifier, VerifierConfig
+from unimorph_grasp_ros.physics.shapes import sim_object
 from unimorph_grasp_ros.planning import make_planner, optimization
 from unimorph_grasp_ros.synthesis.catalog import objects_in_split
 
 DEFAULT_NICENESS = anytime.PREFETCH_NICENESS
+DEFAULT_SHAPE = sim_object.DEFAULT_CLOUD_SHAPE
 
 
-def parse(cfg: str) -> tuple[int, int, int, bool, int | None, int | None, bool]:
-    """steps:samples[:part_size[:prefetch[:settle_window[:niceness[:refill]]]]]; settle_window and niceness absent
-    or -1 = the library's defaults (niceness: of the thread proposing ahead, anytime.PREFETCH_NICENESS); refill 0 =
-    the verifier's look-ahead counts finished tasks too (Verifier.refill_behind_head, the rule before)."""
+def parse(cfg: str) -> tuple[int, int, int, bool, int | None, int | None, bool, int | None]:
+    """steps:samples[:part_size[:prefetch[:settle_window[:niceness[:refill[:clusters]]]]]]; settle_window, niceness
+    and clusters absent or -1 = the library's defaults (niceness: of the thread proposing ahead,
+    anytime.PREFETCH_NICENESS; clusters: the hull count of the cloud's collision shape, `clusters:K`,
+    sim_object.DEFAULT_CLOUD_SHAPE); refill 0 = the verifier's look-ahead counts finished tasks too
+    (Verifier.refill_behind_head, the rule before)."""
     f = [int(x) for x in cfg.split(':')]
     window = f[4] if len(f) > 4 and f[4] >= 0 else None
     nice = f[5] if len(f) > 5 and f[5] >= 0 else None
     refill = not (len(f) > 6 and f[6] == 0)
+    clusters = f[7] if len(f) > 7 and f[7] >= 0 else None
     f += [0, 0][:max(0, 4 - len(f))]
-    return f[0], f[1], f[2], bool(f[3]), window, nice, refill
+    return f[0], f[1], f[2], bool(f[3]), window, nice, refill, clusters
+
+
+def shape_name(clusters: int | None) -> str:
+    return DEFAULT_SHAPE if clusters is None else f'clusters:{clusters}'
 
 
 def verifier_factory(window: int | None, refill: bool = True):
@@ -74,8 +83,10 @@ def run(configs: list[str], hands: list[str], clouds: list[np.ndarray], timeout:
             for i, cloud in enumerate(clouds):
                 for c in range(len(configs)):
                     cfg = configs[(c + i) % len(configs)]
-                    steps, samples, part, prefetch, window, nice, _ = parse(cfg)
+                    steps, samples, part, prefetch, window, nice, _, clusters = parse(cfg)
                     anytime.PREFETCH_NICENESS = DEFAULT_NICENESS if nice is None else nice
+                    # read by make_object when the request's verifier object is built (this process)
+                    sim_object.DEFAULT_CLOUD_SHAPE = shape_name(clusters)
                     svc = services[cfg]
                     settings = Settings(verifier_workers=2, timeout=timeout, num_samples=samples, part_size=part,
                                         prefetch=prefetch)
@@ -86,8 +97,8 @@ def run(configs: list[str], hands: list[str], clouds: list[np.ndarray], timeout:
                         out = svc.plan(job, GraspRequest(cloud=cloud, num_grasps=5, num_samples=samples, seed=1 + i),
                                        settings)
                     rows.append({'config': cfg, 'steps': steps, 'samples': samples, 'part_size': part,
-                                 'prefetch': prefetch, 'settle_window': window, 'niceness': nice, 'hand': hand,
-                                 'request': i,
+                                 'prefetch': prefetch, 'settle_window': window, 'niceness': nice,
+                                 'clusters': clusters, 'hand': hand, 'request': i,
                                  'seconds': time.monotonic() - t0, 'status': out.status.name,
                                  'grasps': len(out.grasps), 'rounds': out.rounds, 'sampling': out.time_sampling,
                                  'verification': out.time_verification, 'candidates': out.num_candidates})
@@ -116,12 +127,13 @@ def main() -> None:
     rows = run(args.configs, args.hands, clouds, args.timeout)
     summary = []
     for cfg in args.configs:
-        steps, samples, part, prefetch, window, nice, refill = parse(cfg)
+        steps, samples, part, prefetch, window, nice, refill, clusters = parse(cfg)
         for hand in args.hands:
             sel = [r for r in rows if (r['config'], r['hand']) == (cfg, hand)]
             t = [r['seconds'] for r in sel]
             summary.append({'config': cfg, 'steps': steps, 'samples': samples, 'part_size': part,
                             'prefetch': prefetch, 'settle_window': window, 'niceness': nice, 'refill': refill,
+                            'clusters': clusters,
                             'hand': hand, 'p50': float(np.median(t)),
                             'mean': float(np.mean(t)),
                             'p95': float(np.percentile(t, 95)), 'complete': sum(r['grasps'] == 5 for r in sel),
@@ -130,14 +142,16 @@ def main() -> None:
             'profile': 'robust', 'workers': 2}
     with open(args.out, 'w') as f:
         json.dump({'meta': meta, 'summary': summary, 'rows': rows}, f, indent=1)
-    print('\n| steps | samples per round | part size | prefetch | settle window | niceness | refill | hand | p50 (s) '
-          '| p95 (s) | mean (s) | rounds (mean) | 5 of 5 |')
-    print('|---|---|---|---|---|---|---|---|---|---|---|---|---|')
+    print('\n| steps | samples per round | part size | prefetch | settle window | niceness | refill | cloud shape '
+          '| hand | p50 (s) | p95 (s) | mean (s) | rounds (mean) | 5 of 5 |')
+    print('|---|---|---|---|---|---|---|---|---|---|---|---|---|---|')
     for s in summary:
         window = 'default' if s['settle_window'] is None else s['settle_window']
         print(f"| {s['steps']} | {s['samples']} | {s['part_size'] or 'round'} | {'yes' if s['prefetch'] else 'no'} | "
               f"{window} | {'default' if s['niceness'] is None else s['niceness']} | "
-              f"{'yes' if s.get('refill', True) else 'no'} | {s['hand']} | {s['p50']:.2f} | "
+              f"{'yes' if s.get('refill', True) else 'no'} | "
+              f"{shape_name(s.get('clusters'))} | "
+              f"{s['hand']} | {s['p50']:.2f} | "
               f"{s['p95']:.2f} | {s['mean']:.2f} | {s['rounds']:.1f} | "
               f"{s['complete']}/{s['requests']} |")
 

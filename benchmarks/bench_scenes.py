@@ -32,6 +32,7 @@ from unimorph_grasp_ros.grasp_service.scene_input import COMPLETION_MODES, Scene
 from unimorph_grasp_ros.morphology import EMBEDDED_GRIPPERS, EMBEDDED_HANDS, embedded_hands_dir, load_hand
 from unimorph_grasp_ros.physics import GraspCandidate, Verifier, VerifierConfig, make_object
 from unimorph_grasp_ros.physics.camera import render_table_scene
+from unimorph_grasp_ros.physics.shapes import sim_object
 from unimorph_grasp_ros.planning import make_planner
 from unimorph_grasp_ros.planning.scene import SupportPlane, hand_points
 from unimorph_grasp_ros.synthesis.catalog import object_scale, scaled_mesh
@@ -178,8 +179,11 @@ def main() -> None:
     ap.add_argument('--gripper-samples', type=int, default=32)
     ap.add_argument('--skip-scenes', action='store_true')
     ap.add_argument('--skip-gripper', action='store_true', help='keep the gripper entry of --out as it is')
+    ap.add_argument('--cloud-shape', default=sim_object.DEFAULT_CLOUD_SHAPE,
+                    help="the verifier's collision shape of the clouds planned on (make_object, e.g. clusters:32)")
     ap.add_argument('--out', default=str(RESULTS / 'scenes.json'))
     args = ap.parse_args()
+    sim_object.DEFAULT_CLOUD_SHAPE = args.cloud_shape  # read by make_object when a request's object is built
     objects = list(args.object_ids or OBJECTS[:args.objects])
     t0 = time.monotonic()
     report: dict = {'args': vars(args), 'objects': objects}

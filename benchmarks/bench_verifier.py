@@ -185,10 +185,10 @@ def run_agreement(args, objects) -> dict:
            'build_seconds': {s: float(np.median(v)) for s, v in build_s.items()}, 'grasps': {}}
     for profile in args.profiles:
         cfg = VerifierConfig.from_profile(profile)
-        ref_all, got = [], {s: [] for s in shapes}
+        ref_all, got, cpu_all = [], {s: [] for s in shapes}, {s: 0.0 for s in shapes}
         per_hand, floor = {}, {'ref': [], 'got': []}
         for name, (hand, by_obj) in sets.items():
-            h_ref, h_got = [], {s: [] for s in shapes}
+            h_ref, h_got, h_cpu = [], {s: [] for s in shapes}, {s: 0.0 for s in shapes}
             for oname, mesh in objects:
                 grasps = by_obj.get(oname, [])
                 if not grasps:
@@ -201,8 +201,9 @@ def run_agreement(args, objects) -> dict:
                     cell['dt_1_240'] = verdicts(hand, mesh_obj, grasps, cfg.replace(time_step=1 / 240, substeps=1),
                                                 args.workers)[0]
                     for s in shapes:
-                        cell[s] = [_record(r) for r in results_of(hand, clouds[oname, s], grasps, cfg,
-                                                                    args.workers)[0]]
+                        res, cpu, _ = results_of(hand, clouds[oname, s], grasps, cfg, args.workers)
+                        cell[s] = [_record(r) for r in res]
+                        cell[f'cpu:{s}'] = cpu
                     partial[key] = cell
                     partial_path.write_text(json.dumps(partial) + '\n')
                 cell = partial[key]
@@ -212,14 +213,19 @@ def run_agreement(args, objects) -> dict:
                 floor['got'] += cell['dt_1_240']
                 for s in shapes:
                     h_got[s] += [c[0] for c in cell[s]]
-                out['grasps'][f'{profile}|{name}|{oname}'] = {k: v for k, v in cell.items() if k != 'dt_1_240'}
+                for s in shapes:
+                    h_cpu[s] += cell.get(f'cpu:{s}', float('nan'))
+                out['grasps'][f'{profile}|{name}|{oname}'] = {k: v for k, v in cell.items()
+                                                               if k != 'dt_1_240' and not k.startswith('cpu:')}
                 print(f'  {profile} {name} {oname}: mesh {sum(ref)}/{len(ref)} pass; ' + ', '.join(
                     f'{s} {np.mean(np.array(h_got[s][-len(ref):]) == np.array(ref)):.2f}' for s in shapes), flush=True)
-            per_hand[name] = {s: _agree(h_ref, h_got[s]) for s in shapes}
+            per_hand[name] = {s: {**_agree(h_ref, h_got[s]), 'cpu_s': h_cpu[s]} for s in shapes}
             ref_all += h_ref
             for s in shapes:
                 got[s] += h_got[s]
-        out['profiles'][profile] = {'all': {s: _agree(ref_all, got[s]) for s in shapes}, 'per_hand': per_hand,
+                cpu_all[s] += h_cpu[s]
+        out['profiles'][profile] = {'all': {s: {**_agree(ref_all, got[s]), 'cpu_s': cpu_all[s]} for s in shapes},
+                                    'per_hand': per_hand,
                                     'noise_floor_dt_1_240': _agree(floor['ref'], floor['got'])}
     return out
 
@@ -374,13 +380,14 @@ def report() -> str:
             lines += [f'### Point cloud vs mesh verdicts, `{profile}` profile ({len(d["objects"])} pybullet_data '
                       f'objects, {d["cloud_points"]}-point surface clouds)', '',
                       '| collision shape | agreement ± 1 s.e. (grasps) | mesh passes | cloud passes | false pass | '
-                      'false fail | build s |', '|---|---|---|---|---|---|---|']
+                      'false fail | build s | verification CPU s |', '|---|---|---|---|---|---|---|---|']
             for sname in shapes:
                 a = res['all'][sname]
                 b = d['build_seconds'][sname]
                 se = 100 * (a['agree'] * (1 - a['agree']) / a['n']) ** 0.5 if a['n'] else 0.0
+                cpu = '-' if a.get('cpu_s') is None else f'{a["cpu_s"]:.0f}'
                 lines.append(f'| {sname} | {_pct(a["agree"])} ± {se:.1f} ({a["n"]}) | {a["ref_pass"]} | {a["pass"]} | '
-                             f'{a["false_pass"]} | {a["false_fail"]} | {b:.2f} |')
+                             f'{a["false_pass"]} | {a["false_fail"]} | {b:.2f} | {cpu} |')
             fl = res['noise_floor_dt_1_240']
             lines += ['', f'Same mesh, 1/240 s physics steps instead of 2 x 5 ms (the protocol\'s own noise floor): '
                           f'{_pct(fl["agree"])} of {fl["n"]} verdicts agree.', '',

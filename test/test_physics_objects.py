@@ -7,6 +7,7 @@ import pytest
 import trimesh
 
 from unimorph_grasp_ros.physics import make_object
+from unimorph_grasp_ros.physics.shapes import from_cloud
 from unimorph_grasp_ros.physics.shapes.from_cloud import CLOUD_SHAPES
 from unimorph_grasp_ros.physics.shapes.sim_object import load_points
 
@@ -91,7 +92,8 @@ def test_cloud_shape_is_deterministic():
 def test_cluster_count_is_selectable():
     pts = _box_cloud()
     few, default = make_object(pts, shape='clusters:4'), make_object(pts, shape='clusters')
-    assert 1 <= len(few.hulls) <= 4 < len(default.hulls) <= 32
+    assert 1 <= len(few.hulls) <= 4 < len(default.hulls) <= from_cloud.CLUSTERS
+    assert len(make_object(pts, shape='clusters:32').hulls) > len(default.hulls)
     assert abs(few.volume - default.volume) < 1e-12  # mass comes from the cloud's cells, not the hulls
     with pytest.raises(ValueError, match='positive integer'):
         make_object(pts, shape='clusters:x')

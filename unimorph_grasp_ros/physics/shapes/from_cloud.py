@@ -1,8 +1,8 @@
 """Collision shapes from an object point cloud (what the node receives): four candidates, measured against the mesh.
 
 - `hull`: one convex hull of all points. Cheapest; fills every concavity.
-- `clusters`: k-means clusters of the cloud's points plus the grid cells behind its surface, one convex hull each: a
-  coarse convex decomposition that keeps concavities, built in tens of milliseconds.
+- `clusters`: k-means clusters (CLUSTERS, or `clusters:K`) of the cloud's points plus the grid cells behind its
+  surface, one convex hull each: a coarse convex decomposition that keeps concavities, built in tens of milliseconds.
 - `reconstruct`: occupancy grid -> closed, filled volume -> marching cubes surface -> convex parts (V-HACD where
   a piece is not convex). Closest to a mesh when the cloud covers the object; slowest to build.
 - `spheres`: a compound of spheres on a voxel-downsampled shell, pulled inward by their radius. Follows any shape,
@@ -23,6 +23,7 @@ from .decompose import convex_parts
 from .hulls import farthest_points, limit_vertices
 
 CLOUD_SHAPES = ('hull', 'clusters', 'reconstruct', 'spheres')
+CLUSTERS = 16  # hulls of `clusters` (`clusters:K` for K): as faithful to the mesh as 24 or 32, cheaper to simulate
 
 
 def clean_points(points: np.ndarray) -> np.ndarray:
@@ -44,14 +45,15 @@ def hull_shape(points: np.ndarray) -> list[np.ndarray]:
     return [limit_vertices(points)]
 
 
-def cluster_shape(points: np.ndarray, k: int = 32, cells: int = 24) -> list[np.ndarray]:
+def cluster_shape(points: np.ndarray, k: int = CLUSTERS, cells: int = 24) -> list[np.ndarray]:
     """Hulls of k clusters of the solid: clustering surface points alone would give flat patches with nothing
     behind them, so interior cells join the points (a cluster then spans from the surface inward).
 
     Interior cells are the filled cells that lie behind the surface: the grid's closing also fills concavities
     up to a few cells wide, and hulls reaching into those cells stood 2-6 mm proud of the true surface (98th
-    percentile), so a cell joins only if it is on the inner side of its nearest points' tangent planes. 32
-    clusters (not 16) halve the concavities a single hull bridges; measured in docs/verifier.md."""
+    percentile), so a cell joins only if it is on the inner side of its nearest points' tangent planes. With
+    that filter 16 clusters agree with the mesh's verdicts as often as 24 or 32 (more often in the robust
+    profile: fewer false passes) and cost ~0.8x their simulation CPU (docs/verifier.md "How many hulls")."""
     centres, weights, pitch = solid_cells(points, cells)
     solid = np.concatenate([points, behind_surface(points, centres[weights == 1.0], pitch)])
     k = max(1, min(k, len(solid) // 8))
