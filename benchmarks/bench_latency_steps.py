@@ -22,7 +22,7 @@ import time
 import numpy as np
 from startup import EMBEDDED_HANDS, RESULTS, request_cloud
 
-from unimorph_grasp_ros.grasp_service import GraspRequest, GraspService, HandOptions, Settings, anytime
+from unimorph_grasp_ros.grasp_service import GraspRequest, GraspService, HandOptions, Settings, anytime, core
 from unimorph_grasp_ros.grasp_service.verifiers import default_factory
 from unimorph_grasp_ros.morphology import embedded_hands_dir
 from unimorph_grasp_ros.physics import Verifier, VerifierConfig
@@ -34,19 +34,36 @@ DEFAULT_NICENESS = anytime.PREFETCH_NICENESS
 DEFAULT_SHAPE = sim_object.DEFAULT_CLOUD_SHAPE
 
 
-def parse(cfg: str) -> tuple[int, int, int, bool, int | None, int | None, bool, int | None]:
-    """steps:samples[:part_size[:prefetch[:settle_window[:niceness[:refill[:clusters]]]]]]; settle_window, niceness
-    and clusters absent or -1 = the library's defaults (niceness: of the thread proposing ahead,
-    anytime.PREFETCH_NICENESS; clusters: the hull count of the cloud's collision shape, `clusters:K`,
-    sim_object.DEFAULT_CLOUD_SHAPE); refill 0 = the verifier's look-ahead counts finished tasks too
-    (Verifier.refill_behind_head, the rule before)."""
+def parse(cfg: str) -> tuple[int, int, int, bool, int | None, int | None, bool, int | None, int | None]:
+    """steps:samples[:part_size[:prefetch[:settle_window[:niceness[:refill[:clusters[:first_part]]]]]]].
+    settle_window, niceness, clusters and first_part absent or -1 = the library's defaults: niceness of the thread
+    proposing ahead (anytime.PREFETCH_NICENESS); clusters = the hull count of the cloud's collision shape
+    (`clusters:K`, sim_object.DEFAULT_CLOUD_SHAPE); first_part = the size of each round's first part, the rest in
+    parts of part_size: -1 = sized to the hand's pass rate (the node's default), 0 = off, N = N every
+    round. refill 0 = the verifier's look-ahead counts finished tasks
+    too (Verifier.refill_behind_head, the rule before)."""
     f = [int(x) for x in cfg.split(':')]
     window = f[4] if len(f) > 4 and f[4] >= 0 else None
     nice = f[5] if len(f) > 5 and f[5] >= 0 else None
     refill = not (len(f) > 6 and f[6] == 0)
     clusters = f[7] if len(f) > 7 and f[7] >= 0 else None
+    first = f[8] if len(f) > 8 and f[8] >= 0 else None  # None = adaptive
     f += [0, 0][:max(0, 4 - len(f))]
-    return f[0], f[1], f[2], bool(f[3]), window, nice, refill, clusters
+    return f[0], f[1], f[2], bool(f[3]), window, nice, refill, clusters, first
+
+
+ADAPTIVE = core.first_part_size
+FIRST_PART: list[int | None] = [None]
+
+
+def first_part_rule(num_grasps: int, checked: int, passed: int, part_size: int, num_samples: int) -> int:
+    """The service's sizing rule (anytime.first_part_size), or a fixed first part FIRST_PART[0] > 0."""
+    if FIRST_PART[0]:
+        return min(FIRST_PART[0], num_samples)
+    return ADAPTIVE(num_grasps, checked, passed, part_size, num_samples)
+
+
+core.first_part_size = first_part_rule
 
 
 def shape_name(clusters: int | None) -> str:
@@ -83,13 +100,14 @@ def run(configs: list[str], hands: list[str], clouds: list[np.ndarray], timeout:
             for i, cloud in enumerate(clouds):
                 for c in range(len(configs)):
                     cfg = configs[(c + i) % len(configs)]
-                    steps, samples, part, prefetch, window, nice, _, clusters = parse(cfg)
+                    steps, samples, part, prefetch, window, nice, _, clusters, first = parse(cfg)
+                    FIRST_PART[0] = first
                     anytime.PREFETCH_NICENESS = DEFAULT_NICENESS if nice is None else nice
                     # read by make_object when the request's verifier object is built (this process)
                     sim_object.DEFAULT_CLOUD_SHAPE = shape_name(clusters)
                     svc = services[cfg]
                     settings = Settings(verifier_workers=2, timeout=timeout, num_samples=samples, part_size=part,
-                                        prefetch=prefetch)
+                                        prefetch=prefetch, adaptive_first_part=first != 0)
                     optimization._FIELD_CACHE.clear()  # every request pays for its cloud's field, as a new cloud
                     job = svc.begin()
                     t0 = time.monotonic()
@@ -98,7 +116,7 @@ def run(configs: list[str], hands: list[str], clouds: list[np.ndarray], timeout:
                                        settings)
                     rows.append({'config': cfg, 'steps': steps, 'samples': samples, 'part_size': part,
                                  'prefetch': prefetch, 'settle_window': window, 'niceness': nice,
-                                 'clusters': clusters, 'hand': hand, 'request': i,
+                                 'clusters': clusters, 'first_part': first, 'hand': hand, 'request': i,
                                  'seconds': time.monotonic() - t0, 'status': out.status.name,
                                  'grasps': len(out.grasps), 'rounds': out.rounds, 'sampling': out.time_sampling,
                                  'verification': out.time_verification, 'candidates': out.num_candidates})
@@ -127,13 +145,13 @@ def main() -> None:
     rows = run(args.configs, args.hands, clouds, args.timeout)
     summary = []
     for cfg in args.configs:
-        steps, samples, part, prefetch, window, nice, refill, clusters = parse(cfg)
+        steps, samples, part, prefetch, window, nice, refill, clusters, first = parse(cfg)
         for hand in args.hands:
             sel = [r for r in rows if (r['config'], r['hand']) == (cfg, hand)]
             t = [r['seconds'] for r in sel]
             summary.append({'config': cfg, 'steps': steps, 'samples': samples, 'part_size': part,
                             'prefetch': prefetch, 'settle_window': window, 'niceness': nice, 'refill': refill,
-                            'clusters': clusters,
+                            'clusters': clusters, 'first_part': first,
                             'hand': hand, 'p50': float(np.median(t)),
                             'mean': float(np.mean(t)),
                             'p95': float(np.percentile(t, 95)), 'complete': sum(r['grasps'] == 5 for r in sel),
@@ -147,7 +165,9 @@ def main() -> None:
     print('|---|---|---|---|---|---|---|---|---|---|---|---|---|---|')
     for s in summary:
         window = 'default' if s['settle_window'] is None else s['settle_window']
-        print(f"| {s['steps']} | {s['samples']} | {s['part_size'] or 'round'} | {'yes' if s['prefetch'] else 'no'} | "
+        first = {None: 'adaptive, then ', 0: ''}.get(s.get('first_part'), f"{s.get('first_part')} then ")
+        print(f"| {s['steps']} | {s['samples']} | {first}{s['part_size'] or 'round'} | "
+              f"{'yes' if s['prefetch'] else 'no'} | "
               f"{window} | {'default' if s['niceness'] is None else s['niceness']} | "
               f"{'yes' if s.get('refill', True) else 'no'} | "
               f"{shape_name(s.get('clusters'))} | "

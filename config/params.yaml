@@ -16,6 +16,7 @@
       max_rounds: 0         # proposal rounds per request at most; 0 = until num_grasps passed or the deadline
       part_size: 16         # candidates per part of a round, each verified as it comes; 0 = the whole round
       prefetch: true        # propose the next part while the verifier checks the current one
+      adaptive_first_part: true  # first part of a round sized to the hand's pass rate so far (1-2 parts)
     optimization:
       steps: 75             # Adam steps per round (read at start-up); the library's default is 150
     device: cpu             # learned planners only

@@ -17,7 +17,7 @@ import pytest
 from unimorph_grasp_ros.clouds.preprocess import CloudConfig
 from unimorph_grasp_ros.deadline import Deadline
 from unimorph_grasp_ros.grasp_service import GraspRequest, InvalidRequest, Settings, Status
-from unimorph_grasp_ros.grasp_service.anytime import search
+from unimorph_grasp_ros.grasp_service.anytime import MAX_FIRST_PARTS, first_part_size, search
 from unimorph_grasp_ros.grasp_service.request import resolve, round_seed
 from unimorph_grasp_ros.grasp_service.verifiers import VerifierCache
 from unimorph_grasp_ros.planning import PlannedGrasp
@@ -212,6 +212,33 @@ def test_parts_of_a_round_are_seeded_like_planner_chunks_and_prefetch_changes_no
     a, b = runs[False][0], runs[True][0]
     assert [g.metrics for g in a.grasps] == [g.metrics for g in b.grasps] and a.num_checked == b.num_checked
     assert len(runs[False][1].seeds) == 5 and len(runs[True][1].seeds) >= 5  # a part proposed ahead at the end
+
+
+def test_first_part_size_follows_the_hands_pass_rate_in_whole_parts():
+    assert first_part_size(5, 0, 0, 16, 64) == 16  # no history: one part
+    assert first_part_size(5, 100, 50, 16, 64) == 16  # passes often: one part is enough
+    assert first_part_size(5, 100, 17, 16, 64) == 32  # ~29 needed at 18 / 102
+    assert first_part_size(5, 100, 4, 16, 64) == 16 * MAX_FIRST_PARTS  # ~102 needed: capped
+    assert first_part_size(5, 100, 4, 16, 20) == 20  # never more than the round
+    assert first_part_size(5, 100, 4, 0, 64) == 0 and first_part_size(5, 100, 4, 16, 16) == 0  # nothing to size
+
+
+def test_a_longer_first_part_is_one_planner_call_and_the_rest_of_the_round_comes_in_parts():
+    class SizePlanner(RecordingPlanner):
+        def propose(self, hand, cloud, num_samples, seed, deadline=None):
+            self.sizes = getattr(self, 'sizes', []) + [num_samples]
+            return super().propose(hand, cloud, num_samples, seed, deadline)
+
+    planner = SizePlanner(passing={(1, 0)})  # the second call's first candidate
+    res = search(planner, None, np.zeros((10, 3)), 1, 7, seed=11, verifier=FakeVerifier(planner), part_size=2,
+                 first_part=4)
+    rs0 = round_seed(11, 0)
+    assert planner.sizes == [4, 2] and planner.seeds == [rs0, round_seed(rs0, 1001)]
+    assert res.stop == 'complete' and res.num_candidates == 6 and res.num_checked == 5
+    short = SizePlanner(passing=set())  # a first part no longer than a part changes nothing
+    search(short, None, np.zeros((10, 3)), 1, 5, seed=11, verifier=FakeVerifier(short), part_size=2, first_part=2,
+           max_rounds=1)
+    assert short.sizes == [2, 2, 1]
 
 
 def test_prefetch_proposes_the_next_part_while_the_verifier_checks_and_cancels_it_when_done():
@@ -411,8 +438,8 @@ def test_settings_defaults_match_the_node_parameters():
     assert (s.num_grasps, s.num_samples, s.timeout, s.planner, s.verifier_profile) == (
         params['num_grasps'].default, params['num_samples'].default, params['timeout'].default,
         params['planner'].default, params['verifier.profile'].default)
-    assert (s.max_rounds, s.part_size, s.prefetch) == (params['anytime.max_rounds'].default,
-                                                       params['anytime.part_size'].default,
-                                                       params['anytime.prefetch'].default)
+    assert (s.max_rounds, s.part_size, s.prefetch, s.adaptive_first_part) == (
+        params['anytime.max_rounds'].default, params['anytime.part_size'].default, params['anytime.prefetch'].default,
+        params['anytime.adaptive_first_part'].default)
     assert s.num_grasps_range == params['num_grasps'].range and s.timeout_range == params['timeout'].range
     assert isinstance(s.cloud, CloudConfig)

@@ -64,6 +64,17 @@ def test_rounds_fill_what_a_short_first_round_left(service, cloud):
     assert f'in {out.rounds} rounds' in out.message
 
 
+def test_each_request_adds_its_verified_candidates_to_the_hands_pass_counts(service, cloud):
+    """What sizes the next request's first part (anytime.first_part_size) is this hand's record so far."""
+    before = service.pass_counts('optimization', 'robust')
+    out = _plan(service, cloud=cloud, num_grasps=2, num_samples=32, seed=9)
+    assert out.status == Status.SUCCESS, out.message
+    assert service.pass_counts('optimization', 'robust') == (before[0] + out.num_checked,
+                                                             before[1] + out.num_verified)
+    assert out.num_verified >= 2 and out.num_checked >= out.num_verified
+    assert service.pass_counts('optimization', 'paper') == (0, 0)
+
+
 def test_a_tiny_timeout_returns_timeout_at_once(service, cloud):
     out = _plan(service, cloud=cloud, num_grasps=3, num_samples=8, timeout=0.05)
     assert out.status == Status.TIMEOUT and out.grasps == [] and out.message.startswith('timeout: 0 of 3')

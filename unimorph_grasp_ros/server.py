@@ -79,6 +79,8 @@ PARAMETERS: list[ParamSpec] = [
               (0, 8192)),
     ParamSpec('anytime.prefetch', True, 'propose the next part while the verifier checks the current one (one '
               'part ahead, cancelled when not needed)'),
+    ParamSpec('anytime.adaptive_first_part', True, 'size each round\'s first part to the candidates the hand needed '
+              'so far (its pass rate over earlier requests), in whole parts, at most two'),
     ParamSpec('optimization.steps', 75, 'Adam steps per round of the optimization planner: 75 halves the time to 5 '
               'robust grasps against the library\'s 150 (benchmarks/bench_latency_steps.py, docs/node.md)', (1, 2000),
               read_only=True),
@@ -274,7 +276,8 @@ class GraspServer(Node):
             verifier_workers=self._workers(), num_grasps_range=SPECS['num_grasps'].range,
             num_samples_range=SPECS['num_samples'].range, timeout_range=SPECS['timeout'].range,
             max_rounds=self._p('anytime.max_rounds'), part_size=self._p('anytime.part_size'),
-            prefetch=self._p('anytime.prefetch'), cloud=cloud,
+            prefetch=self._p('anytime.prefetch'), adaptive_first_part=self._p('anytime.adaptive_first_part'),
+            cloud=cloud,
             approach_distance=(self._p('approach.desired_distance'), self._p('approach.min_distance')),
             retreat_distance=(self._p('retreat.desired_distance'), self._p('retreat.min_distance')),
             cloud_topic=self._p('cloud_topic'), scene=scene_settings(self._values()))

@@ -10,6 +10,7 @@ are dropped before verification, whatever the planner (planning.scene).
 
 from __future__ import annotations
 
+import math
 import os
 import sys
 import threading
@@ -74,7 +75,7 @@ def _stop_reason(deadline: float | None) -> str:
 def search(planner: Planner, hand: Hand, cloud: np.ndarray, num_grasps: int, num_samples: int, seed: int, *,
            verifier=None, deadline: float | None = None, max_rounds: int = 0,
            progress: Callable[[Progress], None] | None = None, scene: Scene | None = None,
-           part_size: int = 0, prefetch: bool = False) -> SearchResult:
+           part_size: int = 0, prefetch: bool = False, first_part: int = 0) -> SearchResult:
     """Rounds of propose (+ verify, when `verifier` is given) until `num_grasps` grasps are in hand.
 
     Round k proposes with `round_seed(seed, k)`; the verifier stops each round once the missing number passed.
@@ -89,7 +90,8 @@ def search(planner: Planner, hand: Hand, cloud: np.ndarray, num_grasps: int, num
     next part is proposed on a helper thread while the verifier checks the current one: the optimizer runs on one
     core while the verifier's workers wait, and the first grasps need only the first part's proposals. A part
     proposed ahead and not needed is cancelled; the result is the same as without `prefetch` (parts are verified
-    in the same order), only sooner."""
+    in the same order), only sooner. `first_part` > `part_size` makes each round's first part that long (one
+    planner call pays its fixed cost once for more candidates; `first_part_size` sizes it to a hand's pass rate)."""
     res = SearchResult(grasps=[])
     found: list[PlannedGrasp] = []
     last_report = [0.0]
@@ -103,7 +105,7 @@ def search(planner: Planner, hand: Hand, cloud: np.ndarray, num_grasps: int, num
                           sorted(current, key=lambda g: -g.score)[:num_grasps]))
 
     parts = Proposals(planner, hand, cloud, num_samples, seed, deadline, scene, part_size, max_rounds,
-                      prefetch and verifier is not None)
+                      prefetch and verifier is not None, first_part)
     round_size = 0  # candidates the current round has proposed so far
     try:
         if parts.ahead and verifier is not None and not hasattr(verifier, 'verify'):
@@ -165,6 +167,23 @@ def _finish(res: SearchResult, found: list[PlannedGrasp], num_grasps: int, verif
     return res
 
 
+MAX_FIRST_PARTS = 2  # a first part of 4 x 16 (a whole round) delayed shadow_like's first checks by ~1.4 s (node.md)
+
+
+def first_part_size(num_grasps: int, checked: int, passed: int, part_size: int, num_samples: int) -> int:
+    """How many candidates a round's first part should hold for a hand whose earlier requests passed `passed` of
+    `checked` verified candidates: the expected number needed for `num_grasps` passes, (passed + 1) / (checked + 2)
+    as the pass rate, rounded up to whole parts, at least one part and at most MAX_FIRST_PARTS parts and the round.
+    A planner call costs ~0.4 s whatever its size plus ~0.025 s per candidate (75 steps; docs/node.md "First part
+    sized to the hand"), so a hand that needs several parts gets two from one call instead of waiting for a helper
+    that the verifier's workers starve; with no history (a rate of 0.5) it stays one part."""
+    if part_size <= 0 or num_samples <= part_size:
+        return 0
+    rate = (passed + 1) / (checked + 2)
+    parts = min(MAX_FIRST_PARTS, max(1, math.ceil(math.ceil(num_grasps / rate) / part_size)))
+    return int(min(num_samples, parts * part_size))
+
+
 @dataclass
 class Part:
     candidates: list[PlannedGrasp]
@@ -179,11 +198,14 @@ class Proposals:
     that `close` cancels (and a cancel of the request's ends)."""
 
     def __init__(self, planner: Planner, hand: Hand, cloud: np.ndarray, num_samples: int, seed: int,
-                 deadline: float | None, scene: Scene | None, part_size: int, max_rounds: int, prefetch: bool):
+                 deadline: float | None, scene: Scene | None, part_size: int, max_rounds: int, prefetch: bool,
+                 first_part: int = 0):
         self.planner, self.hand, self.cloud, self.scene = planner, hand, cloud, scene
         self.num_samples, self.seed, self.max_rounds = int(num_samples), int(seed), int(max_rounds)
         size = min(int(part_size), MAX_PROPOSAL_BATCH) if part_size > 0 else MAX_PROPOSAL_BATCH
-        self.sizes = [min(size, self.num_samples - s) for s in range(0, max(self.num_samples, 1), size)] \
+        first = min(int(first_part), MAX_PROPOSAL_BATCH, self.num_samples) if first_part > size else 0
+        rest = self.num_samples - first
+        self.sizes = ([first] if first else []) + [min(size, rest - s) for s in range(0, rest, size)] \
             if self.num_samples > 0 else [self.num_samples]
         self.deadline = Deadline.within(deadline)
         self._order = self._plan()

@@ -22,7 +22,7 @@ from ..deadline import Deadline
 from ..morphology import HandModelError, MalformedURDFError, UnsupportedHandError
 from ..planning import Planner, available_planners
 from ..planning.scene import Scene
-from .anytime import Progress, SearchResult, search
+from .anytime import Progress, SearchResult, first_part_size, search
 from .executable import ExecutableGrasp, make_executable
 from .hands import HandEntry, HandOptions, check_options, description_sha1, load_entry
 from .request import GraspRequest, InvalidRequest, Plan, Settings, Status, resolve
@@ -122,6 +122,8 @@ class GraspService:
         self._error: BaseException | None = None
         self._seen: tuple[str, str] | None = None  # (description sha1, options key) last processed
         self._requests = itertools.count(1)
+        # verified candidates [checked, passed] per (description, planner, profile): sizes the first part
+        self._pass_counts: dict[tuple[str, str, str], list[int]] = {}
 
     # -- hands ----------------------------------------------------------------------------------------------------
     def set_description(self, urdf_text: str, options: HandOptions, warm: tuple[str, int] | None = None) -> HandStatus:
@@ -289,10 +291,20 @@ class GraspService:
                                        settings.retreat_distance, verifier) if p.best else []
                 report(p.stage, p, best)
 
+            counts_key = (entry.description_sha1, plan.planner, plan.verifier_profile)
+            first_part = 0
+            if plan.verify and settings.adaptive_first_part:
+                first_part = first_part_size(plan.num_grasps, *self._pass_counts.get(counts_key, (0, 0)),
+                                             settings.part_size, plan.num_samples)
             search_result = search(planner, entry.hand, seen.planner_cloud, plan.num_grasps, plan.num_samples,
                                    plan.seed, verifier=lease_verifier if plan.verify else None, deadline=deadline,
                                    max_rounds=settings.max_rounds, progress=progress if feedback else None,
-                                   scene=scene, part_size=settings.part_size, prefetch=settings.prefetch)
+                                   scene=scene, part_size=settings.part_size, prefetch=settings.prefetch,
+                                   first_part=first_part)
+            if plan.verify:
+                counts = self._pass_counts.setdefault(counts_key, [0, 0])
+                counts[0] += search_result.num_checked
+                counts[1] += search_result.num_verified
             result.grasps = make_executable(entry, search_result.grasps, centre, request_id,
                                             settings.approach_distance, settings.retreat_distance,
                                             search_result.verifier)
@@ -345,6 +357,15 @@ class GraspService:
         """Cancel a running plan and close every verifier (worker processes) once nobody uses it."""
         self.cancel_running()
         self._verifiers.close()
+
+    def pass_counts(self, planner: str, profile: str) -> tuple[int, int]:
+        """(checked, passed) verified candidates of the current hand's requests with this planner and profile:
+        the pass rate that sizes a round's first part (Settings.adaptive_first_part)."""
+        with self._state:
+            entry = self._entry
+        if entry is None:
+            return 0, 0
+        return tuple(self._pass_counts.get((entry.description_sha1, planner, profile), (0, 0)))
 
     @property
     def verifiers(self) -> VerifierCache:

@@ -80,6 +80,7 @@ class Settings:
     max_rounds: int = 0  # 0 = until num_grasps passed or the deadline
     part_size: int = 16  # candidates per verified part of a round (0 = the whole round; anytime.search)
     prefetch: bool = True  # propose the next part while the verifier checks this one
+    adaptive_first_part: bool = True  # size each round's first part to the hand's pass rate so far (anytime)
     cloud: CloudConfig = field(default_factory=CloudConfig)
     approach_distance: tuple[float, float] = (0.10, 0.05)  # desired, min [m]
     retreat_distance: tuple[float, float] = (0.10, 0.05)
