@@ -223,6 +223,13 @@ def test_first_part_size_follows_the_hands_pass_rate_in_whole_parts():
     assert first_part_size(5, 100, 4, 0, 64) == 0 and first_part_size(5, 100, 4, 16, 16) == 0  # nothing to size
 
 
+def test_only_planners_whose_calls_cost_the_same_whatever_their_size_get_longer_first_parts():
+    from unimorph_grasp_ros.planning.registry import planner_class
+
+    assert planner_class('optimization').fixed_call_cost  # ~0.4 s per call + 0.025 s per candidate
+    assert not getattr(planner_class('diffusion'), 'fixed_call_cost', False)  # cost grows with the samples
+
+
 def test_a_longer_first_part_is_one_planner_call_and_the_rest_of_the_round_comes_in_parts():
     class SizePlanner(RecordingPlanner):
         def propose(self, hand, cloud, num_samples, seed, deadline=None):

@@ -293,7 +293,7 @@ class GraspService:
 
             counts_key = (entry.description_sha1, plan.planner, plan.verifier_profile)
             first_part = 0
-            if plan.verify and settings.adaptive_first_part:
+            if plan.verify and settings.adaptive_first_part and getattr(planner, 'fixed_call_cost', False):
                 first_part = first_part_size(plan.num_grasps, *self._pass_counts.get(counts_key, (0, 0)),
                                              settings.part_size, plan.num_samples)
             search_result = search(planner, entry.hand, seen.planner_cloud, plan.num_grasps, plan.num_samples,

@@ -39,7 +39,11 @@ class PlanResult:
 
 
 class Planner(Protocol):
-    """Anything that can propose grasp candidates for a hand and an object cloud."""
+    """Anything that can propose grasp candidates for a hand and an object cloud.
+
+    Optional attribute `fixed_call_cost` (default False): True when one call costs about the same whatever
+    `num_samples` (per-step overhead), so that the anytime search may ask it for two parts in one call
+    (grasp_service.anytime.first_part_size)."""
 
     name: str
 
