@@ -40,6 +40,16 @@ def request_cloud(object_id: str, seed: int, points: int = 2048):
     return sample_cloud(scaled_mesh(object_id, 0.08), points, seed=seed)[0].astype(np.float64)
 
 
+def by_profile_and_hand(rows: list[dict], profiles: list[str], hands: list[str]):
+    """(profile, hand, rows) for each profile and each hand plus 'all' that has rows: the groups the verifier
+    studies summarize (rows carry 'profile' and 'hand')."""
+    for profile in profiles:
+        for hand in [*hands, 'all']:
+            sel = [r for r in rows if r['profile'] == profile and hand in ('all', r['hand'])]
+            if sel:
+                yield profile, hand, sel
+
+
 def table_cell(value, spec: str) -> str:
     """A report table cell: `value` formatted with `spec`, '-' when there is none."""
     return '-' if value is None else format(value, spec)

@@ -19,7 +19,7 @@ import json
 import time
 
 import numpy as np
-from startup import EMBEDDED_HANDS, RESULTS, request_cloud
+from startup import EMBEDDED_HANDS, RESULTS, by_profile_and_hand, request_cloud
 
 from unimorph_grasp_ros.morphology import embedded_hands_dir, load_hand
 from unimorph_grasp_ros.physics import GraspCandidate, Verifier, VerifierConfig, make_object
@@ -37,23 +37,19 @@ def verdicts(verifier: Verifier, obj, cands) -> list[dict]:
 
 def summarize(rows: list[dict], profiles: list[str], hands: list[str], shapes: list[str]) -> list[dict]:
     out = []
-    for profile in profiles:
-        for hand in [*hands, 'all']:
-            sel = [r for r in rows if r['profile'] == profile and hand in ('all', r['hand'])]
-            if not sel:
-                continue
-            n = len(sel)
-            row = {'profile': profile, 'hand': hand, 'candidates': n,
-                   'mesh_passes': sum(r[REFERENCE]['success'] for r in sel),
-                   'mesh_cpu_s': sum(r[REFERENCE]['seconds'] for r in sel)}
-            for s in shapes:
-                agree = float(np.mean([r[s]['success'] == r[REFERENCE]['success'] for r in sel]))
-                row[s] = {'agree': agree, 'se': float((agree * (1 - agree) / n) ** 0.5),
-                          'passes': sum(r[s]['success'] for r in sel),
-                          'false_pass': sum(r[s]['success'] and not r[REFERENCE]['success'] for r in sel),
-                          'false_fail': sum(not r[s]['success'] and r[REFERENCE]['success'] for r in sel),
-                          'cpu_s': sum(r[s]['seconds'] for r in sel)}
-            out.append(row)
+    for profile, hand, sel in by_profile_and_hand(rows, profiles, hands):
+        n = len(sel)
+        row = {'profile': profile, 'hand': hand, 'candidates': n,
+               'mesh_passes': sum(r[REFERENCE]['success'] for r in sel),
+               'mesh_cpu_s': sum(r[REFERENCE]['seconds'] for r in sel)}
+        for s in shapes:
+            agree = float(np.mean([r[s]['success'] == r[REFERENCE]['success'] for r in sel]))
+            row[s] = {'agree': agree, 'se': float((agree * (1 - agree) / n) ** 0.5),
+                      'passes': sum(r[s]['success'] for r in sel),
+                      'false_pass': sum(r[s]['success'] and not r[REFERENCE]['success'] for r in sel),
+                      'false_fail': sum(not r[s]['success'] and r[REFERENCE]['success'] for r in sel),
+                      'cpu_s': sum(r[s]['seconds'] for r in sel)}
+        out.append(row)
     return out
 
 

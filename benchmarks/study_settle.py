@@ -17,7 +17,7 @@ import json
 import time
 
 import numpy as np
-from startup import EMBEDDED_HANDS, RESULTS, request_cloud
+from startup import EMBEDDED_HANDS, RESULTS, by_profile_and_hand, request_cloud
 
 from unimorph_grasp_ros.morphology import embedded_hands_dir, load_hand
 from unimorph_grasp_ros.physics import GraspCandidate, Verifier, VerifierConfig, make_object
@@ -80,31 +80,26 @@ def main() -> None:
 
 def summarize(rows: list[dict], profiles: list[str], hands: list[str], variants: list[str]) -> list[dict]:
     out = []
-    for profile in profiles:
-        for hand in [*hands, 'all']:
-            sel = [r for r in rows if r['profile'] == profile and hand in ('all', r['hand'])]
-            if not sel:
-                continue
-            row = {'profile': profile, 'hand': hand, 'candidates': len(sel),
-                   'full_passes': sum(r['full runs']['success'] for r in sel)}
-            cpu_full = sum(r['full runs']['seconds'] for r in sel)
-            for k in variants:
-                agree = [r[k]['success'] == r['full runs']['success'] for r in sel]
-                both = [r for r in sel if None not in (r[k]['displacement'], r['full runs']['displacement'])
-                        and r[k]['status'] != 'penetrating']
-                dd = [abs(r[k]['displacement'] - r['full runs']['displacement']) * 1000 for r in both]
-                row[k] = {'agree': float(np.mean(agree)), 'passes': sum(r[k]['success'] for r in sel),
-                          'false_pass': sum(r[k]['success'] and not r['full runs']['success'] for r in sel),
-                          'false_fail': sum(not r[k]['success'] and r['full runs']['success'] for r in sel),
-                          'displacement_diff_mm_p50': float(np.median(dd)) if dd else None,
-                          'displacement_diff_mm_p95': float(np.percentile(dd, 95)) if dd else None,
-                          'cpu_s': sum(r[k]['seconds'] for r in sel), 'cpu_vs_full': sum(r[k]['seconds'] for r in sel)
-                          / max(cpu_full, 1e-9), 'steps': sum(r[k]['steps'] for r in sel)}
-            row['cpu_full_s'] = cpu_full
-            row['cpu_default_vs_speeds'] = row['default']['cpu_s'] / max(row['speeds only']['cpu_s'], 1e-9)
-            out.append(row)
+    for profile, hand, sel in by_profile_and_hand(rows, profiles, hands):
+        row = {'profile': profile, 'hand': hand, 'candidates': len(sel),
+               'full_passes': sum(r['full runs']['success'] for r in sel)}
+        cpu_full = sum(r['full runs']['seconds'] for r in sel)
+        for k in variants:
+            agree = [r[k]['success'] == r['full runs']['success'] for r in sel]
+            both = [r for r in sel if None not in (r[k]['displacement'], r['full runs']['displacement'])
+                    and r[k]['status'] != 'penetrating']
+            dd = [abs(r[k]['displacement'] - r['full runs']['displacement']) * 1000 for r in both]
+            row[k] = {'agree': float(np.mean(agree)), 'passes': sum(r[k]['success'] for r in sel),
+                      'false_pass': sum(r[k]['success'] and not r['full runs']['success'] for r in sel),
+                      'false_fail': sum(not r[k]['success'] and r['full runs']['success'] for r in sel),
+                      'displacement_diff_mm_p50': float(np.median(dd)) if dd else None,
+                      'displacement_diff_mm_p95': float(np.percentile(dd, 95)) if dd else None,
+                      'cpu_s': sum(r[k]['seconds'] for r in sel), 'cpu_vs_full': sum(r[k]['seconds'] for r in sel)
+                      / max(cpu_full, 1e-9), 'steps': sum(r[k]['steps'] for r in sel)}
+        row['cpu_full_s'] = cpu_full
+        row['cpu_default_vs_speeds'] = row['default']['cpu_s'] / max(row['speeds only']['cpu_s'], 1e-9)
+        out.append(row)
     return out
-
 
 if __name__ == '__main__':
     main()
