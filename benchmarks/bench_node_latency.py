@@ -22,7 +22,7 @@ import time
 from pathlib import Path
 
 import numpy as np
-from startup import EMBEDDED_HANDS, REPO, RESULTS, request_cloud
+from startup import EMBEDDED_HANDS, REPO, RESULTS, SHARED_HANDS, hand_path, request_cloud
 
 from unimorph_grasp_ros.local_dds import isolate_dds
 
@@ -32,11 +32,12 @@ def percentile(xs: list[float], q: float) -> float:
 
 
 def main() -> int:
-    from unimorph_grasp_ros.planning import available_planners
+    from unimorph_grasp_ros.grasp_service.core import planner_names
 
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument('--planners', nargs='+', default=None, help='default: every registered planner that loads')
-    ap.add_argument('--hands', nargs='+', default=list(EMBEDDED_HANDS))
+    ap.add_argument('--planners', nargs='+', default=None, help='default: every registered planner, and auto')
+    ap.add_argument('--hands', nargs='+', default=list(EMBEDDED_HANDS),
+                    help='embedded hands, or real (test-only) ones of ../shared/hands, e.g. allegro_hand')
     ap.add_argument('--repeats', type=int, default=10,
                     help='requests per (planner, hand), one test object each (5 flattered allegro_like: docs/node.md)')
     ap.add_argument('--num-grasps', type=int, default=5)
@@ -46,7 +47,7 @@ def main() -> int:
     ap.add_argument('--timeout', type=float, default=300.0)
     ap.add_argument('--out', default=str(RESULTS / 'node_latency.json'))
     args = ap.parse_args()
-    planners = args.planners or available_planners()
+    planners = args.planners or planner_names()
     isolate_dds()
 
     import rclpy
@@ -58,19 +59,24 @@ def main() -> int:
     import msg_adapters as ma
     from unimorph_grasp_interfaces.msg import HandStatus
     from unimorph_grasp_interfaces.srv import GenerateGrasps
-    from unimorph_grasp_ros.morphology import embedded_hands_dir
     from unimorph_grasp_ros.synthesis.catalog import objects_in_split
 
     test_objects = [o.object_id for o in objects_in_split('test')]
     objects = [test_objects[i % len(test_objects)] for i in range(args.repeats)]
     exe = Path(get_package_prefix('unimorph_grasp_ros')) / 'lib' / 'unimorph_grasp_ros' / 'server'
     clouds = [request_cloud(o, i, args.points) for i, o in enumerate(objects)]
+    paths = {h: hand_path(h) for h in args.hands}
+    if None in paths.values():
+        raise SystemExit(f'unknown hands: {[h for h, p in paths.items() if p is None]} (embedded: {EMBEDDED_HANDS}; '
+                         f'real: the folders of {SHARED_HANDS})')
+    meshes = sorted({str(p.parent) for p in paths.values()})
     log_path = REPO / 'out' / 'bench_node_latency.server.log'  # out/ is not committed
     log_path.parent.mkdir(parents=True, exist_ok=True)
     log = open(log_path, 'w')
     # voxel_size 0: the planner sees exactly the 2048 points sent (the default 2 mm grid would thin them)
     server = subprocess.Popen([str(exe), '--ros-args', '-p', f'verifier.workers:={args.workers}',
-                               '-p', 'voxel_size:=0.0', '-p', f'max_points:={args.points}'], stdout=log, stderr=log)
+                               '-p', 'voxel_size:=0.0', '-p', f'max_points:={args.points}',
+                               '-p', f'mesh_search_paths:={json.dumps(meshes)}'], stdout=log, stderr=log)
     rclpy.init()
     node = Node('bench_node_latency')
     rows = []
@@ -86,13 +92,24 @@ def main() -> int:
                 raise SystemExit(log_path.read_text()[-3000:])
         for hand in args.hands:
             seen = len(status)
-            desc.publish(String(data=(embedded_hands_dir() / f'{hand}.urdf').read_text()))
-            while not any(s.hand_name == hand and s.state == HandStatus.LOADED for s in status[seen:]):
+            desc.publish(String(data=paths[hand].read_text()))
+            while not any(s.state == HandStatus.LOADED for s in status[seen:]):
+                if any(s.state != HandStatus.LOADED and s.error for s in status[seen:]):
+                    raise SystemExit(f'{hand} rejected: {status[-1].error}')
                 rclpy.spin_once(node, timeout_sec=0.1)
-            for planner in planners:
-                lat, parts = [], []
-                for i, pts in enumerate(clouds):
-                    req = GenerateGrasps.Request(cloud=ma.xyz_to_pointcloud2(pts, frame_id='object'),
+            runs: dict[str, list[dict]] = {planner: [] for planner in planners}
+            for i, pts in enumerate(clouds):
+                # planners take turns on each cloud, in an order that rotates per cloud: a node's speed drifts over
+                # a run (before session 13 each planner ran its 10 requests in a block, and the first block per
+                # hand came out up to 1.5 s slower per request whatever the planner: docs/node.md "Planner per hand")
+                for c in range(len(planners)):
+                    k = (c + i) % len(planners)
+                    planner = planners[k]
+                    # each planner's copy of the cloud is moved by k mm: the same object, but none of the node's
+                    # per-cloud caches (object field, collision shape) built for another planner applies, as for
+                    # a user's fresh cloud
+                    shifted = pts + np.array([1e-3 * k, 0.0, 0.0])
+                    req = GenerateGrasps.Request(cloud=ma.xyz_to_pointcloud2(shifted, frame_id='object'),
                                                  num_grasps=args.num_grasps, num_samples=args.num_samples,
                                                  verify=True, timeout=args.timeout, seed=1 + i, planner=planner)
                     t0 = time.monotonic()
@@ -100,16 +117,17 @@ def main() -> int:
                     rclpy.spin_until_future_complete(node, fut, timeout_sec=args.timeout + 60)
                     dt = time.monotonic() - t0
                     r = fut.result()
-                    lat.append(dt)
-                    parts.append({'object': objects[i], 'seconds': dt,
-                                  'status': ma.status_name(r.status), 'grasps': len(r.grasps),
-                                  'sampling': r.time_sampling, 'verification': r.time_verification,
-                                  'preprocess': r.time_preprocess, 'node_total': r.time_total,
-                                  'candidates': r.num_candidates, 'rounds': r.rounds, 'message': r.message})
-                    print(f'{planner:>12} {hand:>13} #{i} {parts[-1]["object"]:>8}: {dt:6.2f} s '
-                          f'{parts[-1]["status"]} {len(r.grasps)} grasps in {r.rounds} rounds ({r.time_sampling:.2f} s '
-                          f'sampling, {r.time_verification:.2f} s verification; node {r.time_total:.2f} s, '
-                          f'preprocess {r.time_preprocess:.2f} s)', flush=True)
+                    runs[planner].append({'object': objects[i], 'seconds': dt,
+                                          'status': ma.status_name(r.status), 'grasps': len(r.grasps),
+                                          'sampling': r.time_sampling, 'verification': r.time_verification,
+                                          'preprocess': r.time_preprocess, 'node_total': r.time_total,
+                                          'candidates': r.num_candidates, 'rounds': r.rounds, 'message': r.message})
+                    print(f'{planner:>12} {hand:>13} #{i} {objects[i]:>8}: {dt:6.2f} s '
+                          f'{ma.status_name(r.status)} {len(r.grasps)} grasps in {r.rounds} rounds '
+                          f'({r.time_sampling:.2f} s sampling, {r.time_verification:.2f} s verification; node '
+                          f'{r.time_total:.2f} s, preprocess {r.time_preprocess:.2f} s)', flush=True)
+            for planner, parts in runs.items():
+                lat = [p['seconds'] for p in parts]
                 ok = [p for p in parts if p['status'] == 'SUCCESS' and p['grasps'] == args.num_grasps]
                 rows.append({'planner': planner, 'hand': hand, 'p50': percentile(lat, 50), 'p95': percentile(lat, 95),
                              'mean_sampling': float(np.mean([p['sampling'] for p in parts])),

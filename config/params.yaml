@@ -6,7 +6,7 @@
     robot_description_topic: robot_description   # std_msgs/String, transient local + reliable
     cloud_topic: object_cloud                     # sensor_msgs/PointCloud2, sensor-data QoS
     # planning defaults (a request's 0 / empty fields fall back to these)
-    planner: optimization
+    planner: auto
     num_grasps: 5
     num_samples: 64
     verify: true            # streaming mode only: requests carry their own flag

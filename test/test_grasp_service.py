@@ -22,15 +22,14 @@ from unimorph_grasp_ros.grasp_service.request import resolve, round_seed
 from unimorph_grasp_ros.grasp_service.verifiers import VerifierCache
 from unimorph_grasp_ros.planning import PlannedGrasp
 
-PLANNERS, PROFILES = ['diffusion', 'optimization'], ('paper', 'robust')
+PLANNERS, PROFILES = ['diffusion', 'optimization', 'auto'], ('paper', 'robust')
 
 
 # -- request rules -------------------------------------------------------------------------------------------------
 
 def test_zeros_take_the_node_defaults():
     p = resolve(GraspRequest(), Settings(), PLANNERS, PROFILES)
-    assert (p.num_grasps, p.num_samples, p.timeout, p.planner, p.verifier_profile) == (5, 64, 60.0, 'optimization',
-                                                                                      'robust')
+    assert (p.num_grasps, p.num_samples, p.timeout, p.planner, p.verifier_profile) == (5, 64, 60.0, 'auto', 'robust')
     assert p.notes == ()
 
 
@@ -41,7 +40,7 @@ def test_sizes_are_clamped_into_the_parameter_ranges_with_a_note():
 
 
 @pytest.mark.parametrize('request_, match', [
-    (GraspRequest(planner='magic'), "unknown planner 'magic'; available: diffusion, optimization"),
+    (GraspRequest(planner='magic'), "unknown planner 'magic'; available: diffusion, optimization, auto"),
     (GraspRequest(verifier_profile='lenient'), "unknown verifier profile 'lenient'"),
     (GraspRequest(timeout=-1.0), 'timeout must be a finite'),
     (GraspRequest(timeout=math.nan), 'timeout must be a finite'),

@@ -67,7 +67,7 @@ def test_rounds_fill_what_a_short_first_round_left(service, cloud):
 def test_each_request_adds_its_verified_candidates_to_the_hands_pass_counts(service, cloud):
     """What sizes the next request's first part (anytime.first_part_size) is this hand's record so far."""
     before = service.pass_counts('optimization', 'robust')
-    out = _plan(service, cloud=cloud, num_grasps=2, num_samples=32, seed=9)
+    out = _plan(service, cloud=cloud, num_grasps=2, num_samples=32, seed=9, planner='optimization')
     assert out.status == Status.SUCCESS, out.message
     assert service.pass_counts('optimization', 'robust') == (before[0] + out.num_checked,
                                                              before[1] + out.num_verified)
@@ -173,3 +173,20 @@ def test_pose_link_inside_the_hand_follows_its_joints(service, cloud):
         assert np.allclose(e.pose_position, T[:3, 3], atol=1e-9)
         assert e.posture_names == hand.dof_names
     assert service.set_description(_text('barrett_like'), HandOptions()).loaded
+
+
+def test_auto_plans_with_the_real_planners_and_learns_from_the_verdicts(service, cloud):
+    """'auto' gives parts to the optimizer and the diffusion model; their verdicts land in the hand's records."""
+    from unimorph_grasp_ros.grasp_service.choice import AUTO
+
+    before = service.planner(AUTO).records(service.entry.hand)  # earlier tests ran 'auto' too: the default
+    out = _plan(service, cloud=cloud, num_grasps=3, num_samples=32, seed=21, planner=AUTO)
+    assert out.status == Status.SUCCESS, out.message
+    assert len(out.grasps) == 3 and all(e.grasp.verified for e in out.grasps)
+    after = service.planner(AUTO).records(service.entry.hand)
+    assert set(after) == {'diffusion', 'optimization'}
+    checked = {n: after[n].passed + after[n].failed - before[n].passed - before[n].failed for n in after}
+    assert sum(checked.values()) == out.num_checked
+    assert sum(after[n].passed - before[n].passed for n in after) == out.num_verified
+    assert '(auto: ' in out.message
+    assert service.planner(AUTO).planners['optimization'] is service.planner('optimization')  # one of each

@@ -312,6 +312,19 @@ def test_hand_switch_at_run_time(client, descriptions, cloud_file):
         assert list(out['grasps'][0]['joints']) == urdf_actuated_joints(hand_file(hand))
 
 
+def test_auto_planner_over_dds(client, descriptions, cloud_file):
+    """planner 'auto' (request field and parameter): verified grasps, the message names their planners."""
+    use_hand(descriptions, client, hand_file(FAST_HAND))
+    out = call(client, cloud=cloud_file, num_grasps=NUM_GRASPS, num_samples=NUM_SAMPLES, verify=True, seed=3,
+               planner='auto')
+    assert out['status'] == OK and len(out['grasps']) == NUM_GRASPS, out
+    assert all(g['verified'] for g in out['grasps']) and '(auto: ' in out['message'], out['message']
+    (res,) = client.send('set_params', params={'planner': 'auto'})['results']
+    assert res['successful'], res
+    (res,) = client.send('set_params', params={'planner': 'optimization'})['results']
+    assert res['successful'], res
+
+
 def test_malformed_urdf_keeps_the_old_hand(client, descriptions, cloud_file, logs):
     bad = logs / 'broken.urdf'
     bad.write_text('<robot name="broken"><link name="palm"/><joint name="j" type="revolute">'

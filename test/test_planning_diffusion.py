@@ -169,3 +169,24 @@ def test_a_re_rooted_hands_poses_come_back_for_the_urdfs_root(tiny_checkpoint):
         hand, cloud, 8, seed=0) for a in (True, False))
     assert all(np.array_equal(k.position, p.position) and np.array_equal(k.quaternion, p.quaternion)
                for k, p in zip(kept, plain))
+
+
+def test_proposing_caps_torchs_threads_and_restores_them(tiny_checkpoint, monkeypatch):
+    """In the node a part is proposed beside the verifier's workers: torch's pool is capped while proposing."""
+    hand = load_hand(embedded_hands_dir() / 'barrett_like.urdf', num_surface_points=256)
+    cloud = trimesh.sample.sample_surface(trimesh.creation.box(extents=(0.06, 0.05, 0.08)), 512, seed=0)[0]
+    planner = DiffusionPlanner(checkpoint=tiny_checkpoint, steps=2, refine_steps=0)
+    seen = []
+    inner = planner._propose
+    monkeypatch.setattr(planner, '_propose', lambda *a, **kw: (seen.append(torch.get_num_threads()),
+                                                               inner(*a, **kw))[1])
+    before = torch.get_num_threads()
+    torch.set_num_threads(2)
+    try:
+        assert len(planner.propose(hand, cloud, 4, seed=0)) == 4
+        assert seen == [1] and torch.get_num_threads() == 2
+        planner.threads = 0  # torch's own setting
+        planner.propose(hand, cloud, 4, seed=0)
+        assert seen[-1] == 2
+    finally:
+        torch.set_num_threads(before)

@@ -41,7 +41,8 @@ from unimorph_grasp_interfaces.srv import GenerateGrasps
 from . import planning
 from .clouds.preprocess import CloudConfig
 from .grasp_service import GraspRequest, GraspService, HandOptions, Outcome, Settings, Status
-from .grasp_service.core import verifier_profiles
+from .grasp_service.choice import AUTO
+from .grasp_service.core import planner_names, verifier_profiles
 from .grasp_service.scene_input import scene_problem, scene_settings
 
 NODE_NAME = 'unimorph_grasp'
@@ -65,7 +66,8 @@ PARAMETERS: list[ParamSpec] = [
     ParamSpec('robot_description_topic', 'robot_description', 'URDF topic (std_msgs/String, transient local)',
               read_only=True),
     ParamSpec('cloud_topic', 'object_cloud', 'object point cloud topic (sensor_msgs/PointCloud2)', read_only=True),
-    ParamSpec('planner', 'optimization', 'default planner name (see planning.available_planners())'),
+    ParamSpec('planner', 'auto', 'default planner name: a registered planner (planning.available_planners()) '
+              'or "auto" (each part of the search to the planner that has verified best on this hand so far)'),
     ParamSpec('num_grasps', 5, 'grasps returned when a request says 0 (range: what a request may ask for)', (1, 256)),
     ParamSpec('num_samples', 64, 'candidates proposed per round when a request says 0', (1, 8192)),
     ParamSpec('verify', True, 'streaming mode: verify grasps in pybullet (requests carry their own flag)'),
@@ -173,8 +175,8 @@ def parameter_problem(values: dict[str, Any], check_hand=None) -> str:
     """Why these parameter values cannot work together ('' if they can). Ranges and types are rclpy's job; this
     checks names and relations, so `ros2 param set` refuses a bad value with its reason instead of a later
     request failing on it. `check_hand(HandOptions) -> str` checks hand options against the hand in service."""
-    if values['planner'] not in planning.available_planners():
-        return f'unknown planner {values["planner"]!r}; available: {planning.available_planners()}'
+    if values['planner'] not in planner_names():
+        return f'unknown planner {values["planner"]!r}; available: {planner_names()}'
     if values['verifier.profile'] not in verifier_profiles():
         return f'unknown verifier profile {values["verifier.profile"]!r}; choose one of {verifier_profiles()}'
     lo, hi = list(values['crop_box.min']), list(values['crop_box.max'])
@@ -293,6 +295,8 @@ class GraspServer(Node):
         default = self._p('planner')
         names = [default] + ([n for n in planning.available_planners() if n != default
                               and 'checkpoint' in _constructor_params(n)] if self._p('checkpoint') else [])
+        if default == AUTO:  # auto chooses among the planners that build: say which ones do not
+            names = [n for n in planning.available_planners() if n not in names] + names
         for name in names:
             problem = self._core.planner_problem(name)
             if problem:

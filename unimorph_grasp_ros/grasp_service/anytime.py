@@ -75,7 +75,8 @@ def _stop_reason(deadline: float | None) -> str:
 def search(planner: Planner, hand: Hand, cloud: np.ndarray, num_grasps: int, num_samples: int, seed: int, *,
            verifier=None, deadline: float | None = None, max_rounds: int = 0,
            progress: Callable[[Progress], None] | None = None, scene: Scene | None = None,
-           part_size: int = 0, prefetch: bool = False, first_part: int = 0) -> SearchResult:
+           part_size: int = 0, prefetch: bool = False, first_part: int = 0,
+           observe: Callable[[list[PlannedGrasp], list[bool]], None] | None = None) -> SearchResult:
     """Rounds of propose (+ verify, when `verifier` is given) until `num_grasps` grasps are in hand.
 
     Round k proposes with `round_seed(seed, k)`; the verifier stops each round once the missing number passed.
@@ -91,7 +92,9 @@ def search(planner: Planner, hand: Hand, cloud: np.ndarray, num_grasps: int, num
     core while the verifier's workers wait, and the first grasps need only the first part's proposals. A part
     proposed ahead and not needed is cancelled; the result is the same as without `prefetch` (parts are verified
     in the same order), only sooner. `first_part` > `part_size` makes each round's first part that long (one
-    planner call pays its fixed cost once for more candidates; `first_part_size` sizes it to a hand's pass rate)."""
+    planner call pays its fixed cost once for more candidates; `first_part_size` sizes it to a hand's pass rate).
+    `observe(candidates, passed)` gets the verdicts of each part's checked candidates (the 'auto' planner learns
+    from them which planner to give the next parts, grasp_service.choice)."""
     res = SearchResult(grasps=[])
     found: list[PlannedGrasp] = []
     last_report = [0.0]
@@ -152,7 +155,7 @@ def search(planner: Planner, hand: Hand, cloud: np.ndarray, num_grasps: int, num
                     break
             report(VERIFYING, found, force=True)
             t1 = time.monotonic()
-            found += _verify_round(verifier, candidates, found, num_grasps, deadline, res, report)
+            found += _verify_round(verifier, candidates, found, num_grasps, deadline, res, report, observe)
             res.time_verification += time.monotonic() - t1
     finally:
         parts.close()
@@ -276,7 +279,7 @@ def _lower_priority(niceness: int) -> None:
 
 
 def _verify_round(verifier, candidates: list[PlannedGrasp], found: list[PlannedGrasp], num_grasps: int,
-                  deadline: float | None, res: SearchResult, report) -> list[PlannedGrasp]:
+                  deadline: float | None, res: SearchResult, report, observe=None) -> list[PlannedGrasp]:
     """Verify one round's candidates until the missing number passed; the grasps that passed."""
     from ..physics import GraspCandidate
 
@@ -291,6 +294,9 @@ def _verify_round(verifier, candidates: list[PlannedGrasp], found: list[PlannedG
     checks = verifier.verify([GraspCandidate(g.position, g.quaternion, g.joints) for g in candidates],
                              stop_after=num_grasps - len(found), deadline=deadline, on_result=on_result)
     # the returned verdicts are the authority (a candidate after an unchecked one counts as unchecked)
+    if observe is not None:
+        checked = [(g, bool(r.success)) for g, r in zip(candidates, checks) if r.checked]
+        observe([g for g, _ in checked], [ok for _, ok in checked])
     return [_mark_verified(g, r, verifier.config.profile) for g, r in zip(candidates, checks)
             if r.checked and r.success]
 

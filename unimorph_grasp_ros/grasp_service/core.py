@@ -23,6 +23,7 @@ from ..morphology import HandModelError, MalformedURDFError, UnsupportedHandErro
 from ..planning import Planner, available_planners
 from ..planning.scene import Scene
 from .anytime import Progress, SearchResult, first_part_size, search
+from .choice import AUTO, PlannerChoice, planners_of
 from .executable import ExecutableGrasp, make_executable
 from .hands import HandEntry, HandOptions, check_options, description_sha1, load_entry
 from .request import GraspRequest, InvalidRequest, Plan, Settings, Status, resolve
@@ -172,6 +173,15 @@ class GraspService:
 
     # -- planners ----------------------------------------------------------------------------------------------
     def planner(self, name: str) -> Planner:
+        """The planner called `name`, built on first use; AUTO is a PlannerChoice over every registered planner
+        that builds (a missing model checkpoint leaves it the others)."""
+        if name == AUTO:
+            with self._state:
+                if AUTO in self._planners:
+                    return self._planners[AUTO]
+            arms = {n: self.planner(n) for n in available_planners() if not self.planner_problem(n)}
+            with self._state:
+                return self._planners.setdefault(AUTO, PlannerChoice(arms))
         with self._state:
             if name not in self._planners:
                 self._planners[name] = self._make_planner(name)
@@ -185,7 +195,9 @@ class GraspService:
 
         try:
             self.planner(name)
-        except (FileNotFoundError, CheckpointError) as exc:
+        except (FileNotFoundError, CheckpointError, ValueError) as exc:
+            if isinstance(exc, ValueError) and name != AUTO:
+                raise
             return str(exc)
         return ''
 
@@ -293,14 +305,15 @@ class GraspService:
 
             counts_key = (entry.description_sha1, plan.planner, plan.verifier_profile)
             first_part = 0
-            if plan.verify and settings.adaptive_first_part and getattr(planner, 'fixed_call_cost', False):
+            if plan.verify and settings.adaptive_first_part and _fixed_call_cost(planner, entry.hand):
                 first_part = first_part_size(plan.num_grasps, *self._pass_counts.get(counts_key, (0, 0)),
                                              settings.part_size, plan.num_samples)
             search_result = search(planner, entry.hand, seen.planner_cloud, plan.num_grasps, plan.num_samples,
                                    plan.seed, verifier=lease_verifier if plan.verify else None, deadline=deadline,
                                    max_rounds=settings.max_rounds, progress=progress if feedback else None,
                                    scene=scene, part_size=settings.part_size, prefetch=settings.prefetch,
-                                   first_part=first_part)
+                                   first_part=first_part,
+                                   observe=_observer(planner, entry.hand) if plan.verify else None)
             if plan.verify:
                 counts = self._pass_counts.setdefault(counts_key, [0, 0])
                 counts[0] += search_result.num_checked
@@ -318,6 +331,9 @@ class GraspService:
         self._account(result, search_result)
         status, message = _status(search_result, plan)
         message += _scene_note(scene, seen, search_result)
+        if plan.planner == AUTO:
+            used = planners_of(search_result.grasps)
+            message += f' (auto: {", ".join(f"{n} {k}" for n, k in used.items())})' if used else ''
         if plan.notes:
             message += ' (' + '; '.join(plan.notes) + ')'
         if error is not None:
@@ -335,7 +351,7 @@ class GraspService:
                 return Outcome(Status.NO_HAND, f'no usable hand: robot_description rejected: {error}')
             return Outcome(Status.NO_HAND, 'no hand yet: waiting for a URDF on robot_description')
         try:
-            plan = resolve(request, settings, available_planners(), verifier_profiles())
+            plan = resolve(request, settings, planner_names(), verifier_profiles())
         except InvalidRequest as exc:
             return Outcome(Status.INVALID_REQUEST, f'invalid request: {exc}', entry=entry)
         if request.cloud is None:
@@ -370,6 +386,25 @@ class GraspService:
     @property
     def verifiers(self) -> VerifierCache:
         return self._verifiers
+
+
+def planner_names() -> list[str]:
+    """What a request or the `planner` parameter may name: every registered planner, and AUTO."""
+    return available_planners() + [AUTO]
+
+
+def _fixed_call_cost(planner: Planner, hand) -> bool:
+    """Whether one call costs about the same whatever its size (planning.interface.Planner): AUTO answers for
+    the planner a call for `hand` would most likely get."""
+    if hasattr(planner, 'fixed_call_cost_for'):
+        return planner.fixed_call_cost_for(hand)
+    return bool(getattr(planner, 'fixed_call_cost', False))
+
+
+def _observer(planner: Planner, hand):
+    """The search's `observe` for a planner that learns from verdicts (AUTO), else None."""
+    observe = getattr(planner, 'observe', None)
+    return None if observe is None else (lambda candidates, passed: observe(hand, candidates, passed))
 
 
 def verifier_profiles() -> tuple[str, ...]:

@@ -71,7 +71,7 @@ class Settings:
     num_samples: int = 64
     timeout: float = 60.0
     seed: int = 0
-    planner: str = 'optimization'
+    planner: str = 'auto'  # grasp_service.choice: per hand, the planner that verifies best so far
     verifier_profile: str = 'robust'
     verifier_workers: int = 1
     num_grasps_range: tuple[int, int] = (1, 256)

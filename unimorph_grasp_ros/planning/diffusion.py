@@ -37,6 +37,7 @@ PLANE_CONE = np.deg2rad(75.0)  # approaches at most this far from straight down 
 #: 6000 (pure success seen 9.6 -> 13.8 %, unseen 3.5 -> 6.2 %, real 0.8 -> 5.4 %; 3000 is worse) and to hurt
 #: before refinement, which then gets none (docs/evaluation.md "Sampling variants")
 PURE_GUIDANCE = 1000.0
+THREADS = 1  # torch intra-op threads while proposing (measured in docs/node.md "Planner per hand")
 
 
 def contact_gap(hand_pts: torch.Tensor, obj_pts: torch.Tensor, k: int = 8) -> torch.Tensor:
@@ -56,12 +57,17 @@ class DiffusionPlanner:
     toward the object at a stand-off, fingers part-closed) noised to it (SDEdit) instead of from pure noise.
     `align_approach`: a hand whose palm faces more than `align_spread` (None: the checkpoint's training spread)
     from the training hands' mean is planned re-rooted so that it faces that way (planning.hand_frame). The
-    defaults are the measured best (docs/evaluation.md: 50 refinement steps for the node)."""
+    `threads` > 0 caps torch's intra-op threads while proposing (0 = torch's setting): in the node a part is
+    proposed beside the verifier's worker processes, and only the proposing thread is reniced, not torch's pool
+    (docs/node.md "Planner per hand"). The defaults are the measured best (docs/evaluation.md: 50 refinement steps
+    for the node)."""
 
     def __init__(self, checkpoint: str | Path | None = None, steps: int = 20, guidance: float | None = None,
                  eta: float = 0.0, refine_steps: int = 50, max_cloud_points: int = 2048, device: str = 'cpu',
-                 init_t: int = 0, align_approach: bool = True, align_spread: float | None = None):
+                 init_t: int = 0, align_approach: bool = True, align_spread: float | None = None,
+                 threads: int = THREADS):
         self.device = torch.device(device)
+        self.threads = int(threads)
         if self.device.type == 'cuda' and not torch.cuda.is_available():
             raise ValueError(f'device {device!r} requested but torch sees no CUDA device: use device "cpu"')
         # the network runs on `device`; FK, ranking, guidance and refinement stay on the CPU
@@ -96,6 +102,17 @@ class DiffusionPlanner:
         inside the half-space cone of approaches from the free side (PLANE_CONE around minus its normal), so no
         hand is asked to reach up through the table. With `align_approach` a hand whose palm faces outside the
         training hands' spread is planned re-rooted (planning.hand_frame), its poses mapped back to its root."""
+        threads = torch.get_num_threads()
+        if self.threads > 0:
+            torch.set_num_threads(self.threads)
+        try:
+            return self._aligned(hand, cloud, num_samples, seed, deadline, support_plane=support_plane,
+                                 approach=approach)
+        finally:
+            torch.set_num_threads(threads)
+
+    def _aligned(self, hand: Hand, cloud: np.ndarray, num_samples: int, seed: int, deadline: float | None = None,
+                 *, support_plane=None, approach: ApproachCone | None = None) -> list[PlannedGrasp]:
         if not self.align_approach:
             return self._propose(hand, cloud, num_samples, seed, deadline, support_plane=support_plane,
                                  approach=approach)

@@ -186,13 +186,22 @@ def propose_in_scene(planner, hand: Hand, cloud: np.ndarray, num_samples: int, s
                      scene: Scene | None = None) -> list[PlannedGrasp]:
     """`planner.propose` with the scene keywords it accepts (support_plane=, approach=); a planner written before
     them is called as before (the filter still applies the scene to what it returns)."""
+    if scene is None:
+        return planner.propose(hand, cloud, num_samples, seed, deadline)
+    return propose_with(planner, hand, cloud, num_samples, seed, deadline, support_plane=scene.support_plane,
+                        approach=scene.approach)
+
+
+def propose_with(planner, hand: Hand, cloud: np.ndarray, num_samples: int, seed: int, deadline=None, *,
+                 support_plane=None, approach=None) -> list[PlannedGrasp]:
+    """`planner.propose` given those of `support_plane` and `approach` that are set and that it accepts."""
     kwargs = {}
-    if scene is not None:
+    if support_plane is not None or approach is not None:
         accepted = _keywords(planner)
-        if scene.support_plane is not None and 'support_plane' in accepted:
-            kwargs['support_plane'] = scene.support_plane
-        if scene.approach is not None and 'approach' in accepted:
-            kwargs['approach'] = scene.approach
+        if support_plane is not None and 'support_plane' in accepted:
+            kwargs['support_plane'] = support_plane
+        if approach is not None and 'approach' in accepted:
+            kwargs['approach'] = approach
     return planner.propose(hand, cloud, num_samples, seed, deadline, **kwargs)
 
 
