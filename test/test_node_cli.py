@@ -123,7 +123,7 @@ def test_ros2_run_and_parameters(ros2, logs):
     try:
         wait_for_output(server, 'ready:', 120)
         get = ros2.run('param', 'get', '--no-daemon', '--spin-time', '5', '/cli_grasp', 'planner')
-        assert get.returncode == 0 and 'String value is: optimization' in get.stdout, (get.stdout, get.stderr)
+        assert get.returncode == 0 and 'String value is: auto' in get.stdout, (get.stdout, get.stderr)
         bad = ros2.run('param', 'set', '--no-daemon', '--spin-time', '5', '/cli_grasp', 'planner', 'magic')
         assert "Setting parameter failed: unknown planner 'magic'" in bad.stdout + bad.stderr, (bad.stdout,
                                                                                                  bad.stderr)

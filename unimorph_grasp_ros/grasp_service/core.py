@@ -195,8 +195,10 @@ class GraspService:
 
         try:
             self.planner(name)
-        except (FileNotFoundError, CheckpointError, ValueError) as exc:
-            if isinstance(exc, ValueError) and name != AUTO:
+        except (FileNotFoundError, CheckpointError) as exc:
+            return str(exc)
+        except ValueError as exc:  # AUTO with no planner that builds; elsewhere a bad setting, which propagates
+            if name != AUTO:
                 raise
             return str(exc)
         return ''
