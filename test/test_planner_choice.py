@@ -103,12 +103,14 @@ def test_the_choice_weighs_proposal_time_per_candidate():
     assert choice.expected(hand) == 'fast'
 
 
-def test_choices_are_seeded():
+def test_choices_are_seeded_and_a_new_hand_starts_with_the_preferred_planner():
     choice = PlannerChoice({'a': SharePlanner(2), 'b': SharePlanner(2)})
     hand = _Hand('h')
-    first = [choice.choose(hand, s) for s in range(40)]
-    assert first == [choice.choose(hand, s) for s in range(40)]
-    assert set(first) == {'a', 'b'}  # no history: both get calls
+    assert {choice.choose(hand, s) for s in range(40)} == {'a'}  # nothing proposed yet: the first one
+    choice._records[(hand.hand_id, 'a')] = Record(passed=3, failed=3, proposed=6, seconds=0.3)
+    picks = [choice.choose(hand, s) for s in range(40)]
+    assert picks == [choice.choose(hand, s) for s in range(40)]
+    assert set(picks) == {'a', 'b'}  # 'b' untried: its speed counts as fast, so it gets calls
 
 
 def test_candidates_name_their_planner_and_count_in_its_record():
@@ -145,3 +147,15 @@ def test_auto_is_a_planner_name_and_needs_a_planner():
     assert AUTO in planner_names() and 'optimization' in planner_names()
     with pytest.raises(ValueError):
         PlannerChoice({})
+
+
+def test_the_service_puts_the_optimizer_first():
+    from unimorph_grasp_ros.grasp_service import GraspService
+    from unimorph_grasp_ros.grasp_service.choice import PREFERRED
+    from unimorph_grasp_ros.planning import make_planner
+
+    svc = GraspService(make_planner)
+    try:
+        assert next(iter(svc.planner(AUTO).planners)) == PREFERRED == 'optimization'
+    finally:
+        svc.close()

@@ -24,6 +24,7 @@ from ..planning import PlannedGrasp, Planner
 from ..planning.scene import propose_with
 
 AUTO = 'auto'
+PREFERRED = 'optimization'  # first for a new hand (no weights, serves any hand: docs/node.md "Planner per hand")
 #: verifier CPU seconds of a failing candidate (docs/node.md "Latency": 0.05-0.08 s): every candidate costs at
 #: least this on top of its proposal, so a planner cannot look fast by proposing junk quickly
 CHECK_SECONDS = 0.08
@@ -55,7 +56,8 @@ class Record:
 
 
 class PlannerChoice:
-    """A Planner over named planners (`planners`, in order of preference on ties): see the module docstring."""
+    """A Planner over named planners (`planners`, the preferred one first: it takes a new hand's first call and
+    wins ties): see the module docstring."""
 
     name = AUTO
 
@@ -70,12 +72,18 @@ class PlannerChoice:
         return self._records.setdefault((hand.hand_id, name), Record())
 
     def choose(self, hand: Hand, seed: int) -> str:
-        """The planner for a call with this seed: the highest sampled rate of passes per second."""
+        """The planner for a call with this seed: the highest sampled rate of passes per second; on a hand none
+        has proposed for yet, the first planner (the preferred one: its first part is on every request's
+        critical path, and the others are tried from the next part on, their unknown speed counting as fast)."""
+        first = next(iter(self.planners))
         if len(self.planners) == 1:
-            return next(iter(self.planners))
+            return first
         rng = np.random.default_rng([int(seed) & 0xFFFFFFFF, 0x6175746F])
         with self._lock:
-            rates = {n: self._record(hand, n).sampled_rate(rng) for n in self.planners}
+            records = {n: self._record(hand, n) for n in self.planners}
+            if not any(r.proposed for r in records.values()):
+                return first
+            rates = {n: r.sampled_rate(rng) for n, r in records.items()}
         return max(rates, key=rates.get)
 
     def expected(self, hand: Hand) -> str:

@@ -23,7 +23,7 @@ from ..morphology import HandModelError, MalformedURDFError, UnsupportedHandErro
 from ..planning import Planner, available_planners
 from ..planning.scene import Scene
 from .anytime import Progress, SearchResult, first_part_size, search
-from .choice import AUTO, PlannerChoice, planners_of
+from .choice import AUTO, PREFERRED, PlannerChoice, planners_of
 from .executable import ExecutableGrasp, make_executable
 from .hands import HandEntry, HandOptions, check_options, description_sha1, load_entry
 from .request import GraspRequest, InvalidRequest, Plan, Settings, Status, resolve
@@ -179,7 +179,9 @@ class GraspService:
             with self._state:
                 if AUTO in self._planners:
                     return self._planners[AUTO]
-            arms = {n: self.planner(n) for n in available_planners() if not self.planner_problem(n)}
+            # the optimizer first: it needs no weights and serves any hand, so a new hand's first part is its
+            names = sorted(available_planners(), key=lambda n: n != PREFERRED)
+            arms = {n: self.planner(n) for n in names if not self.planner_problem(n)}
             with self._state:
                 return self._planners.setdefault(AUTO, PlannerChoice(arms))
         with self._state:
