@@ -1,13 +1,14 @@
 """The 'auto' planner: each part of the anytime search goes to the planner that verifies best on this hand so far.
 
-Which planner gets a hand's grasps verified soonest depends on the hand and is known only by trying (docs/node.md:
-the optimizer for barrett_like and allegro_like, the diffusion model for shadow_like, whose optimizer candidates
-pass ~5 % in the robust profile; the optimizer again on the real hand models). `PlannerChoice` keeps, per hand, how
-many of each planner's candidates the verifier passed and failed and how long each planner took per candidate, and
-gives each call to the planner whose *sampled* rate of passes per second is highest (Thompson sampling over a
-Beta posterior of the pass rate): a planner that does badly on a hand costs a part or two before the other takes
-over, a new hand tries both, and a planner that was unlucky early still gets the odd part. Its choices are seeded by
-the call's seed, so the same history and request give the same parts.
+Which planner gets a hand's grasps verified soonest depends on the hand and is known only by trying (docs/node.md
+"Planner per hand": the optimizer for barrett_like, allegro_like and the real Allegro and Shadow, the diffusion
+model for shadow_like and the real Barrett, whose optimizer candidates pass rarely; the model fails the real Shadow).
+`PlannerChoice` keeps, per hand, how many of each planner's candidates the verifier passed and failed and how long
+each planner took per candidate, and gives each call to the planner whose *sampled* rate of passes per second is
+highest (Thompson sampling over a Beta posterior of the pass rate): a planner that does badly on a hand costs a part
+or two before the other takes over, and one that was unlucky early still gets the odd part. A new hand's first call
+goes to the preferred planner (the optimizer), the others are tried from the next call on. Choices are seeded by the
+call's seed, so the same history and request give the same parts.
 """
 
 from __future__ import annotations
