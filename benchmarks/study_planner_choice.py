@@ -4,9 +4,7 @@ The node's requests (docs/node.md "Latency": a 2048-point cloud of a test-split 
 robust profile, 2 verifier workers) run through grasp_service.GraspService (the node's code without DDS) for each
 configuration, one service per configuration for the whole run, so `auto` keeps its record across a hand's requests
 as in the node. A configuration is `planner[:key=value,...]`: keys go to that planner's constructor, `arm.key=value`
-to an arm of `auto` (e.g. `auto:diffusion.threads=2`); the optimization planner gets the node's 75 steps.
-`auto:first_part=likeliest` sizes a round's first part for the planner auto would most likely pick (the rule before
-session 13's last change) instead of the one that takes the call. Every
+to an arm of `auto` (e.g. `auto:diffusion.threads=2`); the optimization planner gets the node's 75 steps. Every
 configuration runs the same request back to back, in an order that rotates per request, with the planner's field
 cache cleared (each request is a new cloud): this machine's speed drifts between runs, so compare rows of one run.
 
@@ -24,13 +22,12 @@ import time
 import numpy as np
 from startup import EMBEDDED_HANDS, RESULTS, hand_path, request_cloud
 
-from unimorph_grasp_ros.grasp_service import GraspRequest, GraspService, HandOptions, Settings, core
+from unimorph_grasp_ros.grasp_service import GraspRequest, GraspService, HandOptions, Settings
 from unimorph_grasp_ros.grasp_service.choice import AUTO, planners_of
 from unimorph_grasp_ros.planning import make_planner, optimization
 from unimorph_grasp_ros.synthesis.catalog import objects_in_split
 
 NODE_STEPS = 75  # the node's optimization.steps
-FIXED_CALL_COST = core._fixed_call_cost
 
 
 def parse(spec: str) -> tuple[str, dict[str, dict[str, float]]]:
@@ -40,9 +37,6 @@ def parse(spec: str) -> tuple[str, dict[str, dict[str, float]]]:
     kwargs: dict[str, dict[str, float]] = {}
     for item in filter(None, rest.split(',')):
         key, _, value = item.partition('=')
-        if key == 'first_part':
-            kwargs.setdefault('', {})[key] = value
-            continue
         arm, _, key = key.rpartition('.')
         kwargs.setdefault(arm or name, {})[key] = float(value) if '.' in value else int(value)
     return name, kwargs
@@ -84,9 +78,6 @@ def main() -> None:
                     spec = args.configs[(c + i) % len(args.configs)]
                     svc = services[spec]
                     optimization._FIELD_CACHE.clear()  # every request pays for its cloud's field, as a new cloud
-                    likeliest = parse(spec)[1].get('', {}).get('first_part') == 'likeliest'
-                    core._fixed_call_cost = (lambda p, h, seed=None: FIXED_CALL_COST(p, h)) if likeliest \
-                        else FIXED_CALL_COST
                     job = svc.begin()
                     t0 = time.monotonic()
                     with job:

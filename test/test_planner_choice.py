@@ -159,15 +159,3 @@ def test_the_service_puts_the_optimizer_first():
         assert next(iter(svc.planner(AUTO).planners)) == PREFERRED == 'optimization'
     finally:
         svc.close()
-
-
-def test_the_first_part_is_sized_for_the_planner_that_takes_it():
-    class Fixed(SharePlanner):
-        fixed_call_cost = True
-
-    choice = PlannerChoice({'fixed': Fixed(2), 'other': SharePlanner(2)})
-    hand = _Hand('h')
-    choice._records[(hand.hand_id, 'fixed')] = Record(passed=5, failed=5, proposed=10, seconds=0.5)
-    for seed in range(20):
-        assert choice.fixed_call_cost_for(hand, seed) == (choice.choose(hand, seed) == 'fixed')
-    assert choice.fixed_call_cost_for(hand) == (choice.expected(hand) == 'fixed')

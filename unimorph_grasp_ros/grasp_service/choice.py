@@ -93,11 +93,9 @@ class PlannerChoice:
             rates = {n: self._record(hand, n).mean_rate() for n in self.planners}
         return max(rates, key=rates.get)
 
-    def fixed_call_cost_for(self, hand: Hand, seed: int | None = None) -> bool:
-        """Whether the call for `hand` with `seed` (None: the likeliest call) costs about the same whatever its
-        size (planning.interface.Planner): the first part is sized for the planner that will take it."""
-        name = self.expected(hand) if seed is None else self.choose(hand, seed)
-        return bool(getattr(self.planners[name], 'fixed_call_cost', False))
+    def fixed_call_cost_for(self, hand: Hand) -> bool:
+        """Whether a call for `hand` most likely costs the same whatever its size (planning.interface.Planner)."""
+        return bool(getattr(self.planners[self.expected(hand)], 'fixed_call_cost', False))
 
     def propose(self, hand: Hand, cloud: np.ndarray, num_samples: int, seed: int, deadline: float | None = None, *,
                 support_plane=None, approach=None) -> list[PlannedGrasp]:

@@ -309,7 +309,7 @@ class GraspService:
 
             counts_key = (entry.description_sha1, plan.planner, plan.verifier_profile)
             first_part = 0
-            if plan.verify and settings.adaptive_first_part and _fixed_call_cost(planner, entry.hand, plan.seed):
+            if plan.verify and settings.adaptive_first_part and _fixed_call_cost(planner, entry.hand):
                 first_part = first_part_size(plan.num_grasps, *self._pass_counts.get(counts_key, (0, 0)),
                                              settings.part_size, plan.num_samples)
             search_result = search(planner, entry.hand, seen.planner_cloud, plan.num_grasps, plan.num_samples,
@@ -397,11 +397,11 @@ def planner_names() -> list[str]:
     return available_planners() + [AUTO]
 
 
-def _fixed_call_cost(planner: Planner, hand, seed: int | None = None) -> bool:
+def _fixed_call_cost(planner: Planner, hand) -> bool:
     """Whether one call costs about the same whatever its size (planning.interface.Planner): AUTO answers for
-    the planner that will take the call with `seed` (a round's first part is proposed with the request's seed)."""
+    the planner a call for `hand` would most likely get."""
     if hasattr(planner, 'fixed_call_cost_for'):
-        return planner.fixed_call_cost_for(hand, seed)
+        return planner.fixed_call_cost_for(hand)
     return bool(getattr(planner, 'fixed_call_cost', False))
 
 
