@@ -20,7 +20,7 @@ import os
 import time
 
 import numpy as np
-from startup import EMBEDDED_HANDS, RESULTS, request_cloud
+from startup import EMBEDDED_HANDS, RESULTS, latency_requests
 
 from unimorph_grasp_ros.grasp_service import GraspRequest, GraspService, HandOptions, Settings, anytime, core
 from unimorph_grasp_ros.grasp_service.verifiers import default_factory
@@ -28,7 +28,6 @@ from unimorph_grasp_ros.morphology import embedded_hands_dir
 from unimorph_grasp_ros.physics import Verifier, VerifierConfig
 from unimorph_grasp_ros.physics.shapes import sim_object
 from unimorph_grasp_ros.planning import make_planner, optimization
-from unimorph_grasp_ros.synthesis.catalog import objects_in_split
 
 DEFAULT_NICENESS = anytime.PREFETCH_NICENESS
 DEFAULT_SHAPE = sim_object.DEFAULT_CLOUD_SHAPE
@@ -139,9 +138,7 @@ def main() -> None:
     ap.add_argument('--timeout', type=float, default=60.0)
     ap.add_argument('--out', default=str(RESULTS / 'latency_pipeline.json'))
     args = ap.parse_args()
-    test_objects = [o.object_id for o in objects_in_split('test')]
-    objects = [test_objects[i % len(test_objects)] for i in range(args.repeats)]
-    clouds = [request_cloud(o, i) for i, o in enumerate(objects)]
+    objects, clouds = latency_requests(args.repeats)
     rows = run(args.configs, args.hands, clouds, args.timeout)
     summary = []
     for cfg in args.configs:

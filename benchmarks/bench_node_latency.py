@@ -22,7 +22,7 @@ import time
 from pathlib import Path
 
 import numpy as np
-from startup import EMBEDDED_HANDS, REPO, RESULTS, SHARED_HANDS, hand_path, request_cloud
+from startup import EMBEDDED_HANDS, REPO, RESULTS, SHARED_HANDS, hand_path, latency_requests
 
 from unimorph_grasp_ros.local_dds import isolate_dds
 
@@ -59,12 +59,8 @@ def main() -> int:
     import msg_adapters as ma
     from unimorph_grasp_interfaces.msg import HandStatus
     from unimorph_grasp_interfaces.srv import GenerateGrasps
-    from unimorph_grasp_ros.synthesis.catalog import objects_in_split
-
-    test_objects = [o.object_id for o in objects_in_split('test')]
-    objects = [test_objects[i % len(test_objects)] for i in range(args.repeats)]
+    objects, clouds = latency_requests(args.repeats, args.points)
     exe = Path(get_package_prefix('unimorph_grasp_ros')) / 'lib' / 'unimorph_grasp_ros' / 'server'
-    clouds = [request_cloud(o, i, args.points) for i, o in enumerate(objects)]
     paths = {h: hand_path(h) for h in args.hands}
     if None in paths.values():
         raise SystemExit(f'unknown hands: {[h for h, p in paths.items() if p is None]} (embedded: {EMBEDDED_HANDS}; '

@@ -18,8 +18,8 @@ from unimorph_grasp_ros.morphology import EMBEDDED_HANDS, embedded_hands_dir  # 
 
 SHARED_HANDS = Path(os.environ.get('UNIMORPH_SHARED_DIR', REPO.parent / 'shared')) / 'hands'
 RESULTS = REPO / 'benchmarks' / 'results'
-__all__ = ['EMBEDDED_HANDS', 'REPO', 'RESULTS', 'SHARED_HANDS', 'VerifierCache', 'hand_path', 'request_cloud',
-           'table_cell']
+__all__ = ['EMBEDDED_HANDS', 'REPO', 'RESULTS', 'SHARED_HANDS', 'VerifierCache', 'hand_path', 'latency_requests',
+           'request_cloud', 'table_cell']
 
 
 def hand_path(name: str) -> Path | None:
@@ -38,6 +38,16 @@ def request_cloud(object_id: str, seed: int, points: int = 2048):
     from unimorph_grasp_ros.synthesis.catalog import sample_cloud, scaled_mesh
 
     return sample_cloud(scaled_mesh(object_id, 0.08), points, seed=seed)[0].astype(np.float64)
+
+
+def latency_requests(repeats: int, points: int = 2048) -> tuple[list[str], list]:
+    """The objects and clouds of `repeats` latency requests (request i: the i-th test-split object, cycling, its
+    cloud seeded i), shared by the latency benchmarks so their rows compare."""
+    from unimorph_grasp_ros.synthesis.catalog import objects_in_split
+
+    test_objects = [o.object_id for o in objects_in_split('test')]
+    objects = [test_objects[i % len(test_objects)] for i in range(repeats)]
+    return objects, [request_cloud(o, i, points) for i, o in enumerate(objects)]
 
 
 def by_profile_and_hand(rows: list[dict], profiles: list[str], hands: list[str]):

@@ -20,12 +20,11 @@ import os
 import time
 
 import numpy as np
-from startup import EMBEDDED_HANDS, RESULTS, hand_path, request_cloud
+from startup import EMBEDDED_HANDS, RESULTS, hand_path, latency_requests
 
 from unimorph_grasp_ros.grasp_service import GraspRequest, GraspService, HandOptions, Settings
 from unimorph_grasp_ros.grasp_service.choice import AUTO, planners_of
 from unimorph_grasp_ros.planning import make_planner, optimization
-from unimorph_grasp_ros.synthesis.catalog import objects_in_split
 
 NODE_STEPS = 75  # the node's optimization.steps
 
@@ -61,9 +60,7 @@ def main() -> None:
     ap.add_argument('--timeout', type=float, default=60.0)
     ap.add_argument('--out', default=str(RESULTS / 'planner_choice.json'))
     args = ap.parse_args()
-    test_objects = [o.object_id for o in objects_in_split('test')]
-    objects = [test_objects[i % len(test_objects)] for i in range(args.repeats)]
-    clouds = [request_cloud(o, i) for i, o in enumerate(objects)]
+    objects, clouds = latency_requests(args.repeats)
     services = {spec: service(spec) for spec in args.configs}
     rows = []
     try:
