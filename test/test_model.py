@@ -10,7 +10,7 @@ from conftest import shared_hand
 
 from unimorph_grasp_ros.clouds.normals import estimate_normals
 from unimorph_grasp_ros.model.contact import PALM_TOKEN, ContactEncoder, HandGeometry, contact_inputs
-from unimorph_grasp_ros.model.denoiser import Denoiser
+from unimorph_grasp_ros.model.denoiser import CrossAttention, Denoiser
 from unimorph_grasp_ros.model.graphormer import MorphologyEncoder
 from unimorph_grasp_ros.model.losses import LossWeights, kinematic_tree_loss, physics_losses
 from unimorph_grasp_ros.model.network import ModelConfig, MorphologyBatch, UniMorphGrasp
@@ -168,6 +168,10 @@ def test_hand_geometry_assigns_points_to_slots():
     assert slots <= active | {PALM_TOKEN}
     distal = [i for i, name in enumerate(SLOT_NAMES) if name.endswith('J1') and hand.mapping.slot_joint[i]]
     assert len(distal) == 6 and all(s in slots for s in distal)  # every fingertip (and WRJ1) has its own token
+    q, t = torch.rand(3, 24), 0.05 * torch.randn(3, 3)  # the kept points, moved alone, are the full sample's
+    pts, nrm = g.points(t, None, q)
+    full, full_n = hand.surface.world(hand.kinematics.forward(hand.canonical_to_joints(q), t, None))
+    assert torch.equal(pts, full[:, g.keep]) and torch.equal(nrm, full_n[:, g.keep])
 
 
 def test_contact_tokens_follow_the_object():
@@ -207,6 +211,29 @@ def test_inactive_morph_tokens_are_not_attended():
     contact2[:, 8:24] = -50.0
     b = den(x, t, den.condition(morph2, mask, pts), contact2)
     assert torch.allclose(a, b, atol=1e-5)
+
+
+def test_attention_without_projected_keys_is_the_projected_attention():
+    """CrossAttention.attend (the denoiser's morphology attention) is forward(keys_values(tokens)), values and
+    gradients, with masked keys: the speed-up changes no function the shipped weights compute."""
+    torch.manual_seed(3)
+    att = CrossAttention(32, 4)
+    with torch.no_grad():
+        att.kv.bias.normal_()  # the key bias must cancel, the value bias must not
+    h = torch.randn(5, 32, requires_grad=True)
+    tokens = torch.randn(5, 25, 32, requires_grad=True)
+    mask = torch.rand(5, 25) > 0.4
+    mask[:, -1] = True
+    ref = att(h, att.keys_values(tokens), mask)
+    new = att.attend(h, tokens, mask)
+    assert torch.allclose(ref, new, atol=1e-5)
+    g_ref = torch.autograd.grad(ref.square().sum(), [h, tokens, att.kv.weight])
+    g_new = torch.autograd.grad(new.square().sum(), [h, tokens, att.kv.weight])
+    for a, b in zip(g_ref, g_new):
+        assert torch.allclose(a, b, atol=1e-4)
+    garbage = tokens.detach().clone()
+    garbage[~mask] = 1e3  # masked keys are not attended
+    assert torch.allclose(att.attend(h, garbage, mask), new, atol=1e-5)
 
 
 def test_sampling_is_seeded_and_conditions_on_rotation():

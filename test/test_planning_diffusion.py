@@ -11,7 +11,13 @@ from scipy.spatial.transform import Rotation
 from test_training import SMALL, tiny_set
 
 from unimorph_grasp_ros.morphology import embedded_hands_dir, load_hand
-from unimorph_grasp_ros.planning.diffusion import PURE_GUIDANCE, DiffusionPlanner, contact_gap
+from unimorph_grasp_ros.planning.diffusion import (
+    PURE_GUIDANCE,
+    PURE_STEPS,
+    REFINED_STEPS,
+    DiffusionPlanner,
+    contact_gap,
+)
 from unimorph_grasp_ros.planning.rotations import ApproachCone, rotation_proposals, uniform_rotations
 from unimorph_grasp_ros.synthesis.handinfo import hand_info
 from unimorph_grasp_ros.training.train import TrainConfig, Trainer
@@ -77,6 +83,10 @@ def test_refinement_and_guidance_run_and_cuda_is_checked(tiny_checkpoint):
     assert DiffusionPlanner(checkpoint=tiny_checkpoint, refine_steps=0).guidance == PURE_GUIDANCE
     assert DiffusionPlanner(checkpoint=tiny_checkpoint, refine_steps=5).guidance == 0.0
     assert DiffusionPlanner(checkpoint=tiny_checkpoint, refine_steps=0, guidance=0).guidance == 0.0
+    # the paper's 20 DDIM steps for pure sampling, fewer before refinement (measured level there, and faster)
+    assert DiffusionPlanner(checkpoint=tiny_checkpoint, refine_steps=0).steps == PURE_STEPS
+    assert DiffusionPlanner(checkpoint=tiny_checkpoint, refine_steps=5).steps == REFINED_STEPS < PURE_STEPS
+    assert DiffusionPlanner(checkpoint=tiny_checkpoint, refine_steps=5, steps=7).steps == 7
     if not torch.cuda.is_available():  # the node's `device` parameter: a clear error, not a silent CPU fallback
         with pytest.raises(ValueError, match='no CUDA device'):
             DiffusionPlanner(checkpoint=tiny_checkpoint, device='cuda')

@@ -17,6 +17,7 @@ from torch import nn
 
 from ..morphology import Hand
 from ..morphology.canonical import NUM_SLOTS
+from ..morphology.surface import SurfacePoints
 from .pose import decode
 from .sdf import CloudIndex, cloud_sdf
 
@@ -36,6 +37,9 @@ class HandGeometry:
         surf = hand.surface
         keep = np.linspace(0, len(surf.points) - 1, min(max_points, len(surf.points))).round().astype(int)
         self.keep = torch.as_tensor(keep)
+        # only the kept points are moved by FK (the full sample is 8x larger: most of the hand's transform time)
+        self.surface = SurfacePoints(surf.points[keep], surf.normals[keep], surf.link_index[keep],
+                                     surf.body_index[keep])
         link_slot = _link_slots(hand)
         self.slot = torch.as_tensor([link_slot[hand.kinematics.link_names[i]] for i in surf.link_index[keep]])
         body = torch.as_tensor(surf.body_index)[self.keep]
@@ -56,8 +60,7 @@ class HandGeometry:
         with canonical angles q24."""
         q = self.hand.canonical_to_joints(q24)
         poses = self.hand.kinematics.forward(q, position, rotation)
-        pts, nrm = self.hand.surface.world(poses)
-        return pts[:, self.keep], nrm[:, self.keep]
+        return self.surface.world(poses)
 
 
 def _link_slots(hand: Hand) -> dict[str, int]:

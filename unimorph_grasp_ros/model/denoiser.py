@@ -2,7 +2,8 @@
 [residual block + timestep embedding, cross-attention to morphology tokens, cross-attention to point tokens, FFN].
 
 The morphology tokens carry each slot's contact token too (model/contact.py), so they change at every denoising
-step; the point tokens depend on the grasp's rotation only, so their keys/values are computed once per sample.
+step: they are attended without projecting them to keys and values (CrossAttention.attend); the point tokens
+depend on the grasp's rotation only, so their keys/values are computed once per sample.
 """
 
 from __future__ import annotations
@@ -55,6 +56,23 @@ class CrossAttention(nn.Module):
         k, v = self.kv(tokens).view(B, N, 2, self.heads, D // self.heads).permute(2, 0, 3, 1, 4)
         return k, v
 
+    def attend(self, h: torch.Tensor, tokens: torch.Tensor, key_mask: torch.Tensor | None = None) -> torch.Tensor:
+        """The same attention as forward(h, keys_values(tokens)), without projecting the tokens: with one query,
+        q_h . (W_k x + b_k) = (W_k,h^T q_h) . x + q_h . b_k (the last term is the same for every key and cancels in
+        the softmax), and sum_j a_j (W_v x_j + b_v) = W_v (sum_j a_j x_j) + b_v. Per sample that is O(N D) instead of
+        the O(N D^2) of projecting N tokens, which for the morphology tokens (new contact tokens at every denoising
+        step) was most of the denoiser's arithmetic (docs/model.md "Speed")."""
+        B, D = h.shape
+        H, d = self.heads, D // self.heads
+        q = self.q(self.ln(h)).view(B, H, d) * d ** -0.5
+        w_k, w_v = self.kv.weight[:D].view(H, d, D), self.kv.weight[D:].view(H, d, D)
+        logits = torch.einsum('bhD,bnD->bhn', torch.einsum('bhd,hdD->bhD', q, w_k), tokens)
+        if key_mask is not None:
+            logits = logits.masked_fill(~key_mask[:, None, :], float('-inf'))
+        mixed = torch.einsum('bhn,bnD->bhD', logits.softmax(-1), tokens)
+        out = torch.einsum('bhD,hdD->bhd', mixed, w_v) + self.kv.bias[D:].view(H, d)
+        return h + self.proj(out.reshape(B, D))
+
     def forward(self, h: torch.Tensor, kv: tuple[torch.Tensor, torch.Tensor],
                 key_mask: torch.Tensor | None = None) -> torch.Tensor:
         B, D = h.shape
@@ -79,7 +97,7 @@ class DenoiserBlock(nn.Module):
 
     def forward(self, h, temb, hand_tokens, hand_mask, point_kv):
         h = self.res(h, temb)
-        h = self.morph_attn(h, self.morph_attn.keys_values(hand_tokens), hand_mask)
+        h = self.morph_attn.attend(h, hand_tokens, hand_mask)
         h = self.point_attn(h, point_kv)
         return h + self.ffn(self.ln(h))
 

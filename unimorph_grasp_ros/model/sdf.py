@@ -52,6 +52,6 @@ class CloudIndex:
         groups = self.group[rows].numpy()
         for o in np.unique(groups):
             sel = groups == o
-            _, idx = self.trees[o].query(q[sel].reshape(-1, 3), k=k)
+            _, idx = self.trees[o].query(q[sel].reshape(-1, 3), k=k, workers=torch.get_num_threads())
             out[sel] = np.asarray(idx).reshape(int(sel.sum()), q.shape[1], k)
         return torch.as_tensor(out, device=query.device)

@@ -38,6 +38,11 @@ PLANE_CONE = np.deg2rad(75.0)  # approaches at most this far from straight down 
 #: before refinement, which then gets none (docs/evaluation.md "Sampling variants")
 PURE_GUIDANCE = 1000.0
 THREADS = 1  # torch intra-op threads while proposing (measured in docs/node.md "Planner per hand")
+#: DDIM steps unless given: the paper's 20 for pure sampling; 10 before refinement, where the refinement's 50
+#: energy steps make up for the coarser steps (verified share level or better on every group, 0.6x the planner time:
+#: docs/evaluation.md "Denoising steps before refinement")
+PURE_STEPS = 20
+REFINED_STEPS = 10
 
 
 def contact_gap(hand_pts: torch.Tensor, obj_pts: torch.Tensor, k: int = 8) -> torch.Tensor:
@@ -51,7 +56,8 @@ class DiffusionPlanner:
     """Samples n canonical poses for (hand, cloud), decodes them to the hand's joints, ranks by physics energy.
 
     `refine_steps` > 0 continues each sample with that many noise-free steps of the optimization planner's grasp
-    energy; 0 is the paper's method (pure sampling). `guidance` > 0 steps each x0-hat out of penetration during
+    energy; 0 is the paper's method (pure sampling). `steps` DDIM steps; None = PURE_STEPS without refinement,
+    REFINED_STEPS with it. `guidance` > 0 steps each x0-hat out of penetration during
     sampling (helps pure sampling, hurts before refinement); None = PURE_GUIDANCE without refinement, 0 with it.
     `init_t` in 1..T-1 starts denoising at that noise level from the optimization planner's starting hands (palm
     toward the object at a stand-off, fingers part-closed) noised to it (SDEdit) instead of from pure noise.
@@ -62,7 +68,7 @@ class DiffusionPlanner:
     (docs/node.md "Planner per hand"). The defaults are the measured best (docs/evaluation.md: 50 refinement steps
     for the node)."""
 
-    def __init__(self, checkpoint: str | Path | None = None, steps: int = 20, guidance: float | None = None,
+    def __init__(self, checkpoint: str | Path | None = None, steps: int | None = None, guidance: float | None = None,
                  eta: float = 0.0, refine_steps: int = 50, max_cloud_points: int = 2048, device: str = 'cpu',
                  init_t: int = 0, align_approach: bool = True, align_spread: float | None = None,
                  threads: int = THREADS):
@@ -75,7 +81,9 @@ class DiffusionPlanner:
         self.refine = OptimizerConfig(steps=int(refine_steps), noise=0.0) if refine_steps > 0 else None
         if guidance is None:
             guidance = PURE_GUIDANCE if self.refine is None else 0.0
-        self.steps, self.guidance, self.eta = steps, float(guidance), eta
+        if steps is None:
+            steps = PURE_STEPS if self.refine is None else REFINED_STEPS
+        self.steps, self.guidance, self.eta = int(steps), float(guidance), eta
         self.max_cloud_points = max_cloud_points
         T = self.model.schedule.T
         if not 0 <= int(init_t) < T:
