@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Sampling speed of the diffusion planner (issue 11 target: >= 300 grasps/s on 2 cores).
 
-Two settings of the shipped checkpoint: `pure` (20 DDIM steps, no refinement, no guidance: the network alone) and
+Settings of the shipped checkpoint: `pure` (20 DDIM steps, no refinement, no guidance: the network alone),
+`guided` (the planner's pure-sampling default: 20 steps with physics guidance, what the paper-method rows run) and
 `node` (the planner's defaults, as the node runs it: sampling + 50 refinement steps; the object's distance field is
 cached after the warm-up call, as it is after a request's first part). Per embedded hand, batch size and torch
 thread count, on a 2048-point cloud of a test-split object; the median of `--repeats` timed calls after a warm-up
@@ -28,7 +29,7 @@ from unimorph_grasp_ros.model import network as network_module
 from unimorph_grasp_ros.morphology import embedded_hands_dir, load_hand
 from unimorph_grasp_ros.planning import make_planner
 
-SETTINGS = {'pure': {'refine_steps': 0, 'guidance': 0.0, 'steps': 20}, 'node': {}}
+SETTINGS = {'pure': {'refine_steps': 0, 'guidance': 0.0, 'steps': 20}, 'guided': {'refine_steps': 0}, 'node': {}}
 
 
 class StageClock:

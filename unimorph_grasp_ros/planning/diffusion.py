@@ -19,6 +19,7 @@ from ..model.contact import HandGeometry
 from ..model.losses import LossWeights, physics_losses
 from ..model.network import INPUT_NORMALS, MorphologyBatch
 from ..model.pose import canonical_position, decode, encode, pose_mask, world_position
+from ..model.sdf import CloudIndex
 from ..morphology import Hand
 from ..morphology.rotations import matrix_to_quaternion
 from ..synthesis.handinfo import hand_info
@@ -154,7 +155,10 @@ class DiffusionPlanner:
                                                approach), dtype=torch.float32)
         mask, lo, hi = morph.mask.expand(n, -1), morph.lower.expand(n, -1), morph.upper.expand(n, -1)
         obj_pts, obj_nrm = pts[None] @ R, nrm[None] @ R  # each sample's canonical frame
-        guide = self._guidance(geom, mask, lo, hi, obj_pts, obj_nrm) if self.guidance > 0 else None
+        # nearest cloud points by KD-tree for guidance and ranking (the same neighbours as brute force, which was a
+        # fifth of guided sampling: docs/model.md "Speed")
+        index, rows = CloudIndex(pts[None], torch.zeros(n, dtype=torch.long), R), torch.arange(n)
+        guide = self._guidance(geom, mask, lo, hi, obj_pts, obj_nrm, index) if self.guidance > 0 else None
         dev = self.device
         gen = torch.Generator(device=dev).manual_seed(int(seed))
         cut: list[bool] = []  # set when sampling was stopped before its last pass
@@ -183,7 +187,7 @@ class DiffusionPlanner:
             return self._refined(hand, pts_all, nrm_all, position, Rn, joints, seed, deadline)
         with torch.no_grad():
             hand_pts, _ = geom.points(t_prime, None, q24)
-            phys = physics_losses(hand_pts, obj_pts, obj_nrm, geom, self.weights)
+            phys = physics_losses(hand_pts, obj_pts, obj_nrm, geom, self.weights, idx=index.knn(hand_pts, rows))
             gap = contact_gap(hand_pts, obj_pts)
         # SPF alone is 0 for a hand nowhere near the object (no point within its threshold): rank by the gap first
         energy = (gap + self.weights.spf * phys['spf'] + 10 * self.weights.erf * phys['erf']
@@ -211,7 +215,7 @@ class DiffusionPlanner:
         k = torch.full((len(R),), self.init_t, dtype=torch.long)
         return self.model.schedule.add_noise(x, torch.randn(x.shape, generator=g), k)
 
-    def _guidance(self, geom: HandGeometry, mask, lo, hi, obj_pts, obj_nrm):
+    def _guidance(self, geom: HandGeometry, mask, lo, hi, obj_pts, obj_nrm, index: CloudIndex):
         """Physics-guided sampling: x0-hat moved by -guidance x the gradient of the penetration terms (ERF + SRF).
         SPF is left out: its pull (the gradient of sqrt(d) grows without bound near the surface) drove samples
         into the object, and the verifier's squeeze closes the last millimetres anyway (docs/evaluation.md)."""
@@ -221,7 +225,7 @@ class DiffusionPlanner:
             x = x0.detach().requires_grad_(True)
             t_prime, q = decode(x, mask, lo, hi)
             pts, _ = geom.points(t_prime, None, q)
-            phys = physics_losses(pts, obj_pts, obj_nrm, geom, w)
+            phys = physics_losses(pts, obj_pts, obj_nrm, geom, w, idx=index.knn(pts, torch.arange(len(pts))))
             e = (w.erf * phys['erf'] + w.srf * phys['srf']).sum()
             (g,) = torch.autograd.grad(e, x)
             return -self.guidance * g
