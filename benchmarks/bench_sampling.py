@@ -9,8 +9,10 @@ thread count, on a 2048-point cloud of a test-split object; the median of `--rep
 call, with the wall seconds spent in the contact inputs (FK, KD-tree, features) beside it.
 
   source scripts/env.sh && python benchmarks/bench_sampling.py --out benchmarks/results/sampling.json
-  # another checkout (e.g. a git worktree of an older commit) on the same machine, for an A/B:
-  PYTHONPATH=/tmp/base python benchmarks/bench_sampling.py --label base
+  # another checkout for an A/B on the same machine: startup.py puts the script's own repository first on sys.path,
+  # so copy this script into that checkout and run it there (PYTHONPATH alone does not switch checkouts):
+  git worktree add --detach /tmp/base <commit> && cp benchmarks/bench_sampling.py /tmp/base/benchmarks/
+  cd /tmp/base && python benchmarks/bench_sampling.py --label base --out /tmp/sampling_base.json
 """
 
 from __future__ import annotations

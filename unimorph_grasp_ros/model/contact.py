@@ -41,8 +41,8 @@ class HandGeometry:
         self.surface = SurfacePoints(surf.points[keep], surf.normals[keep], surf.link_index[keep],
                                      surf.body_index[keep])
         link_slot = _link_slots(hand)
-        self.slot = torch.as_tensor([link_slot[hand.kinematics.link_names[i]] for i in surf.link_index[keep]])
-        body = torch.as_tensor(surf.body_index)[self.keep]
+        self.slot = torch.as_tensor([link_slot[hand.kinematics.link_names[i]] for i in self.surface.link_index])
+        body = torch.as_tensor(self.surface.body_index)
         adjacent = torch.zeros(int(body.max()) + 1, int(body.max()) + 1, dtype=torch.bool)
         for a, b in hand.self_collision_pairs:
             adjacent[a, b] = adjacent[b, a] = True
