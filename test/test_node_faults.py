@@ -39,7 +39,7 @@ OK, NO_CLOUD, FAILED = 0, 2, 7
 OBJECT_CENTER = np.array([0.42, -0.07, 0.55])
 PARAMS = {'verifier.workers': 2, 'voxel_size': 0.0, 'max_points': 1024, 'verifier.profile': 'paper'}
 # a verifying request that keeps the workers busy for several seconds (paper profile: one run per candidate)
-LONG = {'num_grasps': 40, 'num_samples': 16, 'timeout': 25.0, 'verify': True, 'seed': 3}
+LONG = {'num_grasps': 40, 'num_samples': 16, 'timeout': 12.0, 'verify': True, 'seed': 3}
 
 
 def record(name: str, **values) -> None:

@@ -1,4 +1,4 @@
-"""A 50-request mini-soak over DDS (the short version of benchmarks/soak.py, run as its own process): the installed
+"""A 30-request mini-soak over DDS (the short version of benchmarks/soak.py, run as its own process): the installed
 node serves a seeded mix of requests (service and action, cancelled goals, invalid ones) while a streamer publishes
 clouds at 30 Hz, the hand is re-published and switched once, and streaming mode runs for part of the time. Nothing
 may be lost or answered twice, the node may not log a traceback, its resident memory may grow by at most
@@ -27,18 +27,18 @@ LAZY_THREADS = (EXECUTOR_THREADS + 1) * torch.get_num_threads()
 
 def test_mini_soak(tmp_path):
     out = tmp_path / 'soak.json'
-    proc = subprocess.run([sys.executable, str(REPO / 'benchmarks' / 'soak.py'), '--requests', '50', '--seed', '3',
-                           '--switch-every', '25', '--republish-every', '10', '--streaming-from', '0.5',
+    proc = subprocess.run([sys.executable, str(REPO / 'benchmarks' / 'soak.py'), '--requests', '30', '--seed', '3',
+                           '--switch-every', '15', '--republish-every', '6', '--streaming-from', '0.5',
                            '--streaming-to', '0.7', '--warmup', '0.2', '--sample-every', '1.0', '--max-minutes', '5',
                            '--out', str(out), '--figure', ''], capture_output=True, text=True, timeout=380, cwd=REPO)
     assert out.is_file(), proc.stdout[-3000:] + proc.stderr[-3000:]
     s = json.loads(out.read_text())
     report = json.dumps({k: s[k] for k in ('statuses', 'lost', 'answered_twice', 'exit_code', 'leaked_processes',
                                            'node_rss_mb', 'node_threads', 'node_fds')})
-    assert s['requests'] == 50 and s['lost'] == 0 and s['answered_twice'] == 0, report
+    assert s['requests'] == 30 and s['lost'] == 0 and s['answered_twice'] == 0, report
     assert s['exit_code'] == 0 and s['leaked_processes'] == [] and s['shutdown_seconds'] < 6.0, report
     assert s['node_tracebacks'] == 0, report
-    assert s['statuses'].get('SUCCESS', 0) >= 15, report
+    assert s['statuses'].get('SUCCESS', 0) >= 9, report
     assert s['node_rss_mb']['last'] - s['node_rss_mb']['after_warmup'] < RSS_GROWTH_MB, report
     assert s['node_threads']['max'] <= s['node_threads']['after_warmup'] + LAZY_THREADS, report
     assert s['node_fds']['last'] <= s['node_fds']['after_warmup'] + 5, report

@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 import torch
 import trimesh
+from conftest import shared_hand
 from scipy.spatial import cKDTree
 
 from unimorph_grasp_ros.morphology import embedded_hands_dir, load_hand
@@ -147,18 +148,30 @@ def test_penetration_term_goes_down(allegro_setup, box_field):
     assert after['pen'] < 0.3 * before['pen']
 
 
-def test_self_penetration_term_goes_down(box_field):
+def test_self_penetration_gradient_pushes_bodies_apart(box_field):
+    """A full fist (fingertips into the palm and each other): the term's gradient is its true slope, and points
+    downhill. Checked as a finite difference along the gradient, not as a long descent: the term is piecewise (each
+    point's depth is a relu behind its nearest point of another body), and from a fist Adam at the optimizer's joint
+    step oscillated between 0.2x and 3x its start with either sample of hand points; 1e-3 rad down the gradient
+    already crosses kinks here."""
     info = hand_info(_hand('shadow_like'))
-    energy = GraspEnergy(info, box_field)
+    energy = GraspEnergy(info, box_field)  # pairs refreshed every 8 calls: the second call below reuses them
     n = 6
     close_lim = torch.where(info.closing > 0, info.upper, info.lower)
-    q = close_lim.expand(n, -1).clone()  # a full fist: fingertips into the palm and each other
+    q = close_lim.expand(n, -1).clone().requires_grad_()
     t = torch.tensor([[0.5, 0.0, 0.0]]).expand(n, 3).clone()  # far from the object: only the hand matters
     r6 = torch.tensor([[1.0, 0, 0, 0, 1, 0]]).expand(n, 6).clone()
     groups = torch.zeros(n, len(info.fingers) + 1, dtype=torch.bool)
-    before, after = _descend(energy, [t, r6, q], groups, 'spen', 40)
-    assert before['spen'] > 0.0
-    assert after['spen'] < 0.5 * before['spen']
+    terms, _ = energy.terms(t, r6, q, groups)
+    terms['spen'].sum().backward()
+    g = q.grad / q.grad.norm(dim=1, keepdim=True)
+    h = 1e-4
+    with torch.no_grad():
+        after, _ = energy.terms(t, r6, q - h * g, groups)
+    slope = (after['spen'] - terms['spen'].detach()) / h
+    predicted = -q.grad.norm(dim=1)
+    assert (terms['spen'] > 0.001).all() and (predicted < -0.01).all()
+    assert torch.allclose(slope, predicted, rtol=0.1), (slope, predicted)
 
 
 def test_joint_limit_term_goes_down(allegro_setup):
@@ -186,6 +199,37 @@ def test_hand_info_is_derived_from_geometry(name):
         fingers = info.contacts.group < len(info.fingers)
         d.append(float((c[0, fingers] - torch.as_tensor(info.grasp_center, dtype=torch.float32)).norm(dim=-1).mean()))
     assert d[1] < d[0]
+
+
+def test_penetration_points_keep_the_fingers_share():
+    """A link behind the palm gets no more points than the largest finger link, so the fingers keep their share: the
+    vendor Shadow forearm is two thirds of that hand's surface (the area-shared sample gave each finger link 2-10 of
+    384 points, and pybullet found those links inside the object in a third of the optimizer's proposals). Every link
+    with geometry gets points; a hand whose links are not capped keeps the seeded subset of its surface sample it always
+    had (the optimizer's results on it are unchanged)."""
+    from unimorph_grasp_ros.morphology.geometry import link_mesh
+    from unimorph_grasp_ros.synthesis.handinfo import penetration_points, penetration_weights
+
+    hand = load_hand(shared_hand('shadow_hand'))
+    names = hand.kinematics.link_names
+    pts = penetration_points(hand, 384)
+    counts = {n: int((pts.link_index == names.index(n)).sum()) for n in names}
+    meshes = {n: link_mesh(hand.tree.model.link_map[n]) for n in names}
+    area = {n: m.area for n, m in meshes.items() if m is not None and m.area > 0}
+    weights = penetration_weights(hand, area)
+    assert {n for n, c in counts.items() if c} == set(area) == set(weights)
+    assert all(counts[n] >= 4 for n in weights) and abs(len(pts.points) - 384) <= len(weights)
+    assert meshes['forearm'].area > 4 * meshes['palm'].area
+    largest = max(meshes[n].area for n in weights if n not in ('forearm', 'wrist', 'palm'))
+    assert weights['forearm'] == pytest.approx(largest) and counts['forearm'] <= max(counts[n] for n in weights
+                                                                                      if n != 'palm')
+    held = [names.index(n) for n in ('forearm', 'wrist', 'palm')]
+    surf = hand.surface  # shared by area: the forearm takes most of it
+    assert (~np.isin(surf.link_index, held)).mean() < 0.3 < 0.45 < (~np.isin(pts.link_index, held)).mean()
+    allegro = _hand('allegro_like')
+    pick = np.sort(np.random.default_rng(0).choice(len(allegro.surface.points), 384, replace=False))
+    np.testing.assert_array_equal(penetration_points(allegro, 384).points, allegro.surface.points[pick])
+    np.testing.assert_array_equal(hand_info(allegro).pen.points.numpy(), allegro.surface.points[pick])
 
 
 def test_optimize_starts_from_given_hands(box_field):

@@ -44,20 +44,20 @@ def sample_mesh_surface(mesh, count: int, seed: int) -> tuple[np.ndarray, np.nda
     return pts, np.asarray(mesh.face_normals)[faces]
 
 
-def sample_surface(tree: HandTree, link_names: list[str], total: int = 1024, min_per_link: int = 8) -> SurfacePoints:
-    """`total` points over all links with geometry, shared by area with at least `min_per_link` each."""
+def surface_meshes(tree: HandTree, link_names: list[str]) -> dict:
+    """Each link's collision (or visual) geometry as one mesh, for the links that have a surface."""
     meshes = {ln: link_mesh(tree.model.link_map[ln]) for ln in link_names}
     meshes = {k: m for k, m in meshes.items() if m is not None and m.area > 0}
     if not meshes:
         raise ValueError('hand has no collision or visual geometry to sample surface points from')
-    names = list(meshes)
-    area = np.array([meshes[n].area for n in names])
-    spare = max(total - min_per_link * len(names), 0)
-    counts = min_per_link + np.floor(spare * area / area.sum()).astype(int)
-    counts[np.argmax(area)] += total - counts.sum()  # exact total
+    return meshes
+
+
+def _sample_links(tree: HandTree, link_names: list[str], meshes: dict, counts: dict[str, int]) -> SurfacePoints:
+    """counts[link] area-weighted random points on each link's mesh, seeded by the link's name."""
     body_of = tree.link_body
     pts, nrm, lid, bid = [], [], [], []
-    for name, c in zip(names, counts):
+    for name, c in counts.items():
         if c <= 0:
             continue
         seed = int(hashlib.sha1(name.encode()).hexdigest()[:8], 16)
@@ -68,6 +68,27 @@ def sample_surface(tree: HandTree, link_names: list[str], total: int = 1024, min
         bid.append(np.full(int(c), body_of[name]))
     return SurfacePoints(np.concatenate(pts).astype(np.float32), np.concatenate(nrm).astype(np.float32),
                          np.concatenate(lid).astype(np.int64), np.concatenate(bid).astype(np.int64))
+
+
+def sample_surface(tree: HandTree, link_names: list[str], total: int = 1024, min_per_link: int = 8) -> SurfacePoints:
+    """`total` points over all links with geometry, shared by area with at least `min_per_link` each."""
+    meshes = surface_meshes(tree, link_names)
+    names = list(meshes)
+    area = np.array([meshes[n].area for n in names])
+    spare = max(total - min_per_link * len(names), 0)
+    counts = min_per_link + np.floor(spare * area / area.sum()).astype(int)
+    counts[np.argmax(area)] += total - counts.sum()  # exact total
+    return _sample_links(tree, link_names, meshes, dict(zip(names, counts)))
+
+
+def weighted_surface(tree: HandTree, link_names: list[str], meshes: dict, total: int, weights: dict[str, float],
+                     min_per_link: int = 4) -> SurfacePoints:
+    """About `total` points shared out over the links of `meshes` (`surface_meshes`) by `weights` (link -> weight),
+    each link's share an area-weighted random sample seeded by its name. `sample_surface` shares by area alone."""
+    names = list(meshes)
+    w = np.array([float(weights[n]) for n in names])
+    counts = np.maximum(min_per_link, np.round(total * w / w.sum()).astype(int))
+    return _sample_links(tree, link_names, meshes, dict(zip(names, counts)))
 
 
 def adjacent_body_pairs(tree: HandTree) -> set[tuple[int, int]]:

@@ -5,7 +5,8 @@
   limit), i.e. the middle of the space the closing fingers enclose;
 - contact candidates: a few points per link on the inner surface (outward normal within 60 degrees of the link's
   closing motion) of the two most distal links of every finger, plus the palm's face toward the grasp centre;
-- penetration points: a fixed subsample of the hand's surface points, with their rigid-body index;
+- penetration points: a fixed subsample of the hand's surface points, with their rigid-body index; a link behind
+  the palm (forearm, wrist) gets at most the share of the largest finger link;
 - a length scale (palm centre to fingertips) that sizes objects and the initial stand-off.
 """
 
@@ -21,7 +22,7 @@ import torch
 from ..clouds.sampling import farthest_point_indices
 from ..morphology import Hand
 from ..morphology.geometry import link_mesh
-from ..morphology.surface import sample_mesh_surface
+from ..morphology.surface import SurfacePoints, sample_mesh_surface, surface_meshes, weighted_surface
 
 FINGER_ORDER = ('thumb', 'index', 'middle', 'ring', 'pinky')
 
@@ -95,6 +96,36 @@ def _sample_link(hand: Hand, link: str, count: int) -> tuple[np.ndarray, np.ndar
         return np.zeros((0, 3)), np.zeros((0, 3))
     # seeded by the link name's digest: Python's str hash changes from process to process
     return sample_mesh_surface(mesh, count, int(hashlib.sha1(link.encode()).hexdigest()[:8], 16))
+
+
+def penetration_weights(hand: Hand, area: dict[str, float]) -> dict[str, float]:
+    """How `penetration_points` shares its points out: by link `area` (link -> m^2), except that a link behind the
+    palm (forearm, wrist: a body neither palm nor finger) weighs at most as much as the largest finger link. The
+    vendor Shadow forearm mesh is two thirds of that hand's surface and left its finger links 2-10 of 384 points
+    each; the optimizer's proposals then went into objects with the fingers (docs/synthesis.md "Penetration
+    points")."""
+    tree = hand.tree
+    body_of = tree.link_body
+    palm = body_of[hand.mapping.palm_link]
+    fingers = {body_of[ln] for chain in hand.mapping.fingers.values() for j in chain
+               for ln in tree.body_links(tree.joints[j].child_link)}
+    cap = max((a for ln, a in area.items() if body_of[ln] in fingers), default=0.0)
+    return {ln: a if body_of[ln] == palm or body_of[ln] in fingers or cap <= 0 else min(a, cap)
+            for ln, a in area.items()}
+
+
+def penetration_points(hand: Hand, count: int) -> SurfacePoints:
+    """`count` surface points for the penetration terms: a seeded random subset of the hand's surface sample, or,
+    where a link behind the palm is capped (`penetration_weights`), a sample shared out by the capped weights."""
+    names = hand.kinematics.link_names
+    meshes = surface_meshes(hand.tree, names)
+    area = {ln: float(m.area) for ln, m in meshes.items()}
+    weights = penetration_weights(hand, area)
+    if weights == area:
+        surf = hand.surface
+        pick = np.sort(np.random.default_rng(0).choice(len(surf.points), min(count, len(surf.points)), replace=False))
+        return SurfacePoints(surf.points[pick], surf.normals[pick], surf.link_index[pick], surf.body_index[pick])
+    return weighted_surface(hand.tree, names, meshes, count, weights)
 
 
 def _fk(hand: Hand, q_full: np.ndarray) -> np.ndarray:
@@ -225,9 +256,9 @@ def _build(hand: Hand, contacts_per_link: int, palm_contacts: int, pen_points: i
     contacts = PointSet(*(torch.as_tensor(np.concatenate(a), dtype=torch.float32) for a in (c_pts, c_nrm)),
                         torch.as_tensor(np.concatenate(c_link), dtype=torch.long),
                         torch.as_tensor(np.concatenate(c_grp), dtype=torch.long))
-    pick = np.sort(np.random.default_rng(0).choice(len(surf.points), min(pen_points, len(surf.points)), replace=False))
-    pen = PointSet(torch.as_tensor(surf.points[pick]), torch.as_tensor(surf.normals[pick]),
-                   torch.as_tensor(surf.link_index[pick]), torch.as_tensor(surf.body_index[pick]))
+    pen_surf = penetration_points(hand, pen_points)
+    pen = PointSet(torch.as_tensor(pen_surf.points), torch.as_tensor(pen_surf.normals),
+                   torch.as_tensor(pen_surf.link_index), torch.as_tensor(pen_surf.body_index))
     nb = int(surf.body_index.max()) + 1
     nonadj = ~torch.eye(nb, dtype=torch.bool)
     for a, b in hand.self_collision_pairs:
