@@ -11,7 +11,13 @@ from scipy.spatial import cKDTree
 
 from unimorph_grasp_ros.morphology import embedded_hands_dir, load_hand
 from unimorph_grasp_ros.synthesis import GraspEnergy, ObjectField, OptimizerConfig, hand_info
-from unimorph_grasp_ros.synthesis.energy import _grid_points, _signed_distance, force_closure
+from unimorph_grasp_ros.synthesis.energy import (
+    _grid_points,
+    _inside_depth,
+    _nearest_on_body,
+    _signed_distance,
+    force_closure,
+)
 from unimorph_grasp_ros.synthesis.optimizer import contact_groups, initial_poses
 
 BOX = (0.08, 0.06, 0.05)
@@ -170,7 +176,7 @@ def test_self_penetration_gradient_pushes_bodies_apart(box_field):
         after, _ = energy.terms(t, r6, q - h * g, groups)
     slope = (after['spen'] - terms['spen'].detach()) / h
     predicted = -q.grad.norm(dim=1)
-    assert (terms['spen'] > 0.001).all() and (predicted < -0.01).all()
+    assert (terms['spen'] > 0.001).all() and (predicted < -0.001).all()
     assert torch.allclose(slope, predicted, rtol=0.1), (slope, predicted)
 
 
@@ -226,10 +232,48 @@ def test_penetration_points_keep_the_fingers_share():
     held = [names.index(n) for n in ('forearm', 'wrist', 'palm')]
     surf = hand.surface  # shared by area: the forearm takes most of it
     assert (~np.isin(surf.link_index, held)).mean() < 0.3 < 0.45 < (~np.isin(pts.link_index, held)).mean()
-    allegro = _hand('allegro_like')
-    pick = np.sort(np.random.default_rng(0).choice(len(allegro.surface.points), 384, replace=False))
-    np.testing.assert_array_equal(penetration_points(allegro, 384).points, allegro.surface.points[pick])
-    np.testing.assert_array_equal(hand_info(allegro).pen.points.numpy(), allegro.surface.points[pick])
+
+
+def test_penetration_points_cover_each_link_evenly():
+    """The points are spread on each link (farthest-point sampling of 16x as many): the largest gap, a surface
+    point's distance to the nearest penetration point of its link, is smaller than with a random subset of the same
+    links and counts, which let fingertips and object edges slip between the points."""
+    from unimorph_grasp_ros.synthesis.handinfo import penetration_points
+
+    hand = _hand('allegro_like')
+    pts, surf = penetration_points(hand, 384), hand.surface
+    rng = np.random.default_rng(0)
+    gaps_spread, gaps_random = [], []
+    for link in np.unique(pts.link_index):
+        dense = surf.points[surf.link_index == link]
+        count = int((pts.link_index == link).sum())
+        random = dense[rng.choice(len(dense), min(count, len(dense)), replace=False)]
+        gaps_spread.append(cKDTree(pts.points[pts.link_index == link]).query(dense)[0].max())
+        gaps_random.append(cKDTree(random).query(dense)[0].max())
+    assert np.median(gaps_spread) < 0.8 * np.median(gaps_random), (np.median(gaps_spread), np.median(gaps_random))
+    assert np.array_equal(pts.points, penetration_points(hand, 384).points)  # deterministic
+
+
+def test_inside_depth_is_safe_beside_an_edge():
+    """A point is inside a body only behind the tangent planes of all of its nearest points on that body (a convex
+    link is the intersection of its half-spaces): a point beside a box's edge, in front of the side face but behind
+    the top face's plane, read the top face's depth with the nearest point's plane alone (a closed gripper's jaws
+    read 4 mm of self-penetration). Inside, the depth is the distance to the nearest face."""
+    mesh = trimesh.creation.box(extents=(0.02, 0.02, 0.02))
+    p, f = trimesh.sample.sample_surface_even(mesh, 600, seed=0)
+    h = torch.as_tensor(np.asarray(p), dtype=torch.float32)[None]
+    n = torch.as_tensor(mesh.face_normals[f], dtype=torch.float32)[None]
+    group = torch.zeros(h.shape[1], dtype=torch.long)
+    x = torch.tensor([[[0.0115, 0.0, 0.0095],  # beside the x face, under the top face's plane: outside
+                       [0.0, 0.0, 0.007],  # 3 mm under the top face: inside
+                       [0.008, 0.0, 0.008],  # 2 mm from two faces: inside
+                       [0.0, 0.0, 0.03]]])  # beyond reach
+    arg = _nearest_on_body(x, h, group)
+    depth = _inside_depth(x, h, n, arg, reach=0.01)[0]
+    assert depth[0] == 0.0 and depth[3] == 0.0
+    assert depth[1] == pytest.approx(0.003, abs=3e-4) and depth[2] == pytest.approx(0.002, abs=3e-4)
+    one = _inside_depth(x, h, n, arg[..., :1], reach=0.01)[0]  # the nearest point's plane alone misreads the edge
+    assert one[0] > 0.0005
 
 
 def test_optimize_starts_from_given_hands(box_field):

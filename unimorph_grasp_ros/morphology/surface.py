@@ -81,16 +81,6 @@ def sample_surface(tree: HandTree, link_names: list[str], total: int = 1024, min
     return _sample_links(tree, link_names, meshes, dict(zip(names, counts)))
 
 
-def weighted_surface(tree: HandTree, link_names: list[str], meshes: dict, total: int, weights: dict[str, float],
-                     min_per_link: int = 4) -> SurfacePoints:
-    """About `total` points shared out over the links of `meshes` (`surface_meshes`) by `weights` (link -> weight),
-    each link's share an area-weighted random sample seeded by its name. `sample_surface` shares by area alone."""
-    names = list(meshes)
-    w = np.array([float(weights[n]) for n in names])
-    counts = np.maximum(min_per_link, np.round(total * w / w.sum()).astype(int))
-    return _sample_links(tree, link_names, meshes, dict(zip(names, counts)))
-
-
 def adjacent_body_pairs(tree: HandTree) -> set[tuple[int, int]]:
     """Body pairs joined by one actuated joint: always touching, so self-collision checks skip them."""
     index = tree.link_body

@@ -129,6 +129,7 @@ class EnergyWeights:
 
 TERMS = ('dis', 'fc', 'pen', 'spen', 'joint')
 SCENE_TERMS = ('plane', 'cone')
+NEIGHBOURS = 4  # surface points whose tangent planes decide whether a point is inside their body
 
 
 @dataclass(frozen=True)
@@ -189,23 +190,21 @@ def force_closure(points: torch.Tensor, normals: torch.Tensor, active: torch.Ten
     return (w ** 2).sum(-1)
 
 
-def penetration(field: ObjectField, state: HandState, object_points: torch.Tensor, arg: torch.Tensor | None = None,
-                reach: float = 0.01, margin: float = 0.0) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+def penetration(field: ObjectField, state: HandState, object_points: torch.Tensor, group: torch.Tensor,
+                arg: torch.Tensor | None = None, reach: float = 0.01,
+                margin: float = 0.0) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
     """Sum and max (B,) of penetration depths: hand points inside the object and object points inside the hand
-    (an object point is inside when it lies behind the outward normal of its nearest hand point, within `reach`).
-    `arg` (B, K) are nearest hand points from an earlier call (they move slowly); returned for reuse. The sum
-    counts hand points closer than `margin` to the surface too: simulators see shapes slightly fatter than the
-    sampled surface (collision margins), so the optimum keeps that clearance; the max is the true depth."""
+    (`_inside_depth`: behind the outward normals of the nearest hand points of one body, within `reach`; `group`
+    (P,) the hand points' body ids).
+    `arg` (B, K, NEIGHBOURS) are nearest hand points from an earlier call (they move slowly); returned for reuse.
+    The sum counts hand points closer than `margin` to the surface too: simulators see shapes slightly fatter than
+    the sampled surface (collision margins), so the optimum keeps that clearance; the max is the true depth."""
     sd = field.distance(state.pen)
     depth_h = torch.relu(-sd)
     soft_h = torch.relu(margin - sd)
     if arg is None:
-        arg = _nearest(object_points[None].expand(state.pen.shape[0], -1, -1), state.pen)  # (B, K)
-    bi = torch.arange(state.pen.shape[0])[:, None]
-    h, n = state.pen[bi, arg], state.pen_normals[bi, arg]
-    rel = object_points[None] - h
-    s = (rel * n).sum(-1)
-    depth_o = torch.relu(-s) * _within(rel, reach)
+        arg = _nearest_on_body(object_points[None].expand(state.pen.shape[0], -1, -1), state.pen, group)
+    depth_o = _inside_depth(object_points[None], state.pen, state.pen_normals, arg, reach)
     total = soft_h.sum(-1) + depth_o.sum(-1)
     worst = torch.maximum(depth_h.max(-1).values, depth_o.max(-1).values)
     return total, worst, arg
@@ -213,19 +212,16 @@ def penetration(field: ObjectField, state: HandState, object_points: torch.Tenso
 
 def self_penetration(info: HandInfo, state: HandState, subset: torch.Tensor, arg: torch.Tensor | None = None,
                      reach: float = 0.01) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
-    """Sum and max (B,) of depths of hand points behind the nearest point of another, non-adjacent body;
+    """Sum and max (B,) of depths of hand points inside another, non-adjacent body (`_inside_depth`);
     `arg` as in `penetration`."""
     p, n = state.pen[:, subset], state.pen_normals[:, subset]
     body = info.pen.group[subset]
     allowed = info.nonadjacent[body][:, body]  # (S, S)
     if arg is None:
-        arg = _nearest(p, p, torch.where(allowed, 0.0, 1e3))
-    bi = torch.arange(p.shape[0])[:, None]
-    rel = p - p[bi, arg]
-    s = (rel * n[bi, arg]).sum(-1)
+        arg = _nearest_on_body(p, p, body, torch.where(allowed, 0.0, 1e3))
     # a point whose body has no non-adjacent body (a gripper's palm) found its own body: that is no contact
-    pair_ok = allowed[torch.arange(len(body))[None], arg]
-    depth = torch.relu(-s) * _within(rel, reach) * pair_ok
+    pair_ok = allowed[torch.arange(len(body))[:, None], arg]  # (B, S, NEIGHBOURS)
+    depth = _inside_depth(p, p, n, arg, reach, pair_ok)
     return depth.sum(-1), depth.max(-1).values, arg
 
 
@@ -241,14 +237,35 @@ def _within(rel: torch.Tensor, reach: float) -> torch.Tensor:
         return (rel * rel).sum(-1) < reach * reach
 
 
-def _nearest(a: torch.Tensor, b: torch.Tensor, penalty: torch.Tensor | None = None) -> torch.Tensor:
-    """Index into b (B, P, 3) of the nearest point for each of a (B, K, 3), without autograd: the gradient only
-    needs the chosen pair, and the full distance matrix is the costly part."""
+def _nearest_on_body(a: torch.Tensor, b: torch.Tensor, group: torch.Tensor, penalty: torch.Tensor | None = None,
+                     k: int | None = None) -> torch.Tensor:
+    """Indices (B, K, k) into b (B, P, 3) of the k nearest points to each of a (B, K, 3) on the rigid body (`group`
+    (P,) body ids) of the nearest one, without autograd: the gradient only needs the chosen pairs, and the distance
+    matrix is the costly part. `penalty` (K, P) is added to the squared distances (pairs that must not match)."""
+    k = NEIGHBOURS if k is None else k
     with torch.no_grad():
         d2 = (a * a).sum(-1)[..., None] - 2 * a @ b.transpose(1, 2) + (b * b).sum(-1)[:, None, :]
         if penalty is not None:
             d2 = d2 + penalty
-        return d2.argmin(-1)
+        first = d2.argmin(-1)  # (B, K)
+        other = group[first][..., None] != group  # (B, K, P)
+        d2 = d2 + other * 1e3
+        return d2.topk(min(k, b.shape[1]), dim=-1, largest=False).indices
+
+
+def _inside_depth(x: torch.Tensor, h: torch.Tensor, n: torch.Tensor, arg: torch.Tensor, reach: float,
+                  ok: torch.Tensor | None = None) -> torch.Tensor:
+    """Depth (B, K) of points x (B or 1, K, 3) inside the body of their nearest surface points `arg` (B, K, k,
+    nearest first) of h (B, P, 3) with outward normals n: the distance behind the nearest of those points' tangent
+    planes, 0 where any of them has x in front or the nearest is beyond `reach`; `ok` (B, K, k) masks pairs out.
+    A convex link is the intersection of its tangent half-spaces, so this test does not misread a point beside an
+    edge, where the nearest point's plane alone says inside (the jaws of a closed gripper)."""
+    bi = torch.arange(h.shape[0])[:, None, None]
+    rel = x[:, :, None, :] - h[bi, arg]  # (B, K, k, 3)
+    s = (rel * n[bi, arg]).sum(-1)
+    use = torch.ones_like(s, dtype=torch.bool) if ok is None else ok
+    front = torch.where(use, s, torch.full_like(s, -1e3)).max(-1).values
+    return torch.relu(-front) * (_within(rel[:, :, 0], reach) & use[..., 0])
 
 
 def joint_violation(info: HandInfo, q_dof: torch.Tensor) -> torch.Tensor:
@@ -285,7 +302,8 @@ class GraspEnergy:
         stale = exact or self._calls % self.refresh == 0 or self._arg_pen is None \
             or self._arg_pen.shape[0] != t.shape[0]
         self._calls += 1
-        pen_sum, pen_max, arg_p = penetration(self.field, state, self.object_points, None if stale else self._arg_pen,
+        pen_sum, pen_max, arg_p = penetration(self.field, state, self.object_points, self.info.pen.group,
+                                              None if stale else self._arg_pen,
                                               margin=self.weights.pen_margin)
         spen_sum, spen_max, arg_s = self_penetration(self.info, state, self.self_subset,
                                                      None if stale else self._arg_spen)

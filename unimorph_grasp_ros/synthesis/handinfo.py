@@ -5,8 +5,8 @@
   limit), i.e. the middle of the space the closing fingers enclose;
 - contact candidates: a few points per link on the inner surface (outward normal within 60 degrees of the link's
   closing motion) of the two most distal links of every finger, plus the palm's face toward the grasp centre;
-- penetration points: a fixed subsample of the hand's surface points, with their rigid-body index; a link behind
-  the palm (forearm, wrist) gets at most the share of the largest finger link;
+- penetration points: a fixed, evenly spread sample of the hand's surface, with their rigid-body index; a link
+  behind the palm (forearm, wrist) gets at most the share of the largest finger link;
 - a length scale (palm centre to fingertips) that sizes objects and the initial stand-off.
 """
 
@@ -22,7 +22,7 @@ import torch
 from ..clouds.sampling import farthest_point_indices
 from ..morphology import Hand
 from ..morphology.geometry import link_mesh
-from ..morphology.surface import SurfacePoints, sample_mesh_surface, surface_meshes, weighted_surface
+from ..morphology.surface import SurfacePoints, sample_mesh_surface, surface_meshes
 
 FINGER_ORDER = ('thumb', 'index', 'middle', 'ring', 'pinky')
 
@@ -114,18 +114,26 @@ def penetration_weights(hand: Hand, area: dict[str, float]) -> dict[str, float]:
             for ln, a in area.items()}
 
 
-def penetration_points(hand: Hand, count: int) -> SurfacePoints:
-    """`count` surface points for the penetration terms: a seeded random subset of the hand's surface sample, or,
-    where a link behind the palm is capped (`penetration_weights`), a sample shared out by the capped weights."""
-    names = hand.kinematics.link_names
-    meshes = surface_meshes(hand.tree, names)
-    area = {ln: float(m.area) for ln, m in meshes.items()}
+def penetration_points(hand: Hand, count: int, oversample: int = 16, min_per_link: int = 4) -> SurfacePoints:
+    """About `count` surface points for the penetration terms, shared out over the links by `penetration_weights`
+    and spread on each link by farthest-point sampling of `oversample` times as many random points: the energy sees
+    penetration only at these points, and a random subset leaves gaps that a fingertip or an object's edge slips
+    through (docs/synthesis.md "Penetration points")."""
+    tree, names = hand.tree, hand.kinematics.link_names
+    area = {ln: float(m.area) for ln, m in surface_meshes(tree, names).items()}
     weights = penetration_weights(hand, area)
-    if weights == area:
-        surf = hand.surface
-        pick = np.sort(np.random.default_rng(0).choice(len(surf.points), min(count, len(surf.points)), replace=False))
-        return SurfacePoints(surf.points[pick], surf.normals[pick], surf.link_index[pick], surf.body_index[pick])
-    return weighted_surface(hand.tree, names, meshes, count, weights)
+    w = np.array(list(weights.values()))
+    counts = np.maximum(min_per_link, np.round(count * w / w.sum()).astype(int))
+    pts, nrm, lid, bid = [], [], [], []
+    for link, c in zip(weights, counts):
+        p, n = _sample_link(hand, link, int(c) * oversample)
+        keep = _spread(p, int(c))
+        pts.append(p[keep])
+        nrm.append(n[keep])
+        lid.append(np.full(len(keep), names.index(link)))
+        bid.append(np.full(len(keep), tree.link_body[link]))
+    return SurfacePoints(np.concatenate(pts).astype(np.float32), np.concatenate(nrm).astype(np.float32),
+                         np.concatenate(lid).astype(np.int64), np.concatenate(bid).astype(np.int64))
 
 
 def _fk(hand: Hand, q_full: np.ndarray) -> np.ndarray:
