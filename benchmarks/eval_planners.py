@@ -82,6 +82,9 @@ def evaluate_cell(planner, hand, object_id: str, samples: int, seed: int, worker
         cell[f'{profile}_displacement'] = [None if r.displacement is None else round(float(r.displacement), 5)
                                            for r in res]  # None: refused before simulation (penetrating)
         cell[f'{profile}_status'] = [r.status for r in res]
+        if profile == 'paper':  # the start-pose overlap is the same in both profiles (same shapes, same pose)
+            cell['penetration'] = [round(float(r.penetration), 5) for r in res]
+            cell['penetration_links'] = [list(r.penetration_links) for r in res]
     return cell
 
 
