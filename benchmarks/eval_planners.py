@@ -26,7 +26,7 @@ import time
 from pathlib import Path
 
 import numpy as np
-from startup import EMBEDDED_HANDS, RESULTS, VerifierCache, hand_path, table_cell
+from startup import EMBEDDED_HANDS, RESULTS, VerifierCache, hand_path, option_value, table_cell
 
 OUT = RESULTS / 'eval'
 CLOUD_POINTS = 2048
@@ -94,13 +94,7 @@ def planner_spec(spec: str) -> tuple[str, dict]:
     kwargs = {}
     for item in filter(None, opts.split(',')):
         key, _, value = item.partition('=')
-        for cast in (int, float):
-            try:
-                value = cast(value)
-                break
-            except ValueError:
-                pass
-        kwargs[key] = value
+        kwargs[key] = option_value(value)
     return name, kwargs
 
 

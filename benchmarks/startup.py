@@ -87,3 +87,14 @@ class VerifierCache:
         for v in self._verifiers.values():
             v.close()
         self._verifiers.clear()
+
+
+def option_value(text: str) -> int | float | str:
+    """A planner option's value as written in a spec ('name:key=value,...'): int, else float, else the string (a
+    checkpoint path)."""
+    for cast in (int, float):
+        try:
+            return cast(text)
+        except ValueError:
+            pass
+    return text

@@ -20,7 +20,7 @@ import os
 import time
 
 import numpy as np
-from startup import EMBEDDED_HANDS, RESULTS, hand_path, latency_requests
+from startup import EMBEDDED_HANDS, RESULTS, hand_path, latency_requests, option_value
 
 from unimorph_grasp_ros.grasp_service import GraspRequest, GraspService, HandOptions, Settings
 from unimorph_grasp_ros.grasp_service.choice import AUTO, planners_of
@@ -29,15 +29,15 @@ from unimorph_grasp_ros.planning import make_planner, optimization
 NODE_STEPS = 75  # the node's optimization.steps
 
 
-def parse(spec: str) -> tuple[str, dict[str, dict[str, float]]]:
+def parse(spec: str) -> tuple[str, dict[str, dict[str, int | float | str]]]:
     """'auto:diffusion.threads=2' -> ('auto', {'diffusion': {'threads': 2}}); 'diffusion:threads=2' -> ('diffusion',
     {'diffusion': {'threads': 2}})."""
     name, _, rest = spec.partition(':')
-    kwargs: dict[str, dict[str, float]] = {}
+    kwargs: dict[str, dict[str, int | float | str]] = {}
     for item in filter(None, rest.split(',')):
         key, _, value = item.partition('=')
         arm, _, key = key.rpartition('.')
-        kwargs.setdefault(arm or name, {})[key] = float(value) if '.' in value else int(value)
+        kwargs.setdefault(arm or name, {})[key] = option_value(value)
     return name, kwargs
 
 

@@ -33,7 +33,8 @@ def _cloud(mesh: trimesh.Trimesh) -> tuple[torch.Tensor, torch.Tensor]:
 @pytest.mark.parametrize('name', EMBEDDED_HANDS)
 def test_swapping_the_object_moves_the_samples_by_centimetres(model, name):
     """Same noise, same wrist rotations, another object: a 10 cm cube and a 5 cm sphere. Version 1 of the model
-    moved its samples by <= 2 mm on any swap; measured with the shipped weights (step 6000): 4.1-5.0 cm."""
+    moved its samples by <= 2 mm on any swap; measured with the step-6000 weights 4.1-5.0 cm, with the shipped
+    root-variant weights (session 16) 3.2-3.9 cm."""
     torch.set_num_threads(2)
     hand = load_hand(embedded_hands_dir() / f'{name}.urdf')
     geometry, morph = HandGeometry(hand, model.config.hand_points), MorphologyBatch.from_graph(hand.graph)
@@ -52,7 +53,8 @@ def test_swapping_the_object_moves_the_samples_by_centimetres(model, name):
 @pytest.mark.parametrize('name', EMBEDDED_HANDS)
 def test_pure_samples_pass_the_verifier(name):
     """The paper's method, no refinement: 32 samples (penetration-guided, docs/evaluation.md) on a held-out box
-    sized for the hand; measured with the shipped weights (step 6000) 3-7 of 32 pass the paper protocol per hand,
+    sized for the hand; measured with the step-6000 weights 3-7 of 32 pass the paper protocol per hand, with the
+    shipped root-variant weights 5-9,
     the test asks for one (the benchmark, not this test, is where the rate is reported)."""
     from unimorph_grasp_ros.physics import GraspCandidate, Verifier, VerifierConfig, make_object
     from unimorph_grasp_ros.planning.diffusion import DiffusionPlanner

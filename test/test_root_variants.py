@@ -8,6 +8,7 @@ import math
 
 import numpy as np
 import torch
+from conftest import REPO
 from test_training import SMALL, tiny_set
 
 from unimorph_grasp_ros.model.checkpoint import load_model
@@ -100,5 +101,9 @@ def test_exports_carry_the_training_frame_and_the_planner_uses_it(tmp_path):
     assert frame['spread'] > training_frame(data.hands)['spread']  # turned copies widen it
     planner = DiffusionPlanner(checkpoint=path, steps=2, refine_steps=0)
     assert np.allclose(planner.align_target, frame['approach']) and planner.align_spread == frame['spread']
-    shipped = DiffusionPlanner(steps=2, refine_steps=0)  # the shipped file predates the meta: the constants
-    assert np.array_equal(shipped.align_target, TRAINING_APPROACH) and shipped.align_spread == TRAINING_SPREAD
+    shipped = DiffusionPlanner(steps=2, refine_steps=0)  # trained with root variants (session 11): its own frame
+    assert shipped.align_spread == load_model().meta['training_frame']['spread'] > math.pi / 2
+    # the step-6000 weights predate the meta: the constants
+    old = DiffusionPlanner(checkpoint=REPO / 'data' / 'checkpoints' / 'unimorph_v2_step6000.pt', steps=2,
+                           refine_steps=0)
+    assert np.array_equal(old.align_target, TRAINING_APPROACH) and old.align_spread == TRAINING_SPREAD
