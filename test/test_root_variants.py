@@ -7,6 +7,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+import pytest
 import torch
 from conftest import REPO
 from test_training import SMALL, tiny_set
@@ -14,7 +15,7 @@ from test_training import SMALL, tiny_set
 from unimorph_grasp_ros.model.checkpoint import load_model
 from unimorph_grasp_ros.model.pose import decode, world_position
 from unimorph_grasp_ros.morphology.rerooting import FRAME_LINK
-from unimorph_grasp_ros.planning.diffusion import DiffusionPlanner
+from unimorph_grasp_ros.planning.diffusion import SPREAD_TOLERANCE, DiffusionPlanner
 from unimorph_grasp_ros.planning.hand_frame import TRAINING_APPROACH, TRAINING_SPREAD
 from unimorph_grasp_ros.training.batches import ObjectGroupedSampler
 from unimorph_grasp_ros.training.root_variants import random_rotations, training_frame, with_root_variants
@@ -90,6 +91,9 @@ def test_a_re_rooted_hand_can_be_re_rooted_again():
 
 
 def test_exports_carry_the_training_frame_and_the_planner_uses_it(tmp_path):
+    """Exports carry the training hands' frame, with and without their turned copies; the planner re-roots a hand
+    that faces outside the hands' own frames (re-rooting outside the copies' 103 degrees re-rooted nothing, and
+    outside the own 37 degrees the shipped weights verify the real Allegro 46 -> 68 %, docs/evaluation.md)."""
     data = tiny_set(8)
     trainer = Trainer(data, tmp_path / 'run', SMALL, TrainConfig(steps=1, objects_per_batch=2, grasps_per_object=4,
                                                                  root_variants=2, root_max_angle=120.0))
@@ -97,12 +101,18 @@ def test_exports_carry_the_training_frame_and_the_planner_uses_it(tmp_path):
     trainer.fit(progress=False)
     path = trainer.export(tmp_path / 'w.pt')
     frame = load_model(path).meta['training_frame']
-    assert frame == training_frame(trainer.data.hands) and frame['hands'] == 6
-    assert frame['spread'] > training_frame(data.hands)['spread']  # turned copies widen it
+    own = training_frame(data.hands)
+    assert frame == training_frame(trainer.data.hands, len(data.hands)) and frame['hands'] == 6
+    assert frame['own_spread'] == own['spread'] and frame['own_approach'] == own['approach']
+    assert frame['spread'] > frame['own_spread']  # turned copies widen it
     planner = DiffusionPlanner(checkpoint=path, steps=2, refine_steps=0)
-    assert np.allclose(planner.align_target, frame['approach']) and planner.align_spread == frame['spread']
-    shipped = DiffusionPlanner(steps=2, refine_steps=0)  # trained with root variants (session 11): its own frame
-    assert shipped.align_spread == load_model().meta['training_frame']['spread'] > math.pi / 2
+    assert np.allclose(planner.align_target, own['approach'])
+    assert planner.align_spread == pytest.approx(own['spread'] + SPREAD_TOLERANCE)
+    shipped = DiffusionPlanner(steps=2, refine_steps=0)  # trained with root variants (session 11): its own hands
+    frame = load_model().meta['training_frame']
+    assert shipped.align_spread == pytest.approx(frame['own_spread'] + SPREAD_TOLERANCE)
+    assert frame['own_spread'] < math.radians(40) < math.pi / 2 < frame['spread']
+    assert np.allclose(shipped.align_target, TRAINING_APPROACH)  # the same 33 hands as the step-6000 weights
     # the step-6000 weights predate the meta: the constants
     old = DiffusionPlanner(checkpoint=REPO / 'data' / 'checkpoints' / 'unimorph_v2_step6000.pt', steps=2,
                            refine_steps=0)

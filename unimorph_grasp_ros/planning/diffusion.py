@@ -38,6 +38,9 @@ PLANE_CONE = np.deg2rad(75.0)  # approaches at most this far from straight down 
 #: 6000 (pure success seen 9.6 -> 13.8 %, unseen 3.5 -> 6.2 %, real 0.8 -> 5.4 %; 3000 is worse) and to hurt
 #: before refinement, which then gets none (docs/evaluation.md "Sampling variants")
 PURE_GUIDANCE = 1000.0
+#: added to a checkpoint's training spread: the training hand that sets the spread must not be re-rooted by rounding
+#: (barrett_like sits on the edge; TRAINING_SPREAD, the fallback, is already rounded up to 37 degrees)
+SPREAD_TOLERANCE = float(np.deg2rad(1.0))
 THREADS = 1  # torch intra-op threads while proposing (measured in docs/node.md "Planner per hand")
 #: DDIM steps unless given: the paper's 20 for pure sampling; 10 before refinement, where the refinement's 50
 #: energy steps make up for the coarser steps (verified share level or better on every group, 0.6x the planner time:
@@ -62,7 +65,8 @@ class DiffusionPlanner:
     sampling (helps pure sampling, hurts before refinement); None = PURE_GUIDANCE without refinement, 0 with it.
     `init_t` in 1..T-1 starts denoising at that noise level from the optimization planner's starting hands (palm
     toward the object at a stand-off, fingers part-closed) noised to it (SDEdit) instead of from pure noise.
-    `align_approach`: a hand whose palm faces more than `align_spread` (None: the checkpoint's training spread)
+    `align_approach`: a hand whose palm faces more than `align_spread` (None: the checkpoint's training hands'
+    spread in their own frames)
     from the training hands' mean is planned re-rooted so that it faces that way (planning.hand_frame). The
     `threads` > 0 caps torch's intra-op threads while proposing (0 = torch's setting): in the node a part is
     proposed beside the verifier's worker processes, and only the proposing thread is reniced, not torch's pool
@@ -90,9 +94,12 @@ class DiffusionPlanner:
         if not 0 <= int(init_t) < T:
             raise ValueError(f'init_t must be 0 (pure noise) or 1..{T - 1}, got {init_t}')
         self.init_t = int(init_t)
-        frame = (getattr(self.model, 'meta', None) or {}).get('training_frame')  # exports since session 11
-        self.align_target = np.asarray(frame['approach']) if frame else TRAINING_APPROACH
-        default_spread = float(frame['spread']) if frame else TRAINING_SPREAD
+        # the hands' own frames (exports since session 16; before: all hands, root-variant copies included), or the
+        # constants of the step-6000 file, which predates the meta
+        frame = (getattr(self.model, 'meta', None) or {}).get('training_frame')
+        self.align_target = np.asarray(frame.get('own_approach', frame['approach'])) if frame else TRAINING_APPROACH
+        own_spread = float(frame.get('own_spread', frame['spread'])) if frame else None
+        default_spread = TRAINING_SPREAD if own_spread is None else own_spread + SPREAD_TOLERANCE
         self.align_approach = bool(align_approach)
         self.align_spread = default_spread if align_spread is None else float(align_spread)
         self._reframed: dict[str, tuple[Hand, np.ndarray]] = {}

@@ -46,11 +46,21 @@ def with_root_variants(data: TrainingSet, per_hand: int, max_angle: float, seed:
     return replace(data, hands=hands, root_variants=variants)
 
 
-def training_frame(hands: list) -> dict:
-    """Mean approach axis of the hands (root frames) and the largest angle (rad) of any of them from it: what the
-    planner compares a new hand's palm direction with (planning/hand_frame.py). Stored in exported checkpoints."""
+def _frame(hands: list) -> tuple[list[float], float]:
     axes = np.array([hand_info(h).approach_axis for h in hands])
     mean = axes.mean(0)
     mean /= np.linalg.norm(mean)
-    spread = float(np.arccos(np.clip(axes @ mean, -1.0, 1.0)).max())
-    return {'approach': mean.tolist(), 'spread': spread, 'hands': len(hands)}
+    return mean.tolist(), float(np.arccos(np.clip(axes @ mean, -1.0, 1.0)).max())
+
+
+def training_frame(hands: list, own: int | None = None) -> dict:
+    """Mean approach axis of the hands (root frames) and the largest angle (rad) of any of them from it, over all
+    hands trained on ('approach', 'spread') and over the first `own` of them, the hands in their own frames without
+    the root-variant copies ('own_approach', 'own_spread'; all of them when None). The planner re-roots a new hand
+    whose palm faces outside the own spread (planning/hand_frame.py): the copies teach the network to read turned
+    frames, but it still plans best in the frames its hands came in (docs/evaluation.md "Root-variant weights
+    shipped"). Stored in exported checkpoints."""
+    approach, spread = _frame(hands)
+    own_approach, own_spread = _frame(hands[:own]) if own is not None else (approach, spread)
+    return {'approach': approach, 'spread': spread, 'hands': len(hands), 'own_approach': own_approach,
+            'own_spread': own_spread}

@@ -79,6 +79,7 @@ class Trainer:
         training continues from what is committed); its model config wins over `model_cfg`."""
         self.cfg = cfg or TrainConfig()
         # K > 0 appends turned copies of every hand (seeded: a resumed run rebuilds the same); 0 returns data as is
+        self._own_hands = len(data.hands)  # the hands in their own frames come first, any turned copies after
         data = self.data = with_root_variants(data, self.cfg.root_variants, math.radians(self.cfg.root_max_angle),
                                               self.cfg.seed)
         self.device = torch.device(self.cfg.device)
@@ -219,7 +220,8 @@ class Trainer:
                  for k, v in self.model.state_dict().items()}
         tmp = path.with_name(path.name + '.tmp')
         torch.save({'model': state, 'model_config': self.model.config_dict(), 'step': self.step,
-                    'meta': (meta or {}) | {'training_frame': training_frame(self.data.hands)}}, tmp)
+                    'meta': (meta or {}) | {'training_frame': training_frame(self.data.hands, self._own_hands)}},
+                   tmp)
         os.replace(tmp, path)
         return path
 
