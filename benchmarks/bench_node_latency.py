@@ -45,6 +45,9 @@ def main() -> int:
     ap.add_argument('--points', type=int, default=2048)
     ap.add_argument('--workers', type=int, default=0, help='verifier.workers of the node (0 = one per core)')
     ap.add_argument('--timeout', type=float, default=300.0)
+    ap.add_argument('--checkpoint', default='',
+                    help="the node's checkpoint parameter (empty: the shipped weights); to compare weights through the"
+                         ' node, alternate short runs (one node serves one checkpoint)')
     ap.add_argument('--out', default=str(RESULTS / 'node_latency.json'))
     args = ap.parse_args()
     planners = args.planners or planner_names()
@@ -72,7 +75,9 @@ def main() -> int:
     # voxel_size 0: the planner sees exactly the 2048 points sent (the default 2 mm grid would thin them)
     server = subprocess.Popen([str(exe), '--ros-args', '-p', f'verifier.workers:={args.workers}',
                                '-p', 'voxel_size:=0.0', '-p', f'max_points:={args.points}',
-                               '-p', f'mesh_search_paths:={json.dumps(meshes)}'], stdout=log, stderr=log)
+                               '-p', f'mesh_search_paths:={json.dumps(meshes)}',
+                               *(['-p', f'checkpoint:={Path(args.checkpoint).resolve()}'] if args.checkpoint else [])],
+                              stdout=log, stderr=log)
     rclpy.init()
     node = Node('bench_node_latency')
     rows = []
