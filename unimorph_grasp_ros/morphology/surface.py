@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import hashlib
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -53,19 +54,26 @@ def surface_meshes(tree: HandTree, link_names: list[str]) -> dict:
     return meshes
 
 
-def _sample_links(tree: HandTree, link_names: list[str], meshes: dict, counts: dict[str, int]) -> SurfacePoints:
-    """counts[link] area-weighted random points on each link's mesh, seeded by the link's name."""
+def sample_links(tree: HandTree, link_names: list[str], meshes: dict, counts: dict[str, int], oversample: int = 1,
+                 select: Callable[[np.ndarray, int], np.ndarray] | None = None) -> SurfacePoints:
+    """counts[link] area-weighted random points on each link's mesh (`surface_meshes`), seeded by the link's name;
+    with `select`, `oversample` x counts[link] random points of which `select(points, count)` picks the indices
+    kept (the synthesis energy spreads them by farthest-point sampling)."""
     body_of = tree.link_body
     pts, nrm, lid, bid = [], [], [], []
     for name, c in counts.items():
+        c = int(c)
         if c <= 0:
             continue
         seed = int(hashlib.sha1(name.encode()).hexdigest()[:8], 16)
-        p, n = sample_mesh_surface(meshes[name], int(c), seed)
+        p, n = sample_mesh_surface(meshes[name], c * oversample if select else c, seed)
+        if select is not None:
+            keep = select(p, c)
+            p, n = p[keep], n[keep]
         pts.append(p)
         nrm.append(n)
-        lid.append(np.full(int(c), link_names.index(name)))
-        bid.append(np.full(int(c), body_of[name]))
+        lid.append(np.full(len(p), link_names.index(name)))
+        bid.append(np.full(len(p), body_of[name]))
     return SurfacePoints(np.concatenate(pts).astype(np.float32), np.concatenate(nrm).astype(np.float32),
                          np.concatenate(lid).astype(np.int64), np.concatenate(bid).astype(np.int64))
 
@@ -78,7 +86,7 @@ def sample_surface(tree: HandTree, link_names: list[str], total: int = 1024, min
     spare = max(total - min_per_link * len(names), 0)
     counts = min_per_link + np.floor(spare * area / area.sum()).astype(int)
     counts[np.argmax(area)] += total - counts.sum()  # exact total
-    return _sample_links(tree, link_names, meshes, dict(zip(names, counts)))
+    return sample_links(tree, link_names, meshes, dict(zip(names, counts)))
 
 
 def adjacent_body_pairs(tree: HandTree) -> set[tuple[int, int]]:

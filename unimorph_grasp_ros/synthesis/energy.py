@@ -237,12 +237,12 @@ def _within(rel: torch.Tensor, reach: float) -> torch.Tensor:
         return (rel * rel).sum(-1) < reach * reach
 
 
-def _nearest_on_body(a: torch.Tensor, b: torch.Tensor, group: torch.Tensor, penalty: torch.Tensor | None = None,
-                     k: int | None = None) -> torch.Tensor:
-    """Indices (B, K, k) into b (B, P, 3) of the k nearest points to each of a (B, K, 3) on the rigid body (`group`
-    (P,) body ids) of the nearest one, without autograd: the gradient only needs the chosen pairs, and the distance
-    matrix is the costly part. `penalty` (K, P) is added to the squared distances (pairs that must not match)."""
-    k = NEIGHBOURS if k is None else k
+def _nearest_on_body(a: torch.Tensor, b: torch.Tensor, group: torch.Tensor,
+                     penalty: torch.Tensor | None = None) -> torch.Tensor:
+    """Indices (B, K, NEIGHBOURS) into b (B, P, 3) of the NEIGHBOURS nearest points to each of a (B, K, 3) on the
+    rigid body (`group` (P,) body ids) of the nearest one, without autograd: the gradient only needs the chosen
+    pairs, and the distance matrix is the costly part. `penalty` (K, P) is added to the squared distances (pairs
+    that must not match)."""
     with torch.no_grad():
         d2 = (a * a).sum(-1)[..., None] - 2 * a @ b.transpose(1, 2) + (b * b).sum(-1)[:, None, :]
         if penalty is not None:
@@ -250,7 +250,7 @@ def _nearest_on_body(a: torch.Tensor, b: torch.Tensor, group: torch.Tensor, pena
         first = d2.argmin(-1)  # (B, K)
         other = group[first][..., None] != group  # (B, K, P)
         d2 = d2 + other * 1e3
-        return d2.topk(min(k, b.shape[1]), dim=-1, largest=False).indices
+        return d2.topk(min(NEIGHBOURS, b.shape[1]), dim=-1, largest=False).indices
 
 
 def _inside_depth(x: torch.Tensor, h: torch.Tensor, n: torch.Tensor, arg: torch.Tensor, reach: float,

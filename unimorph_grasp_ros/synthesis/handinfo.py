@@ -22,7 +22,7 @@ import torch
 from ..clouds.sampling import farthest_point_indices
 from ..morphology import Hand
 from ..morphology.geometry import link_mesh
-from ..morphology.surface import SurfacePoints, sample_mesh_surface, surface_meshes
+from ..morphology.surface import SurfacePoints, sample_links, sample_mesh_surface, surface_meshes
 
 FINGER_ORDER = ('thumb', 'index', 'middle', 'ring', 'pinky')
 
@@ -120,20 +120,11 @@ def penetration_points(hand: Hand, count: int, oversample: int = 16, min_per_lin
     penetration only at these points, and a random subset leaves gaps that a fingertip or an object's edge slips
     through (docs/synthesis.md "Penetration points")."""
     tree, names = hand.tree, hand.kinematics.link_names
-    area = {ln: float(m.area) for ln, m in surface_meshes(tree, names).items()}
-    weights = penetration_weights(hand, area)
+    meshes = surface_meshes(tree, names)
+    weights = penetration_weights(hand, {ln: float(m.area) for ln, m in meshes.items()})
     w = np.array(list(weights.values()))
     counts = np.maximum(min_per_link, np.round(count * w / w.sum()).astype(int))
-    pts, nrm, lid, bid = [], [], [], []
-    for link, c in zip(weights, counts):
-        p, n = _sample_link(hand, link, int(c) * oversample)
-        keep = _spread(p, int(c))
-        pts.append(p[keep])
-        nrm.append(n[keep])
-        lid.append(np.full(len(keep), names.index(link)))
-        bid.append(np.full(len(keep), tree.link_body[link]))
-    return SurfacePoints(np.concatenate(pts).astype(np.float32), np.concatenate(nrm).astype(np.float32),
-                         np.concatenate(lid).astype(np.int64), np.concatenate(bid).astype(np.int64))
+    return sample_links(tree, names, meshes, dict(zip(weights, counts)), oversample, _spread)
 
 
 def _fk(hand: Hand, q_full: np.ndarray) -> np.ndarray:
