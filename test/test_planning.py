@@ -39,3 +39,38 @@ def test_pre_grasp_is_the_verifiers_outer_pose(name):
     pre = pre_grasp(hand, q, object_in_root_frames(position, R, obj.com))
     np.testing.assert_allclose(pre, np.stack([t.q_outer for t in tasks]), atol=1e-9)
     assert np.all(pre >= hand.lower - 1e-9) and np.all(pre <= hand.upper + 1e-9)
+
+
+def test_cloud_normals_are_estimated_once_per_cloud_and_handed_out_as_copies():
+    """Every part of an anytime search asks for the same cloud's normals: the cache must give what a fresh
+    estimate gives (subsampled clouds per seed), and a caller that writes into its arrays must not change them."""
+    from unimorph_grasp_ros.clouds.normals import estimate_normals
+    from unimorph_grasp_ros.planning import optimization
+
+    rng = np.random.default_rng(3)
+    d = rng.normal(size=(600, 3))
+    cloud = 0.04 * d / np.linalg.norm(d, axis=1, keepdims=True)
+    for orientation in ('centroid', 'visibility'):
+        p, n = optimization.cloud_points_normals(cloud, 2048, 1, orientation)
+        assert np.array_equal(p, cloud) and np.array_equal(n, estimate_normals(cloud, orientation=orientation))
+        p[:] = 0.0
+        n[:] = 0.0
+        p2, n2 = optimization.cloud_points_normals(cloud, 2048, 1, orientation)
+        assert np.array_equal(p2, cloud) and np.array_equal(n2, estimate_normals(cloud, orientation=orientation))
+        for seed in (4, 5):
+            sub = cloud[np.random.default_rng(seed).choice(len(cloud), 200, replace=False)]
+            p, n = optimization.cloud_points_normals(cloud, 200, seed, orientation)
+            assert np.array_equal(p, sub) and np.array_equal(n, estimate_normals(sub, orientation=orientation))
+    assert len(optimization._NORMALS_CACHE) <= 2
+
+
+def test_the_object_field_started_early_is_the_one_the_planner_waits_for():
+    from unimorph_grasp_ros.planning import optimization
+
+    rng = np.random.default_rng(4)
+    d = rng.normal(size=(400, 3))
+    cloud = 0.03 * d / np.linalg.norm(d, axis=1, keepdims=True)
+    pts, nrm = optimization.cloud_points_normals(cloud, 2048, 0)
+    key, future = optimization.start_object_field(pts, nrm)
+    assert optimization.start_object_field(pts, nrm) == (key, future)  # under way or built: not started twice
+    assert optimization.object_field(pts, nrm) is future.result()

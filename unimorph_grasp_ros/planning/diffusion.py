@@ -26,7 +26,7 @@ from ..synthesis.handinfo import hand_info
 from ..synthesis.optimizer import OptimizerConfig, initial_poses, optimize
 from .hand_frame import TRAINING_APPROACH, TRAINING_SPREAD, reframed, root_pose
 from .interface import PlannedGrasp
-from .optimization import cloud_points_normals, object_field, planned_grasps
+from .optimization import cloud_points_normals, object_field, planned_grasps, start_object_field
 from .pregrasp import object_in_root_frames, pre_grasp
 from .registry import register_planner
 from .rotations import ApproachCone, rotation_proposals
@@ -151,6 +151,8 @@ class DiffusionPlanner:
             approach = ApproachCone(-np.asarray(support_plane.normal, dtype=float), PLANE_CONE)
         morph, geom = self._hand(hand)
         pts_all, nrm_all = cloud_points_normals(cloud, self.max_cloud_points, seed, INPUT_NORMALS)
+        if self.refine is not None or self.init_t:
+            start_object_field(pts_all, nrm_all)  # built on its thread while the network denoises
         rng = np.random.default_rng(seed)
         n_pts = self.model.config.num_points
         sel = rng.choice(len(pts_all), n_pts, replace=len(pts_all) < n_pts)

@@ -32,15 +32,41 @@ def cloud_points_normals(cloud: np.ndarray, max_points: int, seed: int,
     cloud = np.asarray(cloud, dtype=np.float64)
     if cloud.ndim != 2 or cloud.shape[1] not in (3, 6) or len(cloud) < 16:
         raise ValueError(f'object cloud must be (N>=16, 3) or (N, 6) with normals, got {cloud.shape}')
-    if len(cloud) > max_points:
-        cloud = cloud[np.random.default_rng(seed).choice(len(cloud), max_points, replace=False)]
-    pts = cloud[:, :3]
-    normals = cloud[:, 3:] if cloud.shape[1] == 6 else estimate_normals(pts, orientation=orientation)
-    return pts, normals
+    subsample = len(cloud) > max_points
+    if cloud.shape[1] == 6:
+        if subsample:
+            cloud = cloud[np.random.default_rng(seed).choice(len(cloud), max_points, replace=False)]
+        return cloud[:, :3], cloud[:, 3:]
+    # the anytime search proposes several parts on one cloud: its normals are estimated once (copies go out)
+    key = (hashlib.sha1(np.ascontiguousarray(cloud).tobytes()).hexdigest(), int(max_points),
+           int(seed) if subsample else None, orientation)
+    if key not in _NORMALS_CACHE:
+        pts = cloud[np.random.default_rng(seed).choice(len(cloud), max_points, replace=False)] if subsample else cloud
+        while len(_NORMALS_CACHE) >= 2:
+            _NORMALS_CACHE.pop(next(iter(_NORMALS_CACHE)))
+        _NORMALS_CACHE[key] = (pts.copy(), estimate_normals(pts, orientation=orientation))
+    pts, normals = _NORMALS_CACHE[key]
+    return pts.copy(), normals.copy()
+
+
+_NORMALS_CACHE: dict[tuple, tuple[np.ndarray, np.ndarray]] = {}
 
 
 _FIELD_CACHE: dict[str, Future] = {}
 _FIELD_BUILDER = ThreadPoolExecutor(max_workers=1, thread_name_prefix='object-field')
+
+
+def start_object_field(points: np.ndarray, normals: np.ndarray) -> tuple[str, Future]:
+    """Start building the cloud's distance field on the helper thread (or find it built or under way) and return
+    at once: a caller with other work before it needs the field (the diffusion planner denoises first) overlaps
+    the build with that work. Returns the cache key and the build's future."""
+    key = hashlib.sha1(np.ascontiguousarray(points).tobytes() + np.ascontiguousarray(normals).tobytes()).hexdigest()
+    future = _FIELD_CACHE.get(key)
+    if future is None:
+        while len(_FIELD_CACHE) >= 2:
+            _FIELD_CACHE.pop(next(iter(_FIELD_CACHE)))
+        future = _FIELD_CACHE[key] = _FIELD_BUILDER.submit(ObjectField.from_cloud, points, normals, workers=-1)
+    return key, future
 
 
 def object_field(points: np.ndarray, normals: np.ndarray, deadline: float | None = None) -> ObjectField | None:
@@ -48,12 +74,7 @@ def object_field(points: np.ndarray, normals: np.ndarray, deadline: float | None
     the same cloud, and the field is only read; the last two clouds are kept). The build is one long numpy call, so it
     runs on a helper thread and this waits in short slices: None once `deadline` passed (a cancel included); the
     build then finishes in the background for the next request on that cloud."""
-    key = hashlib.sha1(np.ascontiguousarray(points).tobytes() + np.ascontiguousarray(normals).tobytes()).hexdigest()
-    future = _FIELD_CACHE.get(key)
-    if future is None:
-        while len(_FIELD_CACHE) >= 2:
-            _FIELD_CACHE.pop(next(iter(_FIELD_CACHE)))
-        future = _FIELD_CACHE[key] = _FIELD_BUILDER.submit(ObjectField.from_cloud, points, normals, workers=-1)
+    key, future = start_object_field(points, normals)
     while True:
         try:
             return future.result(timeout=0.05)
