@@ -119,32 +119,6 @@ def test_pool_gives_the_serial_results_and_honours_stop_after(cases, boxes):
     assert [r.status for r in pooled_stop] == [r.status for r in stopped]
 
 
-def test_runs_spread_over_the_pool_give_the_serial_records(cases, boxes):
-    """With a candidate's re-runs spread over the workers (Verifier.split_runs) every record is the one a single
-    process gives: a re-run that fails ends the list there (with large offsets allegro_like's built grasp loses
-    the object in its second re-run), later ones are dropped; alternatives come after the re-runs."""
-    hand, grasps = cases['allegro_like']
-    box = boxes['allegro_like']
-    bigger = make_object(trimesh.creation.box(extents=(HANDS['allegro_like'] + 0.002,) * 3))
-    wide = VerifierConfig.robust(perturb_translation=0.03, perturb_rotation_deg=15.0)
-    order = [grasps['built'], grasps['open'], grasps['built'], grasps['far']]
-
-    def records(cfg, workers, alternatives=(), split=True):
-        with Verifier(hand, box, cfg, workers=workers) as v:
-            v.split_runs = split
-            v.set_object(box, alternatives)
-            return [(r.status, [(x.status, x.steps, x.displacement, x.shape) for x in r.runs])
-                    for r in v.verify(order)]
-    expect = records(wide, 1)
-    assert [len(runs) for _, runs in expect] == [3, 1, 3, 1]  # nominal, one re-run passed, the second did not
-    assert expect[0][1][2][0] == 'failed'
-    expect_alt = records(VerifierConfig.robust(), 1, (bigger,))
-    assert [len(runs) for _, runs in expect_alt] == [6, 1, 6, 1] and expect_alt[0][1][5][3] == bigger.name
-    assert records(wide, 2) == expect
-    assert records(VerifierConfig.robust(), 2, (bigger,)) == expect_alt
-    assert records(VerifierConfig.robust(), 2, (bigger,), split=False) == expect_alt
-
-
 def test_deadline_marks_the_rest_unchecked(cases, boxes):
     import time
 

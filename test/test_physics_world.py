@@ -145,17 +145,3 @@ def test_a_run_gives_what_a_fresh_world_gives_whatever_ran_before():
         record(world, tasks[before])
         assert record(world, tasks[22]) == want, before
         world.close()
-
-
-def test_decided_runs_is_the_sequential_list_whatever_order_units_finish_in():
-    from unimorph_grasp_ros.physics.sim.protocol import decided_runs
-    from unimorph_grasp_ros.physics.sim.results import RunRecord
-
-    ok, bad, gone = RunRecord('success'), RunRecord('failed'), RunRecord('unchecked', reason='deadline')
-    assert decided_runs({}, 5) is None
-    assert decided_runs({0: bad}, 5) == [bad]  # a nominal run that fails decides alone
-    assert decided_runs({0: ok, 2: bad, 3: ok}, 5) is None  # re-run 1 still out: it may fail first
-    assert decided_runs({0: ok, 1: ok, 2: bad, 3: ok}, 5) == [ok, ok, bad]  # later units are dropped
-    assert decided_runs({0: ok, 1: ok, 2: ok, 3: ok}, 5) is None
-    assert decided_runs({4: ok, 3: ok, 2: ok, 1: ok, 0: ok}, 5) == [ok] * 5
-    assert decided_runs({0: ok, 1: gone, 2: ok}, 3) == [gone]  # an aborted run makes the candidate unchecked

@@ -8,7 +8,6 @@ checked only if every candidate before it was, so a pool and one process return 
 
 from __future__ import annotations
 
-import heapq
 import time
 from collections import deque
 from collections.abc import Callable
@@ -22,7 +21,7 @@ from .parts_builder import build_parts
 from .shapes.sim_object import SimObject
 from .sim.config import VerifierConfig
 from .sim.pool import WorkerCrashedError, WorldPool
-from .sim.protocol import decided_runs, run_task, units_of
+from .sim.protocol import run_task
 from .sim.results import GraspCandidate, RunRecord, VerificationResult
 from .sim.world import World
 from .task_builder import make_tasks
@@ -44,7 +43,6 @@ class Verifier:
         self._world: World | None = None
         self._pool: WorldPool | None = None
         self.refill_behind_head = True  # False: the look-ahead counts finished tasks too (the rule before; for A/B)
-        self.split_runs = True  # False: all of a candidate's runs in one worker, one after another (before; for A/B)
 
     # -- lifecycle ---------------------------------------------------------------------------------------
     @property
@@ -150,9 +148,9 @@ class Verifier:
         out: dict[int, list[RunRecord]] = {}
         passed = 0
         for attempt in range(MAX_POOL_RESTARTS + 1):
-            once = self._parallel_units if self.split_runs else self._parallel_once
             try:
-                return once([t for t in tasks if t.index not in out], stop_after, deadline, on_result, out, passed)
+                return self._parallel_once([t for t in tasks if t.index not in out], stop_after, deadline,
+                                           on_result, out, passed)
             except BrokenProcessPool as exc:
                 lost = min((t.index for t in tasks if t.index not in out), default=-1)
                 self._drop_pool()
@@ -207,63 +205,6 @@ class Verifier:
                 passed += self._report(index, runs, on_result)
                 if self._done(passed, stop_after, deadline):
                     break
-        finally:
-            if not pool.broken:
-                pool.new_generation()  # withdraw whatever is still running
-            for f in inflight:
-                f.cancel()
-        return out
-
-    def _parallel_units(self, tasks, stop_after, deadline, on_result, out, passed) -> dict[int, list[RunRecord]]:
-        """The batch on the pool one run at a time (protocol.run_unit): once a candidate's nominal run passes, its
-        re-runs go to whichever workers are free, the earliest candidate's first, instead of one after another in
-        the worker that ran it, so a batch's last passing candidate costs one run of wall time more than its
-        nominal, not five. Verdicts and records are run_task's (protocol.decided_runs); what a decided candidate
-        still has running is wasted (a re-run after a failed one, rare)."""
-        pool = self.pool
-        gen = pool.new_generation()
-        for t in tasks:
-            t.generation = gen
-        obj = self.obj.for_worker()
-        alts = tuple(a.for_worker() for a in self.alternatives)
-        order = [t.index for t in tasks]
-        position = {i: k for k, i in enumerate(order)}
-        by_index = {t.index: t for t in tasks}
-        units = {t.index: units_of(t, alts) for t in tasks}
-        done: dict[int, dict[int, RunRecord]] = {i: {} for i in order}
-        decided: dict[int, list[RunRecord]] = {}
-        nominal = deque(tasks)
-        follow: list[tuple[int, int]] = []  # heap of (position in the batch, unit): re-runs of passed nominals
-        inflight: set = set()
-        head, lookahead = 0, pool.workers
-        try:
-            while head < len(order) and not self._done(passed, stop_after, deadline):
-                while len(inflight) < lookahead and (follow or nominal):
-                    if follow:
-                        k, unit = heapq.heappop(follow)
-                        if order[k] not in decided:
-                            inflight.add(pool.submit_unit(by_index[order[k]], obj, alts, unit))
-                    else:
-                        inflight.add(pool.submit_unit(nominal.popleft(), obj, alts, 0))
-                if not inflight:
-                    break
-                finished, _ = wait(inflight, timeout=POLL_S, return_when=FIRST_COMPLETED)
-                for f in finished:
-                    inflight.discard(f)
-                    index, unit, rec = f.result()
-                    if index in decided:
-                        continue
-                    done[index][unit] = rec
-                    if unit == 0 and rec.status == 'success':
-                        for u in range(1, units[index]):
-                            heapq.heappush(follow, (position[index], u))
-                    runs = decided_runs(done[index], units[index])
-                    if runs is not None:
-                        decided[index] = runs
-                while head < len(order) and order[head] in decided and not self._done(passed, stop_after, deadline):
-                    out[order[head]] = decided[order[head]]
-                    passed += self._report(order[head], out[order[head]], on_result)
-                    head += 1
         finally:
             if not pool.broken:
                 pool.new_generation()  # withdraw whatever is still running

@@ -19,7 +19,7 @@ from typing import TYPE_CHECKING
 
 from .config import VerifierConfig
 from .parts import HandParts
-from .protocol import Aborted, SimTask, run_task, run_unit
+from .protocol import SimTask, run_task
 from .results import RunRecord
 from .world import World
 
@@ -56,17 +56,6 @@ def _run(task: SimTask, obj: SimObject, alternatives: tuple = ()) -> tuple[int, 
 
     _WORLD.set_object(obj)  # a no-op unless the caller switched objects
     return task.index, run_task(_WORLD, task, cancelled, alternatives)
-
-
-def _run_unit(task: SimTask, obj: SimObject, alternatives: tuple, unit: int) -> tuple[int, int, RunRecord]:
-    def cancelled() -> bool:
-        return _GENERATION.value != task.generation
-
-    _WORLD.set_object(obj)  # an alternative unit may have left another object in this world
-    try:
-        return task.index, unit, run_unit(_WORLD, task, unit, cancelled, alternatives)
-    except Aborted as exc:
-        return task.index, unit, RunRecord('unchecked', reason=str(exc))
 
 
 def _ping() -> int:
@@ -122,12 +111,7 @@ class WorldPool:
         return self.generation.value
 
     def submit(self, task: SimTask, obj: SimObject, alternatives: tuple = ()) -> Future:
-        """All of a candidate's runs in one worker: a future of (index, runs)."""
         return self.executor.submit(_run, task, obj, alternatives)
-
-    def submit_unit(self, task: SimTask, obj: SimObject, alternatives: tuple, unit: int) -> Future:
-        """One run of a candidate (protocol.run_unit): a future of (index, unit, RunRecord)."""
-        return self.executor.submit(_run_unit, task, obj, alternatives, unit)
 
     def close(self) -> None:
         self.new_generation()  # running tasks stop at their next checkpoint

@@ -160,52 +160,24 @@ def run_once(world: World, task: SimTask, wrist: np.ndarray, check_penetration: 
     return rec
 
 
-def units_of(task: SimTask, alternatives: tuple = ()) -> int:
-    """Runs a candidate may take: the nominal run, one per wrist perturbation, one per alternative shape."""
-    return 1 + len(task.perturbations) + len(alternatives)
-
-
-def run_unit(world: World, task: SimTask, unit: int, cancelled=None, alternatives: tuple = ()) -> RunRecord:
-    """One of a candidate's runs, independent of the others (a World's run does not depend on what ran before):
-    unit 0 the nominal run, 1..P the perturbed re-runs, then one nominal run on each of `alternatives` (SimObjects;
-    the world then holds that object). Raises Aborted past the deadline or when the batch is withdrawn."""
-    P = len(task.perturbations)
-    if unit == 0:
-        return run_once(world, task, task.wrist, True, cancelled)
-    if unit <= P:
-        return run_once(world, task, perturb(task.wrist, task.perturbations[unit - 1]), False, cancelled)
-    alt = alternatives[unit - 1 - P]
-    world.set_object(alt)
-    rec = run_once(world, task, task.wrist, True, cancelled)
-    rec.shape = alt.name
-    return rec
-
-
-def decided_runs(done: dict[int, RunRecord], units: int) -> list[RunRecord] | None:
-    """The candidate's runs as `run_task` reports them (in unit order up to and including the first that did not
-    pass), once the units `done` so far decide them; None while a unit before the decision is missing. Units run
-    in any order or in parallel give the list a sequential run gives."""
-    runs: list[RunRecord] = []
-    for u in range(units):
-        if u not in done:
-            return None
-        r = done[u]
-        if r.status == 'unchecked':
-            return [r]
-        runs.append(r)
-        if r.status != 'success':
-            return runs
-    return runs
-
-
 def run_task(world: World, task: SimTask, cancelled=None, alternatives: tuple = ()) -> list[RunRecord]:
     """The nominal run, then (if it passed) the perturbed re-runs, stopping at the first failure; then, if all
     passed, one nominal run on each of `alternatives` (SimObjects: other guesses of the same object's shape, e.g.
     the hidden back of a single view), stopping at the first failure. The world holds the last object run."""
-    units, done = units_of(task, alternatives), {}
-    while (runs := decided_runs(done, units)) is None:
-        try:
-            done[len(done)] = run_unit(world, task, len(done), cancelled, alternatives)
-        except Aborted as exc:
-            return [RunRecord('unchecked', reason=str(exc))]
+    try:
+        runs = [run_once(world, task, task.wrist, True, cancelled)]
+        if runs[0].status == 'success':
+            for offset in task.perturbations:
+                runs.append(run_once(world, task, perturb(task.wrist, offset), False, cancelled))
+                if runs[-1].status != 'success':
+                    break
+        if all(r.status == 'success' for r in runs):
+            for alt in alternatives:
+                world.set_object(alt)
+                runs.append(run_once(world, task, task.wrist, True, cancelled))
+                runs[-1].shape = alt.name
+                if runs[-1].status != 'success':
+                    break
+    except Aborted as exc:
+        return [RunRecord('unchecked', reason=str(exc))]
     return runs
