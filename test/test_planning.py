@@ -43,7 +43,7 @@ def test_pre_grasp_is_the_verifiers_outer_pose(name):
 
 def test_cloud_normals_are_estimated_once_per_cloud_and_handed_out_as_copies():
     """Every part of an anytime search asks for the same cloud's normals: the cache must give what a fresh
-    estimate gives (subsampled clouds per seed), and a caller that writes into its arrays must not change them."""
+    estimate gives (subsampled clouds per seed), and writing into the normals handed out must not change the cache."""
     from unimorph_grasp_ros.clouds.normals import estimate_normals
     from unimorph_grasp_ros.planning import optimization
 
@@ -53,8 +53,7 @@ def test_cloud_normals_are_estimated_once_per_cloud_and_handed_out_as_copies():
     for orientation in ('centroid', 'visibility'):
         p, n = optimization.cloud_points_normals(cloud, 2048, 1, orientation)
         assert np.array_equal(p, cloud) and np.array_equal(n, estimate_normals(cloud, orientation=orientation))
-        p[:] = 0.0
-        n[:] = 0.0
+        n[:] = 0.0  # a caller writing into its normals must not change the cached ones
         p2, n2 = optimization.cloud_points_normals(cloud, 2048, 1, orientation)
         assert np.array_equal(p2, cloud) and np.array_equal(n2, estimate_normals(cloud, orientation=orientation))
         for seed in (4, 5):

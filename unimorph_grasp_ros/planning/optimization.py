@@ -32,26 +32,26 @@ def cloud_points_normals(cloud: np.ndarray, max_points: int, seed: int,
     cloud = np.asarray(cloud, dtype=np.float64)
     if cloud.ndim != 2 or cloud.shape[1] not in (3, 6) or len(cloud) < 16:
         raise ValueError(f'object cloud must be (N>=16, 3) or (N, 6) with normals, got {cloud.shape}')
-    subsample = len(cloud) > max_points
+    if len(cloud) > max_points:
+        cloud = cloud[np.random.default_rng(seed).choice(len(cloud), max_points, replace=False)]
     if cloud.shape[1] == 6:
-        if subsample:
-            cloud = cloud[np.random.default_rng(seed).choice(len(cloud), max_points, replace=False)]
         return cloud[:, :3], cloud[:, 3:]
     # the anytime search proposes several parts on one cloud: its normals are estimated once (copies go out)
-    key = (hashlib.sha1(np.ascontiguousarray(cloud).tobytes()).hexdigest(), int(max_points),
-           int(seed) if subsample else None, orientation)
-    if key not in _NORMALS_CACHE:
-        pts = cloud[np.random.default_rng(seed).choice(len(cloud), max_points, replace=False)] if subsample else cloud
-        while len(_NORMALS_CACHE) >= 2:
-            _NORMALS_CACHE.pop(next(iter(_NORMALS_CACHE)))
-        _NORMALS_CACHE[key] = (pts.copy(), estimate_normals(pts, orientation=orientation))
-    pts, normals = _NORMALS_CACHE[key]
-    return pts.copy(), normals.copy()
+    key = (hashlib.sha1(np.ascontiguousarray(cloud).tobytes()).hexdigest(), orientation)
+    return cloud, _keep_newest(_NORMALS_CACHE, key, lambda: estimate_normals(cloud, orientation=orientation)).copy()
 
 
-_NORMALS_CACHE: dict[tuple, tuple[np.ndarray, np.ndarray]] = {}
+def _keep_newest(cache: dict, key, make):
+    """cache[key], made by `make()` if absent; the cache keeps the two newest entries (a node sees a new cloud per
+    request, and the parts of one request share it)."""
+    if key not in cache:
+        while len(cache) >= 2:
+            cache.pop(next(iter(cache)))
+        cache[key] = make()
+    return cache[key]
 
 
+_NORMALS_CACHE: dict[tuple, np.ndarray] = {}
 _FIELD_CACHE: dict[str, Future] = {}
 _FIELD_BUILDER = ThreadPoolExecutor(max_workers=1, thread_name_prefix='object-field')
 
@@ -61,12 +61,8 @@ def start_object_field(points: np.ndarray, normals: np.ndarray) -> tuple[str, Fu
     at once: a caller with other work before it needs the field (the diffusion planner denoises first) overlaps
     the build with that work. Returns the cache key and the build's future."""
     key = hashlib.sha1(np.ascontiguousarray(points).tobytes() + np.ascontiguousarray(normals).tobytes()).hexdigest()
-    future = _FIELD_CACHE.get(key)
-    if future is None:
-        while len(_FIELD_CACHE) >= 2:
-            _FIELD_CACHE.pop(next(iter(_FIELD_CACHE)))
-        future = _FIELD_CACHE[key] = _FIELD_BUILDER.submit(ObjectField.from_cloud, points, normals, workers=-1)
-    return key, future
+    return key, _keep_newest(_FIELD_CACHE, key,
+                             lambda: _FIELD_BUILDER.submit(ObjectField.from_cloud, points, normals, workers=-1))
 
 
 def object_field(points: np.ndarray, normals: np.ndarray, deadline: float | None = None) -> ObjectField | None:
