@@ -13,7 +13,8 @@ import yourdfpy
 from test_hands_embedded import overlaps
 
 from unimorph_grasp_ros.morphology import FINGER_RANGES, load_hand
-from unimorph_grasp_ros.morphology.random_hand import random_hand, random_hand_with_fingers
+from unimorph_grasp_ros.morphology.random_hand import coupled_hand, random_hand, random_hand_with_fingers
+from unimorph_grasp_ros.synthesis.generate import resolve_hands
 
 SEEDS = range(30)
 
@@ -137,3 +138,42 @@ def test_flexion_closes_toward_the_palm_front(hands, loaded):
                 if joint.endswith('_j0'):
                     continue
                 assert _palm_y(hand, {**base, joint: 0.1}, tip) < y0, (seed, joint)
+
+
+COUPLED_SEEDS = range(12)
+
+
+@pytest.fixture(scope='module')
+def coupled():
+    return {s: random_hand_with_fingers(s, coupled=True) for s in COUPLED_SEEDS}
+
+
+def test_coupled_hands_follow_their_leaders_within_limits(coupled):
+    """Coupled distal joints are URDF mimics of the flexion joint before them: no slot of their own, limits the
+    leader's scaled (the coupling never clips), and the family keeps random_hand's morphologies."""
+    followers = 0
+    for seed, (text, fingers) in coupled.items():
+        assert text == coupled_hand(seed) and text != random_hand(seed)
+        hand = load_hand(text)
+        assert hand.name == f'coupled_hand_{seed}' and hand.mapping.fingers == fingers
+        for name, joint in hand.tree.joints.items():
+            if not joint.is_mimic:
+                continue
+            followers += 1
+            lead, mult, _ = hand.tree.mimic_source(name)
+            chain = next(c for c in fingers.values() if name in c)
+            assert chain[-1] == name and chain[chain.index(name) - 1] == lead and 0.3 <= mult <= 1.0
+            assert name not in hand.mapping.slot_joint and lead in hand.mapping.slot_joint
+            q = hand.expand_mimic(np.asarray(hand.upper))
+            i, k = hand.joint_names.index(name), hand.joint_names.index(lead)
+            assert q[i] == pytest.approx(mult * q[k]) and hand.tree.joints[name].upper == pytest.approx(q[i], abs=1e-6)
+        assert hand.mapping.mask.sum() == len(hand.dof_names)
+        chain = pk.build_chain_from_urdf(text)
+        assert len(chain.get_joint_parameter_names()) == len(hand.joint_names)
+    assert followers >= len(COUPLED_SEEDS)  # 70 % of the fingers with two flexion joints
+
+
+def test_synthesis_names_coupled_hands_by_seed():
+    sources = resolve_hands(['random:2', 'coupled:2-3'])
+    assert [s.source for s in sources] == ['random_hand:2', 'coupled_hand:2', 'coupled_hand:3']
+    assert sources[1].urdf == coupled_hand(2) != sources[0].urdf

@@ -12,7 +12,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser('synthesize', help='generate verified grasps: hands x objects x grasps per object (resumable)')
     p.add_argument('--hands', nargs='+', default=['embedded'],
                    help='"embedded", barrett_like / allegro_like / shadow_like, random:A-B (random_hand seeds), '
-                        'or URDF files')
+                        'coupled:A-B (coupled_hand seeds: coupled distal joints), or URDF files')
     p.add_argument('--split', default='train', choices=('train', 'val', 'test'), help='object split to draw from')
     p.add_argument('--objects-per-hand', type=int, default=40, help='objects per hand (0: the whole split)')
     p.add_argument('--grasps-per-object', type=int, default=16, help='verified grasps kept per (hand, object)')

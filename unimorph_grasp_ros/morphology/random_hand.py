@@ -5,20 +5,27 @@ abduction joint and joint limits all vary. Layout follows the project's palm fra
 -y the palm normal, +x the thumb side) so that flexion closes toward the palm and the thumb opposes the
 fingers. Deterministic per seed. A draw is kept only if the automatic mapping reads it as drawn (thumb and
 finger order); the rare draw that it would misread is replaced by the next one from the same generator.
+
+`coupled_hand` draws from the same family with coupled distal joints (URDF mimic), as Barrett's, Shadow's and
+human fingers have them: without it barrett_like was the only training hand whose distal joints have no slot.
 """
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 
 from .errors import HandModelError
-from .hand_builder import Finger, HandSpec, Joint, Shape, build_urdf
+from .hand_builder import Finger, HandSpec, Joint, Mimic, Shape, build_urdf
 from .mapping import map_hand
 from .tree import HandTree
 from .urdf_loader import load_urdf
 
 FINGER_NAMES = ('index', 'middle', 'ring', 'pinky')
 MAX_DRAWS = 50
+COUPLED_STREAM = 1  # coupled hands draw from their own generator stream: coupled_hand(s) is not random_hand(s) coupled
+COUPLED_SHARE = 0.7  # chance that a finger's last flexion joint follows the one before it
 PHALANX = ((0.035, 0.06), (0.022, 0.04), (0.018, 0.032), (0.016, 0.026))  # metres, before scaling
 
 
@@ -155,6 +162,24 @@ def _draw(rng: np.random.Generator, name: str) -> tuple[HandSpec, dict[str, list
     return spec, expected
 
 
+def _couple(rng: np.random.Generator, finger: Finger) -> Finger:
+    """The finger with its last flexion joint following the one before (q = m q_prev, m in 0.3-1.0) with
+    probability COUPLED_SHARE; the follower's limits are the leader's scaled, so the coupling never clips."""
+    flex = [j for j in finger.joints if not j.name.endswith('_j0')]  # j0: abduction or thumb roll
+    if len(flex) < 2 or rng.random() >= COUPLED_SHARE:
+        return finger
+    lead, last = flex[-2], flex[-1]
+    m = float(rng.uniform(0.3, 1.0))
+    follower = dataclasses.replace(last, lower=m * lead.lower, upper=m * lead.upper, mimic=Mimic(lead.name, m))
+    return dataclasses.replace(finger, joints=(*finger.joints[:-1], follower))
+
+
+def _draw_coupled(rng: np.random.Generator, name: str) -> tuple[HandSpec, dict[str, list[str]]]:
+    spec, expected = _draw(rng, name)
+    fingers = tuple(_couple(rng, f) for f in spec.fingers)
+    return dataclasses.replace(spec, fingers=fingers, comment=spec.comment + ' (coupled_hand)'), expected
+
+
 def _maps_as_drawn(urdf: str, expected: dict[str, list[str]]) -> bool:
     try:
         mapping = map_hand(HandTree(load_urdf(urdf).model))
@@ -163,11 +188,12 @@ def _maps_as_drawn(urdf: str, expected: dict[str, list[str]]) -> bool:
     return mapping.fingers == expected
 
 
-def random_hand_with_fingers(seed: int) -> tuple[str, dict[str, list[str]]]:
+def random_hand_with_fingers(seed: int, coupled: bool = False) -> tuple[str, dict[str, list[str]]]:
     """URDF text of a random hand and its finger chains by canonical finger name (how it will map)."""
-    rng = np.random.default_rng(seed)
+    rng = np.random.default_rng([seed, COUPLED_STREAM] if coupled else seed)
+    draw, name = (_draw_coupled, f'coupled_hand_{seed}') if coupled else (_draw, f'random_hand_{seed}')
     for _ in range(MAX_DRAWS):
-        spec, expected = _draw(rng, f'random_hand_{seed}')
+        spec, expected = draw(rng, name)
         urdf = build_urdf(spec)
         if _maps_as_drawn(urdf, expected):
             return urdf, expected
@@ -177,3 +203,8 @@ def random_hand_with_fingers(seed: int) -> tuple[str, dict[str, list[str]]]:
 def random_hand(seed: int) -> str:
     """URDF text of a random, valid, automatically mappable hand; the same seed gives the same text."""
     return random_hand_with_fingers(seed)[0]
+
+
+def coupled_hand(seed: int) -> str:
+    """URDF text of a random hand with coupled distal joints (see the module docstring); deterministic per seed."""
+    return random_hand_with_fingers(seed, coupled=True)[0]

@@ -31,23 +31,25 @@ class HandSource:
 
 def resolve_hands(specs: list[str]) -> list[HandSource]:
     """`embedded` (the three shipped hands), an embedded hand's name, `random:A-B` (random_hand seeds A..B,
-    inclusive) or `random:S`, or a URDF path."""
+    inclusive) or `random:S`, `coupled:A-B` / `coupled:S` (coupled_hand seeds), or a URDF path."""
     out: list[HandSource] = []
     for spec in specs:
         if spec == 'embedded':
             out += resolve_hands(list(EMBEDDED_HANDS))
         elif spec in EMBEDDED_HANDS:
             out.append(HandSource(f'embedded:{spec}', (embedded_hands_dir() / f'{spec}.urdf').read_text()))
-        elif spec.startswith('random:'):
-            from ..morphology.random_hand import random_hand
-            lo, _, hi = spec[len('random:'):].partition('-')
+        elif spec.startswith(('random:', 'coupled:')):
+            from ..morphology.random_hand import coupled_hand, random_hand
+            kind, _, seeds = spec.partition(':')
+            make, source = (random_hand, 'random_hand') if kind == 'random' else (coupled_hand, 'coupled_hand')
+            lo, _, hi = seeds.partition('-')
             for s in range(int(lo), int(hi or lo) + 1):
-                out.append(HandSource(f'random_hand:{s}', random_hand(s)))
+                out.append(HandSource(f'{source}:{s}', make(s)))
         else:
             path = Path(spec)
             if not path.is_file():
-                raise ValueError(f'hand {spec!r}: not "embedded", an embedded hand {EMBEDDED_HANDS}, random:A-B '
-                                 'or a file')
+                raise ValueError(f'hand {spec!r}: not "embedded", an embedded hand {EMBEDDED_HANDS}, random:A-B, '
+                                 'coupled:A-B or a file')
             out.append(HandSource(f'file:{path.name}', path.read_text()))
     return out
 
