@@ -4,7 +4,8 @@ The node's requests (docs/node.md "Latency": a 2048-point cloud of a test-split 
 robust profile, 2 verifier workers) run through grasp_service.GraspService (the node's code without DDS) for each
 configuration, one service per configuration for the whole run, so `auto` keeps its record across a hand's requests
 as in the node. A configuration is `planner[:key=value,...]`: keys go to that planner's constructor, `arm.key=value`
-to an arm of `auto` (e.g. `auto:diffusion.threads=2`); the optimization planner gets the node's 75 steps. Every
+to an arm of `auto` (e.g. `auto:diffusion.threads=2`), `settings.key=value` to the request's Settings (e.g.
+`diffusion:settings.part_size=8`); the optimization planner gets the node's 75 steps. Every
 configuration runs the same request back to back, in an order that rotates per request, with the planner's field
 cache cleared (each request is a new cloud): this machine's speed drifts between runs, so compare rows of one run.
 
@@ -80,7 +81,8 @@ def main() -> None:
                     with job:
                         out = svc.plan(job, GraspRequest(cloud=cloud, num_grasps=5, seed=1 + i,
                                                          planner=parse(spec)[0]),
-                                       Settings(verifier_workers=2, timeout=args.timeout))
+                                       Settings(verifier_workers=2, timeout=args.timeout,
+                                                **parse(spec)[1].get('settings', {})))
                     used = planners_of([e.grasp for e in out.grasps])
                     rows.append({'config': spec, 'hand': hand, 'request': i, 'object': objects[i],
                                  'seconds': time.monotonic() - t0, 'status': out.status.name,
