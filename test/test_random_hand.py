@@ -61,7 +61,8 @@ def test_loads_in_yourdfpy_and_pytorch_kinematics(hands):
         assert sorted(chain.get_joint_parameter_names()) == sorted(model.actuated_joint_names)
 
 
-def test_loads_in_pybullet_without_warnings(hands, tmp_path):
+def _pybullet_log(hands: dict, tmp_path) -> str:
+    """Load every hand in pybullet (inertia from the file, as the verifier does); what pybullet printed."""
     import pybullet as p
     cid = p.connect(p.DIRECT)
     log = tmp_path / 'pybullet.log'
@@ -86,20 +87,32 @@ def test_loads_in_pybullet_without_warnings(hands, tmp_path):
                 os.close(saved[1])
     finally:
         p.disconnect(cid)
-    text = log.read_text().lower()
+    return log.read_text().lower()
+
+
+def _overlaps_at_rest(hands: dict, loaded: dict, tmp_path) -> dict:
+    import pybullet as p
+    cid = p.connect(p.DIRECT)
+    try:
+        found = {}
+        for seed, (text, _) in hands.items():
+            path = tmp_path / f'random_{seed}.urdf'
+            path.write_text(text)
+            found_here = overlaps(path, loaded[seed], cid=cid)
+            if found_here:
+                found[seed] = found_here
+        return found
+    finally:
+        p.disconnect(cid)
+
+
+def test_loads_in_pybullet_without_warnings(hands, tmp_path):
+    text = _pybullet_log(hands, tmp_path)
     assert 'inertia' not in text and 'warning' not in text, text
 
 
 def test_no_link_overlaps_at_rest(hands, loaded, tmp_path):
-    import pybullet as p
-    cid = p.connect(p.DIRECT)
-    try:
-        for seed, (text, _) in hands.items():
-            path = tmp_path / f'random_{seed}.urdf'
-            path.write_text(text)
-            assert overlaps(path, loaded[seed], cid=cid) == {}, seed
-    finally:
-        p.disconnect(cid)
+    assert _overlaps_at_rest(hands, loaded, tmp_path) == {}
 
 
 def test_morphologies_vary(hands, loaded):
@@ -171,6 +184,12 @@ def test_coupled_hands_follow_their_leaders_within_limits(coupled):
         chain = pk.build_chain_from_urdf(text)
         assert len(chain.get_joint_parameter_names()) == len(hand.joint_names)
     assert followers >= len(COUPLED_SEEDS)  # 70 % of the fingers with two flexion joints
+
+
+def test_coupled_hands_load_in_pybullet_and_rest_without_overlaps(coupled, tmp_path):
+    text = _pybullet_log(coupled, tmp_path)
+    assert 'inertia' not in text and 'warning' not in text, text
+    assert _overlaps_at_rest(coupled, {s: load_hand(t) for s, (t, _) in coupled.items()}, tmp_path) == {}
 
 
 def test_synthesis_names_coupled_hands_by_seed():
