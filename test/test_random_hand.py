@@ -163,7 +163,7 @@ def coupled():
 
 def test_coupled_hands_follow_their_leaders_within_limits(coupled):
     """Coupled distal joints are URDF mimics of the flexion joint before them: no slot of their own, limits the
-    leader's scaled (the coupling never clips), and the family keeps random_hand's morphologies."""
+    leader's scaled (the coupling never clips), mapped as drawn, loadable by pytorch-kinematics."""
     followers = 0
     for seed, (text, fingers) in coupled.items():
         assert text == coupled_hand(seed) and text != random_hand(seed)
@@ -181,8 +181,7 @@ def test_coupled_hands_follow_their_leaders_within_limits(coupled):
             i, k = hand.joint_names.index(name), hand.joint_names.index(lead)
             assert q[i] == pytest.approx(mult * q[k]) and hand.tree.joints[name].upper == pytest.approx(q[i], abs=1e-6)
         assert hand.mapping.mask.sum() == len(hand.dof_names)
-        chain = pk.build_chain_from_urdf(text)
-        assert len(chain.get_joint_parameter_names()) == len(hand.joint_names)
+        assert len(pk.build_chain_from_urdf(text).get_joint_parameter_names()) == len(hand.joint_names)
     assert followers >= len(COUPLED_SEEDS)  # 70 % of the fingers with two flexion joints
 
 
