@@ -40,6 +40,7 @@
       max_rate: 1.0         # Hz at most (read at start-up); clouds arriving in between are dropped
       max_age: 5.0          # s; older clouds are not planned on
     # hands
+    hand_wait: 5.0          # s a request waits for a hand to arrive (one being loaded: up to its timeout)
     hand_root_link: ''      # the hand's root link inside a full robot description; empty = the URDF root
     pose_link: ''           # link whose pose grasp_pose reports (e.g. the arm's flange); empty = the hand root
     hand_override_file: ''  # mapping override YAML; empty = config/hands/<robot name>.yaml when present
@@ -61,7 +62,8 @@
       half_angle: 0.0       # rad; 0 = any direction
       standoff: 0.0         # m of free approach before the grasp; 0 = not checked
     single_view:
-      normals: auto         # auto | viewpoint | centroid (clouds without normal fields)
+      detect: auto          # auto | always | never: one sensor's view? (auto: only where a sensor could be)
+      min_range: 0.1        # m: a frame origin closer than this to the cloud is not a sensor
       completion: mirror_shadow  # mirror_shadow | mirror | shadow | none: the hidden side of a single-view cloud
       shadow_depth: 1.0     # occluded depth: back = nearest + this x smaller extent across the view; ray: x larger
       shadow_bound: back    # back | ray: all rays end at the guessed back, or the cap behind each seen point

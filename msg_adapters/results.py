@@ -48,7 +48,7 @@ def grasp_array(outcome: Any, header: Header, grasps: list[Grasp] | None = None)
     return GraspArray(header=header, hand_name=entry.hand.name if entry is not None else '', grasps=grasps)
 
 
-STAGES = {'preprocessing': 0, 'proposing': 1, 'verifying': 2}
+STAGES = {'preprocessing': 0, 'proposing': 1, 'verifying': 2, 'waiting for hand': 3}
 
 
 def fill_feedback(msg: Any, feedback: Any, header: Header) -> Any:

@@ -422,8 +422,9 @@ def test_one_plan_at_a_time_and_answers_without_a_hand():
     svc = GraspService(lambda name: RecordingPlanner(set()))
     job = svc.begin()
     assert job is not None and svc.begin() is None and svc.busy
-    out = svc.plan(job, GraspRequest(cloud=np.zeros((50, 3))), Settings())
-    assert out.status == Status.NO_HAND and 'robot_description' in out.message and not out.planned
+    out = svc.plan(job, GraspRequest(cloud=np.zeros((50, 3))), Settings(hand_wait=0.2))
+    assert out.status == Status.NO_HAND and "no URDF arrived on 'robot_description'" in out.message
+    assert 'descriptions received: 0' in out.message and not out.planned and out.time_total >= 0.2
     job.end()
     assert not svc.busy and svc.begin() is not None
     bad = svc.set_description('<robot name="x"><link name="a"/>', _options())
@@ -434,6 +435,87 @@ def test_one_plan_at_a_time_and_answers_without_a_hand():
 def _options():
     from unimorph_grasp_ros.grasp_service import HandOptions
     return HandOptions()
+
+
+def _embedded(name: str) -> str:
+    from unimorph_grasp_ros.morphology import embedded_hands_dir
+    return (embedded_hands_dir() / f'{name}.urdf').read_text()
+
+
+def _plan_in_thread(svc, request: GraspRequest, settings: Settings):
+    """Start a plan on its own thread; returns (thread, job, box) with the Outcome in box[0] once it ends, and the
+    feedback stages it reported in box[1]."""
+    job, box = svc.begin(), [None, []]
+
+    def run():
+        with job:
+            box[0] = svc.plan(job, request, settings, feedback=lambda f: box[1].append(f.stage))
+    t = threading.Thread(target=run)
+    t.start()
+    return t, job, box
+
+
+def test_a_request_before_the_hand_waits_for_the_description_being_loaded():
+    """robot_description published with the node's start and a request right after: the request waits for the
+    hand (feedback 'waiting for hand') and plans for it, even when loading outlasts the grace."""
+    from unimorph_grasp_ros.grasp_service import GraspService
+
+    svc = GraspService(lambda name: RecordingPlanner(set()))
+    try:
+        t, job, box = _plan_in_thread(svc, GraspRequest(cloud=np.random.default_rng(0).normal(size=(64, 3)) * 0.03,
+                                                        planner='optimization', verify=False, num_grasps=1),
+                                      Settings(hand_wait=60.0, timeout=120.0))
+        assert _wait_until(lambda: 'waiting for hand' in box[1])
+        assert svc.set_description(_embedded('barrett_like'), _options()).loaded
+        t.join(60)
+        out = box[0]
+        assert out.status != Status.NO_HAND and out.entry.hand.name == 'barrett_like', out.message
+        # a description still loading when the grace ends is waited for (up to the request's timeout)
+        svc2 = GraspService(lambda name: RecordingPlanner(set()))
+        loader = threading.Thread(target=svc2.set_description, args=(_embedded('shadow_like'), _options()))
+        loader.start()
+        assert _wait_until(lambda: svc2._loading == 1 or svc2.entry is not None)
+        t2, _, box2 = _plan_in_thread(svc2, GraspRequest(cloud=np.zeros((64, 3)), planner='optimization',
+                                                         verify=False), Settings(hand_wait=0.0, timeout=120.0))
+        t2.join(120)
+        loader.join(60)
+        assert box2[0].status != Status.NO_HAND and box2[0].entry.hand.name == 'shadow_like', box2[0].message
+        svc2.close()
+    finally:
+        svc.close()
+
+
+def test_waiting_for_a_hand_ends_at_the_grace_the_timeout_or_a_cancel():
+    from unimorph_grasp_ros.grasp_service import GraspService
+
+    svc = GraspService(lambda name: RecordingPlanner(set()))
+    try:
+        t0 = time.monotonic()
+        t, job, box = _plan_in_thread(svc, GraspRequest(cloud=np.zeros((50, 3)), timeout=0.3), Settings(hand_wait=30))
+        t.join(30)
+        assert box[0].status == Status.NO_HAND and 'no URDF arrived' in box[0].message
+        assert time.monotonic() - t0 < 25  # the request's 0.3 s timeout bounds the 30 s grace
+        t, job, box = _plan_in_thread(svc, GraspRequest(cloud=np.zeros((50, 3))), Settings(hand_wait=300))
+        assert _wait_until(lambda: 'waiting for hand' in box[1])
+        job.cancel()
+        t.join(30)
+        assert box[0].status == Status.CANCELED and 'waiting for a hand' in box[0].message
+        # a rejected description with none in service answers at once, with the reason
+        assert not svc.set_description('<robot name="x"><link name="a"/>', _options()).loaded
+        t, job, box = _plan_in_thread(svc, GraspRequest(cloud=np.zeros((50, 3))), Settings(hand_wait=300))
+        t.join(30)
+        assert box[0].status == Status.NO_HAND and 'robot_description rejected' in box[0].message
+    finally:
+        svc.close()
+
+
+def _wait_until(condition, timeout: float = 60.0) -> bool:
+    end = time.monotonic() + timeout
+    while time.monotonic() < end:
+        if condition():
+            return True
+        time.sleep(0.01)
+    return condition()
 
 
 def test_settings_defaults_match_the_node_parameters():

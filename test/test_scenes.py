@@ -24,9 +24,11 @@ from unimorph_grasp_ros.grasp_service.request import InvalidRequest
 from unimorph_grasp_ros.grasp_service.scene_input import (
     SceneRequest,
     SceneSettings,
+    is_optical_frame,
     resolve_scene,
     scene_cloud,
     split_normals,
+    view_of,
 )
 from unimorph_grasp_ros.morphology import embedded_hands_dir, load_hand
 from unimorph_grasp_ros.physics import GraspCandidate, Verifier, VerifierConfig, make_object
@@ -198,6 +200,63 @@ def test_full_clouds_keep_the_old_path():
     pts = trimesh.creation.icosphere(radius=0.04).sample(2000) + [0.3, 0.1, 0.6]
     seen = scene_cloud(pts, None, pts, Scene(), SceneSettings())
     assert not seen.single_view and seen.planner_cloud is pts and seen.object_points is pts
+
+
+SHAPES = {'sphere': lambda: trimesh.creation.icosphere(radius=0.032),
+          'box': lambda: trimesh.creation.box(extents=(0.05, 0.04, 0.07)),
+          'cylinder': lambda: trimesh.creation.cylinder(radius=0.03, height=0.08, sections=48)}
+
+
+def origins(points: np.ndarray) -> dict[str, np.ndarray]:
+    """Where a full cloud's frame origin sits in everyday set-ups: an object model's base (on it, or a few mm
+    below: "origin at the base"), a bounding-box corner, 2 cm outside (a table frame under the object)."""
+    lo, hi = points.min(0), points.max(0)
+    mid = 0.5 * (lo[:2] + hi[:2])
+    return {**{f'base {mm} mm below': np.array([*mid, lo[2] - mm / 1000]) for mm in (0, 5, 10)},
+            'corner': lo.copy(), '2 cm outside': np.array([*mid, lo[2] - 0.02]), 'centre': points.mean(0)}
+
+
+@pytest.mark.parametrize('shape', SHAPES)
+def test_full_clouds_with_their_origin_at_the_base_or_a_corner_are_full(shape):
+    pts = SHAPES[shape]().sample(2048)
+    for where, origin in origins(pts).items():
+        seen = scene_cloud(pts - origin, None, pts - origin, Scene(), SceneSettings())
+        assert not seen.single_view and seen.completed == 0, (where, seen.view)
+        assert seen.view.startswith('full cloud') and ('closer than' in seen.view or 'bounding box' in seen.view), \
+            (where, seen.view)
+
+
+def test_a_sensor_is_trusted_in_its_optical_frame_or_where_the_request_puts_it(view):
+    """A camera's own cloud stays a single view whatever gates untrusted origins; a request's viewpoint or an
+    optical frame is trusted even close by (a wrist camera 6 cm away), a plain frame's origin there is not."""
+    obj = view.object_points
+    near = obj - obj.mean(0) + [0.0, 0.0, 0.06 + np.ptp(obj[:, 2]) / 2]  # the object 6 cm in front of the sensor
+    assert view_of(obj, SceneSettings()).single  # the rendered camera cloud, in its optical frame or not
+    assert not view_of(near, SceneSettings()).single and 'closer than' in view_of(near, SceneSettings()).reason
+    trusted = view_of(near, SceneSettings(), frame_id='wrist_camera_color_optical_frame')
+    assert trusted.single and "camera frame 'wrist_camera_color_optical_frame'" in trusted.reason
+    shifted = near + [0.0, 0.0, 0.5]  # the sensor at (0, 0, 0.5) in this frame: the request says so
+    assert view_of(shifted, SceneSettings(), viewpoint=(0.0, 0.0, 0.5)).single
+    assert not view_of(shifted, SceneSettings(min_range=0.6)).single
+    assert is_optical_frame('/head_camera_depth_optical_frame') and is_optical_frame('cam_optical')
+    assert not is_optical_frame('object') and not is_optical_frame('camera_link')
+
+
+def test_single_view_detection_can_be_forced_either_way(view):
+    obj = view.object_points
+    never = scene_cloud(obj, None, obj, Scene(), SceneSettings(detect='never'))
+    assert not never.single_view and never.completed == 0 and never.view == 'full cloud (single_view.detect never)'
+    ball = trimesh.creation.icosphere(radius=0.03).sample(2048)
+    forced = scene_cloud(ball, None, ball, Scene(), SceneSettings(), detect='always')  # the request's choice
+    assert forced.single_view and forced.completed > 0 and forced.view == 'single view (single_view.detect always)'
+    assert scene_cloud(obj, None, obj, Scene(), SceneSettings(detect='never'), detect='auto').single_view
+    with pytest.raises(ValueError, match='single-view detection'):
+        view_of(obj, SceneSettings(), detect='sometimes')
+    with pytest.raises(InvalidRequest, match='single_view must be one of'):
+        from unimorph_grasp_ros.grasp_service.request import resolve
+
+        resolve(GraspRequest(single_view='sometimes', planner='optimization'), Settings(), ['optimization'],
+                ('robust',))
 
 
 def test_normal_fields_are_read_and_used(view):

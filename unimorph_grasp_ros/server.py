@@ -103,6 +103,9 @@ PARAMETERS: list[ParamSpec] = [
     ParamSpec('streaming.max_rate', 1.0, 'streaming plans per second at most (stale clouds are dropped)',
               (0.01, 30.0), read_only=True),
     ParamSpec('streaming.max_age', 5.0, 'streaming skips clouds received longer ago than this [s]', (0.01, 3600.0)),
+    ParamSpec('hand_wait', 5.0, 'seconds a request with no hand in service waits for one to arrive on '
+              'robot_description (one being loaded is waited for up to the request\'s timeout) before NO_HAND',
+              (0.0, 600.0)),
     ParamSpec('hand_root_link', '', 'root link of the hand inside robot_description (empty = the URDF root: a bare '
               'hand); arm joints above it are ignored'),
     ParamSpec('pose_link', '', 'link whose pose grasp_pose reports (empty = the hand root; any link rigidly attached '
@@ -124,8 +127,12 @@ PARAMETERS: list[ParamSpec] = [
               (0.0, 3.1416)),
     ParamSpec('approach_cone.standoff', 0.0, 'free travel required along the approach before the grasp [m] '
               '(0 = not checked)', (0.0, 1.0)),
-    ParamSpec('single_view.normals', 'auto', 'normals of clouds without normal fields: "auto" (turned toward the '
-              'viewpoint when the cloud is one sensor\'s view), "viewpoint" (always), "centroid" (never)'),
+    ParamSpec('single_view.detect', 'auto', 'is a cloud one sensor\'s view (normals turned toward the sensor, the '
+              'hidden side completed)? "auto": where a sensor could be (a camera optical frame, the request\'s '
+              'viewpoint, or a frame origin outside the cloud\'s box and farther than single_view.min_range) and the '
+              'cloud looks like one view from there; "always"; "never" (a full cloud). Requests may say their own'),
+    ParamSpec('single_view.min_range', 0.1, 'a frame origin closer than this to any cloud point is not a sensor '
+              '[m] (depth cameras see from 0.07-0.5 m; docs/scenes.md)', (0.0, 5.0)),
     ParamSpec('single_view.completion', 'mirror_shadow', 'hidden side of a single-view cloud: "mirror_shadow" '
               '(planners get it mirrored in, the verifier also takes the occluded volume behind the seen surface as '
               'occupied), "mirror" (mirrored in for both), "shadow" (occluded volume for both) or "none"'),
@@ -282,7 +289,8 @@ class GraspServer(Node):
             cloud=cloud,
             approach_distance=(self._p('approach.desired_distance'), self._p('approach.min_distance')),
             retreat_distance=(self._p('retreat.desired_distance'), self._p('retreat.min_distance')),
-            cloud_topic=self._p('cloud_topic'), scene=scene_settings(self._values()))
+            cloud_topic=self._p('cloud_topic'), description_topic=self._p('robot_description_topic'),
+            hand_wait=self._p('hand_wait'), scene=scene_settings(self._values()))
 
     def _workers(self) -> int:
         return self._p('verifier.workers') or (os.cpu_count() or 1)
@@ -364,7 +372,8 @@ class GraspServer(Node):
                             planner=fields.planner, verifier_profile=fields.verifier_profile,
                             support_plane=tuple(float(c) for c in fields.support_plane.coef),
                             approach_axis=(a.x, a.y, a.z), approach_half_angle=fields.approach_half_angle,
-                            approach_standoff=fields.approach_standoff, viewpoint=(v.x, v.y, v.z)), header
+                            approach_standoff=fields.approach_standoff, viewpoint=(v.x, v.y, v.z),
+                            single_view=fields.single_view, frame_id=header.frame_id), header
 
     # -- service -------------------------------------------------------------------------------------------------
     def _on_generate(self, request: GenerateGrasps.Request, response: GenerateGrasps.Response):

@@ -4,7 +4,10 @@ A depth camera sees one side of an object. Its normals are right when they face 
 surface faced it), which the centroid rule of clouds.normals gets wrong wherever the surface faces the
 centroid's side; but a cloud merged from several views, or sampled all round, has points facing away from any one
 viewpoint. `single_view_fraction` tells them apart without metadata: from a single viewpoint, nearly every point
-is the first thing its line of sight meets; all round, the far side is hidden behind the near one.
+is the first thing its line of sight meets; all round, the far side is hidden behind the near one. That test only
+means something where a sensor could be: `classify_view` first rules out viewpoints no camera could occupy (closer
+to the points than a depth sensor's minimum range, or inside the cloud's bounding box), which is where a full cloud
+published in an object's own frame has its origin (at its base, its centre, a corner).
 
 The hidden back matters to the simulation check (a collision shape from the front shell alone is a thin slab
 that fingers can pinch) and to planners (a shell has no inside): `mirror_completion` adds it under the assumption
@@ -73,8 +76,46 @@ def single_view_fraction(points: np.ndarray, viewpoint: np.ndarray) -> float:
     return float(visible.mean())
 
 
-def is_single_view(points: np.ndarray, viewpoint: np.ndarray) -> bool:
-    return single_view_fraction(points, viewpoint) >= SINGLE_VIEW_FRACTION
+DETECT_MODES = ('auto', 'always', 'never')
+# Nearest range of common depth sensors, for the rule that a sensor cannot sit closer to what it saw (docs/scenes.md):
+# RealSense D405 0.07 m, D435 0.1-0.3 m (by resolution), Orbbec Femto 0.25 m, ZED 2 0.3 m, Azure Kinect 0.25-0.5 m.
+SENSOR_MIN_RANGE = 0.1  # m
+
+
+class ViewVerdict(NamedTuple):
+    """Whether a cloud is treated as one sensor's view, and why (for the request's message)."""
+
+    single: bool
+    reason: str
+    fraction: float | None = None  # single_view_fraction, when it was computed
+
+
+def classify_view(points: np.ndarray, viewpoint: np.ndarray, detect: str = 'auto', where: str = 'frame origin',
+                  trusted: bool = False, min_range: float = SENSOR_MIN_RANGE) -> ViewVerdict:
+    """One sensor's view or a full cloud. 'always' / 'never' say so; 'auto' asks first whether a sensor could be
+    at `viewpoint` at all: farther than `min_range` from every point and outside the cloud's bounding box (a full
+    cloud in an object's own frame has its origin at the base, the centre or a corner, where no camera fits), unless
+    `trusted` (a camera's optical frame, a viewpoint the request gave); then whether the cloud looks like one view
+    from there (`single_view_fraction` >= SINGLE_VIEW_FRACTION). `where` names the viewpoint in the reason."""
+    if detect not in DETECT_MODES:
+        raise ValueError(f'single-view detection must be one of {DETECT_MODES}, got {detect!r}')
+    if detect != 'auto':
+        single = detect == 'always'
+        return ViewVerdict(single, f'{"single view" if single else "full cloud"} (single_view.detect {detect})')
+    pts = np.asarray(points, dtype=np.float64)[:, :3]
+    vp = np.asarray(viewpoint, dtype=np.float64)
+    if not trusted:
+        nearest = float(np.linalg.norm(pts - vp, axis=1).min()) if len(pts) else 0.0
+        if nearest < min_range:
+            return ViewVerdict(False, f'full cloud: the {where} is {1000 * nearest:.0f} mm from the nearest point, '
+                                      f'closer than a depth sensor sees (single_view.min_range {min_range:g} m)')
+        if len(pts) and np.all(vp >= pts.min(0)) and np.all(vp <= pts.max(0)):
+            return ViewVerdict(False, f"full cloud: the {where} lies inside the cloud's bounding box, not a sensor")
+    fraction = single_view_fraction(pts, vp)
+    if fraction >= SINGLE_VIEW_FRACTION:
+        return ViewVerdict(True, f'single view from the {where} ({fraction:.0%} of the points visible)', fraction)
+    return ViewVerdict(False, f'full cloud: {fraction:.0%} of the points visible from the {where} (one view: '
+                              f'>= {SINGLE_VIEW_FRACTION:.0%})', fraction)
 
 
 def orient_toward(points: np.ndarray, normals: np.ndarray, viewpoint: np.ndarray) -> np.ndarray:

@@ -26,11 +26,12 @@ from .anytime import Progress, SearchResult, first_part_size, search
 from .choice import AUTO, PREFERRED, PlannerChoice, planners_of
 from .executable import ExecutableGrasp, make_executable
 from .hands import HandEntry, HandOptions, check_options, description_sha1, load_entry
-from .request import GraspRequest, InvalidRequest, Plan, Settings, Status, resolve
+from .request import GraspRequest, InvalidRequest, Plan, Settings, Status, request_timeout, resolve
 from .scene_input import SceneCloud, SceneRequest, resolve_scene, scene_cloud, split_normals
 from .verifiers import VerifierCache, default_factory
 
 PREPROCESSING = 'preprocessing'
+WAITING_FOR_HAND = 'waiting for hand'
 
 
 @dataclass
@@ -122,6 +123,9 @@ class GraspService:
         self._entry_text: str | None = None
         self._error: BaseException | None = None
         self._seen: tuple[str, str] | None = None  # (description sha1, options key) last processed
+        self._hand_changed = threading.Condition(self._state)  # a description finished loading (or failed to)
+        self._arrived = 0  # descriptions received so far
+        self._loading = 0  # descriptions being loaded now
         self._requests = itertools.count(1)
         # verified candidates [checked, passed] per (description, planner, profile): sizes the first part
         self._pass_counts: dict[tuple[str, str, str], list[int]] = {}
@@ -132,20 +136,26 @@ class GraspService:
         leaves the previous hand in service. `warm` = (profile, workers) starts that verifier right away."""
         sha1 = description_sha1(urdf_text)
         with self._state:
+            self._arrived += 1
             entry = self._entry
             if entry is not None and self._seen == (sha1, options.key()) and self._entry_text == urdf_text:
                 self._error = None
                 return HandStatus(True, sha1, entry)
+            self._loading += 1
         try:
             new = load_entry(urdf_text, options)
         except Exception as exc:  # noqa: BLE001  anything wrong with a description must not stop the node
             err = exc if isinstance(exc, HandModelError) else MalformedURDFError(f'{type(exc).__name__}: {exc}')
             with self._state:
                 self._error, kept = err, self._entry
+                self._loading -= 1
+                self._hand_changed.notify_all()
             return HandStatus(False, sha1, kept, str(err), type(err).__name__)
         with self._state:
             self._entry, self._entry_text, self._error = new, urdf_text, None
             self._seen = (sha1, options.key())
+            self._loading -= 1
+            self._hand_changed.notify_all()
         self._verifiers.retire_except(new.hand.sha1)
         if warm is not None:
             try:
@@ -234,20 +244,23 @@ class GraspService:
         """Run one request in the caller's thread; never raises for bad input or a failing planner."""
         t0 = time.monotonic()
         request_id = str(next(self._requests))
-        with self._state:
-            entry, error = self._entry, self._error
-        out = self._prepare(request, settings, entry, error)
-        if isinstance(out, Outcome):
-            out.time_total = time.monotonic() - t0
-            return out
-        plan = out
-        deadline = job._arm(plan.timeout, t0)
+        entry: HandEntry | None = None
 
         def report(stage: str, p: Progress | None = None, best: list[ExecutableGrasp] | None = None) -> None:
             if feedback is not None:
                 feedback(Feedback(stage, p.round if p else 0, p.num_candidates if p else 0,
                                   p.num_checked if p else 0, p.num_verified if p else 0,
                                   time.monotonic() - t0, best or [], entry))
+
+        out = self._wait_for_hand(job, request, settings, t0, report)
+        if not isinstance(out, Outcome):
+            entry, error = out
+            out = self._prepare(request, settings, entry, error)
+        if isinstance(out, Outcome):
+            out.time_total = time.monotonic() - t0
+            return out
+        plan = out
+        deadline = job._arm(plan.timeout, t0)
 
         report(PREPROCESSING)
         result = Outcome(Status.FAILED, '', entry=entry)
@@ -265,7 +278,8 @@ class GraspService:
                 scene = resolve_scene(_scene_request(request), settings.scene, cleaned.stats.get('table_plane'))
             except InvalidRequest as exc:
                 return self._finish(result, Status.INVALID_REQUEST, f'invalid request: {exc}', t0)
-            seen = scene_cloud(xyz, given_normals, prepared, scene, settings.scene, request.viewpoint)
+            seen = scene_cloud(xyz, given_normals, prepared, scene, settings.scene, request.viewpoint,
+                               request.frame_id, request.single_view)
             plane = None if scene.support_plane is None else scene.support_plane.coefficients
             problem = self.planner_problem(plan.planner)
             if problem:
@@ -345,15 +359,42 @@ class GraspService:
         result.planned = True
         return self._finish(result, status, message, t0)
 
-    def _prepare(self, request: GraspRequest, settings: Settings, entry: HandEntry | None,
+    def _wait_for_hand(self, job: Job, request: GraspRequest, settings: Settings, t0: float,
+                       report: Callable[[str], None]) -> tuple[HandEntry, BaseException | None] | Outcome:
+        """The hand in service, waiting for one where none is yet: a description being loaded (until it is, or the
+        request's timeout) or one still to arrive (`settings.hand_wait`, never past the timeout): a stack that
+        starts with the node publishes robot_description and calls at once. The Outcome answers NO_HAND (what
+        became of the descriptions, if any), UNSUPPORTED_HAND, or CANCELED."""
+        with self._state:
+            if self._entry is None and (self._error is None or self._loading):
+                timeout = request_timeout(request, settings)
+                report(WAITING_FOR_HAND)
+                while self._entry is None and not job.cancelled and (self._error is None or self._loading):
+                    now = time.monotonic()
+                    end = t0 + (timeout if self._loading else min(settings.hand_wait, timeout))
+                    if now >= end:
+                        break
+                    self._hand_changed.wait(min(0.1, end - now))
+            entry, error, loading, arrived = self._entry, self._error, self._loading, self._arrived
+        if entry is not None:
+            return entry, error
+        waited = time.monotonic() - t0
+        if job.cancelled:
+            return Outcome(Status.CANCELED, f'canceled after {waited:.1f} s waiting for a hand')
+        if isinstance(error, UnsupportedHandError):
+            return Outcome(Status.UNSUPPORTED_HAND, f'robot_description cannot be mapped: {error}')
+        if error is not None:
+            return Outcome(Status.NO_HAND, f'no usable hand: robot_description rejected: {error}')
+        if loading:
+            return Outcome(Status.NO_HAND, f'no hand yet: a robot_description arrived and was still being loaded '
+                                           f'when the request ran out of time ({waited:.1f} s)')
+        return Outcome(Status.NO_HAND, f'no hand: no URDF arrived on {settings.description_topic!r} in '
+                                       f'{waited:.1f} s of waiting (parameter hand_wait {settings.hand_wait:g} s; '
+                                       f'descriptions received: {arrived})')
+
+    def _prepare(self, request: GraspRequest, settings: Settings, entry: HandEntry,
                  error: BaseException | None) -> Plan | Outcome:
         """The request resolved, or the Outcome that answers it without planning."""
-        if entry is None:
-            if isinstance(error, UnsupportedHandError):
-                return Outcome(Status.UNSUPPORTED_HAND, f'robot_description cannot be mapped: {error}')
-            if error is not None:
-                return Outcome(Status.NO_HAND, f'no usable hand: robot_description rejected: {error}')
-            return Outcome(Status.NO_HAND, 'no hand yet: waiting for a URDF on robot_description')
         try:
             plan = resolve(request, settings, planner_names(), verifier_profiles())
         except InvalidRequest as exc:
@@ -441,7 +482,7 @@ def _scene_request(request: GraspRequest) -> SceneRequest:
 
 def _scene_note(scene: Scene, seen: SceneCloud, s: SearchResult) -> str:
     """What the scene did to this request, for the message ('' when nothing)."""
-    parts = []
+    parts = [seen.view] if seen.view and not seen.single_view else []
     if scene.support_plane is not None:
         parts.append(f'support plane from the {scene.plane_source}')
     if scene.approach is not None:
@@ -451,7 +492,8 @@ def _scene_note(scene: Scene, seen: SceneCloud, s: SearchResult) -> str:
     if seen.single_view:
         how = 'mirrored in' if seen.completion == 'mirror' else f'added ({seen.completion})'
         back = f', back guessed {seen.mirror_frame}' if seen.completed and seen.mirror_frame else ''
-        parts.append('single view' + (f', {seen.completed} hidden-side points {how}{back}' if seen.completed else ''))
+        parts.append((seen.view or 'single view')
+                     + (f', {seen.completed} hidden-side points {how}{back}' if seen.completed else ''))
     if s.num_dropped:
         parts.append(f'{s.num_dropped} candidates dropped by the scene')
     return f' ({"; ".join(parts)})' if parts else ''

@@ -15,6 +15,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from ..clouds.preprocess import CloudConfig
+from ..clouds.viewpoint import DETECT_MODES
 
 if TYPE_CHECKING:
     from .scene_input import SceneSettings
@@ -61,6 +62,8 @@ class GraspRequest:
     approach_half_angle: float = 0.0
     approach_standoff: float = 0.0
     viewpoint: Sequence[float] | None = None
+    single_view: str = ''  # 'auto' | 'always' | 'never': is the cloud one sensor's view ('' = the node parameter)
+    frame_id: str = ''  # the cloud's frame (a camera's optical frame puts the sensor at its origin)
 
 
 @dataclass(frozen=True)
@@ -85,6 +88,8 @@ class Settings:
     approach_distance: tuple[float, float] = (0.10, 0.05)  # desired, min [m]
     retreat_distance: tuple[float, float] = (0.10, 0.05)
     cloud_topic: str = 'object_cloud'  # named in NO_CLOUD messages
+    description_topic: str = 'robot_description'  # named in NO_HAND messages
+    hand_wait: float = 5.0  # s a request waits for a hand still to arrive or being loaded (never past its timeout)
     scene: SceneSettings = field(default_factory=lambda: _scene_settings())
 
 
@@ -119,6 +124,9 @@ def resolve(request: GraspRequest, settings: Settings, planners: list[str], prof
     profile = request.verifier_profile or settings.verifier_profile
     if profile not in profiles:
         raise InvalidRequest(f'unknown verifier profile {profile!r}; choose one of {", ".join(profiles)}')
+    if request.single_view not in ('', *DETECT_MODES):
+        raise InvalidRequest(f'single_view must be one of {", ".join(DETECT_MODES)} or empty (the node parameter '
+                             f'single_view.detect), got {request.single_view!r}')
     timeout = float(request.timeout)
     if not math.isfinite(timeout) or timeout < 0:
         raise InvalidRequest(f'timeout must be a finite number of seconds >= 0 (0 = default), got {timeout}')
@@ -133,6 +141,12 @@ def resolve(request: GraspRequest, settings: Settings, planners: list[str], prof
                              *settings.num_samples_range, notes))
     return Plan(num_grasps, num_samples, timeout, int(request.seed) or settings.seed, bool(request.verify),
                 planner, profile, tuple(notes))
+
+
+def request_timeout(request: GraspRequest, settings: Settings) -> float:
+    """The seconds a request may take: its own timeout (0 or unusable: the parameter), clamped into the range."""
+    t = float(request.timeout) if math.isfinite(float(request.timeout)) and float(request.timeout) > 0 else 0.0
+    return min(max(t or settings.timeout, settings.timeout_range[0]), settings.timeout_range[1])
 
 
 def _scene_settings():

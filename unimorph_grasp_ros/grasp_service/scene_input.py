@@ -5,9 +5,14 @@ Rules (docs/scenes.md):
 - Support plane: the request's (all zero = none), else the plane table removal estimated (when `remove_table` is
   on and `plane_from_table`), else the node parameter (all zero = none).
 - Approach cone: the request's axis and half angle when the half angle is > 0, else the node parameters'.
+- One view or a full cloud (`single_view.detect`, or the request's `single_view`): 'auto' takes the viewpoint (the
+  request's, else the cloud frame's origin, where a camera driver puts the sensor) for a sensor only where one could
+  be (clouds.viewpoint.classify_view): a camera's optical frame or a viewpoint the request gave is trusted; the
+  origin of any other frame must lie farther than `single_view.min_range` from every point and outside the cloud's
+  bounding box (a full cloud in an object's own frame has its origin at the base, the centre or a corner), and the
+  cloud must look like one view from it. 'always' / 'never' say which it is. The message says what was decided, why.
 - Normals: a cloud's own normal fields win (flipped toward the viewpoint when it is a single view); otherwise,
-  when the cloud is one sensor's view from the viewpoint (the request's, else the cloud frame's origin, where a
-  camera driver puts the sensor), normals are estimated and turned toward the sensor, and the hidden back is
+  when the cloud is one sensor's view, normals are estimated and turned toward the sensor, and the hidden back is
   filled in (clouds.viewpoint) by `single_view.completion`: 'mirror' (the seen surface mirrored behind itself,
   for planners and the verifier's collision shape alike), 'shadow' (the occluded volume behind the seen surface
   taken as occupied, for both), 'mirror_shadow' (planners get the mirror, the verifier the mirror and the
@@ -25,8 +30,11 @@ import numpy as np
 
 from ..clouds.normals import estimate_normals
 from ..clouds.viewpoint import (
+    DETECT_MODES,
     FRAMES,
-    is_single_view,
+    SENSOR_MIN_RANGE,
+    ViewVerdict,
+    classify_view,
     mirror_completion,
     mirror_frame,
     orient_toward,
@@ -36,7 +44,6 @@ from ..clouds.viewpoint import (
 from ..planning.scene import Scene, SupportPlane, approach_cone
 from .request import InvalidRequest
 
-NORMALS_MODES = ('auto', 'viewpoint', 'centroid')
 SHADOW_BOUNDS = ('ray', 'back')
 COMPLETION_MODES = ('mirror', 'none', 'shadow', 'mirror_shadow')
 
@@ -51,7 +58,8 @@ class SceneSettings:
     approach_axis: tuple[float, ...] = (0.0, 0.0, 0.0)
     approach_half_angle: float = 0.0
     approach_standoff: float = 0.0
-    normals: str = 'auto'
+    detect: str = 'auto'  # one sensor's view? 'auto' | 'always' | 'never' (clouds.viewpoint.classify_view)
+    min_range: float = SENSOR_MIN_RANGE  # m: an untrusted viewpoint closer to the cloud is not a sensor
     completion: str = 'mirror_shadow'  # measured best on table scenes (docs/scenes.md)
     shadow_depth: float = 1.0  # the shadow's depth (see shadow_bound and clouds.viewpoint.shadow_completion)
     shadow_bound: str = 'back'  # 'back': rays end at the mirror's guessed back; 'ray': a cap behind each seen point
@@ -65,7 +73,8 @@ def scene_settings(values: dict) -> SceneSettings:
         support_plane=tuple(values['support_plane.coef']), plane_from_table=bool(values['support_plane.from_table']),
         plane_tolerance=float(values['support_plane.tolerance']), approach_axis=tuple(values['approach_cone.axis']),
         approach_half_angle=float(values['approach_cone.half_angle']),
-        approach_standoff=float(values['approach_cone.standoff']), normals=values['single_view.normals'],
+        approach_standoff=float(values['approach_cone.standoff']), detect=values['single_view.detect'],
+        min_range=float(values['single_view.min_range']),
         completion=values['single_view.completion'], shadow_depth=float(values['single_view.shadow_depth']),
         shadow_bound=values['single_view.shadow_bound'], mirror_frame=values['single_view.mirror_frame'],
         lean_check=bool(values['single_view.lean_check']))
@@ -74,8 +83,8 @@ def scene_settings(values: dict) -> SceneSettings:
 def scene_problem(values: dict) -> str:
     """Why the scene parameters cannot work ('' if they can): unknown modes, a plane without a normal, a cone
     without an axis."""
-    if values['single_view.normals'] not in NORMALS_MODES:
-        return f'single_view.normals must be one of {NORMALS_MODES}, got {values["single_view.normals"]!r}'
+    if values['single_view.detect'] not in DETECT_MODES:
+        return f'single_view.detect must be one of {DETECT_MODES}, got {values["single_view.detect"]!r}'
     if values['single_view.completion'] not in COMPLETION_MODES:
         return f'single_view.completion must be one of {COMPLETION_MODES}, got {values["single_view.completion"]!r}'
     if values['single_view.shadow_bound'] not in SHADOW_BOUNDS:
@@ -142,19 +151,36 @@ class SceneCloud:
     completion: str = 'none'  # how: one of COMPLETION_MODES
     mirror_frame: str = ''  # the back's guess: 'view' or 'upright' (clouds.viewpoint.mirror_frame)
     lean_points: np.ndarray | None = None  # (L, 3) a second, leaner guess the verifier also checks (or None)
+    view: str = ''  # why the cloud counts as one view or as a full cloud (clouds.viewpoint.ViewVerdict.reason)
     notes: list[str] = field(default_factory=list)
 
 
+def is_optical_frame(frame_id: str) -> bool:
+    """A camera's optical frame by REP 103 / 105 naming (`*_optical_frame`, `*_optical`): its origin is the sensor."""
+    name = frame_id.strip().rstrip('/').split('/')[-1]
+    return name.endswith('_optical_frame') or name.endswith('_optical')
+
+
+def view_of(points: np.ndarray, settings: SceneSettings, viewpoint: Sequence[float] | None = None,
+            frame_id: str = '', detect: str = '') -> ViewVerdict:
+    """Is `points` one sensor's view (module docstring)? `detect` is the request's choice ('' = the parameter)."""
+    vp = np.zeros(3) if viewpoint is None else np.asarray(viewpoint, dtype=float)
+    if np.any(vp):
+        where, trusted = "request's viewpoint", True
+    elif is_optical_frame(frame_id):
+        where, trusted = f'camera frame {frame_id!r}', True
+    else:
+        where, trusted = f'origin of frame {frame_id!r}' if frame_id else 'frame origin', False
+    return classify_view(points, vp, detect or settings.detect, where, trusted, settings.min_range)
+
+
 def scene_cloud(raw_points: np.ndarray, raw_normals: np.ndarray | None, prepared: np.ndarray, scene: Scene,
-                settings: SceneSettings, viewpoint: Sequence[float] | None = None) -> SceneCloud:
+                settings: SceneSettings, viewpoint: Sequence[float] | None = None, frame_id: str = '',
+                detect: str = '') -> SceneCloud:
     """Normals and completion for the preprocessed points `prepared` (the module docstring's rules)."""
     vp = np.zeros(3) if viewpoint is None else np.asarray(viewpoint, dtype=float)
-    if settings.normals == 'centroid':
-        single = False
-    elif settings.normals == 'viewpoint':
-        single = True
-    else:
-        single = is_single_view(prepared, vp)
+    verdict = view_of(prepared, settings, viewpoint, frame_id, detect)
+    single = verdict.single
     normals, source = None, 'none'
     if raw_normals is not None:
         normals = transfer_normals(raw_points, raw_normals, prepared)
@@ -162,12 +188,19 @@ def scene_cloud(raw_points: np.ndarray, raw_normals: np.ndarray | None, prepared
     elif single:
         normals, source = estimate_normals(prepared), 'viewpoint'
     if normals is None:
-        return SceneCloud(prepared, prepared)
+        return SceneCloud(prepared, prepared, view=verdict.reason)
     if single:
         normals = orient_toward(prepared, normals, vp)
-    out = SceneCloud(np.hstack([prepared, normals]), prepared, single, source)
+    out = SceneCloud(np.hstack([prepared, normals]), prepared, single, source, view=verdict.reason)
     if not single or settings.completion == 'none':
         return out
+    _complete(out, prepared, normals, vp, scene, settings)
+    return out
+
+
+def _complete(out: SceneCloud, prepared: np.ndarray, normals: np.ndarray, vp: np.ndarray, scene: Scene,
+              settings: SceneSettings) -> None:
+    """Fill in the hidden back of a single view (`single_view.completion`), in place."""
     plane = None if scene.support_plane is None else scene.support_plane.coefficients
     planner, solid = out.planner_cloud, prepared
     frame = mirror_frame(prepared, vp, plane, settings.mirror_frame)
@@ -187,7 +220,6 @@ def scene_cloud(raw_points: np.ndarray, raw_normals: np.ndarray | None, prepared
             out.lean_points = pts
     out.planner_cloud, out.object_points = planner, solid
     out.completed, out.completion = len(solid) - len(prepared), settings.completion
-    return out
 
 
 def split_normals(points: np.ndarray) -> tuple[np.ndarray, np.ndarray | None]:
