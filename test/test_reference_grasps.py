@@ -44,12 +44,15 @@ def run_requests() -> list[dict]:
                                                    planner=planner), Settings(verifier_workers=1))
                 out.append({'hand': hand, 'planner': planner, 'status': o.status.name,
                             'num_candidates': o.num_candidates, 'num_checked': o.num_checked,
-                            'grasps': [{'position': e.grasp.position.tolist(), 'quaternion': e.grasp.quaternion.tolist(),
-                                        'joints': e.grasp.joints.tolist(), 'score': e.grasp.score,
-                                        'displacement': e.grasp.displacement} for e in o.grasps]})
+                            'grasps': [_record(e.grasp) for e in o.grasps]})
     finally:
         svc.close()
     return out
+
+
+def _record(g) -> dict:
+    return {'position': g.position.tolist(), 'quaternion': g.quaternion.tolist(), 'joints': g.joints.tolist(),
+            'score': g.score, 'displacement': g.displacement}
 
 
 def test_requests_return_the_recorded_grasps_and_verdicts():
