@@ -66,7 +66,8 @@ def main() -> None:
             optimization._FIELD_CACHE.clear()  # a new cloud, as in the node's requests
             events.clear()
             t0[0] = time.monotonic()
-            res = anytime.search(planner, hand, cloud, 5, 64, 1 + i, verifier=verifier, part_size=16, prefetch=True)
+            res = anytime.search(planner, hand, cloud, 5, 64, 1 + i, verifier=anytime.ready(verifier),
+                                 part_size=16, prefetch=True)
             print(f'{args.hand} {objects[i]}: {now():.2f} s, {len(res.grasps)} grasps from {res.num_candidates} '
                   'candidates')
             for _, line in sorted(events):

@@ -360,7 +360,7 @@ def check_cloud(spec: dict, build_shape: bool = True) -> str:
     assert np.isfinite(pts).all() and 32 <= len(pts) <= 512
     if not build_shape:
         return 'ok'
-    from unimorph_grasp_ros.grasp_service.core import _make_object
+    from unimorph_grasp_ros.grasp_service.context import make_object as _make_object
     try:
         _make_object(pts)
     except ValueError as exc:

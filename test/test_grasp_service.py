@@ -17,7 +17,7 @@ import pytest
 from unimorph_grasp_ros.clouds.preprocess import CloudConfig
 from unimorph_grasp_ros.deadline import Deadline
 from unimorph_grasp_ros.grasp_service import GraspRequest, InvalidRequest, Settings, Status
-from unimorph_grasp_ros.grasp_service.anytime import MAX_FIRST_PARTS, first_part_size, search
+from unimorph_grasp_ros.grasp_service.anytime import MAX_FIRST_PARTS, first_part_size, ready, search
 from unimorph_grasp_ros.grasp_service.request import resolve, round_seed
 from unimorph_grasp_ros.grasp_service.verifiers import VerifierCache
 from unimorph_grasp_ros.planning import PlannedGrasp
@@ -133,8 +133,15 @@ class RecordingPlanner(FakePlanner):
         return out
 
 
+def _fake(planner):
+    """A FakeVerifier for `planner` as the search takes it (a verifier source)."""
+    return ready(FakeVerifier(planner))
+
+
 def _run(planner, verifier, num_grasps=3, num_samples=4, deadline=None, max_rounds=0, progress=None):
-    return search(planner, None, np.zeros((10, 3)), num_grasps, num_samples, seed=11, verifier=verifier,
+    """One search; `verifier` a verifier at hand, or a source (a plain function that returns one)."""
+    source = verifier if verifier is None or type(verifier).__name__ == 'function' else ready(verifier)
+    return search(planner, None, np.zeros((10, 3)), num_grasps, num_samples, seed=11, verifier=source,
                   deadline=deadline, max_rounds=max_rounds, progress=progress)
 
 
@@ -202,7 +209,7 @@ def test_parts_of_a_round_are_seeded_like_planner_chunks_and_prefetch_changes_no
     runs = {}
     for prefetch in (False, True):
         planner = RecordingPlanner(passing)
-        res = search(planner, None, np.zeros((10, 3)), 3, 4, seed=11, verifier=FakeVerifier(planner), part_size=2,
+        res = search(planner, None, np.zeros((10, 3)), 3, 4, seed=11, verifier=_fake(planner), part_size=2,
                      prefetch=prefetch)
         runs[prefetch] = (res, planner)
         rs0, rs1 = round_seed(11, 0), round_seed(11, 1)
@@ -236,13 +243,13 @@ def test_a_longer_first_part_is_one_planner_call_and_the_rest_of_the_round_comes
             return super().propose(hand, cloud, num_samples, seed, deadline)
 
     planner = SizePlanner(passing={(1, 0)})  # the second call's first candidate
-    res = search(planner, None, np.zeros((10, 3)), 1, 7, seed=11, verifier=FakeVerifier(planner), part_size=2,
+    res = search(planner, None, np.zeros((10, 3)), 1, 7, seed=11, verifier=_fake(planner), part_size=2,
                  first_part=4)
     rs0 = round_seed(11, 0)
     assert planner.sizes == [4, 2] and planner.seeds == [rs0, round_seed(rs0, 1001)]
     assert res.stop == 'complete' and res.num_candidates == 6 and res.num_checked == 5
     short = SizePlanner(passing=set())  # a first part no longer than a part changes nothing
-    search(short, None, np.zeros((10, 3)), 1, 5, seed=11, verifier=FakeVerifier(short), part_size=2, first_part=2,
+    search(short, None, np.zeros((10, 3)), 1, 5, seed=11, verifier=_fake(short), part_size=2, first_part=2,
            max_rounds=1)
     assert short.sizes == [2, 2, 1]
 
@@ -257,7 +264,8 @@ def test_prefetch_proposes_the_next_part_while_the_verifier_checks_and_cancels_i
     planner = Timed({(0, 0), (0, 1)}, seconds=0.3)
     verifier = FakeVerifier(planner, seconds=0.3)  # long enough for the helper thread to have started part 2
     verified_at = []
-    res = search(planner, None, np.zeros((10, 3)), 2, 4, seed=3, verifier=verifier, part_size=2, prefetch=True,
+    res = search(planner, None, np.zeros((10, 3)), 2, 4, seed=3, verifier=ready(verifier), part_size=2,
+                 prefetch=True,
                  progress=lambda p: verified_at.append(time.monotonic()) if p.num_verified else None)
     assert res.stop == 'complete' and len(res.grasps) == 2
     assert len(planner.starts) == 2 and planner.starts[1] < verified_at[0]  # part 2 started before part 1 was checked
@@ -285,8 +293,8 @@ def test_a_cancel_reaches_a_part_proposed_ahead():
     deadline = Deadline.after(60)
     threading.Timer(0.3, deadline.cancel).start()
     t0 = time.monotonic()
-    res = search(planner, None, np.zeros((10, 3)), 2, 4, seed=3, verifier=FakeVerifier(planner), deadline=deadline,
-                 part_size=2, prefetch=True)
+    res = search(planner, None, np.zeros((10, 3)), 2, 4, seed=3, verifier=_fake(planner),
+                 deadline=deadline, part_size=2, prefetch=True)
     assert res.stop == 'cancelled' and time.monotonic() - t0 < 1.0 and all(d.cancelled for d in planner.deadlines)
 
 
@@ -302,7 +310,8 @@ def test_the_thread_proposing_ahead_runs_at_lower_priority_than_the_rest():
 
     planner = Nice({(0, 0), (1, 0)})
     base = os.getpriority(os.PRIO_PROCESS, threading.get_native_id())
-    search(planner, None, np.zeros((10, 3)), 2, 4, seed=3, verifier=FakeVerifier(planner), part_size=2, prefetch=True)
+    search(planner, None, np.zeros((10, 3)), 2, 4, seed=3, verifier=_fake(planner), part_size=2,
+           prefetch=True)
     assert PREFETCH_NICENESS > 0 and {n for _, n in planner.nice} == {min(base + PREFETCH_NICENESS, 19)}
     assert os.getpriority(os.PRIO_PROCESS, threading.get_native_id()) == base  # the caller's thread is untouched
 
@@ -474,7 +483,7 @@ def test_a_request_before_the_hand_waits_for_the_description_being_loaded():
         svc2 = GraspService(lambda name: RecordingPlanner(set()))
         loader = threading.Thread(target=svc2.set_description, args=(_embedded('shadow_like'), _options()))
         loader.start()
-        assert _wait_until(lambda: svc2._loading == 1 or svc2.entry is not None)
+        assert _wait_until(lambda: svc2._hands.loading == 1 or svc2.entry is not None)
         t2, _, box2 = _plan_in_thread(svc2, GraspRequest(cloud=np.zeros((64, 3)), planner='optimization',
                                                          verify=False), Settings(hand_wait=0.0, timeout=120.0))
         t2.join(120)

@@ -126,7 +126,7 @@ def test_the_deadline_stops_between_chunks():
     np.c_[np.random.default_rng(2).random((300, 2)) * 0.1, np.zeros(300)],  # a plane
 ])
 def test_a_cloud_without_volume_says_why_verification_cannot_run(points):
-    from unimorph_grasp_ros.grasp_service.core import _make_object
+    from unimorph_grasp_ros.grasp_service.context import make_object as _make_object
 
     with pytest.raises(ValueError, match=r'no collision shape for the verifier .* \(300 points, bounding box'):
         _make_object(points)

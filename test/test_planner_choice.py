@@ -9,7 +9,7 @@ import time
 import numpy as np
 import pytest
 
-from unimorph_grasp_ros.grasp_service.anytime import search
+from unimorph_grasp_ros.grasp_service.anytime import ready, search
 from unimorph_grasp_ros.grasp_service.choice import AUTO, PLANNER_KEY, PlannerChoice, Record, planners_of
 from unimorph_grasp_ros.grasp_service.core import planner_names
 from unimorph_grasp_ros.planning import PlannedGrasp
@@ -73,7 +73,7 @@ def _search(choice: PlannerChoice, hand, num_grasps: int, seed: int):
             verifier.marks = [g.metrics['pass'] for g in out]
             return out
 
-    return search(Marking(), hand, np.zeros((10, 3)), num_grasps, 64, seed, verifier=verifier, part_size=16,
+    return search(Marking(), hand, np.zeros((10, 3)), num_grasps, 64, seed, verifier=ready(verifier), part_size=16,
                   observe=lambda c, p: choice.observe(hand, c, p))
 
 

@@ -72,17 +72,23 @@ def _stop_reason(deadline: float | None) -> str:
     return 'cancelled' if getattr(deadline, 'cancelled', False) else 'deadline'
 
 
+def ready(verifier) -> Callable[[], object]:
+    """The verifier source of a verifier at hand (search's `verifier`)."""
+    return lambda: verifier
+
+
 def search(planner: Planner, hand: Hand, cloud: np.ndarray, num_grasps: int, num_samples: int, seed: int, *,
-           verifier=None, deadline: float | None = None, max_rounds: int = 0,
+           verifier: Callable[[], object] | None = None, deadline: float | None = None, max_rounds: int = 0,
            progress: Callable[[Progress], None] | None = None, scene: Scene | None = None,
            part_size: int = 0, prefetch: bool = False, first_part: int = 0,
            observe: Callable[[list[PlannedGrasp], list[bool]], None] | None = None) -> SearchResult:
     """Rounds of propose (+ verify, when `verifier` is given) until `num_grasps` grasps are in hand.
 
     Round k proposes with `round_seed(seed, k)`; the verifier stops each round once the missing number passed.
-    `verifier` may also be a callable that returns it (or None: cancelled while it started), called before the
-    first verification (with `prefetch`, at once, while the helper proposes the first part), so that starting the
-    verifier's workers and building its object overlap the first proposal. Stops early on the
+    `verifier` is a source: a callable that returns the verifier (or None: cancelled while it started; `ready(v)`
+    for one at hand), called once before the first verification (with `prefetch`, at once, while the helper
+    proposes the first part), so that starting the verifier's workers and building its object overlap the first
+    proposal. Stops early on the
     deadline (or a cancel, through a cancellable Deadline), after `max_rounds` rounds (0 = no limit), or when a
     round proposes nothing (the planner has nothing more to offer).
 
@@ -110,12 +116,13 @@ def search(planner: Planner, hand: Hand, cloud: np.ndarray, num_grasps: int, num
     parts = Proposals(planner, hand, cloud, num_samples, seed, deadline, scene, part_size, max_rounds,
                       prefetch and verifier is not None, first_part)
     round_size = 0  # candidates the current round has proposed so far
+    source, verifier = verifier, None
     try:
-        if parts.ahead and verifier is not None and not hasattr(verifier, 'verify'):
-            verifier = verifier()  # the first part is being proposed on the helper: get the verifier ready meanwhile
+        if parts.ahead and source is not None:
+            verifier = source()  # the first part is being proposed on the helper: get the verifier ready meanwhile
             if verifier is None:
                 res.stop = _stop_reason(deadline)
-                return _finish(res, found, num_grasps, None)
+                return _finish(res, found, num_grasps, None, True)
         while True:
             if len(found) >= num_grasps:
                 res.stop = 'complete'
@@ -145,11 +152,11 @@ def search(planner: Planner, hand: Hand, cloud: np.ndarray, num_grasps: int, num
                 res.time_sampling += time.monotonic() - t0
             if not candidates:
                 continue  # nothing of this part fits the scene; the next part proposes afresh
-            if verifier is None:
+            if source is None:
                 found += candidates
                 continue
-            if not hasattr(verifier, 'verify'):
-                verifier = verifier()
+            if verifier is None:
+                verifier = source()
                 if verifier is None:
                     res.stop = _stop_reason(deadline)
                     break
@@ -159,14 +166,15 @@ def search(planner: Planner, hand: Hand, cloud: np.ndarray, num_grasps: int, num
             res.time_verification += time.monotonic() - t1
     finally:
         parts.close()
-    return _finish(res, found, num_grasps, verifier)
+    return _finish(res, found, num_grasps, verifier, source is not None)
 
 
-def _finish(res: SearchResult, found: list[PlannedGrasp], num_grasps: int, verifier) -> SearchResult:
+def _finish(res: SearchResult, found: list[PlannedGrasp], num_grasps: int, verifier, verified: bool) -> SearchResult:
+    """Rank: best first, at most `num_grasps`."""
     found.sort(key=lambda g: -g.score)
     res.grasps = found[:num_grasps]
-    res.num_verified = len(found) if verifier is not None else 0
-    res.verifier = verifier if hasattr(verifier, 'verify') else None
+    res.num_verified = len(found) if verified else 0
+    res.verifier = verifier
     return res
 
 

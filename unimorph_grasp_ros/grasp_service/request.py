@@ -1,6 +1,6 @@
 """A grasp request, the node's settings at the time it arrives, and the rules that turn both into one plan.
 
-Status codes live here (ROS-free) with the same numbers as GenerateGrasps / PlanGrasps (a test keeps them
+Status codes (grasp_service.status) have the same numbers as GenerateGrasps / PlanGrasps (a test keeps them
 equal), so the core decides the outcome and the node only copies the number into a message.
 """
 
@@ -9,33 +9,16 @@ from __future__ import annotations
 import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
-from enum import IntEnum
-from typing import TYPE_CHECKING
 
 import numpy as np
 
 from ..clouds.preprocess import CloudConfig
 from ..clouds.viewpoint import DETECT_MODES
+from .scene_input import SceneSettings
+from .status import InvalidRequest, Status
 
-if TYPE_CHECKING:
-    from .scene_input import SceneSettings
-
-
-class Status(IntEnum):
-    SUCCESS = 0
-    NO_HAND = 1
-    NO_CLOUD = 2
-    INVALID_CLOUD = 3
-    UNSUPPORTED_HAND = 4
-    TIMEOUT = 5
-    BUSY = 6
-    FAILED = 7
-    INVALID_REQUEST = 8
-    CANCELED = 9  # action only
-
-
-class InvalidRequest(ValueError):
-    """A request the node cannot run as asked (unknown planner or profile, unusable value)."""
+__all__ = ['CloudSource', 'GraspRequest', 'InvalidRequest', 'Plan', 'Settings', 'Status', 'request_timeout', 'resolve',
+           'round_seed']
 
 
 CloudSource = np.ndarray | Callable[[], np.ndarray] | None
@@ -90,7 +73,7 @@ class Settings:
     cloud_topic: str = 'object_cloud'  # named in NO_CLOUD messages
     description_topic: str = 'robot_description'  # named in NO_HAND messages
     hand_wait: float = 5.0  # s a request waits for a hand still to arrive or being loaded (never past its timeout)
-    scene: SceneSettings = field(default_factory=lambda: _scene_settings())
+    scene: SceneSettings = field(default_factory=SceneSettings)
 
 
 @dataclass(frozen=True)
@@ -147,12 +130,6 @@ def request_timeout(request: GraspRequest, settings: Settings) -> float:
     """The seconds a request may take: its own timeout (0 or unusable: the parameter), clamped into the range."""
     t = float(request.timeout) if math.isfinite(float(request.timeout)) and float(request.timeout) > 0 else 0.0
     return min(max(t or settings.timeout, settings.timeout_range[0]), settings.timeout_range[1])
-
-
-def _scene_settings():
-    from .scene_input import SceneSettings
-
-    return SceneSettings()
 
 
 def round_seed(seed: int, round_index: int) -> int:

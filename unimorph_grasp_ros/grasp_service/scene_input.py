@@ -42,7 +42,7 @@ from ..clouds.viewpoint import (
     transfer_normals,
 )
 from ..planning.scene import Scene, SupportPlane, approach_cone
-from .request import InvalidRequest
+from .status import InvalidRequest
 
 SHADOW_BOUNDS = ('ray', 'back')
 COMPLETION_MODES = ('mirror', 'none', 'shadow', 'mirror_shadow')

@@ -30,6 +30,15 @@ def default_factory(hand: Hand, profile: str, workers: int) -> Any:
     return v
 
 
+@dataclass(frozen=True)
+class VerifierObject:
+    """What a request's grasps are checked against: the collision shape, and other shapes every grasp must also
+    hold (physics.Verifier.set_object's alternatives)."""
+
+    shape: Any
+    alternatives: tuple = ()
+
+
 @dataclass
 class _Entry:
     key: tuple[str, str, int]
@@ -48,16 +57,14 @@ class Lease:
         self._cache, self._entry = cache, entry
         self.verifier = entry.verifier
 
-    def set_object(self, key: str, make: Callable[[], Any]) -> None:
-        """Point the verifier at an object (built by `make` only when `key` differs from the one it holds); `make`
-        returns the object, or (object, alternatives): other shapes a grasp must also hold (Verifier.set_object)."""
+    def set_object(self, key: str, make: Callable[[], VerifierObject]) -> None:
+        """Point the verifier at an object, built by `make` only when `key` differs from the one it holds."""
         if self._entry.object_key != key:
             made = make()
-            obj, alternatives = made if isinstance(made, tuple) else (made, ())
-            if alternatives:
-                self.verifier.set_object(obj, alternatives)
+            if made.alternatives:
+                self.verifier.set_object(made.shape, made.alternatives)
             else:
-                self.verifier.set_object(obj)
+                self.verifier.set_object(made.shape)
             self._entry.object_key = key
 
     def release(self) -> None:
