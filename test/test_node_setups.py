@@ -118,3 +118,36 @@ def test_full_clouds_in_the_objects_own_frame_get_verified_grasps(client, descri
     out = client.send('call', cloud=str(object_cloud(logs, name)), request={'num_grasps': 2, 'seed': 3})
     assert out.get('status') == OK, out
     assert 'full cloud' in out['message'] and 'hidden-side' not in out['message'], out['message']
+
+
+def test_the_cli_and_the_node_return_the_same_grasps(client, descriptions, logs, tmp_path):
+    """`unimorph-grasp plan` runs the node's request path: the same hand, cloud, seed and settings give the same
+    grasps (one verifier process on both sides, so the order of checks is the same)."""
+    import json
+    import subprocess
+    import sys
+
+    res = client.send('set_params', params={'verifier.workers': 1, 'voxel_size': 0.0, 'num_samples': 64,
+                                                'hand_wait': 120.0})['results']
+    assert all(r['successful'] for r in res), res
+    descriptions.publish(embedded_hands_dir() / f'{HAND}.urdf')
+    cloud = np.load(object_cloud(logs, 'box 5 mm above its origin')) + [0.3, -0.1, 0.5]
+    path = tmp_path / 'cloud.npy'
+    np.save(path, cloud.astype(np.float32).astype(np.float64))  # what the node decodes from PointCloud2 (float32)
+    node = client.send('call', cloud=str(path), request={'num_grasps': 2, 'seed': 7, 'planner': 'optimization'})
+    assert node.get('status') == OK, node
+    out = tmp_path / 'grasps.json'
+    cli = subprocess.run([sys.executable, '-m', 'unimorph_grasp_ros.cli', 'plan', '--urdf',
+                          str(embedded_hands_dir() / f'{HAND}.urdf'), '--object', str(path), '--planner',
+                          'optimization', '--num-grasps', '2', '--seed', '7', '--workers', '1', '--out', str(out)],
+                         capture_output=True, text=True, timeout=600)
+    assert cli.returncode == 0, cli.stderr[-3000:]
+    mine = json.loads(out.read_text())['grasps']
+    assert len(mine) == len(node['grasps']) == 2
+    for a, b in zip(mine, node['grasps']):
+        np.testing.assert_allclose(a['wrist']['position'], b['wrist']['position'], atol=1e-6)
+        np.testing.assert_allclose(a['wrist']['quaternion'], b['wrist']['quaternion'], atol=1e-6)
+        assert a['joints'].keys() == b['joints'].keys()
+        np.testing.assert_allclose(list(a['joints'].values()), [b['joints'][k] for k in a['joints']], atol=1e-6)
+        assert a['score'] == pytest.approx(b['score'], abs=1e-6)
+    assert node['message'].split(' (')[0] in cli.stdout  # the same result line: "2 of 2 verified grasps from ..."

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from unimorph_grasp_ros.morphology import embedded_hands_dir, load_hand
-from unimorph_grasp_ros.planning import available_planners, make_planner, plan
+from unimorph_grasp_ros.planning import available_planners, make_planner
 from unimorph_grasp_ros.synthesis import EngineConfig, OptimizerConfig, synthesize_object
 from unimorph_grasp_ros.synthesis.catalog import sample_cloud, scaled_mesh
 
@@ -26,18 +26,23 @@ def test_synthesized_grasp_of_a_primitive_verifies(name):
 
 
 def test_optimization_planner_plans_verified_grasps_from_a_cloud():
-    from unimorph_grasp_ros.physics import Verifier, VerifierConfig, make_object
+    from unimorph_grasp_ros.grasp_service import GraspRequest, GraspService, HandOptions, Settings
 
     assert 'optimization' in available_planners()
     hand = load_hand(embedded_hands_dir() / 'barrett_like.urdf')
     pts, _ = sample_cloud(scaled_mesh('box_05', 0.09), 2048, seed=0)
     cloud = pts + np.array([0.3, -0.1, 0.2], dtype=np.float32)  # the cloud's frame is not the object's centre
-    planner = make_planner('optimization', steps=120)
-    with Verifier(hand, make_object(cloud), VerifierConfig.paper(), workers=1) as ver:
-        result = plan(planner, hand, cloud, num_grasps=2, num_samples=24, verifier=ver, seed=1)
-    assert result.num_candidates == 24
-    assert result.num_verified >= 1
-    g = result.grasps[0]
+    svc = GraspService(lambda name: make_planner(name, steps=120))
+    try:
+        assert svc.set_description((embedded_hands_dir() / 'barrett_like.urdf').read_text(), HandOptions()).loaded
+        job = svc.begin()
+        with job:
+            out = svc.plan(job, GraspRequest(cloud=cloud, num_grasps=2, num_samples=24, seed=1, planner='optimization',
+                                             verifier_profile='paper'), Settings(part_size=0))
+    finally:
+        svc.close()
+    assert out.status.name == 'SUCCESS' and out.num_candidates == 24 and out.num_verified >= 2, out.message
+    g = out.grasps[0].grasp
     assert g.verified and g.joints.shape == (len(hand.joint_names),) and g.pre_grasp.shape == g.joints.shape
     assert np.linalg.norm(g.position - cloud.mean(0)) < 0.3  # placed at the cloud, in its frame
     assert np.all(g.pre_grasp >= hand.lower - 1e-6) and np.all(g.pre_grasp <= hand.upper + 1e-6)

@@ -290,6 +290,6 @@ class GraspService:
 
 def verifier_profiles() -> tuple[str, ...]:
     """The verifier's profile names (physics keeps them as PROFILES beside VerifierConfig)."""
-    from ..physics.sim.config import PROFILES
+    from ..physics import PROFILES
 
     return tuple(PROFILES)

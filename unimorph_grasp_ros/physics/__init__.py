@@ -20,14 +20,17 @@ _EXPORTS = {
     'make_object': '.shapes.sim_object',
     'SimObject': '.shapes.sim_object',
     'render_grasp': '.render_grasp',
+    'load_points': '.shapes.sim_object',
+    'is_cloud_file': '.shapes.sim_object',
+    'PROFILES': '.sim.config',
 }
-__all__ = ['GraspCandidate', 'SimObject', 'VerificationResult', 'Verifier', 'VerifierConfig', 'make_object',
-           'render_grasp']
+__all__ = ['PROFILES', 'GraspCandidate', 'SimObject', 'VerificationResult', 'Verifier', 'VerifierConfig',
+           'is_cloud_file', 'load_points', 'make_object', 'render_grasp']
 
 if TYPE_CHECKING:
     from .render_grasp import render_grasp
-    from .shapes.sim_object import SimObject, make_object
-    from .sim.config import VerifierConfig
+    from .shapes.sim_object import SimObject, is_cloud_file, load_points, make_object
+    from .sim.config import PROFILES, VerifierConfig
     from .sim.results import GraspCandidate, VerificationResult
     from .verifier import Verifier
 

@@ -1,4 +1,4 @@
-"""What every planner returns and promises: `PlannedGrasp`, `PlanResult` and the `Planner` protocol."""
+"""What every planner returns and promises: `PlannedGrasp` and the `Planner` protocol."""
 
 from __future__ import annotations
 
@@ -23,19 +23,6 @@ class PlannedGrasp:
     displacement: float = float('nan')
     verifier_profile: str = ''
     metrics: dict = field(default_factory=dict)
-
-
-@dataclass
-class PlanResult:
-    """What `plan` hands the node: the grasps, best first, and where the time went."""
-
-    grasps: list[PlannedGrasp]  # best first
-    num_candidates: int = 0
-    num_verified: int = 0
-    timed_out: bool = False
-    time_sampling: float = 0.0
-    time_verification: float = 0.0
-    message: str = ''
 
 
 class Planner(Protocol):
