@@ -1,0 +1,48 @@
+"""The diffusion planner reproduces its recorded proposals bit for bit (test/diffusion_reference.py made them with
+the shipped checkpoint before the sampling code was split into schedule, sampling loop and planner): the same
+wrist poses, joints, pre-grasps, scores and metrics for every embedded hand, object, setting and seed, and the
+same paper-profile verdicts for the node's and the paper's settings.
+
+Bit-identical, not approximately equal: the refactor only moved code, it must not reorder a floating-point
+operation. Floats of this kind depend on torch's version and the CPU kernels it dispatches to, so the test runs
+where those match the recording and otherwise skips, naming the command that records a new reference."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+import torch
+from diffusion_reference import PATH, arrays, case_names, environment, propose, verdicts
+
+REFERENCE = np.load(PATH)
+RECORDED = json.loads(str(REFERENCE['environment']))
+
+
+@pytest.fixture(scope='module', autouse=True)
+def one_thread():
+    if RECORDED != environment():
+        pytest.skip(f'reference recorded with {RECORDED}, this is {environment()}: '
+                    'python test/diffusion_reference.py records one here')
+    before = torch.get_num_threads()
+    torch.set_num_threads(1)
+    yield
+    torch.set_num_threads(before)
+
+
+def test_the_reference_covers_every_case():
+    assert {k.rsplit('/', 1)[0] for k in REFERENCE.files if k != 'environment'} == set(case_names())
+    assert PATH.stat().st_size < 300e3
+
+
+@pytest.mark.parametrize('name', case_names())
+def test_proposals_are_the_recorded_ones(name):
+    grasps, hand, mesh = propose(name)
+    got = arrays(grasps)
+    for key, value in got.items():
+        ref = REFERENCE[f'{name}/{key}']
+        assert value.shape == ref.shape and np.array_equal(value, ref), \
+            f'{name} {key}: max difference {np.abs(value - ref).max() if value.shape == ref.shape else "shape"}'
+    if f'{name}/verdict' in REFERENCE.files:
+        assert np.array_equal(verdicts(hand, mesh, grasps), REFERENCE[f'{name}/verdict'])
