@@ -13,6 +13,8 @@ from unimorph_grasp_ros.model.checkpoint import DEFAULT_CHECKPOINT, load_model
 from unimorph_grasp_ros.model.contact import HandGeometry
 from unimorph_grasp_ros.model.network import INPUT_NORMALS, MorphologyBatch
 from unimorph_grasp_ros.model.pose import X_DIM, decode
+from unimorph_grasp_ros.model.sampling import PoseDenoiser, sample
+from unimorph_grasp_ros.model.scheduler import DDIMScheduler
 from unimorph_grasp_ros.morphology import EMBEDDED_HANDS, embedded_hands_dir, load_hand
 from unimorph_grasp_ros.planning.rotations import uniform_rotations
 
@@ -42,7 +44,9 @@ def test_swapping_the_object_moves_the_samples_by_centimetres(model, name):
     x_T = torch.randn(32, X_DIM, generator=torch.Generator().manual_seed(0))
     out = []
     for mesh in (trimesh.creation.box(extents=(0.1, 0.1, 0.1)), trimesh.creation.icosphere(radius=0.025)):
-        x0 = model.sample(geometry, morph, *_cloud(mesh), R, steps=10, x_T=x_T.clone())
+        scheduler = DDIMScheduler(model.schedule, clip_sample=3.0)
+        scheduler.set_timesteps(10)
+        x0 = sample(PoseDenoiser(model, geometry, morph, *_cloud(mesh), R), scheduler, x_T.clone()).x0
         out.append(decode(x0, morph.mask, morph.lower, morph.upper)[0])
     shift = (out[0] - out[1]).norm(dim=-1)
     assert shift.mean() > 0.015, f'{name}: the wrist moved {1000 * shift.mean():.1f} mm on average'

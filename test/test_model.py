@@ -1,9 +1,9 @@
-"""Model parts: noise schedule and its three targets, canonical frame, encoders, contact tokens, denoiser, losses."""
+"""Model parts: canonical frame, encoders, contact tokens, denoiser, sampling with the network, losses
+(the schedule and the sampling loop: test_sampling.py)."""
 
 from __future__ import annotations
 
 import numpy as np
-import pytest
 import torch
 import trimesh
 from conftest import shared_hand
@@ -23,7 +23,8 @@ from unimorph_grasp_ros.model.pose import (
     to_canonical,
     world_position,
 )
-from unimorph_grasp_ros.model.scheduler import PREDICTIONS, NoiseSchedule
+from unimorph_grasp_ros.model.sampling import PoseDenoiser, sample
+from unimorph_grasp_ros.model.scheduler import DDIMScheduler
 from unimorph_grasp_ros.morphology import embedded_hands_dir, load_hand
 from unimorph_grasp_ros.morphology.canonical import SLOT_NAMES
 from unimorph_grasp_ros.morphology.rotations import (
@@ -44,56 +45,6 @@ def box_cloud(extents=(0.05, 0.06, 0.08), n: int = 512, seed: int = 0) -> tuple[
     p, _ = trimesh.sample.sample_surface(trimesh.creation.box(extents=extents), n, seed=seed)
     p = p - p.mean(0)
     return torch.as_tensor(p, dtype=torch.float32), torch.as_tensor(estimate_normals(p))
-
-
-def test_schedule_reaches_pure_noise():
-    s = NoiseSchedule(100)
-    assert s.alpha_bar[-1] < 1e-3  # the linear 1e-4..1e-2 schedule would leave 0.60 here
-    assert torch.all(s.alpha_bar[1:] < s.alpha_bar[:-1])
-    assert s.ddim_timesteps(20)[0] == 100 and s.ddim_timesteps(20)[-1] == 1
-
-
-@pytest.mark.parametrize('prediction', PREDICTIONS)
-def test_every_target_splits_back_and_ddim_with_an_oracle_recovers_data(prediction):
-    s = NoiseSchedule(100, prediction)
-    x0, eps = torch.randn(16, X_DIM), torch.randn(16, X_DIM)
-    t = torch.randint(1, 101, (16,))
-    x_t = s.add_noise(x0, eps, t)
-    x0_hat, eps_hat = s.split(x_t, s.target(x0, eps, t), t)
-    assert torch.allclose(x0_hat, x0, atol=1e-3) and torch.allclose(eps_hat, eps, atol=1e-3)
-
-    def oracle(x, tt):  # the exact output that maps x0 to x at step t
-        ab = s.alpha_bar[tt - 1][:, None]
-        return s.target(x0, (x - ab.sqrt() * x0) / (1 - ab).sqrt(), tt)
-    for steps in (10, 100):
-        out = s.sample(oracle, (16, X_DIM), steps=steps, generator=torch.Generator().manual_seed(1))
-        assert torch.allclose(out, x0, atol=1e-3)
-
-
-def test_sampling_from_a_noised_guess_runs_only_the_low_steps():
-    """SDEdit: `start` < T denoises from x_T = the guess noised to `start`, over the timesteps <= start only."""
-    s = NoiseSchedule(100, 'v')
-    x0, eps = torch.randn(8, X_DIM), torch.randn(8, X_DIM)
-    seen = []
-
-    def oracle(x, tt):
-        seen.append(int(tt[0]))
-        ab = s.alpha_bar[tt - 1][:, None]
-        return s.target(x0, (x - ab.sqrt() * x0) / (1 - ab).sqrt(), tt)
-    x_start = s.add_noise(x0, eps, torch.full((8,), 40))
-    out = s.sample(oracle, (8, X_DIM), steps=20, x_T=x_start, start=40)
-    assert torch.allclose(out, x0, atol=1e-3)
-    assert seen == [t for t in s.ddim_timesteps(20) if t <= 40] and max(seen) <= 40
-    with pytest.raises(ValueError, match='needs x_T'):
-        s.sample(oracle, (8, X_DIM), steps=20, start=40)
-
-
-def test_min_snr_weights_are_bounded_and_favour_no_end():
-    s = NoiseSchedule(100, 'v')
-    t = torch.arange(1, 101)
-    w = s.loss_weight(t, 5.0)
-    assert torch.all(w > 0) and torch.all(w <= 1.0 + 1e-6)
-    assert torch.equal(s.loss_weight(t, 0.0), torch.ones(100))
 
 
 def test_rotations_round_trip():
@@ -245,7 +196,10 @@ def test_sampling_is_seeded_and_conditions_on_rotation():
     R = random_rotations(4)
 
     def run(rot, seed):
-        return model.sample(g, mb, pts, nrm, rot, steps=3, generator=torch.Generator().manual_seed(seed))
+        scheduler = DDIMScheduler(model.schedule, clip_sample=3.0)
+        scheduler.set_timesteps(3)
+        x = torch.randn(len(rot), X_DIM, generator=torch.Generator().manual_seed(seed))
+        return sample(PoseDenoiser(model, g, mb, pts, nrm, rot), scheduler, x).x0
     a, b = run(R, 0), run(R, 0)
     assert a.shape == (4, X_DIM) and torch.equal(a, b)
     assert not torch.allclose(run(R.flip(0), 0), a)  # another rotation, another object view

@@ -106,20 +106,9 @@ def test_a_support_plane_keeps_approaches_off_the_table(tiny_checkpoint):
 
 
 def test_denoising_stops_at_the_deadline(tiny_checkpoint):
-    """The DDIM loop asks the deadline after every denoiser pass (the fuzzer found a cancelled 8192-sample goal
+    """The sampling loop asks the deadline after every denoiser pass (the fuzzer found a cancelled 8192-sample goal
     answered 5 s after its cancel): a passed deadline ends it after one pass and proposes nothing."""
     import time
-
-    from unimorph_grasp_ros.model.scheduler import NoiseSchedule
-
-    passes = []
-    schedule = NoiseSchedule(100)
-    net = lambda x, t: (passes.append(1), torch.zeros_like(x))[1]  # noqa: E731
-    schedule.sample(net, (4, 3), steps=10, stop=lambda: len(passes) >= 3)
-    assert len(passes) == 3
-    passes.clear()
-    schedule.sample(net, (4, 3), steps=10)
-    assert len(passes) == 10
 
     hand = load_hand(embedded_hands_dir() / 'barrett_like.urdf', num_surface_points=256)
     cloud = trimesh.sample.sample_surface(trimesh.creation.box(extents=(0.06, 0.05, 0.08)), 512, seed=0)[0]

@@ -12,11 +12,10 @@ import torch
 from conftest import REPO
 from test_training import SMALL, tiny_set
 
-from unimorph_grasp_ros.model.checkpoint import load_model
+from unimorph_grasp_ros.model.checkpoint import SPREAD_TOLERANCE, TRAINING_APPROACH, TRAINING_SPREAD, load_model
 from unimorph_grasp_ros.model.pose import decode, world_position
 from unimorph_grasp_ros.morphology.rerooting import FRAME_LINK
-from unimorph_grasp_ros.planning.diffusion import SPREAD_TOLERANCE, DiffusionPlanner
-from unimorph_grasp_ros.planning.hand_frame import TRAINING_APPROACH, TRAINING_SPREAD
+from unimorph_grasp_ros.planning.diffusion import DiffusionPlanner
 from unimorph_grasp_ros.training.batches import ObjectGroupedSampler
 from unimorph_grasp_ros.training.root_variants import random_rotations, training_frame, with_root_variants
 from unimorph_grasp_ros.training.train import TrainConfig, Trainer

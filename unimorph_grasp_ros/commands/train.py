@@ -23,10 +23,6 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument('--physics-every', type=int, default=1, help='physics losses every k steps (they cost FK)')
     p.add_argument('--prediction', choices=('eps', 'x0', 'v'), default='v', help='what the denoiser outputs')
     p.add_argument('--min-snr-gamma', type=float, default=0.0, help='Min-SNR-gamma loss weighting (0 = off)')
-    p.add_argument('--max-t', type=int, default=0, help='train on timesteps 1..MAX_T only (a low-noise expert '
-                   'for the last denoising steps, docs/model.md); 0 = all')
-    p.add_argument('--base', default=None, help='with --max-t: the base network (an export) that the expert '
-                   'completes; exports then hold both (a planner checkpoint) and the probe samples with both')
     p.add_argument('--loss-weight', action='append', default=[], metavar='NAME=VALUE',
                    help='change a loss weight of model.losses.LossWeights, e.g. erf=100 (repeatable)')
     p.add_argument('--no-contact', action='store_true', help='ablation: no contact tokens')
@@ -73,13 +69,8 @@ def _probe_callback(args: argparse.Namespace):
     held_out = training_set(args.probe_data, args.probe_split, num_points=args.cloud_points)
     state: dict = {}
 
-    base = _base_network(args)
-
     def callback(trainer) -> dict:
         model = trainer.model.cpu()
-        if base is not None:  # an expert run: probe what the planner would run, the pair
-            from ..model.experts import NoiseExperts
-            model = NoiseExperts(base, model, args.max_t)
         if 'sets' not in state:
             state['sets'] = {'': probe_set(held_out, model), 'train_': probe_set(trainer.data, model, seed=4321)}
             if args.root_variants:  # held-out hands in turned frames: is the frame read from the morphology?
@@ -108,23 +99,9 @@ def _turned_set(data, model, max_angle: float, objects: int = 8, grasps_per_obje
                      grasps_per_object, variant_share=1.0)
 
 
-def _base_network(args: argparse.Namespace):
-    """The --base network of an expert run (None otherwise), in eval mode."""
-    if not (args.base and args.max_t):
-        return None
-    from ..model.checkpoint import load_model
-    from ..model.experts import NoiseExperts
-    base = load_model(args.base)
-    return base.base if isinstance(base, NoiseExperts) else base
-
-
 def _export(args: argparse.Namespace, trainer):
-    """The run's weights as a planner checkpoint: with --base and --max-t, the pair (base + this expert)."""
-    path = trainer.export(args.export, _meta(args, trainer))
-    if args.base and args.max_t:
-        from ..model.checkpoint import with_low_noise_expert
-        with_low_noise_expert(args.base, path, args.max_t, path)
-    return path
+    """The run's weights as a planner checkpoint."""
+    return trainer.export(args.export, _meta(args, trainer))
 
 
 def _meta(args: argparse.Namespace, trainer) -> dict:
@@ -164,9 +141,6 @@ def run(args: argparse.Namespace) -> int:
         print(f'error: no training grasps in {args.data}', file=sys.stderr)
         return 2
     print(f'{len(data)} grasps, {len(data.hands)} hands, {len(data.object_points)} object clouds', file=sys.stderr)
-    if args.base and not args.max_t:
-        print('error: --base names the network an expert completes: give --max-t too', file=sys.stderr)
-        return 2
     try:
         weights = _loss_weights(args.loss_weight)
     except ValueError as exc:
@@ -174,7 +148,7 @@ def run(args: argparse.Namespace) -> int:
         return 2
     cfg = TrainConfig(steps=args.steps, lr=args.lr, warmup=args.warmup, objects_per_batch=args.objects_per_batch,
                       grasps_per_object=args.grasps_per_object, seed=args.seed, physics_every=args.physics_every,
-                      min_snr_gamma=args.min_snr_gamma, max_t=args.max_t, device=args.device, losses=weights,
+                      min_snr_gamma=args.min_snr_gamma, device=args.device, losses=weights,
                       root_variants=args.root_variants, root_max_angle=args.root_max_angle,
                       root_share=args.root_share)
     model_cfg = ModelConfig(dim=args.dim, prediction=args.prediction, contact=not args.no_contact)

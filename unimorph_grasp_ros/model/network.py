@@ -1,4 +1,5 @@
-"""UniMorphGrasp: morphology encoder + object encoder + contact encoder + denoiser + noise schedule, with a sampler.
+"""UniMorphGrasp: morphology encoder + object encoder + contact encoder + denoiser + noise schedule; it predicts,
+model/sampling.py samples with it.
 
 Every grasp lives in its own canonical frame (model/pose.py): the object is encoded once, rotation invariantly
 (model/point_transformer.py), and its tokens' centres and normals are rotated into each grasp's frame, which is the
@@ -12,13 +13,11 @@ from dataclasses import asdict, dataclass
 import torch
 from torch import nn
 
-from .contact import ContactEncoder, HandGeometry, contact_inputs
+from .contact import ContactEncoder
 from .denoiser import Condition, Denoiser
 from .graphormer import MorphologyEncoder
 from .point_transformer import OBJECT_SCALE, PointIndices, PointTransformerEncoder
-from .pose import X_DIM, pose_mask
 from .scheduler import NoiseSchedule
-from .sdf import CloudIndex
 
 
 def _directions() -> torch.Tensor:
@@ -147,33 +146,6 @@ class UniMorphGrasp(nn.Module):
         else:
             contact = torch.zeros_like(cond.morph)
         return self.denoiser(x_t, t, cond, contact)
-
-    # -- sampling ------------------------------------------------------------------------------------------------
-    @torch.no_grad()
-    def sample(self, geometry: HandGeometry, morph: MorphologyBatch, points: torch.Tensor, normals: torch.Tensor,
-               rotation: torch.Tensor, steps: int = 20, eta: float = 0.0, generator: torch.Generator | None = None,
-               guidance=None, x_T: torch.Tensor | None = None, stop=None, start: int | None = None) -> torch.Tensor:
-        """Normalized poses x0 (n, 27) for one hand (batch 1), one centred cloud (N, 3) with normals, and the n
-        grasp rotations (n, 3, 3) to generate them for; `stop`, `x_T` and `start` as in the schedule's `sample`."""
-        n, dev = rotation.shape[0], rotation.device
-        M = self.encode_hands(morph)
-        objects = self.encode_objects(points[None], normals[None])
-        zeros = torch.zeros(n, dtype=torch.long, device=dev)
-        obj_pts, obj_nrm = points[None] @ rotation, normals[None] @ rotation  # (n, N, 3) canonical frame
-        cond = self.condition(M, morph.mask, objects, zeros, zeros, rotation, obj_pts)
-        mask = morph.mask.expand(n, -1)
-        lo, hi = morph.lower.expand(n, -1), morph.upper.expand(n, -1)
-        pm = pose_mask(mask).to(points.dtype)
-
-        index = CloudIndex(points[None], zeros, rotation)
-
-        def net(x, t):
-            x = x * pm
-            feats, slots = contact_inputs([geometry], zeros, x, mask, lo, hi, obj_pts, obj_nrm, index)
-            return self(x, t, cond, feats, slots) * pm
-        x0 = self.schedule.sample(net, (n, X_DIM), steps=steps, eta=eta, generator=generator, guidance=guidance,
-                                  clip_x0=3.0, x_T=x_T, stop=stop, start=start)
-        return x0 * pm
 
     def config_dict(self) -> dict:
         return asdict(self.config)

@@ -1,5 +1,6 @@
-"""DDPM noise schedule with a cosine alpha_bar (Nichol & Dhariwal), three readings of the network output
-(noise, clean pose or velocity), and a DDIM / ancestral sampler.
+"""The diffusion schedule: the forward process and the network's training target (`NoiseSchedule`), and the reverse
+steps that the sampling loop (model/sampling.py) takes (`DDIMScheduler`, `DDPMScheduler`), split as in diffusers:
+`set_timesteps` picks which timesteps run, `step` moves a sample from one of them to the next.
 
 Why cosine: with T=100 and the linear 1e-4..1e-2 betas of related public code, alpha_bar_T = 0.60, so training never
 sees the pure noise that sampling starts from. The cosine schedule ends at alpha_bar_T ~ 0 for any T.
@@ -10,7 +11,7 @@ noise is tiny and an error in it is amplified by 1/sqrt(alpha_bar)); x0 or v pre
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+from dataclasses import dataclass
 
 import torch
 
@@ -25,7 +26,7 @@ def cosine_alpha_bar(T: int, s: float = 0.008, max_beta: float = 0.999) -> torch
 
 
 class NoiseSchedule:
-    """Forward process q(x_t | x_0), the network's target, and the reverse-step sampler used at inference."""
+    """Forward process q(x_t | x_0) and what the network is trained to output; t runs 1..T."""
 
     def __init__(self, num_steps: int = 100, prediction: str = 'eps'):
         if prediction not in PREDICTIONS:
@@ -62,10 +63,6 @@ class NoiseSchedule:
             return out, (x_t - ab.sqrt() * out) / (1 - ab).sqrt()
         return ab.sqrt() * x_t - (1 - ab).sqrt() * out, (1 - ab).sqrt() * x_t + ab.sqrt() * out
 
-    def predict_x0(self, xt: torch.Tensor, eps: torch.Tensor, t: torch.Tensor) -> torch.Tensor:
-        ab = self._ab(t, xt)
-        return (xt - (1 - ab).sqrt() * eps) / ab.sqrt()
-
     def snr(self, t: torch.Tensor) -> torch.Tensor:
         ab = self.alpha_bar.to(t.device)[t - 1]
         return ab / (1 - ab)
@@ -78,49 +75,84 @@ class NoiseSchedule:
         w = snr.clamp(max=min_snr_gamma)
         return w / snr if self.prediction == 'eps' else w if self.prediction == 'x0' else w / (snr + 1)
 
-    def ddim_timesteps(self, steps: int) -> list[int]:
-        """Evenly spaced timesteps T..1 (always starting at T, the pure-noise end)."""
-        steps = max(1, min(steps, self.T))
-        return sorted({round(self.T - i * (self.T - 1) / max(steps - 1, 1)) for i in range(steps)}, reverse=True)
 
-    @torch.no_grad()
-    def sample(self, net: Callable[[torch.Tensor, torch.Tensor], torch.Tensor], shape: tuple[int, ...],
-               steps: int | None = None, eta: float = 0.0, generator: torch.Generator | None = None,
-               guidance: Callable[[torch.Tensor, torch.Tensor], torch.Tensor] | None = None,
-               clip_x0: float | None = None, x_T: torch.Tensor | None = None,
-               stop: Callable[[], bool] | None = None, start: int | None = None) -> torch.Tensor:
-        """DDIM (eta=0, deterministic) or ancestral DDPM-like (eta=1) sampling over `steps` timesteps.
+@dataclass
+class StepOutput:
+    """One reverse step: the sample at the next (lower) timestep, and the clean-pose estimate it was made from."""
 
-        `start` < T begins at that noise level instead of pure noise (SDEdit, Meng et al. 2022): `x_T` is then the
-        caller's x_start (a guess noised to `start` by `add_noise`) and only the schedule's timesteps <= start run.
+    prev_sample: torch.Tensor
+    pred_original_sample: torch.Tensor
 
-        `net(x_t, t)` is the network output (read by `self.prediction`); `guidance(x0_hat, t)` optionally returns a
-        correction added to x0_hat (physics-guided sampling: minus a step along the gradient of the physics energy).
-        `stop()` is asked after every denoiser pass: True ends sampling with the current x0 estimate (a deadline or
-        a cancel: one pass is the longest wait).
-        """
-        device = generator.device if generator is not None else None
-        x = torch.randn(shape, generator=generator, device=device) if x_T is None else x_T
-        ts = self.ddim_timesteps(steps or self.T)
-        if start is not None and start < self.T:
-            if x_T is None:
-                raise ValueError('start < T needs x_T: the guess noised to that level')
+
+class DDIMScheduler:
+    """DDIM (Song et al. 2021) on a subsequence of the schedule's timesteps; eta = 0 is deterministic, eta = 1 draws
+    from DDPM's posterior on that subsequence (what DDPMScheduler computes in closed form).
+
+    `step` takes the clean-pose estimate, not the raw network output: the sampling loop reads the output with
+    `pred_original_sample` and may correct that estimate (physics guidance) before stepping; the noise estimate is
+    derived from the estimate it is given, so a correction moves both."""
+
+    def __init__(self, schedule: NoiseSchedule, eta: float = 0.0, clip_sample: float | None = None):
+        self.schedule, self.eta, self.clip_sample = schedule, float(eta), clip_sample
+        self.set_timesteps(schedule.T)
+
+    def set_timesteps(self, num_inference_steps: int, start: int | None = None) -> None:
+        """Evenly spaced timesteps T..1 (always from T, the pure-noise end, down to 1). `start` < T keeps only those
+        <= start (SDEdit, Meng et al. 2022: denoising begins from a guess noised to that level; at least `start`)."""
+        T = self.schedule.T
+        steps = max(1, min(int(num_inference_steps), T))
+        ts = sorted({round(T - i * (T - 1) / max(steps - 1, 1)) for i in range(steps)}, reverse=True)
+        if start is not None and start < T:
             ts = [t for t in ts if t <= start] or [max(1, int(start))]
-        for i, t in enumerate(ts):
-            tt = torch.full((shape[0],), t, dtype=torch.long, device=x.device)
-            x0, eps = self.split(x, net(x, tt), tt)
-            ab = self.alpha_bar[t - 1]
-            if clip_x0 is not None:
-                x0 = x0.clamp(-clip_x0, clip_x0)
-            if guidance is not None:
-                with torch.enable_grad():
-                    x0 = x0 + guidance(x0, tt)
-            if clip_x0 is not None or guidance is not None:
-                eps = (x - ab.sqrt() * x0) / (1 - ab).sqrt()
-            if i == len(ts) - 1 or (stop is not None and stop()):
-                return x0
-            ab_prev = self.alpha_bar[ts[i + 1] - 1]
-            sigma = eta * ((1 - ab_prev) / (1 - ab) * (1 - ab / ab_prev)).sqrt()
-            noise = torch.randn(shape, generator=generator, device=device) if eta > 0 else 0.0
-            x = ab_prev.sqrt() * x0 + (1 - ab_prev - sigma ** 2).clamp(min=0).sqrt() * eps + sigma * noise
-        return x
+        self.timesteps: list[int] = ts
+        self._next = dict(zip(ts, ts[1:] + [0]))  # 0: past the last step, the clean pose
+
+    def next_timestep(self, timestep: int) -> int:
+        """The timestep after `timestep` in the current subsequence (0 after the last)."""
+        return self._next[timestep]
+
+    def pred_original_sample(self, model_output: torch.Tensor, timestep: int, sample: torch.Tensor) -> torch.Tensor:
+        """The network output read as the clean pose x0_hat (by the schedule's prediction), clipped to +-clip_sample."""
+        t = torch.full((sample.shape[0],), timestep, dtype=torch.long, device=sample.device)
+        x0 = self.schedule.split(sample, model_output, t)[0]
+        return x0 if self.clip_sample is None else x0.clamp(-self.clip_sample, self.clip_sample)
+
+    def step(self, pred_original_sample: torch.Tensor, timestep: int, sample: torch.Tensor,
+             generator: torch.Generator | None = None) -> StepOutput:
+        """x_t -> x_prev for the next timestep of the subsequence; past the last one, x_prev is x0_hat itself."""
+        x0, prev = pred_original_sample, self.next_timestep(timestep)
+        if prev == 0:
+            return StepOutput(x0, x0)
+        ab, ab_prev = self.schedule.alpha_bar[timestep - 1], self.schedule.alpha_bar[prev - 1]
+        eps = (sample - ab.sqrt() * x0) / (1 - ab).sqrt()
+        sigma = self.eta * ((1 - ab_prev) / (1 - ab) * (1 - ab / ab_prev)).sqrt()
+        x = ab_prev.sqrt() * x0 + (1 - ab_prev - sigma ** 2).clamp(min=0).sqrt() * eps
+        if self.eta > 0:
+            x = x + sigma * torch.randn(sample.shape, generator=generator, device=sample.device)
+        return StepOutput(x, x0)
+
+
+class DDPMScheduler(DDIMScheduler):
+    """Ancestral sampling (Ho et al. 2020): x_prev drawn from the posterior q(x_prev | x_t, x0_hat), here on the
+    subsequence of `set_timesteps` (all T steps by default, where it is the original DDPM sampler)."""
+
+    def __init__(self, schedule: NoiseSchedule, clip_sample: float | None = None):
+        super().__init__(schedule, eta=1.0, clip_sample=clip_sample)
+
+    def posterior(self, pred_original_sample: torch.Tensor, timestep: int,
+                  sample: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        """Mean and variance of q(x_prev | x_t, x0) for the next timestep (prev >= 1), from alpha_bar alone."""
+        prev = self.next_timestep(timestep)
+        ab, ab_prev = self.schedule.alpha_bar[timestep - 1], self.schedule.alpha_bar[prev - 1]
+        beta = 1 - ab / ab_prev  # of the one step t -> prev that the subsequence takes
+        mean = (ab_prev.sqrt() * beta * pred_original_sample + (1 - beta).sqrt() * (1 - ab_prev) * sample) / (1 - ab)
+        return mean, beta * (1 - ab_prev) / (1 - ab)
+
+    def step(self, pred_original_sample: torch.Tensor, timestep: int, sample: torch.Tensor,
+             generator: torch.Generator | None = None) -> StepOutput:
+        x0 = pred_original_sample
+        if self.next_timestep(timestep) == 0:
+            return StepOutput(x0, x0)
+        mean, var = self.posterior(x0, timestep, sample)
+        noise = torch.randn(sample.shape, generator=generator, device=sample.device)
+        return StepOutput(mean + var.sqrt() * noise, x0)

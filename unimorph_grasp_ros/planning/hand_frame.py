@@ -15,17 +15,12 @@ from __future__ import annotations
 import numpy as np
 from scipy.spatial.transform import Rotation
 
+from ..model.checkpoint import TRAINING_APPROACH, TRAINING_SPREAD
 from ..morphology import Hand
 from ..morphology.rerooting import FRAME_LINK, old_root_rotation, rerooted
 from ..synthesis.handinfo import hand_info
 
 __all__ = ['FRAME_LINK', 'TRAINING_APPROACH', 'TRAINING_SPREAD', 'approach_alignment', 'reframed', 'root_pose']
-#: mean approach axis (root frame) of the 33 hands the shipped network trained on (the 3 embedded, random_hand
-#: 0-29); all of them lie within TRAINING_SPREAD of it (measured 1-37 degrees; test_hand_frame.py checks the
-#: embedded three and three random ones). Checkpoints exported since carry their own (meta 'training_frame',
-#: training/root_variants.py); these are the fallback for the shipped file, which predates that.
-TRAINING_APPROACH = np.array([0.13444256, -0.47180216, 0.87139424])
-TRAINING_SPREAD = float(np.deg2rad(37.0))
 
 
 def approach_alignment(hand: Hand, spread: float = TRAINING_SPREAD,

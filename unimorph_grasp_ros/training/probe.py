@@ -19,6 +19,8 @@ import torch
 from ..model.contact import HandGeometry, contact_inputs
 from ..model.network import UniMorphGrasp
 from ..model.pose import POS_SCALE, X_DIM, decode, pose_mask
+from ..model.sampling import sample
+from ..model.scheduler import DDIMScheduler
 from ..model.sdf import cloud_sdf
 from ..morphology.canonical import NON_THUMB_FINGERS, SLOT_FINGER
 from .batches import Batch, ObjectGroupedSampler, TrainingSet
@@ -50,17 +52,30 @@ def probe_set(data: TrainingSet, model: UniMorphGrasp, objects: int = 8, grasps_
                     [HandGeometry(h, PROBE_POINTS) if i in used else None for i, h in enumerate(data.hands)])
 
 
+class _ProbeDenoiser:
+    """The network on the probe grasps' hands and rotations, with objects `group` (the sampling loop's Net),
+    encoded once."""
+
+    def __init__(self, model: UniMorphGrasp, ps: ProbeSet, group: torch.Tensor):
+        b = ps.batch
+        self.model, self.ps = model, ps
+        self.obj_pts, self.obj_nrm = b.points[group] @ b.rotation, b.normals[group] @ b.rotation
+        M = model.encode_hands(b.hands)
+        objects = model.encode_objects(b.points, b.normals, b.point_idx)
+        self.cond = model.condition(M, b.hands.mask, objects, b.hand_row, group, b.rotation, self.obj_pts)
+        self.pose_mask = pose_mask(b.mask).float()
+
+    def __call__(self, x_t: torch.Tensor, t: torch.Tensor) -> torch.Tensor:
+        b, x_t = self.ps.batch, x_t * self.pose_mask
+        feats, slots = contact_inputs(self.ps.geometry, b.hand_idx, x_t, b.mask, b.lower, b.upper, self.obj_pts,
+                                      self.obj_nrm)
+        return self.model(x_t, t, self.cond, feats, slots) * self.pose_mask
+
+
 @torch.no_grad()
 def _x0_hat(model: UniMorphGrasp, ps: ProbeSet, x_t: torch.Tensor, t: torch.Tensor, group: torch.Tensor):
-    b = ps.batch
-    M = model.encode_hands(b.hands)
-    objects = model.encode_objects(b.points, b.normals, b.point_idx)
-    obj_pts, obj_nrm = b.points[group] @ b.rotation, b.normals[group] @ b.rotation
-    cond = model.condition(M, b.hands.mask, objects, b.hand_row, group, b.rotation, obj_pts)
-    feats, slots = contact_inputs(ps.geometry, b.hand_idx, x_t, b.mask, b.lower, b.upper, obj_pts, obj_nrm)
-    pm = pose_mask(b.mask).float()
-    out = model(x_t, t, cond, feats, slots) * pm
-    return model.schedule.split(x_t, out, t)[0] * pm
+    net = _ProbeDenoiser(model, ps, group)
+    return model.schedule.split(x_t, net(x_t, t), t)[0] * net.pose_mask
 
 
 def _pos_mm(a: torch.Tensor, b: torch.Tensor) -> float:
@@ -107,22 +122,12 @@ def run_probe(model: UniMorphGrasp, ps: ProbeSet, ts: tuple[int, ...] = (5, 10, 
     return out
 
 
-@torch.no_grad()
 def _ddim(model: UniMorphGrasp, ps: ProbeSet, x: torch.Tensor, group: torch.Tensor, steps: int) -> torch.Tensor:
     """Pure DDIM from x (B, 27) for the probe grasps' hands and rotations, objects `group`."""
-    b = ps.batch
-    pm = pose_mask(b.mask).float()
-    ts = model.schedule.ddim_timesteps(steps)
-    sched = model.schedule
-    for i, tv in enumerate(ts):
-        t = torch.full((len(x),), tv, dtype=torch.long)
-        x0 = _x0_hat(model, ps, x * pm, t, group).clamp(-3, 3)
-        if i == len(ts) - 1:
-            return x0
-        ab, ab_prev = sched.alpha_bar[tv - 1], sched.alpha_bar[ts[i + 1] - 1]
-        eps = (x - ab.sqrt() * x0) / (1 - ab).sqrt()
-        x = (ab_prev.sqrt() * x0 + (1 - ab_prev).sqrt() * eps) * pm
-    return x
+    net = _ProbeDenoiser(model, ps, group)
+    scheduler = DDIMScheduler(model.schedule, clip_sample=3.0)
+    scheduler.set_timesteps(steps)
+    return sample(net, scheduler, x).x0
 
 
 @torch.no_grad()

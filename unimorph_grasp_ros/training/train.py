@@ -14,6 +14,7 @@ from pathlib import Path
 import torch
 from tqdm import tqdm
 
+from ..model.checkpoint import read_weights
 from ..model.contact import HandGeometry, contact_inputs
 from ..model.losses import LossWeights, kinematic_tree_loss, physics_losses, reconstruction_loss
 from ..model.network import ModelConfig, UniMorphGrasp
@@ -36,7 +37,6 @@ class TrainConfig:
     physics_max_t: int = 50  # physics losses only where x0_hat is a grasp, not a mean (t <= this)
     min_snr_gamma: float = 0.0  # 0: plain MSE on the target; > 0: Min-SNR-gamma weighting
     antithetic: bool = True  # timesteps in pairs (t, T + 1 - t): lower-variance loss estimates
-    max_t: int = 0  # > 0: timesteps 1..max_t only (a low-noise expert, model/experts.py); 0: all of 1..T
     root_variants: int = 0  # > 0: that many re-rooted copies of each hand (training/root_variants.py)
     root_max_angle: float = 90.0  # degrees: their root frames turned by up to this much
     root_share: float = 0.5  # probability that a hand of a batch is drawn as one of its copies
@@ -62,16 +62,6 @@ def sample_timesteps(B: int, T: int, antithetic: bool, generator: torch.Generato
     return torch.cat([half, T + 1 - half])[:B]
 
 
-def load_weights(path: str | Path, low_noise: bool = False) -> tuple[dict, dict]:
-    """State dict (fp32) and model config of an exported checkpoint or a run's last.pt; with `low_noise`, of the
-    file's low-noise expert when it has one (an expert run continues the expert, model/experts.py)."""
-    ck = torch.load(path, map_location='cpu', weights_only=False)
-    if low_noise and ck.get('low_noise') is not None:
-        ck = ck['low_noise']
-    state = {k: v.float() if v.is_floating_point() else v for k, v in ck['model'].items()}
-    return state, ck['model_config']
-
-
 class Trainer:
     def __init__(self, data: TrainingSet, out_dir: str | Path, model_cfg: ModelConfig | None = None,
                  cfg: TrainConfig | None = None, init: str | Path | None = None):
@@ -90,7 +80,7 @@ class Trainer:
         torch.manual_seed(self.cfg.seed)
         init_state = None
         if init is not None and not (self.out / 'last.pt').is_file():
-            init_state, init_cfg = load_weights(init, low_noise=self.cfg.max_t > 0)
+            init_state, init_cfg = read_weights(init)
             model_cfg = ModelConfig(**init_cfg)
         self.model = UniMorphGrasp(model_cfg)
         if init_state is not None:
@@ -136,8 +126,7 @@ class Trainer:
         B = b.x0.shape[0]
         x0, mask, lo, hi = b.x0.to(dev), b.mask.to(dev), b.lower.to(dev), b.upper.to(dev)
         pm = pose_mask(mask).float()
-        t_top = min(self.cfg.max_t, sched.T) if self.cfg.max_t > 0 else sched.T
-        t = (sample_timesteps(B, t_top, self.cfg.antithetic) if t is None else t).to(dev)
+        t = (sample_timesteps(B, sched.T, self.cfg.antithetic) if t is None else t).to(dev)
         noise = (torch.randn(x0.shape) if noise is None else noise).to(dev) * pm
         x_t = sched.add_noise(x0, noise, t) * pm
         M = m.encode_hands(b.hands.map(lambda a: a.to(dev)))
