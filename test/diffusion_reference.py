@@ -53,9 +53,14 @@ def case_names() -> list[str]:
     return main + [f'allegro_like/box_04/{s}' for s in OPTIONS]
 
 
-def _cloud(hand, object_id: str) -> tuple[np.ndarray, object]:
+def cloud_for(hand, object_id: str) -> tuple[np.ndarray, object]:
+    """The case's 2048-point cloud of the object scaled for the hand, and the mesh."""
     mesh = scaled_mesh(object_id, object_scale(object_id, hand_info(hand).object_size()))
     return sample_cloud(mesh, 2048, 0)[0].astype(float), mesh
+
+
+def seed_of(name: str) -> int:
+    return 7 + case_names().index(name)
 
 
 def propose(name: str, hand=None):
@@ -63,9 +68,8 @@ def propose(name: str, hand=None):
     hand_name, object_id, setting = name.split('/')
     hand = hand or load_hand(embedded_hands_dir() / f'{hand_name}.urdf')
     kwargs, extra = (MAIN[setting], {}) if setting in MAIN else OPTIONS[setting]
-    cloud, mesh = _cloud(hand, object_id)
-    seed = 7 + case_names().index(name)
-    grasps = DiffusionPlanner(**kwargs).propose(hand, cloud, SAMPLES, seed, **extra)
+    cloud, mesh = cloud_for(hand, object_id)
+    grasps = DiffusionPlanner(**kwargs).propose(hand, cloud, SAMPLES, seed_of(name), **extra)
     return grasps, hand, mesh
 
 

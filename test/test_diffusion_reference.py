@@ -14,7 +14,18 @@ import json
 import numpy as np
 import pytest
 import torch
-from diffusion_reference import PATH, arrays, case_names, environment, propose, verdicts
+from diffusion_reference import (
+    OPTIONS,
+    PATH,
+    SAMPLES,
+    arrays,
+    case_names,
+    cloud_for,
+    environment,
+    propose,
+    seed_of,
+    verdicts,
+)
 
 REFERENCE = np.load(PATH)
 RECORDED = json.loads(str(REFERENCE['environment']))
@@ -46,3 +57,18 @@ def test_proposals_are_the_recorded_ones(name):
             f'{name} {key}: max difference {np.abs(value - ref).max() if value.shape == ref.shape else "shape"}'
     if f'{name}/verdict' in REFERENCE.files:
         assert np.array_equal(verdicts(hand, mesh, grasps), REFERENCE[f'{name}/verdict'])
+
+
+def test_ddpm_sampling_is_the_recorded_ancestral_sampling():
+    """The planner's 'ddpm' sampler (DDPM's posterior in closed form) on the steps of the recorded DDIM eta = 1
+    case: the same proposals to float32 rounding (measured 2e-6 rad, 5e-8 m), not bit for bit (other arithmetic)."""
+    from unimorph_grasp_ros.morphology import embedded_hands_dir, load_hand
+    from unimorph_grasp_ros.planning.diffusion import DiffusionPlanner
+
+    name = 'allegro_like/box_04/ancestral'
+    kwargs = {k: v for k, v in OPTIONS['ancestral'][0].items() if k != 'eta'}
+    hand = load_hand(embedded_hands_dir() / 'allegro_like.urdf')
+    cloud, _ = cloud_for(hand, 'box_04')
+    got = arrays(DiffusionPlanner(sampler='ddpm', **kwargs).propose(hand, cloud, SAMPLES, seed_of(name)))
+    for key, value in got.items():
+        assert np.allclose(value, REFERENCE[f'{name}/{key}'], rtol=0, atol=1e-5), key

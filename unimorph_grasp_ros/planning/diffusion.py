@@ -186,17 +186,15 @@ class DiffusionPlanner:
             return []  # not even one denoiser pass fits (a pass of 256 samples takes about a second)
         if approach is None and support_plane is not None:
             approach = ApproachCone(-np.asarray(support_plane.normal, dtype=float), PLANE_CONE)
-        req = self._request(hand, cloud, num_samples, seed, approach)
-        x = self._start(req, deadline) if self.init_t else None
-        if self.init_t and x is None:
-            return []
-        dev = self.device
+        req, dev = self._request(hand, cloud, num_samples, seed, approach), self.device
         gen = torch.Generator(device=dev).manual_seed(int(seed))
+        x = (self._start(req, deadline) if self.init_t
+             else torch.randn((len(req.rotation), X_DIM), generator=gen, device=dev))
+        if x is None:
+            return []  # the deadline came while the optimizer's starting hands were placed
         to = lambda a: a.to(dev)  # noqa: E731
         net = PoseDenoiser(self.model, req.geometry, req.morph.map(to), to(req.points), to(req.normals),
                            to(req.rotation), req.index)
-        if x is None:
-            x = torch.randn((len(req.rotation), X_DIM), generator=gen, device=dev)
         guide = (physics_guidance(self.guidance, req.geometry, req.mask, req.lower, req.upper, req.obj_pts,
                                   req.obj_nrm, req.index, self.weights) if self.guidance > 0 else None)
         refine = (lambda x0: self._refined(req, x0.cpu(), deadline)) if self.refine is not None else None

@@ -1,0 +1,25 @@
+"""Functions stay readable: none in planning/ or model/ is longer than 60 lines (decorators and docstring
+included), so each says one thing (issue 30)."""
+
+from __future__ import annotations
+
+import ast
+from pathlib import Path
+
+import pytest
+
+PACKAGE = Path(__file__).resolve().parents[1] / 'unimorph_grasp_ros'
+MAX_LINES = 60
+
+
+@pytest.mark.parametrize('room', ['planning', 'model'])
+def test_no_function_is_longer_than_60_lines(room):
+    long = []
+    for path in sorted((PACKAGE / room).rglob('*.py')):
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
+                start = min([d.lineno for d in node.decorator_list] + [node.lineno])
+                if node.end_lineno - start + 1 > MAX_LINES:
+                    long.append(f'{path.relative_to(PACKAGE)}:{node.lineno} {node.name} '
+                                f'({node.end_lineno - start + 1} lines)')
+    assert not long, long
