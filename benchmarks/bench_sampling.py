@@ -27,9 +27,13 @@ from pathlib import Path
 import torch
 from startup import EMBEDDED_HANDS, latency_requests
 
-from unimorph_grasp_ros.model import network as network_module
 from unimorph_grasp_ros.morphology import embedded_hands_dir, load_hand
 from unimorph_grasp_ros.planning import make_planner
+
+try:  # the module whose denoiser calls contact_inputs (the script also runs in older checkouts for an A/B)
+    from unimorph_grasp_ros.model import sampling as sampling_module
+except ImportError:  # before the sampler split (issue 30) the network sampled itself
+    from unimorph_grasp_ros.model import network as sampling_module
 
 SETTINGS = {'pure': {'refine_steps': 0, 'guidance': 0.0, 'steps': 20}, 'guided': {'refine_steps': 0}, 'node': {}}
 
@@ -39,7 +43,7 @@ class StageClock:
 
     def __init__(self):
         self.seconds = 0.0
-        self._orig = network_module.contact_inputs
+        self._orig = sampling_module.contact_inputs
 
     def __enter__(self) -> StageClock:
         def timed(*args, **kwargs):
@@ -47,11 +51,11 @@ class StageClock:
             out = self._orig(*args, **kwargs)
             self.seconds += time.perf_counter() - t
             return out
-        network_module.contact_inputs = timed
+        sampling_module.contact_inputs = timed
         return self
 
     def __exit__(self, *exc) -> None:
-        network_module.contact_inputs = self._orig
+        sampling_module.contact_inputs = self._orig
 
 
 def main() -> None:
