@@ -87,6 +87,8 @@ def test_refinement_and_guidance_run_and_cuda_is_checked(tiny_checkpoint):
     assert DiffusionPlanner(checkpoint=tiny_checkpoint, refine_steps=0).steps == PURE_STEPS
     assert DiffusionPlanner(checkpoint=tiny_checkpoint, refine_steps=5).steps == REFINED_STEPS < PURE_STEPS
     assert DiffusionPlanner(checkpoint=tiny_checkpoint, refine_steps=5, steps=7).steps == 7
+    with pytest.raises(ValueError, match='sampler'):
+        DiffusionPlanner(checkpoint=tiny_checkpoint, sampler='euler')
     if not torch.cuda.is_available():  # the node's `device` parameter: a clear error, not a silent CPU fallback
         with pytest.raises(ValueError, match='no CUDA device'):
             DiffusionPlanner(checkpoint=tiny_checkpoint, device='cuda')

@@ -86,6 +86,37 @@ def test_checkpoint_errors_are_clear(tmp_path):
         load_model(tmp_path / 'v1.pt')
 
 
+def test_the_loader_resolves_older_formats(tmp_path):
+    """Formats training wrote over time load as one kind of model: a config without 'support' (exports before the
+    support embedding), fp16 weights, and a training frame of the hands' own frames, of all hands (session 11), or
+    none (the step-6000 constants)."""
+    from unimorph_grasp_ros.model.checkpoint import (
+        SPREAD_TOLERANCE,
+        TRAINING_APPROACH,
+        TRAINING_SPREAD,
+        read_weights,
+        training_frame,
+    )
+    from unimorph_grasp_ros.model.network import UniMorphGrasp
+
+    old = UniMorphGrasp(ModelConfig(**{**SMALL.__dict__, 'support': False}))
+    cfg = {k: v for k, v in old.config_dict().items() if k != 'support'}
+    state = {k: v.half() if v.is_floating_point() else v for k, v in old.state_dict().items()}
+    torch.save({'model': state, 'model_config': cfg, 'meta': {'training_frame': {'approach': [0.0, 0.0, 1.0],
+                                                                                 'spread': 0.5}}}, tmp_path / 'o.pt')
+    model = load_model(tmp_path / 'o.pt')
+    assert model.config.support is False and not hasattr(model, 'support_embed')
+    assert np.array_equal(model.training_frame.approach, [0.0, 0.0, 1.0])
+    assert model.training_frame.spread == pytest.approx(0.5 + SPREAD_TOLERANCE)
+    weights, config = read_weights(tmp_path / 'o.pt')  # what `train --init` starts from
+    assert config['support'] is False and all(v.dtype != torch.float16 for v in weights.values())
+    own = training_frame({'training_frame': {'approach': [0.0, 0.0, 1.0], 'spread': 2.0,
+                                             'own_approach': [1.0, 0.0, 0.0], 'own_spread': 0.3}})
+    assert np.array_equal(own.approach, [1.0, 0.0, 0.0]) and own.spread == pytest.approx(0.3 + SPREAD_TOLERANCE)
+    none = training_frame({})
+    assert np.array_equal(none.approach, TRAINING_APPROACH) and none.spread == TRAINING_SPREAD
+
+
 def test_batches_draw_without_replacement_in_the_canonical_frame():
     data = tiny_set(grasps=12)
     from unimorph_grasp_ros.model.point_transformer import PointTransformerEncoder

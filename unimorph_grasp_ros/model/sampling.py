@@ -22,7 +22,7 @@ from .sdf import CloudIndex
 
 #: a correction added to x0_hat (B, 27) at timestep t (B,): physics guidance (model/guidance.py)
 Guidance = Callable[[torch.Tensor, torch.Tensor], torch.Tensor]
-R = TypeVar('R')
+Refined = TypeVar('Refined')
 
 
 class Net(Protocol):
@@ -63,18 +63,18 @@ class PoseDenoiser:
 
 
 @dataclass
-class Sampled(Generic[R]):
+class Sampled(Generic[Refined]):
     """What the loop ends with: x0_hat, `stopped` when `stop()` ended it before the last pass (an unfinished
     estimate), and what the refinement made of x0_hat (None without one, or when stopped)."""
 
     x0: torch.Tensor
     stopped: bool = False
-    refined: R | None = None
+    refined: Refined | None = None
 
 
 def sample(net: Net, scheduler: DDIMScheduler, x: torch.Tensor, generator: torch.Generator | None = None,
            guidance: Guidance | None = None, stop: Callable[[], bool] | None = None,
-           refine: Callable[[torch.Tensor], R] | None = None) -> Sampled[R]:
+           refine: Callable[[torch.Tensor], Refined] | None = None) -> Sampled[Refined]:
     """Denoise x (at the scheduler's first timestep: pure noise, or a guess noised to `set_timesteps`' start) over
     `scheduler.timesteps`. `guidance(x0_hat, t)` is added to every clean-pose estimate before the step.
     `stop()` is asked after every pass but the last: True ends sampling there (a deadline or a cancel: one pass is
