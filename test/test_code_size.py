@@ -1,5 +1,5 @@
-"""Functions stay readable: none in planning/ or model/ is longer than 60 lines (decorators and docstring
-included), so each says one thing (issue 30)."""
+"""Functions stay readable: none in planning/, model/ or grasp_service/ is longer than 60 lines (decorators and
+docstring included), so each says one thing."""
 
 from __future__ import annotations
 
@@ -12,7 +12,7 @@ PACKAGE = Path(__file__).resolve().parents[1] / 'unimorph_grasp_ros'
 MAX_LINES = 60
 
 
-@pytest.mark.parametrize('room', ['planning', 'model'])
+@pytest.mark.parametrize('room', ['planning', 'model', 'grasp_service'])
 def test_no_function_is_longer_than_60_lines(room):
     long = []
     for path in sorted((PACKAGE / room).rglob('*.py')):

@@ -1,7 +1,15 @@
 """The anytime search: propose in rounds of `num_samples` and verify until `num_grasps` passed or the deadline.
 
 One round with a fixed sample count returns short whenever a hand/object pair verifies less often than the
-sample count assumed; rounds with fresh seeds turn the unused part of the deadline into more grasps. Planners are
+sample count assumed; rounds with fresh seeds turn the unused part of the deadline into more grasps.
+
+A round is proposed in parts of `part_size` candidates (0: the whole round, in planner calls of at most
+MAX_PROPOSAL_BATCH) and each part is verified as it comes, best first within the part. With `prefetch` the next
+part is proposed on a helper thread while the verifier checks the current one: the optimizer runs on one core while
+the verifier's workers wait, and the first grasps need only the first part's proposals. A part proposed ahead and
+not needed is cancelled; the result is the same as without `prefetch` (parts are verified in the same order), only
+sooner. `first_part` > `part_size` makes each round's first part that long (one planner call pays its fixed cost
+once for more candidates; `first_part_size` sizes it to a hand's pass rate). Planners are
 called only through `propose(hand, cloud, num_samples, seed, deadline)`, so any registered planner (a new
 diffusion model included) runs here unchanged; a cancel reaches them as a passed Deadline. With a scene (support
 plane, approach cone, standoff) planners get the keywords they accept, and every round's candidates that violate it
@@ -82,37 +90,17 @@ def search(planner: Planner, hand: Hand, cloud: np.ndarray, num_grasps: int, num
            progress: Callable[[Progress], None] | None = None, scene: Scene | None = None,
            part_size: int = 0, prefetch: bool = False, first_part: int = 0,
            observe: Callable[[list[PlannedGrasp], list[bool]], None] | None = None) -> SearchResult:
-    """Rounds of propose (+ verify, when `verifier` is given) until `num_grasps` grasps are in hand.
+    """Rounds of propose -> scene filter -> verify (when `verifier` is given) until `num_grasps` grasps are in hand.
 
-    Round k proposes with `round_seed(seed, k)`; the verifier stops each round once the missing number passed.
-    `verifier` is a source: a callable that returns the verifier (or None: cancelled while it started; `ready(v)`
-    for one at hand), called once before the first verification (with `prefetch`, at once, while the helper
-    proposes the first part), so that starting the verifier's workers and building its object overlap the first
-    proposal. Stops early on the
-    deadline (or a cancel, through a cancellable Deadline), after `max_rounds` rounds (0 = no limit), or when a
-    round proposes nothing (the planner has nothing more to offer).
-
-    A round is proposed in parts of `part_size` candidates (0: the whole round, in planner calls of at most
-    MAX_PROPOSAL_BATCH) and each part is verified as it comes, best first within the part. With `prefetch` the
-    next part is proposed on a helper thread while the verifier checks the current one: the optimizer runs on one
-    core while the verifier's workers wait, and the first grasps need only the first part's proposals. A part
-    proposed ahead and not needed is cancelled; the result is the same as without `prefetch` (parts are verified
-    in the same order), only sooner. `first_part` > `part_size` makes each round's first part that long (one
-    planner call pays its fixed cost once for more candidates; `first_part_size` sizes it to a hand's pass rate).
-    `observe(candidates, passed)` gets the verdicts of each part's checked candidates (the 'auto' planner learns
-    from them which planner to give the next parts, grasp_service.choice)."""
-    res = SearchResult(grasps=[])
-    found: list[PlannedGrasp] = []
-    last_report = [0.0]
-
-    def report(stage: str, current: list[PlannedGrasp], force: bool = False) -> None:
-        now = time.monotonic()
-        if progress is None or (not force and now - last_report[0] < PROGRESS_PERIOD_S):
-            return
-        last_report[0] = now
-        progress(Progress(stage, res.rounds, res.num_candidates, res.num_checked, len(current),
-                          sorted(current, key=lambda g: -g.score)[:num_grasps]))
-
+    Round k proposes with `round_seed(seed, k)`, in parts (module docstring: `part_size`, `prefetch`,
+    `first_part`); the verifier stops each part once the missing number passed. `verifier` is a source: a callable
+    that returns the verifier (None: cancelled while it started; `ready(v)` for one at hand), called once before
+    the first verification (with `prefetch`, at once), so that the verifier's start overlaps the first proposal.
+    Stops on the deadline (or a cancel, through a cancellable Deadline), after `max_rounds` rounds (0 = no
+    limit), or when a round proposes nothing. `observe(candidates, passed)` gets the verdicts of each part's
+    checked candidates (the 'auto' planner learns from them, grasp_service.choice)."""
+    res, found = SearchResult(grasps=[]), []
+    report = _Throttled(progress, res, num_grasps)
     parts = Proposals(planner, hand, cloud, num_samples, seed, deadline, scene, part_size, max_rounds,
                       prefetch and verifier is not None, first_part)
     round_size = 0  # candidates the current round has proposed so far
@@ -123,50 +111,70 @@ def search(planner: Planner, hand: Hand, cloud: np.ndarray, num_grasps: int, num
             if verifier is None:
                 res.stop = _stop_reason(deadline)
                 return _finish(res, found, num_grasps, None, True)
-        while True:
-            if len(found) >= num_grasps:
-                res.stop = 'complete'
-                break
-            if _passed(deadline):
-                res.stop = _stop_reason(deadline)
-                break
-            if parts.done:
-                res.stop = 'max_rounds'
-                break
+        while not (stop := _stop_before_part(found, num_grasps, deadline, parts)):
             if parts.next_part_starts_round:
-                res.rounds += 1
-                round_size = 0
+                res.rounds, round_size = res.rounds + 1, 0
             report(PROPOSING, found, force=True)
             part = parts.take()
             res.time_sampling += part.seconds
             res.num_candidates += len(part.candidates)
             round_size += len(part.candidates)
             if part.last_of_round and round_size == 0:
-                res.stop = _stop_reason(deadline) if _passed(deadline) else 'exhausted'
+                stop = _stop_reason(deadline) if _passed(deadline) else 'exhausted'
                 break
-            candidates = part.candidates
-            if scene is not None and not scene.empty and candidates:
-                t0 = time.monotonic()
-                candidates, dropped = filter_grasps(hand, candidates, scene, cloud)
-                res.num_dropped += dropped.dropped
-                res.time_sampling += time.monotonic() - t0
+            candidates = _in_scene(hand, part.candidates, scene, cloud, res)
             if not candidates:
                 continue  # nothing of this part fits the scene; the next part proposes afresh
             if source is None:
                 found += candidates
                 continue
-            if verifier is None:
-                verifier = source()
-                if verifier is None:
-                    res.stop = _stop_reason(deadline)
-                    break
+            if verifier is None and (verifier := source()) is None:
+                stop = _stop_reason(deadline)
+                break
             report(VERIFYING, found, force=True)
             t1 = time.monotonic()
             found += _verify_round(verifier, candidates, found, num_grasps, deadline, res, report, observe)
             res.time_verification += time.monotonic() - t1
+        res.stop = stop
     finally:
         parts.close()
     return _finish(res, found, num_grasps, verifier, source is not None)
+
+
+class _Throttled:
+    """Progress reports at most every PROGRESS_PERIOD_S, except forced ones (a stage change, a pass)."""
+
+    def __init__(self, progress: Callable[[Progress], None] | None, res: SearchResult, num_grasps: int):
+        self.progress, self.res, self.num_grasps, self.last = progress, res, num_grasps, 0.0
+
+    def __call__(self, stage: str, current: list[PlannedGrasp], force: bool = False) -> None:
+        now = time.monotonic()
+        if self.progress is None or (not force and now - self.last < PROGRESS_PERIOD_S):
+            return
+        self.last, r = now, self.res
+        self.progress(Progress(stage, r.rounds, r.num_candidates, r.num_checked, len(current),
+                               sorted(current, key=lambda g: -g.score)[:self.num_grasps]))
+
+
+def _stop_before_part(found: list[PlannedGrasp], num_grasps: int, deadline: float | None, parts: Proposals) -> str:
+    """Why the search ends before its next part ('' if it goes on)."""
+    if len(found) >= num_grasps:
+        return 'complete'
+    if _passed(deadline):
+        return _stop_reason(deadline)
+    return 'max_rounds' if parts.done else ''
+
+
+def _in_scene(hand: Hand, candidates: list[PlannedGrasp], scene: Scene | None, cloud: np.ndarray,
+              res: SearchResult) -> list[PlannedGrasp]:
+    """The candidates the scene allows (planning.scene.filter_grasps); the filter's time counts as sampling."""
+    if scene is None or scene.empty or not candidates:
+        return candidates
+    t0 = time.monotonic()
+    kept, dropped = filter_grasps(hand, candidates, scene, cloud)
+    res.num_dropped += dropped.dropped
+    res.time_sampling += time.monotonic() - t0
+    return kept
 
 
 def _finish(res: SearchResult, found: list[PlannedGrasp], num_grasps: int, verifier, verified: bool) -> SearchResult:
