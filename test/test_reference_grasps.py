@@ -2,7 +2,9 @@
 the pipeline, the planners or the verifier that changes what a request returns fails here. One verifier process,
 so the order of checks (and so which candidates are checked before enough passed) is fixed.
 
-Re-record only for an intended change of results: `python test/test_reference_grasps.py record`.
+Re-record only for an intended change of results: `python test/test_reference_grasps.py record`. Floats of this
+kind depend on torch's version and the CPU kernels it dispatches to: where those differ from the recording the test
+skips and names that command.
 """
 
 from __future__ import annotations
@@ -55,9 +57,18 @@ def _record(g) -> dict:
             'score': g.score, 'displacement': g.displacement}
 
 
+def environment() -> dict:
+    import torch
+
+    return {'torch': torch.__version__, 'cpu': torch.backends.cpu.get_cpu_capability()}
+
+
 def test_requests_return_the_recorded_grasps_and_verdicts():
-    recorded = json.loads(REFERENCE.read_text())
-    now = run_requests()
+    data = json.loads(REFERENCE.read_text())
+    if data['environment'] != environment():
+        pytest.skip(f'recorded with {data["environment"]}, this is {environment()}: python '
+                    'test/test_reference_grasps.py record records one here')
+    recorded, now = data['requests'], run_requests()
     assert [(r['hand'], r['planner']) for r in now] == [(r['hand'], r['planner']) for r in recorded]
     for got, want in zip(now, recorded):
         case = f'{got["hand"]} / {got["planner"]}'
@@ -71,5 +82,5 @@ def test_requests_return_the_recorded_grasps_and_verdicts():
 
 if __name__ == '__main__' and sys.argv[1:] == ['record']:
     REFERENCE.parent.mkdir(exist_ok=True)
-    REFERENCE.write_text(json.dumps(run_requests()) + '\n')
+    REFERENCE.write_text(json.dumps({'environment': environment(), 'requests': run_requests()}) + '\n')
     print(f'wrote {REFERENCE}')
