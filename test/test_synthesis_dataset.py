@@ -119,3 +119,26 @@ def test_cli_dry_run(tmp_path, capsys):
                      '--out', str(tmp_path / 'ds'), '--dry-run']) == 0
     assert '2 shards planned, 2 to do, 3 (hand, object) jobs' in capsys.readouterr().out
     assert cli_main(['synthesize', '--hands', 'no_such_hand', '--out', str(tmp_path / 'x')]) == 2
+
+
+def test_synthesize_and_train_a_urdf_whose_meshes_are_relative_to_it(tmp_path, monkeypatch):
+    """The usual user hand: a URDF file naming its meshes by paths relative to itself, given as a relative path
+    from another working folder; synthesis (workers and all) and training find the meshes as `plan --urdf` does."""
+    from mesh_hands import meshed_hand
+
+    from unimorph_grasp_ros.training.data import training_set
+    urdf = meshed_hand(tmp_path / 'hand')
+    assert 'filename="meshes/' in urdf.read_text()
+    monkeypatch.chdir(tmp_path)
+    out = tmp_path / 'ds'
+    assert cli_main(['synthesize', '--hands', 'hand/' + urdf.name, '--objects-per-hand', '2', '--grasps-per-object',
+                     '2', '--candidates', '8', '--steps', '30', '--shard-size', '1', '--workers', '2',
+                     '--out', str(out), '--no-progress']) == 0
+    manifest = json.loads((out / 'manifest.json').read_text())
+    assert manifest['num_grasps'] > 0 and len(manifest['shards']) == 2
+    (info,) = manifest['hands'].values()
+    assert info['mesh_paths'][0] == str(urdf.parent)
+    monkeypatch.chdir(tmp_path.parent)  # the dataset's copy of the URDF still finds the meshes
+    data = training_set(out)
+    assert len(data) == manifest['num_grasps'] and data.hands[0].sha1 == load_hand(urdf).sha1
+    assert cli_main(['synthesize', '--resume', '--out', str(out), '--workers', '1', '--no-progress']) == 0

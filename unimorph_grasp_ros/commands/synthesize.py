@@ -7,12 +7,15 @@ import shlex
 import sys
 from pathlib import Path
 
+from .hand_args import add_mesh_path
+
 
 def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser('synthesize', help='generate verified grasps: hands x objects x grasps per object (resumable)')
     p.add_argument('--hands', nargs='+', default=['embedded'],
                    help='"embedded", barrett_like / allegro_like / shadow_like, random:A-B (random_hand seeds), '
-                        'coupled:A-B (coupled_hand seeds: coupled distal joints), or URDF files')
+                        'coupled:A-B (coupled_hand seeds: coupled distal joints), or URDF files (meshes looked up '
+                        'beside each file, as plan --urdf does, then in --mesh-path)')
     p.add_argument('--split', default='train', choices=('train', 'val', 'test'), help='object split to draw from')
     p.add_argument('--objects-per-hand', type=int, default=40, help='objects per hand (0: the whole split)')
     p.add_argument('--grasps-per-object', type=int, default=16, help='verified grasps kept per (hand, object)')
@@ -29,6 +32,7 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help='continue the dataset in --out with its recorded hands and settings (only --workers, '
                         '--max-shards and --no-progress are taken from this command line)')
     p.add_argument('--dry-run', action='store_true', help='print the plan and exit')
+    add_mesh_path(p)
     p.add_argument('--no-progress', action='store_true')
     p.set_defaults(func=run)
 
@@ -68,18 +72,20 @@ def summary_table(manifest: dict, run: dict, seconds: float) -> str:
 
 
 def run(args: argparse.Namespace) -> int:
-    from ..morphology import HandModelError, load_hand
+    from ..morphology import HandModelError
     from ..synthesis.generate import dataset_hands, generate, pending_shards, resolve_hands, run_config_from_manifest
     try:
         if args.resume:
-            sources, cfg = dataset_hands(Path(args.out)), run_config_from_manifest(Path(args.out), args.workers)
+            sources = dataset_hands(Path(args.out), args.mesh_path)
+            cfg = run_config_from_manifest(Path(args.out), args.workers)
         else:
-            sources, cfg = resolve_hands(args.hands), _config(args)
+            sources, cfg = resolve_hands(args.hands, args.mesh_path), _config(args)
+        hands = [s.load() for s in sources]  # a hand that cannot be used stops here, with the reason
     except (ValueError, HandModelError, OSError, KeyError) as exc:
         print(f'error: {exc}', file=sys.stderr)
         return 2
     if args.dry_run:
-        plans, todo = pending_shards(cfg, [load_hand(s.urdf) for s in sources])
+        plans, todo = pending_shards(cfg, hands)
         print(f'{len(plans)} shards planned, {len(todo)} to do, '
               f'{sum(len(p.object_ids) for p in todo)} (hand, object) jobs')
         for p in todo[:20]:

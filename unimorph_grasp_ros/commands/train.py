@@ -49,6 +49,8 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help='stop (checkpoint, export) after this much training time (0 = no limit): budgeted runs')
     p.add_argument('--cloud-points', type=int, default=2048, help='surface points per object cloud (the model '
                    'draws its subsets from them; scripts/device_train.py packs 1024)')
+    p.add_argument('--mesh-path', action='append', default=[], help='extra mesh search folder for the dataset\'s '
+                   'hand URDFs (repeatable; the folder each URDF file came from is recorded and searched first)')
     p.add_argument('--no-progress', action='store_true')
     p.set_defaults(func=run)
 
@@ -159,7 +161,8 @@ def run(args: argparse.Namespace) -> int:
     from ..training.data import training_set
     from ..training.train import TrainConfig, Trainer
     torch.set_num_threads(args.threads)
-    data = training_set(args.data, 'train', num_points=args.cloud_points, min_quality=args.min_quality)
+    data = training_set(args.data, 'train', num_points=args.cloud_points, min_quality=args.min_quality,
+                        mesh_paths=args.mesh_path)
     if len(data) == 0:
         print(f'error: no training grasps in {args.data}', file=sys.stderr)
         return 2

@@ -76,15 +76,30 @@ def plan_shards(hands: list[Hand], split: str, objects_per_hand: int, shard_size
     return sorted(out, key=lambda p: (p.index, order[p.hand_id]))
 
 
-def write_hand(root: Path, hand: Hand, source: str) -> None:
-    """Keep the hand's URDF (its original text) and where it came from next to the shards."""
+def write_hand(root: Path, hand: Hand, source: str, mesh_paths: tuple[str, ...] | list[str] = ()) -> None:
+    """Keep the hand's URDF (its original text), where it came from and the folders its meshes are found in
+    (a URDF file's own folder: relative mesh paths) next to the shards."""
     d = Path(root) / 'hands'
     d.mkdir(parents=True, exist_ok=True)
     path = d / f'{hand.hand_id}.urdf'
     if not path.is_file():
         _atomic_write_text(path, hand.urdf.source_xml)  # the text the sha1 is of
-        _atomic_write_text(d / f'{hand.hand_id}.json', json.dumps({'source': source, 'name': hand.name,
-                                                                    'sha1': hand.sha1}, indent=1))
+        info = {'source': source, 'name': hand.name, 'sha1': hand.sha1}
+        if mesh_paths:
+            info['mesh_paths'] = [str(p) for p in mesh_paths]
+        _atomic_write_text(d / f'{hand.hand_id}.json', json.dumps(info, indent=1))
+
+
+def hand_mesh_paths(root: Path, hand_id: str) -> tuple[str, ...]:
+    """The mesh folders recorded for a dataset's hand (none for hands without mesh files)."""
+    path = Path(root) / 'hands' / f'{hand_id}.json'
+    return tuple(json.loads(path.read_text()).get('mesh_paths', ())) if path.is_file() else ()
+
+
+def load_dataset_hand(root: Path, hand_id: str, mesh_paths: tuple[str, ...] | list[str] = ()) -> Hand:
+    """A dataset's hand from its own URDF copy, meshes looked up in its recorded folders, then `mesh_paths`."""
+    return load_hand((Path(root) / 'hands' / f'{hand_id}.urdf').read_text(),
+                     mesh_search_paths=[*hand_mesh_paths(root, hand_id), *mesh_paths])
 
 
 def write_shard(root: Path, plan: ShardPlan, hand: Hand, results: list) -> Path:
@@ -154,11 +169,12 @@ def _atomic_write_text(path: Path, text: str) -> None:
 # -- loading --------------------------------------------------------------------------------------------------
 
 def load_records(root: str | os.PathLike, split: str | None = 'train', hands: list[str] | None = None,
-                 remap: bool = True) -> dict:
+                 remap: bool = True, mesh_paths: tuple[str, ...] | list[str] = ()) -> dict:
     """All records of a dataset as numpy arrays (joints left out: their width differs per hand), plus
     `hand_index` into the returned `hand_ids`. `split` filters by object split (None keeps all). With `remap`,
     canonical angles and masks are recomputed from each grasp's own joints with the current canonical mapping,
-    so a dataset stays valid when the mapping rules improve after it was made."""
+    so a dataset stays valid when the mapping rules improve after it was made. `mesh_paths`: more mesh folders for
+    hands whose recorded ones moved."""
     root = Path(root)
     manifest = json.loads((root / 'manifest.json').read_text())
     hand_ids = sorted(manifest['per_hand']) if hands is None else list(hands)
@@ -176,7 +192,7 @@ def load_records(root: str | os.PathLike, split: str | None = 'train', hands: li
             if remap:
                 hid = entry['hand_id']
                 if hid not in hands_loaded:  # once per call: more hands than load_hand's cache holds
-                    hands_loaded[hid] = load_hand((root / 'hands' / f'{hid}.urdf').read_text())
+                    hands_loaded[hid] = load_dataset_hand(root, hid, mesh_paths)
                 hand = hands_loaded[hid]
                 cols['angles'][-1] = np.asarray(hand.joints_to_canonical(z['joints'][keep]), dtype=np.float32)
                 bits = int(sum(1 << i for i, m in enumerate(hand.mapping.mask) if m))

@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from ..morphology import EMBEDDED_HANDS, Hand, embedded_hands_dir, load_hand
-from .dataset import ShardPlan, plan_shards, shard_meta, update_manifest, write_hand, write_shard
+from .dataset import ShardPlan, hand_mesh_paths, plan_shards, shard_meta, update_manifest, write_hand, write_shard
 from .engine import EngineConfig, synthesize_object
 from .handinfo import hand_info
 from .optimizer import OptimizerConfig
@@ -23,16 +23,31 @@ from .optimizer import OptimizerConfig
 
 @dataclass
 class HandSource:
-    """Where a hand came from (recorded in the dataset) and its URDF text."""
+    """Where a hand came from (recorded in the dataset), its URDF text, and the folders its mesh paths are
+    resolved against (a URDF file's own folder: its text alone, copied into a dataset, has lost that)."""
 
     source: str
     urdf: str
+    mesh_paths: tuple[str, ...] = ()
+
+    def load(self) -> Hand:
+        return load_hand(self.urdf, mesh_search_paths=list(self.mesh_paths))
 
 
-def resolve_hands(specs: list[str]) -> list[HandSource]:
+def urdf_mesh_paths(path: str | os.PathLike) -> tuple[str, ...]:
+    """The folders `load_urdf` searches for the meshes of a URDF read from `path` (its folder for relative
+    paths, the folder above too for package:// URIs), as search paths: its text then loads the same meshes
+    from anywhere, as `plan --urdf` loads the file itself."""
+    folder = Path(path).resolve().parent
+    return (str(folder), str(folder.parent))
+
+
+def resolve_hands(specs: list[str], mesh_paths: list[str] | tuple[str, ...] = ()) -> list[HandSource]:
     """`embedded` (the three shipped hands), an embedded hand's name, `random:A-B` (random_hand seeds A..B,
-    inclusive) or `random:S`, `coupled:A-B` / `coupled:S` (coupled_hand seeds), or a URDF path."""
+    inclusive) or `random:S`, `coupled:A-B` / `coupled:S` (coupled_hand seeds), or a URDF path (its meshes
+    looked up beside it, as `plan --urdf` does, then in `mesh_paths`)."""
     out: list[HandSource] = []
+    extra = tuple(str(Path(p).resolve()) for p in mesh_paths)
     for spec in specs:
         if spec == 'embedded':
             out += resolve_hands(list(EMBEDDED_HANDS))
@@ -50,16 +65,17 @@ def resolve_hands(specs: list[str]) -> list[HandSource]:
             if not path.is_file():
                 raise ValueError(f'hand {spec!r}: not "embedded", an embedded hand {EMBEDDED_HANDS}, random:A-B, '
                                  'coupled:A-B or a file')
-            out.append(HandSource(f'file:{path.name}', path.read_text()))
+            out.append(HandSource(f'file:{path.name}', path.read_text(), urdf_mesh_paths(path) + extra))
     return out
 
 
-def dataset_hands(root: Path) -> list[HandSource]:
+def dataset_hands(root: Path, mesh_paths: list[str] | tuple[str, ...] = ()) -> list[HandSource]:
     """The hands a dataset was made with, from its own copies (resume must not depend on generators that may
-    have changed since)."""
+    have changed since), with the mesh folders recorded for them and then `mesh_paths`."""
     import json
     manifest = json.loads((Path(root) / 'manifest.json').read_text())
-    return [HandSource(h['source'], (Path(root) / 'hands' / f'{h["hand_id"]}.urdf').read_text())
+    return [HandSource(h['source'], (Path(root) / 'hands' / f'{h["hand_id"]}.urdf').read_text(),
+                       hand_mesh_paths(root, h['hand_id']) + tuple(mesh_paths))
             for h in manifest['generator']['hands']]
 
 
@@ -100,9 +116,10 @@ def _worker_init() -> None:
     torch.set_num_threads(1)
 
 
-def run_shard(root: Path, plan: ShardPlan, urdf: str, cfg: EngineConfig, seed: int, events=None) -> dict:
+def run_shard(root: Path, plan: ShardPlan, source: HandSource | str, cfg: EngineConfig, seed: int,
+              events=None) -> dict:
     """Synthesize every object of one shard and write it; returns the shard's metadata."""
-    hand = load_hand(urdf)
+    hand = source.load() if isinstance(source, HandSource) else load_hand(source)
     info = hand_info(hand)
     results = []
     for oid in plan.object_ids:
@@ -142,16 +159,18 @@ def pending_shards(cfg: RunConfig, hands: list[Hand]) -> tuple[list[ShardPlan], 
 
 
 def generate(cfg: RunConfig, sources: list[HandSource], command: str = '', progress: bool = True,
-             max_shards: int | None = None) -> dict:
-    """Run (or resume) a generation; returns {'manifest', 'run': per-hand stats of this run, 'seconds'}."""
+             max_shards: int | None = None, time_limit: float = 0.0) -> dict:
+    """Run (or resume) a generation; returns {'manifest', 'run': per-hand stats of this run, 'seconds',
+    'remaining': planned shards still to do}. `time_limit` > 0 (seconds): no shard starts after that much time
+    (those running finish), so a time-boxed run ends with whole shards and resumes from there."""
     from tqdm import tqdm
 
     root = Path(cfg.root)
     root.mkdir(parents=True, exist_ok=True)
-    hands = [load_hand(s.urdf) for s in sources]
+    hands = [s.load() for s in sources]
     for h, s in zip(hands, sources):
-        write_hand(root, h, s.source)
-    urdf_of = {h.hand_id: s.urdf for h, s in zip(hands, sources)}
+        write_hand(root, h, s.source, s.mesh_paths)
+    source_of = {h.hand_id: s for h, s in zip(hands, sources)}
     plans, todo = pending_shards(cfg, hands)
     if max_shards is not None:
         todo = todo[:max_shards]
@@ -184,19 +203,31 @@ def generate(cfg: RunConfig, sources: list[HandSource], command: str = '', progr
         bar.update(1)
         bar.set_postfix(verified=sum(v['verified'] for v in run.values()))
 
+    def may_start() -> bool:
+        return time_limit <= 0 or time.monotonic() - t0 < time_limit
+
+    waiting = list(todo)
     if cfg.workers <= 1:
-        for p in todo:
-            meta = run_shard(root, p, urdf_of[p.hand_id], cfg.engine, cfg.seed)
+        while waiting and may_start():
+            p = waiting.pop(0)
+            meta = run_shard(root, p, source_of[p.hand_id], cfg.engine, cfg.seed)
             for o in meta['objects']:
                 note(p.hand_id, o['candidates'], o['verified'], o['seconds_optimize'] + o['seconds_verify'])
-            run[p.hand_id]['shards'] += 1
+            run.setdefault(p.hand_id, _new_stats())['shards'] += 1
             update_manifest(root)
     elif todo:
         ctx = mp.get_context('spawn')
         with ctx.Manager() as manager, ctx.Pool(cfg.workers, initializer=_worker_init) as pool:
             events = manager.Queue()
-            jobs = {p: pool.apply_async(run_shard, (root, p, urdf_of[p.hand_id], cfg.engine, cfg.seed, events))
-                    for p in todo}
+            jobs: dict = {}
+
+            def submit() -> None:  # as many shards in flight as workers: a time limit then stops within a shard
+                while waiting and len(jobs) < cfg.workers and may_start():
+                    p = waiting.pop(0)
+                    jobs[p] = pool.apply_async(run_shard, (root, p, source_of[p.hand_id], cfg.engine, cfg.seed,
+                                                           events))
+
+            submit()
             while jobs:
                 try:
                     note(*events.get(timeout=1.0))
@@ -207,10 +238,12 @@ def generate(cfg: RunConfig, sources: list[HandSource], command: str = '', progr
                     run.setdefault(p.hand_id, _new_stats())
                     run[p.hand_id]['shards'] += 1
                     update_manifest(root)
+                submit()
             while True:
                 try:
                     note(*events.get_nowait())
                 except queue.Empty:
                     break
     bar.close()
-    return {'manifest': update_manifest(root), 'run': run, 'seconds': time.monotonic() - t0}
+    remaining = len(pending_shards(cfg, hands)[1])
+    return {'manifest': update_manifest(root), 'run': run, 'seconds': time.monotonic() - t0, 'remaining': remaining}

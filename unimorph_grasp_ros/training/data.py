@@ -10,22 +10,23 @@ import numpy as np
 
 from ..clouds.normals import estimate_normals
 from ..model.network import INPUT_NORMALS
-from ..morphology import load_hand
 from ..synthesis.catalog import sample_cloud, scaled_mesh
-from ..synthesis.dataset import load_records
+from ..synthesis.dataset import load_dataset_hand, load_records
 from .batches import TrainingSet
 
 
 def training_set(root: str | os.PathLike, split: str = 'train', num_points: int = 2048,
-                 min_quality: float = 0.0, hands: list[str] | None = None) -> TrainingSet:
+                 min_quality: float = 0.0, hands: list[str] | None = None,
+                 mesh_paths: tuple[str, ...] | list[str] = ()) -> TrainingSet:
     """Every verified grasp of `split`; one object cloud (seeded per object) for each (object, scale) pair,
     since the same object is synthesized at a different scale for each hand. The model's normals are estimated from
     the points as the diffusion planner estimates them from a request's cloud; the mesh's own normals are kept
-    for the training losses and the probe, which measure contact and should measure it right."""
+    for the training losses and the probe, which measure contact and should measure it right. Hands load with their
+    recorded mesh folders (a URDF file's own), then `mesh_paths`."""
     root = Path(root)
-    rec = load_records(root, split, hands)
+    rec = load_records(root, split, hands, mesh_paths=mesh_paths)
     keep = rec['quality'] >= min_quality
-    hand_list = [load_hand((root / 'hands' / f'{h}.urdf').read_text()) for h in rec['hand_ids']]
+    hand_list = [load_dataset_hand(root, h, mesh_paths) for h in rec['hand_ids']]
     keys = [(o, round(float(s), 4)) for o, s in zip(rec['object_id'][keep], rec['object_scale'][keep])]
     uniq = sorted(set(keys))
     index = {k: i for i, k in enumerate(uniq)}
