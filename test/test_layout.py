@@ -2,7 +2,8 @@
 imports rclpy, and every module says its job in its opening docstring.
 
 Rooms (docs/architecture.md): server -> msg_adapters, grasp_service, planning -> model / synthesis / physics ->
-morphology; clouds (numpy point clouds) and deadline serve every room; physics/sim and physics/shapes, what worker
+morphology; specialization (fine-tuning to one hand) sits beside grasp_service, which may read its checkpoint
+registry; clouds (numpy point clouds) and deadline serve every room; physics/sim and physics/shapes, what worker
 processes import, use neither torch nor the morphology package.
 """
 
@@ -20,7 +21,7 @@ REPO = Path(__file__).resolve().parents[1]
 PKG = 'unimorph_grasp_ros'
 BASE = {'clouds', 'deadline'}  # shared utilities every room may use
 BELOW_NODE = {'morphology', 'clouds', 'deadline', 'physics', 'model', 'synthesis', 'training', 'planning',
-              'grasp_service', 'local_dds'}
+              'specialization', 'grasp_service', 'local_dds'}
 # room -> the rooms its modules may import (besides itself)
 ALLOWED: dict[str, set[str]] = {
     'morphology': set(),
@@ -34,7 +35,8 @@ ALLOWED: dict[str, set[str]] = {
     'synthesis': {'physics', 'morphology'} | BASE,
     'training': {'model', 'synthesis', 'morphology'} | BASE,
     'planning': {'model', 'synthesis', 'physics', 'morphology'} | BASE,
-    'grasp_service': {'planning', 'model', 'synthesis', 'physics', 'morphology'} | BASE,
+    'specialization': {'training', 'planning', 'model', 'synthesis', 'physics', 'morphology'} | BASE,
+    'grasp_service': {'specialization', 'planning', 'model', 'synthesis', 'physics', 'morphology'} | BASE,
     'commands': BELOW_NODE - {'local_dds'},
     'cli': {'commands'},
     'server': BELOW_NODE | {'msg_adapters'},

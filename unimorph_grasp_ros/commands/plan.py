@@ -19,7 +19,10 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help='object mesh (.obj/.stl/.ply ...) or point cloud (.npy/.npz/.xyz/.txt/.csv/.pcd, .ply cloud)')
     p.add_argument('--planner', default='optimization',
                    help='planner name: optimization (the node default, measured best) or diffusion')
-    p.add_argument('--checkpoint', default=None, help='diffusion weights (default: the shipped checkpoint)')
+    p.add_argument('--checkpoint', default=None, help='diffusion weights (default: the hand\'s specialized checkpoint '
+                                                      'in --checkpoint-dir where one is sound, else the shipped one)')
+    p.add_argument('--checkpoint-dir', default=None, help='specialized checkpoints by hand hash (default '
+                   '$UNIMORPH_SPECIALIZED_DIR or ~/.local/share/unimorph_grasp_ros/specialized; `specialize`)')
     p.add_argument('--num-samples', type=int, default=64, help='candidates proposed')
     p.add_argument('--num-grasps', type=int, default=5, help='verified grasps wanted')
     p.add_argument('--refine-steps', type=int, default=None,
@@ -53,6 +56,18 @@ def object_cloud(obj, points: int, seed: int):
     return np.asarray(pts, dtype=float)
 
 
+def _hand_weights(args: argparse.Namespace):
+    """The hand's specialized checkpoint where the folder has a sound one for this setting, else the base weights;
+    says which on stderr."""
+    from ..specialization.registry import default_folder, description_sha1, weights_for_hand
+
+    folder = Path(args.checkpoint_dir) if args.checkpoint_dir else default_folder()
+    setting = 'pure' if args.refine_steps == 0 else 'node'
+    path, message = weights_for_hand(folder, description_sha1(Path(args.urdf).read_text()), setting=setting)
+    _log(message)
+    return path
+
+
 def run(args: argparse.Namespace) -> int:
     from ..physics import GraspCandidate, Verifier, VerifierConfig, make_object
     from ..physics.grasps_io import candidate_to_dict
@@ -63,7 +78,7 @@ def run(args: argparse.Namespace) -> int:
         return 2
     kwargs = {}
     if args.planner == 'diffusion':
-        kwargs['checkpoint'] = args.checkpoint
+        kwargs['checkpoint'] = args.checkpoint or _hand_weights(args)
         if args.refine_steps is not None:
             kwargs['refine_steps'] = args.refine_steps
         if args.guidance is not None:
