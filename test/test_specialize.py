@@ -1,0 +1,170 @@
+"""Specialization to one hand: a small real run (synthesis, fine-tuning, evaluation, report) makes a checkpoint the
+lookup finds for that hand only; refused files fall back to the base weights; a run interrupted after synthesis
+resumes at fine-tuning; `plan` picks a hand's specialized weights by itself."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+import torch
+import trimesh
+from mesh_hands import meshed_hand
+
+from unimorph_grasp_ros.cli import main as cli_main
+from unimorph_grasp_ros.grasp_service.hands import description_sha1 as node_key
+from unimorph_grasp_ros.model.checkpoint import DEFAULT_CHECKPOINT
+from unimorph_grasp_ros.morphology import embedded_hands_dir
+from unimorph_grasp_ros.specialization import registry
+from unimorph_grasp_ros.specialization.config import EvalSettings, FinetuneSettings, SpecializeConfig, SynthesisSettings
+from unimorph_grasp_ros.specialization.pipeline import Specialization
+
+TINY = dict(minutes=5.0, workers=1, threads=2,
+            synthesis=SynthesisSettings(max_objects=2, grasps_per_object=4, candidates=8, steps=30, shard_size=1),
+            finetune=FinetuneSettings(max_steps=3, objects_per_batch=2, grasps_per_object=4, warmup=1, replay=0.5,
+                                      replay_hands=2, cloud_points=1024),
+            evaluation=EvalSettings(objects=1, samples=2))
+OTHER_HAND = (embedded_hands_dir() / 'allegro_like.urdf').read_text()
+
+
+@pytest.fixture(scope='module')
+def small_run(tmp_path_factory):
+    """One small specialization of a meshed hand (meshes relative to its URDF), its checkpoint folder."""
+    tmp = tmp_path_factory.mktemp('specialize')
+    urdf = meshed_hand(tmp / 'hand')
+    run = Specialization(urdf, tmp / 'run', SpecializeConfig(**TINY), tmp / 'checkpoints', progress=False)
+    return urdf, run, run.run()
+
+
+def test_a_small_run_makes_a_checkpoint_the_lookup_finds_for_its_hand_only(small_run, tmp_path):
+    urdf, run, stages = small_run
+    assert list(stages) == ['check', 'synthesize', 'finetune', 'evaluate', 'report']
+    sha1 = node_key(urdf.read_text())  # the node's key for this description is the checkpoint's identity
+    assert stages['check']['sha1'] == run.sha1 == sha1
+    meta = json.loads((run.out / 'specialized.json').read_text())
+    assert meta['hand_sha1'] == sha1 and meta['finetune']['steps'] == 3
+    assert meta['data']['grasps'] > 0 and 0 < meta['data']['pass_rate'] <= 1 and 0 < meta['data']['yield'] <= 1
+    assert set(meta['evaluation']['rows']) == {f'{w}|{s}' for w in ('base', 'specialized') for s in ('pure', 'node')}
+    assert meta['use_for'] == [s for s, won in meta['evaluation']['wins'].items() if won]
+    assert (run.out / 'report.png').stat().st_size > 10_000
+    # installed into the run's folder exactly where it won; the file itself says the same as the JSON
+    installed = registry.checkpoint_path(run.checkpoint_dir, sha1)
+    assert installed.is_file() == bool(meta['use_for'])
+    ck = torch.load(run.out / 'specialized.pt', weights_only=True)
+    assert ck['meta']['specialized']['hand_sha1'] == sha1 and ck['meta']['training_frame']['own_spread'] == 0.0
+    # a folder with the file: found for this hand (as a checkpoint, and in each setting it won), not for another
+    folder = tmp_path / 'folder'
+    registry.install(run.out / 'specialized.pt', folder)
+    base = registry.base_identity()
+    found, message = registry.find_for_hand(folder, sha1, base, setting=None)
+    assert found == registry.checkpoint_path(folder, sha1) and 'specialized weights' in message
+    for setting in ('pure', 'node'):
+        found, message = registry.find_for_hand(folder, sha1, base, setting)
+        assert (found is not None) == (setting in meta['use_for']), message
+    found, message = registry.find_for_hand(folder, node_key(OTHER_HAND), base, setting=None)
+    assert found is None and 'no specialized checkpoint' in message
+    assert registry.weights_for_hand(folder, node_key(OTHER_HAND))[0] == DEFAULT_CHECKPOINT
+
+
+def _specialized_file(path: Path, hand_sha1: str, **changes) -> Path:
+    """The shipped weights with a specialization record (a sound file for `hand_sha1`), `changes` applied."""
+    ck = torch.load(DEFAULT_CHECKPOINT, weights_only=True)
+    ck['meta'] = dict(ck['meta']) | {'specialized': {'format': registry.FORMAT, 'format_version': 1,
+                                                     'hand_sha1': hand_sha1, 'use_for': ['pure', 'node']}}
+    if 'version' in changes:
+        ck['model_config'] = dict(ck['model_config']) | {'version': changes['version']}
+    if 'use_for' in changes:
+        ck['meta']['specialized']['use_for'] = changes['use_for']
+    path.parent.mkdir(parents=True, exist_ok=True)
+    torch.save(ck, path)
+    return path
+
+
+def test_corrupt_other_hand_and_other_version_files_are_refused_with_a_message(tmp_path):
+    sha1 = node_key((embedded_hands_dir() / 'barrett_like.urdf').read_text())
+    base = registry.base_identity()
+    folder = tmp_path / 'ckpts'
+    sound = _specialized_file(registry.checkpoint_path(folder, sha1), sha1)
+    assert registry.find_for_hand(folder, sha1, base)[0] == sound
+    cases = {
+        'cannot be read': lambda p: p.write_bytes(b'\x80\x02 not a checkpoint' * 50),
+        'truncated': lambda p: p.write_bytes(sound_bytes[: len(sound_bytes) // 2]),
+        'another hand': lambda p: _specialized_file(p, node_key(OTHER_HAND)),
+        'model version 3': lambda p: _specialized_file(p, sha1, version=3),
+        'lost the held-out evaluation in the node setting': lambda p: _specialized_file(p, sha1, use_for=['pure']),
+        'not a specialized checkpoint': lambda p: p.write_bytes(DEFAULT_CHECKPOINT.read_bytes()),
+    }
+    sound_bytes = sound.read_bytes()
+    for why, make in cases.items():
+        make(sound)
+        found, message = registry.find_for_hand(folder, sha1, base)
+        assert found is None and 'refused' in message and 'base weights' in message, (why, message)
+        if why != 'truncated':
+            assert why in message, message
+        path, message2 = registry.weights_for_hand(folder, sha1)
+        assert path == DEFAULT_CHECKPOINT and message2 == message
+    assert registry.find_for_hand(tmp_path / 'absent', sha1, base)[0] is None
+
+
+def test_plan_uses_the_hands_specialized_weights_by_itself(tmp_path, capsys):
+    urdf = embedded_hands_dir() / 'barrett_like.urdf'
+    sha1 = node_key(urdf.read_text())
+    folder = tmp_path / 'ckpts'
+    box = tmp_path / 'box.obj'
+    trimesh.creation.box(extents=(0.05, 0.05, 0.08)).export(box)
+    args = ['plan', '--urdf', str(urdf), '--object', str(box), '--planner', 'diffusion', '--no-verify',
+            '--num-samples', '4', '--num-grasps', '2', '--checkpoint-dir', str(folder),
+            '--out', str(tmp_path / 'g.json')]
+    assert cli_main(args) == 0
+    assert 'no specialized checkpoint' in capsys.readouterr().err
+    _specialized_file(registry.checkpoint_path(folder, sha1), sha1)
+    assert cli_main(args) == 0
+    assert f'specialized weights for this hand: {registry.checkpoint_path(folder, sha1)}' in capsys.readouterr().err
+    registry.checkpoint_path(folder, sha1).write_bytes(b'garbage')
+    assert cli_main(args) == 0
+    assert 'refused: it cannot be read' in capsys.readouterr().err
+
+
+def test_interrupted_after_synthesis_it_resumes_at_finetuning(tmp_path, capsys):
+    urdf = meshed_hand(tmp_path / 'hand')
+    out = tmp_path / 'run'
+    args = ['specialize', '--urdf', str(urdf), '--out', str(out), '--checkpoint-dir', str(tmp_path / 'ckpts'),
+            '--minutes', '5', '--workers', '1', '--threads', '2', '--max-objects', '2', '--candidates', '8',
+            '--grasps-per-object', '4', '--max-steps', '2', '--replay', '0', '--eval-objects', '1',
+            '--eval-samples', '2', '--no-progress']
+    assert cli_main(args + ['--stop-after', 'synthesize']) == 0
+    assert 'stopped after synthesize' in capsys.readouterr().out
+    state = json.loads((out / 'state.json').read_text())
+    assert list(state['stages']) == ['check', 'synthesize'] and state['stages']['synthesize']['grasps'] > 0
+    shards = {p: p.stat().st_mtime_ns for p in (out / 'data' / 'shards').rglob('*.npz')}
+    commands = json.loads((out / 'data' / 'manifest.json').read_text())['commands']
+    # a Ctrl-C as fine-tuning starts: the state still records synthesis as done
+    run = Specialization(urdf, out, progress=False)
+
+    def interrupt(stage):
+        raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        run.run(on_stage=interrupt)
+    started = []
+    Specialization(urdf, out, progress=False).run(stop_after='finetune', on_stage=started.append)
+    assert started == ['finetune']
+    assert cli_main(args) == 0  # and the command finishes the rest
+    captured = capsys.readouterr()
+    assert 'synthesize: done earlier, kept' in captured.err and 'finetune: done earlier, kept' in captured.err
+    assert {p: p.stat().st_mtime_ns for p in (out / 'data' / 'shards').rglob('*.npz')} == shards
+    assert json.loads((out / 'data' / 'manifest.json').read_text())['commands'] == commands
+    assert json.loads((out / 'state.json').read_text())['stages']['finetune']['steps'] == 2
+    assert 'report:' in captured.out and (out / 'report.png').is_file()
+
+
+def test_another_hand_in_a_run_folder_is_refused(tmp_path, capsys):
+    urdf = meshed_hand(tmp_path / 'hand')
+    out = tmp_path / 'run'
+    assert cli_main(['specialize', '--urdf', str(urdf), '--out', str(out), '--stop-after', 'check',
+                     '--no-progress', '--checkpoint-dir', str(tmp_path / 'c')]) == 0
+    other = tmp_path / 'other.urdf'
+    other.write_text(OTHER_HAND)
+    assert cli_main(['specialize', '--urdf', str(other), '--out', str(out), '--no-progress']) == 2
+    assert 'another hand' in capsys.readouterr().err
