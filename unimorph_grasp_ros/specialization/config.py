@@ -48,7 +48,7 @@ class FinetuneSettings:
 class EvalSettings:
     """Held-out evaluation: test-split objects (never synthesized), the same seeded clouds for both weights."""
 
-    objects: int = 6  # at most; fewer when the time share runs out (at least one)
+    objects: int = 12  # at most; fewer when the time share runs out (at least one)
     samples: int = 16  # proposals per object, setting and weights
     settings: tuple[str, ...] = ('pure', 'node')
 
