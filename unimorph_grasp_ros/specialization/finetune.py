@@ -66,13 +66,10 @@ def _spent(trainer: Trainer) -> float:
     return float(trainer.history[-1]['time']) if trainer.history else 0.0
 
 
-def _step_seconds(trainer: Trainer, window: int = 20) -> float | None:
-    """Recent seconds per step (the first steps also build point subsets: skip them once there are more)."""
-    h = trainer.history
-    if len(h) < 2:
-        return None
-    k = min(window, len(h) - 1)
-    return (h[-1]['time'] - h[-1 - k]['time']) / k
+def _step_seconds(trainer: Trainer) -> float | None:
+    """Mean seconds per step of the run so far: steadier than a recent window on a shared machine, so the planned
+    length (and with it the learning rate) moves little between re-plans."""
+    return _spent(trainer) / len(trainer.history) if trainer.history else None
 
 
 def train_for(trainer: Trainer, seconds: float, max_steps: int, progress: bool) -> None:
