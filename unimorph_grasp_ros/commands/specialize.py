@@ -30,7 +30,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument('--replay', type=float, default=None, help='share of training objects from the base dataset')
     p.add_argument('--seed', type=int, default=0)
     p.add_argument('--workers', type=int, default=2, help='synthesis and verifier processes')
-    p.add_argument('--threads', type=int, default=0, help='torch threads for fine-tuning (0: one per core)')
+    p.add_argument('--threads', type=int, default=1, help='torch threads for fine-tuning (0: one per core; 1, the '
+                   'default, steps steadily beside other work)')
     p.add_argument('--max-objects', type=int, default=0, help='cap on synthesized objects (0: as time allows)')
     p.add_argument('--max-steps', type=int, default=0, help='cap on fine-tuning steps (0: as time allows)')
     p.add_argument('--grasps-per-object', type=int, default=None, help='synthesis: verified grasps per object')

@@ -58,7 +58,9 @@ class SpecializeConfig:
     minutes: float = 30.0
     seed: int = 0
     workers: int = 2
-    threads: int = 0  # torch threads for fine-tuning (0: one per core)
+    #: torch threads for fine-tuning (0: one per core). 1: on a 2-core machine that also runs other work, 2 threads
+    #: spin-wait (0.4-21 s per step, 88 steps in 400 s), 1 thread steps steadily (0.6-1.0 s, 100 steps in 76 s)
+    threads: int = 1
     base: str | None = None  # base weights (None: the shipped checkpoint)
     base_data: str | None = None  # replay dataset (None: the repository's data/grasps_v1 when present)
     synthesis: SynthesisSettings = field(default_factory=SynthesisSettings)
