@@ -27,7 +27,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument('--base', default=None, help='base weights (default: the shipped checkpoint)')
     p.add_argument('--base-data', default=None,
                    help='dataset the replay share comes from (default: the repository\'s data/grasps_v1 if present)')
-    p.add_argument('--replay', type=float, default=None, help='share of training objects from the base dataset')
+    p.add_argument('--replay', type=float, default=None, help='share of training objects from the base dataset '
+                   '(default 0: measured level or worse than the hand\'s data alone)')
     p.add_argument('--seed', type=int, default=0)
     p.add_argument('--workers', type=int, default=2, help='synthesis and verifier processes')
     p.add_argument('--threads', type=int, default=1, help='torch threads for fine-tuning (0: one per core; 1, the '

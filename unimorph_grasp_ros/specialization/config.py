@@ -11,8 +11,8 @@ TIME_SHARES = {'synthesize': 0.40, 'finetune': 0.45, 'evaluate': 0.15}
 
 
 def repo_base_data() -> Path | None:
-    """The dataset the shipped weights were trained on, where a source checkout has it (a replay share of it keeps
-    the fine-tuned weights near what they knew); None elsewhere."""
+    """The dataset the shipped weights were trained on, where a source checkout has it (a replay share of it would
+    keep the fine-tuned weights near what they knew); None elsewhere."""
     path = Path(__file__).resolve().parents[2] / 'data' / 'grasps_v1'
     return path if (path / 'manifest.json').is_file() else None
 
@@ -39,7 +39,10 @@ class FinetuneSettings:
     warmup: int = 50
     objects_per_batch: int = 8
     grasps_per_object: int = 16
-    replay: float = 0.25  # share of the training objects drawn from the base dataset (0: the hand's data alone)
+    #: share of the training objects drawn from the base dataset (0: the hand's data alone). 0: on the real Allegro
+    #: a 0.25 replay was level or worse (robust passes of 192 held-out proposals, 15 min: pure 23 vs 26, node 93 vs
+    #: 96; 100 steps: 23 vs 29, 73 vs 82 of 160; benchmarks/results/specialize/allegro_hand.json)
+    replay: float = 0.0
     replay_hands: int = 8  # base-dataset hands the replay draws from
     cloud_points: int = 2048
 
