@@ -142,3 +142,14 @@ def test_synthesize_and_train_a_urdf_whose_meshes_are_relative_to_it(tmp_path, m
     data = training_set(out)
     assert len(data) == manifest['num_grasps'] and data.hands[0].sha1 == load_hand(urdf).sha1
     assert cli_main(['synthesize', '--resume', '--out', str(out), '--workers', '1', '--no-progress']) == 0
+
+
+def test_synthesize_plans_a_real_hand_whose_meshes_sit_beside_its_urdf(tmp_path, monkeypatch, capsys):
+    """A vendor hand folder as users have them (URDF + meshes/ with relative paths), from another folder."""
+    from conftest import shared_hand
+
+    urdf = shared_hand('allegro_hand')
+    monkeypatch.chdir(tmp_path)
+    assert cli_main(['synthesize', '--hands', str(urdf), '--objects-per-hand', '2', '--shard-size', '2',
+                     '--out', str(tmp_path / 'ds'), '--dry-run']) == 0
+    assert '1 shards planned, 1 to do, 2 (hand, object) jobs' in capsys.readouterr().out
