@@ -22,7 +22,10 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help='object mesh (.obj/.stl/.ply ...; a seeded surface sample is planned on) or point cloud '
                         '(.npy/.npz/.xyz/.txt/.csv/.pcd, .ply cloud), in the frame the grasps come back in')
     p.add_argument('--planner', default='auto', help='optimization, diffusion or auto (the node default)')
-    p.add_argument('--checkpoint', default='', help='diffusion weights (default: the shipped checkpoint)')
+    p.add_argument('--checkpoint', default='', help='diffusion weights (default: the hand\'s specialized checkpoint '
+                                                    'in --checkpoint-dir where one is sound, else the shipped one)')
+    p.add_argument('--checkpoint-dir', default=None, help='specialized checkpoints by hand hash (default '
+                   '$UNIMORPH_SPECIALIZED_DIR or ~/.local/share/unimorph_grasp_ros/specialized; `specialize`)')
     p.add_argument('--num-grasps', type=int, default=0, help='verified grasps wanted (0: the node default, 5)')
     p.add_argument('--num-samples', type=int, default=0, help='candidates per round (0: the node default, 64)')
     p.add_argument('--timeout', type=float, default=0.0, help='seconds for the whole request (0: the node default)')
@@ -83,7 +86,20 @@ def planner_options(args: argparse.Namespace):
     from ..grasp_service.planners import PlannerOptions
 
     extra = {k: v for k, v in (('refine_steps', args.refine_steps), ('guidance', args.guidance)) if v is not None}
-    return PlannerOptions(checkpoint=args.checkpoint, diffusion=extra)
+    checkpoint = args.checkpoint or (str(_hand_weights(args)) if args.planner in ('diffusion', 'auto') else '')
+    return PlannerOptions(checkpoint=checkpoint, diffusion=extra)
+
+
+def _hand_weights(args: argparse.Namespace):
+    """The hand's specialized checkpoint where the folder has a sound one for this setting, else the base weights;
+    says which on stderr."""
+    from ..specialization.registry import default_folder, description_sha1, weights_for_hand
+
+    folder = Path(args.checkpoint_dir) if args.checkpoint_dir else default_folder()
+    setting = 'pure' if args.refine_steps == 0 else 'node'
+    path, message = weights_for_hand(folder, description_sha1(Path(args.urdf).read_text()), setting=setting)
+    _log(message)
+    return path
 
 
 def run(args: argparse.Namespace) -> int:
