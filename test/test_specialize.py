@@ -168,3 +168,57 @@ def test_another_hand_in_a_run_folder_is_refused(tmp_path, capsys):
     other.write_text(OTHER_HAND)
     assert cli_main(['specialize', '--urdf', str(other), '--out', str(out), '--no-progress']) == 2
     assert 'another hand' in capsys.readouterr().err
+
+
+def test_the_service_plans_a_hand_on_its_own_weights_and_every_other_hand_on_the_base(tmp_path):
+    """The request path (node and CLI) with a checkpoint folder: the hand's own weights serve 'diffusion' and
+    'auto' (which gives them the first part and starts from what they measured); another hand, and the same hand
+    once its file is corrupt, get the base weights; each result says which."""
+    import numpy as np
+
+    from unimorph_grasp_ros.grasp_service import GraspRequest, GraspService, HandOptions, Settings
+    from unimorph_grasp_ros.grasp_service.planners import PlannerOptions
+    from unimorph_grasp_ros.grasp_service.weights import SpecializedWeights
+
+    barrett, allegro = ((embedded_hands_dir() / f'{h}.urdf').read_text() for h in ('barrett_like', 'allegro_like'))
+    sha1, folder = node_key(barrett), tmp_path / 'ckpts'
+    path = _specialized_file(registry.checkpoint_path(folder, sha1), sha1)
+    ck = torch.load(path, weights_only=True)
+    ck['meta']['specialized']['evaluation'] = {'rows': {'specialized|node': {'proposed': 100, 'paper': 80,
+                                                                             'robust': 60}}}
+    torch.save(ck, path)
+    options = PlannerOptions()
+    svc = GraspService(options.factory(), weights=SpecializedWeights(folder, options.specialized))
+    cloud = trimesh.creation.box(extents=(0.05, 0.05, 0.08)).sample(1024) + [0.3, 0.0, 0.5]
+
+    def plan(planner: str):
+        job = svc.begin()
+        with job:
+            return svc.plan(job, GraspRequest(cloud=cloud, planner=planner, verify=False, num_grasps=2,
+                                              num_samples=4, seed=1), Settings())
+    try:
+        st = svc.set_description(barrett, HandOptions())
+        assert st.loaded and st.weights == f'specialized weights for this hand: {path}'
+        weights = svc.hand_weights()
+        assert weights.path == str(path) and weights.measured == {'paper': (100, 80), 'robust': (100, 60)}
+        out = plan('diffusion')
+        assert out.status.name == 'SUCCESS' and f'(weights: specialized weights for this hand: {path})' in out.message
+        own, base = svc._planners.get('diffusion', weights.path), svc.planner('diffusion')
+        assert own is not base and str(own.checkpoint) == str(path)
+        assert plan('auto').status.name == 'SUCCESS'
+        auto = svc._planners.get('auto', weights.path)
+        assert list(auto.planners) == ['diffusion', 'optimization'] and auto.planners['diffusion'] is own
+        assert auto.records(st.entry.hand)['diffusion'].passed == 60  # started from its measured verdicts
+        assert svc.pass_counts('auto', 'robust') == (100, 60)  # the first part is sized from that rate
+        assert list(svc.planner('auto').planners)[0] == 'optimization'  # the base auto is untouched
+        st = svc.set_description(allegro, HandOptions())
+        assert 'no specialized checkpoint' in st.weights and svc.hand_weights().path is None
+        assert 'base weights' in plan('diffusion').message
+        path.write_bytes(b'garbage')  # sent again, the hand is looked up again: the file is refused
+        st = svc.set_description(barrett, HandOptions())
+        assert 'refused: it cannot be read' in st.weights and svc.hand_weights().path is None
+        out = plan('diffusion')
+        assert out.status.name == 'SUCCESS' and 'refused' in out.message
+        assert np.isfinite(out.grasps[0].grasp.joints).all()
+    finally:
+        svc.close()

@@ -86,20 +86,18 @@ def planner_options(args: argparse.Namespace):
     from ..grasp_service.planners import PlannerOptions
 
     extra = {k: v for k, v in (('refine_steps', args.refine_steps), ('guidance', args.guidance)) if v is not None}
-    checkpoint = args.checkpoint or (str(_hand_weights(args)) if args.planner in ('diffusion', 'auto') else '')
-    return PlannerOptions(checkpoint=checkpoint, diffusion=extra)
+    return PlannerOptions(checkpoint=args.checkpoint, diffusion=extra)
 
 
-def _hand_weights(args: argparse.Namespace):
-    """The hand's specialized checkpoint where the folder has a sound one for this setting, else the base weights;
-    says which on stderr."""
-    from ..specialization.registry import default_folder, description_sha1, weights_for_hand
+def hand_weights(args: argparse.Namespace, options):
+    """Where the hand's own weights are looked up (none when --checkpoint names the weights to use)."""
+    from ..grasp_service.weights import SpecializedWeights
+    from ..specialization.registry import default_folder
 
-    folder = Path(args.checkpoint_dir) if args.checkpoint_dir else default_folder()
-    setting = 'pure' if args.refine_steps == 0 else 'node'
-    path, message = weights_for_hand(folder, description_sha1(Path(args.urdf).read_text()), setting=setting)
-    _log(message)
-    return path
+    if args.checkpoint:
+        return None
+    return SpecializedWeights(Path(args.checkpoint_dir) if args.checkpoint_dir else default_folder(),
+                              options.specialized)
 
 
 def run(args: argparse.Namespace) -> int:
@@ -115,13 +113,16 @@ def run(args: argparse.Namespace) -> int:
     except (OSError, ValueError) as exc:
         print(f'error: {exc}', file=sys.stderr)
         return 2
-    svc = GraspService(planner_options(args).factory())
+    options = planner_options(args)
+    svc = GraspService(options.factory(), weights=hand_weights(args, options))
     try:
-        options = HandOptions(mesh_search_paths=(str(Path(args.urdf).resolve().parent), *args.mesh_path))
-        status = svc.set_description(urdf, options)
+        status = svc.set_description(urdf, HandOptions(mesh_search_paths=(str(Path(args.urdf).resolve().parent),
+                                                                          *args.mesh_path)))
         if not status.loaded:
             print(f'error: {args.urdf}: {status.error}', file=sys.stderr)
             return 2
+        if status.weights and args.planner in ('auto', 'diffusion'):
+            _log(status.weights)
         _log(f'hand {status.entry.hand.name} ({len(status.entry.hand.dof_names)} DoF), object {args.object} '
              f'({len(cloud)} points), planner {args.planner}')
         t0 = time.perf_counter()

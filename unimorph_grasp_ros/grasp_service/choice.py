@@ -122,6 +122,14 @@ class PlannerChoice:
                     r = self._record(hand, name)
                     r.passed, r.failed = r.passed + bool(ok), r.failed + (not ok)
 
+    def prior(self, hand: Hand, name: str, checked: int, passed: int) -> None:
+        """Start planner `name`'s record on `hand` from verdicts measured elsewhere (a specialized checkpoint's
+        held-out evaluation), unless the hand has a history already."""
+        with self._lock:
+            r = self._record(hand, name)
+            if name in self.planners and not (r.passed or r.failed or r.proposed):
+                r.passed, r.failed = int(passed), int(checked) - int(passed)
+
     def records(self, hand: Hand) -> dict[str, Record]:
         """A copy of each planner's history on `hand`."""
         with self._lock:

@@ -19,6 +19,7 @@ from collections.abc import Callable
 from ..deadline import Deadline
 from ..planning import Planner, available_planners
 from .anytime import Progress, SearchResult, first_part_size, search
+from .choice import AUTO, PlannerChoice
 from .context import RequestContext, RequestError, build_context
 from .executable import ExecutableGrasp, make_executable
 from .hand_registry import Arrival, HandRegistry, HandStatus, no_hand_reason
@@ -27,6 +28,7 @@ from .outcome import PREPROCESSING, WAITING_FOR_HAND, Feedback, Outcome, Reporte
 from .planners import PlannerCache, fixed_call_cost, observer, planner_names
 from .request import GraspRequest, InvalidRequest, Plan, Settings, Status, request_timeout, resolve
 from .verifiers import Lease, VerifierCache, default_factory
+from .weights import HandWeights, SpecializedWeights
 
 __all__ = ['Feedback', 'GraspService', 'HandStatus', 'Job', 'Outcome', 'PassCounts', 'planner_names',
            'verifier_profiles']
@@ -80,6 +82,11 @@ class PassCounts:
         with self._lock:
             return self._counts.get(key, (0, 0))
 
+    def start(self, key: tuple[str, str, str], checked: int, passed: int) -> None:
+        """Counts for a key that has none yet (what a hand's own weights measured before any request)."""
+        with self._lock:
+            self._counts.setdefault(key, (int(checked), int(passed)))
+
     def add(self, key: tuple[str, str, str], checked: int, passed: int) -> None:
         with self._lock:
             c, p = self._counts.get(key, (0, 0))
@@ -87,9 +94,12 @@ class PassCounts:
 
 
 class GraspService:
-    def __init__(self, planner_factory: Callable[[str], Planner], verifier_factory=default_factory):
+    def __init__(self, planner_factory: Callable[[str], Planner], verifier_factory=default_factory,
+                 weights: SpecializedWeights | None = None):
+        """`weights`: where hands' own diffusion weights are looked up (None: the base weights for every hand)."""
         self._hands = HandRegistry()
-        self._planners = PlannerCache(planner_factory)
+        self._weights = weights
+        self._planners = PlannerCache(planner_factory, None if weights is None else weights.make)
         self._verifiers = VerifierCache(verifier_factory)
         self._pass_counts = PassCounts()
         self._slot = threading.Lock()
@@ -102,6 +112,9 @@ class GraspService:
         leaves the previous hand in service. `warm` = (profile, workers) starts that verifier right away."""
         status, new = self._hands.set_description(urdf_text, options)
         if new:
+            if self._weights is not None:  # a file installed since the hand was last in service is found
+                self._weights.forget(status.entry.description_sha1)
+                status.weights = self._weights.for_hand(status.entry.description_sha1).message
             self._verifiers.retire_except(status.entry.hand.sha1)
             if warm is not None:
                 try:
@@ -125,8 +138,13 @@ class GraspService:
 
     # -- planners ----------------------------------------------------------------------------------------------
     def planner(self, name: str) -> Planner:
-        """The planner called `name`, built on first use (planners.PlannerCache)."""
+        """The planner called `name`, built on first use (planners.PlannerCache), on the base weights."""
         return self._planners.get(name)
+
+    def hand_weights(self, entry: HandEntry | None = None) -> HandWeights | None:
+        """The diffusion weights for the hand in service (or `entry`); None without a checkpoint folder."""
+        entry = entry or self._hands.entry
+        return None if self._weights is None or entry is None else self._weights.for_hand(entry.description_sha1)
 
     def planner_problem(self, name: str) -> str:
         """Why planner `name` cannot be built ('' if it can): a missing checkpoint is a planner unavailable."""
@@ -176,7 +194,9 @@ class GraspService:
             report(PREPROCESSING)
             ctx = build_context(request, plan, settings, entry, request_id, job._arm(plan.timeout, t0))
             result.num_points = ctx.num_points
-            planner = self._ready_planner(plan.planner)
+            weights = self.hand_weights(entry)
+            planner = self._ready_planner(plan.planner, weights)
+            self._start_from(ctx, planner, weights)
             if plan.verify:  # start (or keep warming) the verifier now; the first part proposes meanwhile
                 self._verifiers.warm(entry.hand, plan.verifier_profile, settings.verifier_workers)
             result.time_preprocess = time.monotonic() - t0
@@ -190,6 +210,8 @@ class GraspService:
         result.account(found)
         result.planned = True
         status, text = message(found, plan, ctx.scene, ctx.seen, arrival.error, entry)
+        if weights is not None and plan.planner in (AUTO, 'diffusion'):
+            text += f' (weights: {weights.message})'
         return result.finish(status, text, t0)
 
     def _wait_for_hand(self, job: Job, request: GraspRequest, settings: Settings, t0: float,
@@ -210,13 +232,25 @@ class GraspService:
                                                 f'{settings.cloud_topic!r}')
         return plan
 
-    def _ready_planner(self, name: str) -> Planner:
-        problem = self._planners.problem(name)
+    def _ready_planner(self, name: str, weights: HandWeights | None) -> Planner:
+        path = None if weights is None else weights.path
+        problem = self._planners.problem(name, path)
         if problem:
             others = [n for n in available_planners() if n != name]
             raise RequestError(Status.FAILED, f'planner {name!r} unavailable: {problem}'
                                + (f' (other planners: {", ".join(others)})' if others else ''))
-        return self._planners.get(name)
+        return self._planners.get(name, path)
+
+    def _start_from(self, ctx: RequestContext, planner: Planner, weights: HandWeights | None) -> None:
+        """A hand's own weights start the search from what they measured (grasp_service.weights): the first part is
+        sized from their pass rate, and `auto` starts them with their verdicts (and gives them the first part)."""
+        plan = ctx.plan
+        if weights is None or weights.path is None or plan.planner not in (AUTO, 'diffusion'):
+            return
+        checked, passed = weights.measured.get(plan.verifier_profile, (0, 0))
+        self._pass_counts.start((ctx.entry.description_sha1, plan.planner, plan.verifier_profile), checked, passed)
+        if isinstance(planner, PlannerChoice):
+            planner.prior(ctx.entry.hand, 'diffusion', checked, passed)
 
     def _search(self, ctx: RequestContext, planner: Planner,
                 report: Reporter | None) -> tuple[SearchResult, list[ExecutableGrasp]]:

@@ -24,6 +24,7 @@ class HandStatus:
     entry: HandEntry | None = None  # the hand in service afterwards (the kept one on rejection)
     error: str = ''
     error_type: str = ''
+    weights: str = ''  # which diffusion weights serve it (grasp_service.weights), when a folder is configured
 
 
 @dataclass(frozen=True)

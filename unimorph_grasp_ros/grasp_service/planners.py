@@ -40,6 +40,10 @@ class PlannerOptions:
     def factory(self) -> PlannerFactory:
         return lambda name: make_planner(name, **self.keywords(name))
 
+    def specialized(self, checkpoint: str) -> Planner:
+        """The diffusion planner on a hand's own weights (grasp_service.weights), otherwise as configured."""
+        return make_planner('diffusion', **{**self.keywords('diffusion'), 'checkpoint': checkpoint})
+
 
 def planner_names() -> list[str]:
     """What a request or the `planner` parameter may name: every registered planner, and AUTO."""
@@ -47,37 +51,40 @@ def planner_names() -> list[str]:
 
 
 class PlannerCache:
-    """Planners built on first use and kept for the service's life (a model checkpoint loads once)."""
+    """Planners built on first use and kept for the service's life (a model checkpoint loads once); with a hand's
+    own weights (grasp_service.weights.HandWeights), 'diffusion' and AUTO are built on them, once per file."""
 
-    def __init__(self, factory: PlannerFactory):
-        self._factory = factory
+    def __init__(self, factory: PlannerFactory, specialized: Callable[[str], Planner] | None = None):
+        self._factory, self._specialized = factory, specialized
         self._lock = threading.Lock()
-        self._planners: dict[str, Planner] = {}
+        self._planners: dict[tuple[str, str], Planner] = {}
 
-    def get(self, name: str) -> Planner:
-        """The planner called `name`; AUTO chooses among the registered planners that build, the optimizer first
-        (it needs no weights and serves any hand, so a new hand's first part is its)."""
-        if name == AUTO:
-            with self._lock:
-                if AUTO in self._planners:
-                    return self._planners[AUTO]
-            names = sorted(available_planners(), key=lambda n: n != PREFERRED)
-            arms = {n: self.get(n) for n in names if not self.problem(n)}
-            with self._lock:
-                return self._planners.setdefault(AUTO, PlannerChoice(arms))
+    def get(self, name: str, weights: str | None = None) -> Planner:
+        """The planner called `name` (on the specialized checkpoint `weights` where given and it has weights); AUTO
+        chooses among the registered planners that build, the optimizer first (it needs no weights and serves any
+        hand, so a new hand's first part is its), or the hand's own diffusion weights first (they measured better)."""
+        weights = weights if weights and self._specialized is not None and name in (AUTO, 'diffusion') else None
+        key = (name, weights or '')
         with self._lock:
-            if name not in self._planners:
-                self._planners[name] = self._factory(name)
-            return self._planners[name]
+            if key in self._planners:
+                return self._planners[key]
+        if name == AUTO:
+            first = 'diffusion' if weights else PREFERRED
+            names = sorted(available_planners(), key=lambda n: n != first)
+            planner = PlannerChoice({n: self.get(n, weights) for n in names if not self.problem(n, weights)})
+        else:
+            planner = self._specialized(weights) if weights else self._factory(name)
+        with self._lock:
+            return self._planners.setdefault(key, planner)
 
-    def problem(self, name: str) -> str:
+    def problem(self, name: str, weights: str | None = None) -> str:
         """Why planner `name` cannot be built ('' if it can): a missing or unreadable checkpoint makes a planner
         unavailable, not the node unable to run. Other errors (a bad device, a bug) propagate. Not cached: a
         checkpoint put in place later is picked up."""
         from ..model.checkpoint import CheckpointError
 
         try:
-            self.get(name)
+            self.get(name, weights)
         except (FileNotFoundError, CheckpointError) as exc:
             return str(exc)
         except ValueError as exc:  # AUTO with no planner that builds; elsewhere a bad setting, which propagates

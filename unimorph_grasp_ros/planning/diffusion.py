@@ -124,6 +124,7 @@ class DiffusionPlanner:
         if sampler not in SAMPLERS:
             raise ValueError(f'sampler must be one of {SAMPLERS}, got {sampler!r}')
         # the network runs on `device`; FK, ranking, guidance and refinement stay on the CPU
+        self.checkpoint = Path(checkpoint) if checkpoint else None  # None: the shipped weights
         self.model = load_model(checkpoint).to(self.device)
         self.refine = OptimizerConfig(steps=int(refine_steps), noise=0.0) if refine_steps > 0 else None
         if guidance is None:

@@ -64,6 +64,11 @@ def specialized_meta(ck: dict) -> dict | None:
     return meta if isinstance(meta, dict) and meta.get('format') == FORMAT else None
 
 
+def meta_of(path: str | os.PathLike) -> dict | None:
+    """The specialization record of the checkpoint at `path` (None if it has none)."""
+    return specialized_meta(_load(Path(path)))
+
+
 def check_checkpoint(path: str | os.PathLike, hand_sha1: str, base_meta: dict, setting: str | None = 'node') -> str:
     """Why the file at `path` must not serve hand `hand_sha1` in `setting` ('' if it may); `setting` None asks
     only whether it is a sound checkpoint for that hand."""
