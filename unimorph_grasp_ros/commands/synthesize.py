@@ -22,7 +22,13 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument('--candidates', type=int, default=48, help='optimized candidates per (hand, object)')
     p.add_argument('--steps', type=int, default=150, help='optimization steps')
     p.add_argument('--shard-size', type=int, default=8, help='objects per shard (the unit of resume)')
-    p.add_argument('--workers', type=int, default=2, help='worker processes')
+    p.add_argument('--workers', type=int, default=2, help='worker processes (with --ray and no cluster: the '
+                                                          'local Ray instance\'s CPUs)')
+    p.add_argument('--ray', nargs='?', const='local', default=None, metavar='ADDRESS',
+                   help='run the shards as Ray tasks: on the cluster at ADDRESS (auto, HOST:PORT, ray://HOST:10001), '
+                        'or, without one, on RAY_ADDRESS or a local instance (docs/scale.md)')
+    p.add_argument('--ray-retries', type=int, default=3, help='with --ray: runs of a shard whose worker died, '
+                                                              'after the first')
     p.add_argument('--seed', type=int, default=0)
     p.add_argument('--profile', default='paper', choices=('paper', 'robust'), help='verifier profile that accepts')
     p.add_argument('--robust-metric', action='store_true', help='also record the robust verdict of accepted grasps')
@@ -30,7 +36,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument('--out', required=True, help='dataset folder (created; an existing one is resumed)')
     p.add_argument('--resume', action='store_true',
                    help='continue the dataset in --out with its recorded hands and settings (only --workers, '
-                        '--max-shards and --no-progress are taken from this command line)')
+                        '--ray, --ray-retries, --max-shards and --no-progress are taken from this command line)')
     p.add_argument('--dry-run', action='store_true', help='print the plan and exit')
     add_mesh_path(p)
     p.add_argument('--no-progress', action='store_true')
@@ -94,7 +100,8 @@ def run(args: argparse.Namespace) -> int:
     command = 'unimorph-grasp synthesize ' + ' '.join(shlex.quote(a) for a in sys.argv[2:]) \
         if len(sys.argv) > 1 and sys.argv[1] == 'synthesize' else ''
     try:
-        out = generate(cfg, sources, command=command, progress=not args.no_progress, max_shards=args.max_shards)
+        out = generate(cfg, sources, command=command, progress=not args.no_progress, max_shards=args.max_shards,
+                       ray=args.ray, retries=args.ray_retries)
     except ValueError as exc:
         print(f'error: {exc}', file=sys.stderr)
         return 2

@@ -1,8 +1,10 @@
-"""Dataset generation: hands x objects x grasps-per-object, in worker processes, resumable shard by shard.
+"""Dataset generation: hands x objects x grasps-per-object, in worker processes or Ray tasks, resumable shard by shard.
 
 Each worker takes a whole shard (one hand, a few objects), runs the synthesis job of every object with its own
-in-process verifier, and writes the shard atomically. A rerun with the same arguments plans the same shards and
-skips every shard file that exists, so an interrupted run loses at most the shards in flight.
+in-process verifier, and writes the shard atomically (with Ray, the driver writes what the task returns). A rerun
+with the same arguments plans the same shards and skips every shard file that exists, so an interrupted run loses
+at most the shards in flight; every job's seed comes from (seed, hand, object), so the grasps do not depend on how
+many workers ran them.
 """
 
 from __future__ import annotations
@@ -15,6 +17,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from ..morphology import EMBEDDED_HANDS, Hand, embedded_hands_dir, load_hand
+from ..ray_tasks import fault_point
 from .dataset import ShardPlan, hand_mesh_paths, plan_shards, shard_meta, update_manifest, write_hand, write_shard
 from .engine import EngineConfig, synthesize_object
 from .handinfo import hand_info
@@ -116,9 +119,9 @@ def _worker_init() -> None:
     torch.set_num_threads(1)
 
 
-def run_shard(root: Path, plan: ShardPlan, source: HandSource | str, cfg: EngineConfig, seed: int,
-              events=None) -> dict:
-    """Synthesize every object of one shard and write it; returns the shard's metadata."""
+def shard_results(plan: ShardPlan, source: HandSource | str, cfg: EngineConfig, seed: int, events=None) -> list:
+    """Synthesize every object of one shard (nothing written): what a pool worker or a Ray task computes. Each
+    job's seed depends on (seed, hand, object) alone, so the results do not depend on who runs them."""
     hand = source.load() if isinstance(source, HandSource) else load_hand(source)
     info = hand_info(hand)
     results = []
@@ -127,7 +130,15 @@ def run_shard(root: Path, plan: ShardPlan, source: HandSource | str, cfg: Engine
         results.append(res)
         if events is not None:
             events.put((plan.hand_id, res.candidates, res.verified, res.seconds_optimize + res.seconds_verify))
-    write_shard(root, plan, hand, results)
+        fault_point(plan.relpath)  # a test may end this worker here, mid-shard (ray_tasks.FAULT_ENV)
+    return results
+
+
+def run_shard(root: Path, plan: ShardPlan, source: HandSource | str, cfg: EngineConfig, seed: int,
+              events=None) -> dict:
+    """Synthesize every object of one shard and write it; returns the shard's metadata."""
+    hand = source.load() if isinstance(source, HandSource) else load_hand(source)
+    write_shard(root, plan, hand, shard_results(plan, source, cfg, seed, events))
     return shard_meta(Path(root) / plan.relpath)
 
 
@@ -159,10 +170,13 @@ def pending_shards(cfg: RunConfig, hands: list[Hand]) -> tuple[list[ShardPlan], 
 
 
 def generate(cfg: RunConfig, sources: list[HandSource], command: str = '', progress: bool = True,
-             max_shards: int | None = None, time_limit: float = 0.0) -> dict:
+             max_shards: int | None = None, time_limit: float = 0.0, ray: str | None = None,
+             retries: int = 3) -> dict:
     """Run (or resume) a generation; returns {'manifest', 'run': per-hand stats of this run, 'seconds',
     'remaining': planned shards still to do}. `time_limit` > 0 (seconds): no shard starts after that much time
-    (those running finish), so a time-boxed run ends with whole shards and resumes from there."""
+    (those running finish), so a time-boxed run ends with whole shards and resumes from there. `ray`: run the
+    shards as Ray tasks on that cluster ('local': a local instance of `cfg.workers` CPUs; ray_tasks.cluster), a
+    task whose worker dies retried up to `retries` times; this process writes every shard."""
     from tqdm import tqdm
 
     root = Path(cfg.root)
@@ -206,15 +220,29 @@ def generate(cfg: RunConfig, sources: list[HandSource], command: str = '', progr
     def may_start() -> bool:
         return time_limit <= 0 or time.monotonic() - t0 < time_limit
 
+    def finished(p: ShardPlan) -> None:
+        run.setdefault(p.hand_id, _new_stats())['shards'] += 1
+        update_manifest(root)
+
     waiting = list(todo)
-    if cfg.workers <= 1:
+    if ray is not None and todo:
+        from ..ray_tasks import cluster, map_unordered
+        hand_of = {h.hand_id: h for h in hands}
+        with cluster(ray, cfg.workers) as cpus:
+            items = ((p, (p, source_of[p.hand_id], cfg.engine, cfg.seed)) for p in waiting)
+            # twice the cluster's CPUs in flight: a worker never waits for the driver to write a shard
+            for p, results in map_unordered(shard_results, items, retries, 2 * cpus, may_start):
+                write_shard(root, p, hand_of[p.hand_id], results)
+                for r in results:
+                    note(p.hand_id, r.candidates, r.verified, r.seconds_optimize + r.seconds_verify)
+                finished(p)
+    elif cfg.workers <= 1:
         while waiting and may_start():
             p = waiting.pop(0)
             meta = run_shard(root, p, source_of[p.hand_id], cfg.engine, cfg.seed)
             for o in meta['objects']:
                 note(p.hand_id, o['candidates'], o['verified'], o['seconds_optimize'] + o['seconds_verify'])
-            run.setdefault(p.hand_id, _new_stats())['shards'] += 1
-            update_manifest(root)
+            finished(p)
     elif todo:
         ctx = mp.get_context('spawn')
         with ctx.Manager() as manager, ctx.Pool(cfg.workers, initializer=_worker_init) as pool:
@@ -235,9 +263,7 @@ def generate(cfg: RunConfig, sources: list[HandSource], command: str = '', progr
                     pass
                 for p in [p for p, j in jobs.items() if j.ready()]:
                     jobs.pop(p).get()  # re-raises a worker's error
-                    run.setdefault(p.hand_id, _new_stats())
-                    run[p.hand_id]['shards'] += 1
-                    update_manifest(root)
+                    finished(p)
                 submit()
             while True:
                 try:

@@ -1,0 +1,117 @@
+"""`unimorph-grasp synthesize --ray` on a real local Ray instance: the same grasps as the local pool with 1 and with 2
+workers and after a worker dies mid-shard (Ray's retry re-runs it); an interrupted run, resumed, re-does no finished
+shard. Ray binds to the machine's network address, so every Ray run here is in a network namespace of its own that
+has only loopback (`unshare -n`): its traffic never leaves the machine."""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from unimorph_grasp_ros.cli import main as cli_main
+from unimorph_grasp_ros.morphology import embedded_hands_dir, load_hand
+from unimorph_grasp_ros.ray_tasks import FAULT_ENV
+
+REPO = Path(__file__).resolve().parents[1]
+HANDS = ('barrett_like', 'allegro_like')
+# 2 hands x 2 objects, one object per shard: 4 shards of ~0.5 s each
+ARGS = ['synthesize', '--hands', *HANDS, '--objects-per-hand', '2', '--grasps-per-object', '2', '--candidates', '8',
+        '--steps', '30', '--shard-size', '1', '--no-progress']
+TIMINGS = {'meta', 'sim_seconds'}  # what differs between two runs of the same shard: the clock, not the grasp
+LOOPBACK_NS = ['unshare', '-n', 'sh', '-c', 'ip link set lo up && exec "$0" "$@"']
+
+
+@pytest.fixture(scope='module')
+def netns() -> None:
+    try:
+        ok = subprocess.run([*LOOPBACK_NS, 'true'], capture_output=True, timeout=30).returncode == 0
+    except (OSError, subprocess.TimeoutExpired):
+        ok = False
+    if not ok:
+        pytest.skip('needs `unshare -n` (root, as in CI) to keep Ray on loopback in a network namespace of its own')
+
+
+@pytest.fixture(scope='module')
+def reference(tmp_path_factory) -> Path:
+    """The dataset of the local path (no Ray, one worker): what every Ray run must reproduce."""
+    out = tmp_path_factory.mktemp('local') / 'ds'
+    assert cli_main([*ARGS, '--workers', '1', '--out', str(out)]) == 0
+    assert len(_shards(out)) == 4
+    return out
+
+
+def _shards(root: Path) -> list[Path]:
+    return sorted(p.relative_to(root) for p in root.glob('shards/*/*.npz'))
+
+
+def _relpath(hand: str, index: int) -> str:
+    return f'shards/{load_hand(embedded_hands_dir() / f"{hand}.urdf").hand_id}/{index:04d}.npz'
+
+
+def _assert_same_grasps(root: Path, reference: Path) -> None:
+    assert _shards(root) == _shards(reference)
+    total = 0
+    for rel in _shards(reference):
+        with np.load(reference / rel) as a, np.load(root / rel) as b:
+            assert set(a.files) == set(b.files)
+            for k in set(a.files) - TIMINGS:
+                assert a[k].dtype == b[k].dtype and np.array_equal(a[k], b[k]), f'{rel}: {k} differs'
+            total += len(a['t'])
+    assert total > 0  # grasps were compared, not empty files
+
+
+def _ray(args: list[str], env: dict | None = None, **kw) -> subprocess.Popen:
+    return subprocess.Popen([*LOOPBACK_NS, sys.executable, '-m', 'unimorph_grasp_ros.cli', *args, '--ray'],
+                            cwd=REPO, env={**os.environ, **(env or {})}, stdout=subprocess.PIPE,
+                            stderr=subprocess.STDOUT, text=True, **kw)
+
+
+def _finish(proc: subprocess.Popen, timeout: float = 240) -> str:
+    out, _ = proc.communicate(timeout=timeout)
+    assert proc.returncode == 0, out[-3000:]
+    return out
+
+
+@pytest.mark.timeout(600)
+def test_ray_gives_the_local_grasps_with_1_and_2_workers_and_when_a_worker_dies(netns, reference, tmp_path):
+    one = tmp_path / 'one'
+    _finish(_ray([*ARGS, '--workers', '1', '--out', str(one)]))
+    _assert_same_grasps(one, reference)
+    # 2 workers; the first attempt of one shard ends its worker process after its first object
+    marker = tmp_path / 'killed'
+    two = tmp_path / 'two'
+    killed = _relpath('allegro_like', 0)
+    _finish(_ray([*ARGS, '--workers', '2', '--out', str(two)], {FAULT_ENV: f'exit-once:{killed}:{marker}'}))
+    assert marker.is_file(), 'the fault hook never ran: no worker was killed'
+    _assert_same_grasps(two, reference)
+
+
+@pytest.mark.timeout(600)
+def test_an_interrupted_ray_run_resumes_without_redoing_finished_shards(netns, reference, tmp_path):
+    out = tmp_path / 'ds'
+    stuck = _relpath('barrett_like', 1)
+    proc = _ray([*ARGS, '--workers', '2', '--out', str(out)], {FAULT_ENV: f'hang:{stuck}'})
+    deadline = time.monotonic() + 240
+    while len(_shards(out)) < 3 and proc.poll() is None and time.monotonic() < deadline:
+        time.sleep(0.2)  # waiting for the condition: every shard but the stuck one on disk
+    if len(_shards(out)) < 3 or proc.poll() is not None:
+        proc.kill()
+        pytest.fail(f'3 finished shards expected while one hangs: {proc.communicate(timeout=60)[0][-3000:]}')
+    proc.send_signal(signal.SIGINT)  # Ctrl-C: the driver stops, its local Ray instance with it
+    text, _ = proc.communicate(timeout=120)
+    assert proc.returncode == 130, text[-3000:]
+    finished = {rel: os.stat(out / rel) for rel in _shards(out)}
+    assert Path(stuck) not in finished
+    text = _finish(_ray(['synthesize', '--resume', '--out', str(out), '--workers', '2', '--no-progress']))
+    assert 'total (this run)                      1 ' in text, text[-2000:]  # one shard made, the stuck one
+    for rel, st in finished.items():
+        now = os.stat(out / rel)
+        assert (now.st_ino, now.st_mtime_ns) == (st.st_ino, st.st_mtime_ns), f'{rel} was made again'
+    _assert_same_grasps(out, reference)
