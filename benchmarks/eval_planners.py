@@ -2,6 +2,7 @@
 
     python benchmarks/eval_planners.py run --planners optimization diffusion   # resumable: cells are cached
     python benchmarks/eval_planners.py report                                   # markdown + PNG from the results
+    python benchmarks/eval_planners.py run ... --ray [ADDRESS]   # the cells as Ray tasks (docs/scale.md)
 
 For every (planner, hand, test-split object) cell: the planner proposes `--samples` grasps from a seeded
 2048-point surface cloud of the object (no verification inside the planner), and every proposal is then checked
@@ -118,31 +119,77 @@ def run(args) -> int:
             for o in test_objects]
     done = sum(f'{p}|{h[0]}|{o}' in data['cells'] for p, h, o in todo)
     print(f'{len(todo)} cells, {done} cached', flush=True)
-    specs = {p: planner_spec(p) for p in args.planners}
-    planners = {p: make_planner(name, **kwargs) for p, (name, kwargs) in specs.items()}
     pairs = len(todo) // max(len(args.planners), 1)  # (hand, object) cells per planner
+    # the seed (and so the cloud) depends on the (hand, object) pair only: every planner sees the same clouds
+    jobs = [(f'{pname}|{label}|{object_id}', (pname, label, group, urdf, object_id, args.samples,
+                                               args.seed + i % pairs))
+            for i, (pname, (label, group, urdf), object_id) in enumerate(todo)]
+    order = [key for key, _ in jobs]
+    jobs = [j for j in jobs if j[0] not in data['cells']]
     t_start = time.monotonic()
-    for i, (pname, (label, group, urdf), object_id) in enumerate(todo):
-        key = f'{pname}|{label}|{object_id}'
-        if key in data['cells']:
-            continue
-        hand = load_hand(urdf)
-        # the seed (and so the cloud) depends on the (hand, object) pair only: every planner sees the same clouds
-        cell = evaluate_cell(planners[pname], hand, object_id, args.samples, args.seed + i % pairs, args.workers)
-        cell.update(planner=pname, hand=label, group=group)
+
+    def keep(key: str, cell: dict) -> None:
+        nonlocal done
         data['cells'][key] = cell
-        path.write_text(json.dumps(data) + '\n')  # after every cell: a killed run resumes here
+        # cells in plan order, whoever finished first: the same file from 1 or N workers
+        data['cells'] = {k: data['cells'][k] for k in [*(k for k in data['cells'] if k not in order), *order]
+                         if k in data['cells']}
+        write_json(path, data)  # after every cell: a killed run resumes here
         done += 1
         el = time.monotonic() - t_start
-        print(f'[{done}/{len(todo)}] {pname:>12} {label:>16} {object_id:>14}: paper {sum(cell["paper"])}/'
-              f'{cell["proposed"]}, robust {sum(cell["robust"])}/{cell["proposed"]}, plan {cell["plan_seconds"]:.1f} s'
-              f' ({el / 60:.1f} min)', flush=True)
+        print(f'[{done}/{len(todo)}] {cell["planner"]:>12} {cell["hand"]:>16} {cell["object"]:>14}: paper '
+              f'{sum(cell["paper"])}/{cell["proposed"]}, robust {sum(cell["robust"])}/{cell["proposed"]}, plan '
+              f'{cell["plan_seconds"]:.1f} s ({el / 60:.1f} min)', flush=True)
+
+    if args.ray is not None:
+        import eval_planners  # the cell task by module name, so each Ray worker keeps its planners and verifiers
+
+        from unimorph_grasp_ros.ray_tasks import cluster, map_unordered
+        with cluster(args.ray, args.workers) as cpus:
+            for key, cell in map_unordered(eval_planners.cell_task, jobs, args.ray_retries, 2 * cpus):
+                keep(key, cell)
+    else:
+        specs = {p: planner_spec(p) for p in args.planners}
+        planners = {p: make_planner(name, **kwargs) for p, (name, kwargs) in specs.items()}
+        for key, (pname, label, group, urdf, object_id, samples, seed) in jobs:
+            cell = evaluate_cell(planners[pname], load_hand(urdf), object_id, samples, seed, args.workers)
+            keep(key, cell | {'planner': pname, 'hand': label, 'group': group})
     VERIFIERS.close()
     data['meta'] = {'cpus': os.cpu_count(), 'load_average_end': os.getloadavg(),
-                    'date': time.strftime('%Y-%m-%d %H:%M')}
-    path.write_text(json.dumps(data) + '\n')
+                    'date': time.strftime('%Y-%m-%d %H:%M'), 'seconds': round(time.monotonic() - t_start, 1),
+                    'cells_run': len(jobs), 'ray': args.ray}
+    write_json(path, data)
     print(report(path))
     return 0
+
+
+_PLANNERS: dict = {}  # a Ray worker's planners, built on its first cell of each
+
+
+def cell_task(pname: str, label: str, group: str, urdf: str | Path, object_id: str, samples: int,
+              seed: int) -> dict:
+    """One cell as a Ray task: one thread and an in-process verifier (the cluster's CPUs are the parallelism);
+    planners and verifiers stay with the worker process for its next cells."""
+    import torch
+
+    from unimorph_grasp_ros.morphology import load_hand
+    from unimorph_grasp_ros.planning import make_planner
+    from unimorph_grasp_ros.ray_tasks import fault_point
+
+    torch.set_num_threads(1)
+    if pname not in _PLANNERS:
+        name, kwargs = planner_spec(pname)
+        _PLANNERS[pname] = make_planner(name, **kwargs)
+    fault_point(f'{pname}|{label}|{object_id}')
+    cell = evaluate_cell(_PLANNERS[pname], load_hand(urdf), object_id, samples, seed, workers=1)
+    return cell | {'planner': pname, 'hand': label, 'group': group}
+
+
+def write_json(path: Path, data: dict) -> None:
+    """The results file, replaced atomically (tmp + rename): a file that exists is whole."""
+    tmp = path.with_name(f'.{path.name}.{os.getpid()}.tmp')
+    tmp.write_text(json.dumps(data) + '\n')
+    os.replace(tmp, path)
 
 
 def summarize(data: dict) -> list[dict]:
@@ -240,7 +287,12 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument('--turned', nargs='*', default=[], help='embedded hands also evaluated in a turned root frame')
     p.add_argument('--turn-angle', type=float, default=75.0, help='degrees, for --turned')
     p.add_argument('--out', default=None, help='results file (default benchmarks/results/eval/planners.json)')
-    p.add_argument('--workers', type=int, default=2)
+    p.add_argument('--workers', type=int, default=2, help='verifier processes (with --ray and no cluster: the '
+                                                          'local Ray instance\'s CPUs)')
+    p.add_argument('--ray', nargs='?', const='local', default=None, metavar='ADDRESS',
+                   help='run the cells as Ray tasks: on the cluster at ADDRESS, or, without one, on RAY_ADDRESS or a '
+                        'local instance (docs/scale.md)')
+    p.add_argument('--ray-retries', type=int, default=3, help='with --ray: runs of a cell whose worker died')
     p.add_argument('--threads', type=int, default=os.cpu_count() or 1)
     p.add_argument('--seed', type=int, default=0)
     args = p.parse_args(argv)

@@ -19,14 +19,15 @@ import pytest
 
 REPO = Path(__file__).resolve().parents[1]
 PKG = 'unimorph_grasp_ros'
-BASE = {'clouds', 'deadline'}  # shared utilities every room may use
-BELOW_NODE = {'morphology', 'clouds', 'deadline', 'physics', 'model', 'synthesis', 'training', 'planning',
+BASE = {'clouds', 'deadline', 'ray_tasks'}  # shared utilities every room may use
+BELOW_NODE = {'morphology', 'clouds', 'deadline', 'ray_tasks', 'physics', 'model', 'synthesis', 'training', 'planning',
               'specialization', 'grasp_service', 'local_dds'}
 # room -> the rooms its modules may import (besides itself)
 ALLOWED: dict[str, set[str]] = {
     'morphology': set(),
     'clouds': set(),
     'deadline': set(),
+    'ray_tasks': set(),
     'local_dds': set(),
     'physics.sim': {'physics.shapes'},  # only for type hints: a worker receives objects pickled
     'physics.shapes': {'clouds'},
@@ -117,6 +118,36 @@ def test_only_the_node_imports_rclpy_and_workers_import_no_torch_statically():
             torch.append(str(path.relative_to(REPO)))
     assert not rclpy, f'rclpy imported below the node: {rclpy}'
     assert not torch, f'worker-side physics modules import torch or the morphology package: {torch}'
+
+
+def test_ray_is_imported_only_inside_the_ray_paths_functions():
+    """`import ray` only in ray_tasks.py and only inside its functions: a module-level import would load Ray (and
+    its 2 s of start-up, its threads) into the node and every command."""
+    bad = []
+    for path, module in _modules():
+        tree = ast.parse(path.read_text())
+        top = {id(n) for n in tree.body}
+        for node in ast.walk(tree):
+            names = [a.name for a in node.names] if isinstance(node, ast.Import) else \
+                [node.module or ''] if isinstance(node, ast.ImportFrom) and not node.level else []
+            if any(n == 'ray' or n.startswith('ray.') for n in names):
+                if module != f'{PKG}.ray_tasks' or id(node) in top:
+                    bad.append(f'{path.relative_to(REPO)}:{node.lineno}')
+    assert not bad, f'ray imported outside the functions of ray_tasks.py: {bad}'
+
+
+@pytest.mark.timeout(300)
+def test_the_node_and_the_default_synthesis_never_load_ray(tmp_path):
+    """The node's module, the request path and a default (process-pool) synthesis run leave `ray` unloaded."""
+    loaded = _python(f"""
+        import sys
+        import unimorph_grasp_ros.server, unimorph_grasp_ros.grasp_service, unimorph_grasp_ros.ray_tasks
+        from unimorph_grasp_ros.cli import main
+        code = main(['synthesize', '--hands', 'barrett_like', '--objects-per-hand', '1', '--grasps-per-object', '1',
+                     '--candidates', '4', '--steps', '5', '--workers', '1', '--no-progress',
+                     '--out', {str(tmp_path / 'ds')!r}])
+        print(code, sorted(m for m in sys.modules if m == 'ray' or m.startswith('ray.')))""")
+    assert loaded.splitlines()[-1] == '0 []', loaded
 
 
 def test_every_module_says_its_job():
