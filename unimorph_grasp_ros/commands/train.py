@@ -1,5 +1,7 @@
-"""`unimorph-grasp train`: train the diffusion model on a synthesized dataset (resumable, seeded, probed).
-`unimorph-grasp probe`: the no-pybullet probe of a checkpoint (training/probe.py)."""
+"""`unimorph-grasp train`: train the diffusion model on a synthesized dataset (resumable, seeded, probed), in one
+process or on several under torchrun (DistributedDataParallel: training/distributed.py); `--bundle` packs what a
+training machine needs (training/bundle.py). `unimorph-grasp probe`: the no-pybullet probe of a checkpoint
+(training/probe.py)."""
 
 from __future__ import annotations
 
@@ -33,8 +35,10 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument('--dim', type=int, default=128)
     p.add_argument('--seed', type=int, default=0)
     p.add_argument('--min-quality', type=float, default=0.0, help='drop grasps with verifier quality below this')
-    p.add_argument('--device', default='cpu', help='torch device, e.g. cuda (never required)')
-    p.add_argument('--threads', type=int, default=os.cpu_count() or 1)
+    p.add_argument('--device', default='cpu', help='torch device, e.g. cuda (never required; under torchrun each '
+                   'rank takes cuda:LOCAL_RANK)')
+    p.add_argument('--threads', type=int, default=None, help='torch threads per process (default: the CPUs shared '
+                   'out over the processes of this machine)')
     p.add_argument('--probe-data', default=None, help='dataset of held-out grasps for the probe (e.g. '
                                                       'data/grasps_val_v1)')
     p.add_argument('--probe-split', default='val')
@@ -44,7 +48,10 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument('--time-limit', type=float, default=0.0, metavar='SECONDS',
                    help='stop (checkpoint, export) after this much training time (0 = no limit): budgeted runs')
     p.add_argument('--cloud-points', type=int, default=2048, help='surface points per object cloud (the model '
-                   'draws its subsets from them; scripts/device_train.py packs 1024)')
+                   'draws its subsets from them)')
+    p.add_argument('--bundle', default=None, metavar='OUT.tar', help='do not train: write a tar of what training '
+                   'needs on a machine without ROS, pybullet or the meshes (the code, its pure-Python libraries, '
+                   '--data and --probe-data with their clouds at --cloud-points, --init), docs/scale.md')
     p.add_argument('--mesh-path', action='append', default=[], help='extra mesh search folder for the dataset\'s '
                    'hand URDFs (repeatable; the folder each URDF file came from is recorded and searched first)')
     p.add_argument('--no-progress', action='store_true')
@@ -132,18 +139,40 @@ def _loss_weights(items: list[str]):
 
 
 def run(args: argparse.Namespace) -> int:
+    if args.bundle:
+        from ..training.bundle import write_bundle
+        datasets = [(args.data, 'train')] + ([(args.probe_data, args.probe_split)] if args.probe_data else [])
+        try:
+            path = write_bundle(args.bundle, datasets, args.cloud_points, args.init, args.mesh_path)
+        except (OSError, ValueError, KeyError) as exc:
+            print(f'error: {exc}', file=sys.stderr)
+            return 2
+        print(f'wrote {path} ({path.stat().st_size / 1e6:.1f} MB)', file=sys.stderr)
+        return 0
+    from ..training import distributed
+    ranks = distributed.join(args.device) if distributed.launched() else distributed.Ranks()
+    try:
+        return _train(args, ranks)
+    finally:
+        distributed.leave()
+
+
+def _train(args: argparse.Namespace, ranks) -> int:
     import torch
 
     from ..model.network import ModelConfig
     from ..training.data import training_set
     from ..training.train import TrainConfig, Trainer
-    torch.set_num_threads(args.threads)
+    local = int(os.environ.get('LOCAL_WORLD_SIZE', '1'))  # processes on this machine (torchrun sets it)
+    torch.set_num_threads(args.threads or max(1, (os.cpu_count() or 1) // local))
     data = training_set(args.data, 'train', num_points=args.cloud_points, min_quality=args.min_quality,
                         mesh_paths=args.mesh_path)
     if len(data) == 0:
         print(f'error: no training grasps in {args.data}', file=sys.stderr)
         return 2
-    print(f'{len(data)} grasps, {len(data.hands)} hands, {len(data.object_points)} object clouds', file=sys.stderr)
+    if ranks.main:
+        print(f'{len(data)} grasps, {len(data.hands)} hands, {len(data.object_points)} object clouds'
+              + (f'; {ranks.world} ranks' if ranks.world > 1 else ''), file=sys.stderr)
     try:
         weights = _loss_weights(args.loss_weight)
     except ValueError as exc:
@@ -151,14 +180,16 @@ def run(args: argparse.Namespace) -> int:
         return 2
     cfg = TrainConfig(steps=args.steps, lr=args.lr, warmup=args.warmup, objects_per_batch=args.objects_per_batch,
                       grasps_per_object=args.grasps_per_object, seed=args.seed, physics_every=args.physics_every,
-                      min_snr_gamma=args.min_snr_gamma, device=args.device, losses=weights,
+                      min_snr_gamma=args.min_snr_gamma, device=ranks.device(args.device), losses=weights,
                       root_variants=args.root_variants, root_max_angle=args.root_max_angle,
                       root_share=args.root_share)
     model_cfg = ModelConfig(dim=args.dim, prediction=args.prediction, contact=not args.no_contact)
     trainer = Trainer(data, args.out, model_cfg, cfg, init=args.init)
-    callback = _probe_callback(args) if args.probe_data else None
+    callback = _probe_callback(args) if args.probe_data and ranks.main else None  # rank 0 probes
     trainer.fit(progress=not args.no_progress, callback=callback, callback_every=args.probe_every,
                 time_limit=args.time_limit)
+    if not ranks.main:
+        return 0
     if args.export:
         path = _export(args, trainer)
         print(f'wrote {path}', file=sys.stderr)

@@ -97,25 +97,32 @@ class ObjectGroupedSampler:
     subsets of its cloud (kept with their FPS/kNN indices), so the encoder never sees just one fixed sample. With
     root variants in the data, each hand of a batch is, with probability `variant_share`, one random re-rooted copy
     of itself for all its grasps in that batch (one copy per hand keeps the batch's distinct hands, and so the
-    morphology encoder's and the physics losses' work, as without)."""
+    morphology encoder's and the physics losses' work, as without). As rank `rank` of `world` training processes it
+    draws only from every world-th object with at least one grasp (a partition: no object is in two ranks'
+    batches of one step)."""
 
     def __init__(self, data: TrainingSet, objects_per_batch: int = 16, grasps_per_object: int = 8,
-                 num_points: int = 1024, seed: int = 0, subsets: int = 4, variant_share: float = 0.0):
+                 num_points: int = 1024, seed: int | list[int] = 0, subsets: int = 4, variant_share: float = 0.0,
+                 rank: int = 0, world: int = 1):
         self.data, self.opb, self.gpo, self.num_points, self.subsets = (data, objects_per_batch, grasps_per_object,
                                                                          num_points, subsets)
         self.variant_share = float(variant_share) if data.root_variants else 0.0
         self.rng = np.random.default_rng(seed)
         by_object = [np.flatnonzero(data.object_idx == o) for o in range(len(data.object_points))]
-        self.objects = np.array([o for o, g in enumerate(by_object) if len(g)])
+        self.objects = np.array([o for o, g in enumerate(by_object) if len(g)])[rank::world]
+        if len(self.objects) == 0:
+            raise ValueError(f'rank {rank} of {world} has no object to draw: fewer objects with grasps than ranks')
         self.by_object = {int(o): by_object[o] for o in self.objects}
         self.object_cycle = _Cycle(len(self.objects), self.rng)
         self.grasp_cycles = {o: _Cycle(len(g), self.rng) for o, g in self.by_object.items()}
         self.morph = [MorphologyBatch.from_graph(h.graph) for h in data.hands]
-        self._clouds: dict[int, list[tuple]] = {}
+        self._clouds: dict[int, dict[int, tuple]] = {}  # object -> subset -> (points, normals, indices, ...)
+        self._made: dict[int, int] = {}  # object -> subsets drawn so far (a checkpoint keeps the count)
 
     def state(self) -> dict:
         return {'rng': self.rng.bit_generator.state, 'objects': self.object_cycle.state(),
-                'grasps': {str(o): c.state() for o, c in self.grasp_cycles.items()}}
+                'grasps': {str(o): c.state() for o, c in self.grasp_cycles.items()},
+                'subsets': {str(o): n for o, n in self._made.items()}}
 
     def load_state(self, state: dict) -> None:
         self.rng.bit_generator.state = state['rng']
@@ -123,25 +130,28 @@ class ObjectGroupedSampler:
             self.object_cycle.load(state['objects'])
             for o, s in state['grasps'].items():
                 self.grasp_cycles[int(o)].load(s)
+        self._made = {int(o): int(n) for o, n in state.get('subsets', {}).items()}
 
     def cloud(self, o: int, encoder: PointTransformerEncoder
               ) -> tuple[torch.Tensor, torch.Tensor, PointIndices, torch.Tensor, torch.Tensor]:
         """A centred point subset of object o, its normals, encoder indices, centroid in the object frame and
         surface normals (one of `subsets` per object, made on first use from a seed of (object, subset), so a
-        resume gets the same)."""
-        cache = self._clouds.setdefault(o, [])
+        resume, which knows how many were made, draws the same)."""
+        cache = self._clouds.setdefault(o, {})
         k = int(self.rng.integers(self.subsets))
-        if k >= len(cache):  # a subset not made yet: make the next one (each costs an FPS + kNN pass)
-            k = len(cache)
+        made = self._made.get(o, 0)
+        if k >= made:  # a subset not drawn yet: take the next one (each costs an FPS + kNN pass)
+            k = made
+            self._made[o] = made + 1
+        if k not in cache:
             p, n = self.data.object_points[o], self.data.object_normals[o]
-            sel = np.random.default_rng([o, len(cache)]).choice(len(p), self.num_points,
-                                                                 replace=len(p) < self.num_points)
+            sel = np.random.default_rng([o, k]).choice(len(p), self.num_points, replace=len(p) < self.num_points)
             pts = torch.as_tensor(p[sel], dtype=torch.float32)
             c = pts.mean(0)
             nrm = torch.as_tensor(n[sel], dtype=torch.float32)
             sn = self.data.surface_normals
             true = torch.as_tensor(sn[o][sel], dtype=torch.float32) if sn is not None else nrm
-            cache.append((pts - c, nrm, encoder.indices((pts - c)[None]), c, true))
+            cache[k] = (pts - c, nrm, encoder.indices((pts - c)[None]), c, true)
         return cache[k]
 
     def _root_variants(self, hidx: torch.Tensor, R: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:

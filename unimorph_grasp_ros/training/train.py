@@ -1,5 +1,6 @@
 """The training loop: the denoising target (noise, x0 or v) + L_m + physics losses, object-grouped batches in the
-canonical frame, resumable, seeded, on the CPU or a CUDA device."""
+canonical frame, resumable, seeded, on the CPU or a CUDA device, in one process or as one rank of a
+DistributedDataParallel group (training/distributed.py: each rank draws its own objects, rank 0 writes)."""
 
 from __future__ import annotations
 
@@ -11,7 +12,9 @@ from collections.abc import Callable
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
+import numpy as np
 import torch
+from torch.nn.parallel import DistributedDataParallel
 from tqdm import tqdm
 
 from ..model.checkpoint import read_weights
@@ -21,6 +24,7 @@ from ..model.network import ModelConfig, UniMorphGrasp
 from ..model.point_transformer import PointIndices
 from ..model.pose import decode, pose_mask
 from ..model.sdf import CloudIndex
+from . import distributed
 from .batches import Batch, ObjectGroupedSampler, TrainingSet
 from .root_variants import training_frame, with_root_variants
 
@@ -62,12 +66,29 @@ def sample_timesteps(B: int, T: int, antithetic: bool, generator: torch.Generato
     return torch.cat([half, T + 1 - half])[:B]
 
 
+class _Losses(torch.nn.Module):
+    """The whole loss as one module's forward: DistributedDataParallel averages the gradients of what runs inside
+    its forward, and the loss calls several of the network's methods, not just its forward."""
+
+    def __init__(self, trainer: Trainer):
+        super().__init__()
+        self.model = trainer.model  # registered: its parameters are the ones DDP keeps in step
+        self._losses = trainer.losses
+
+    def forward(self, b: Batch, with_physics: bool, t: torch.Tensor | None = None,
+                noise: torch.Tensor | None = None) -> dict[str, torch.Tensor]:
+        return self._losses(b, with_physics, t, noise)
+
+
 class Trainer:
     def __init__(self, data: TrainingSet, out_dir: str | Path, model_cfg: ModelConfig | None = None,
                  cfg: TrainConfig | None = None, init: str | Path | None = None):
         """`init`: weights to start from when the run folder has no last.pt yet (e.g. the shipped checkpoint, so
-        training continues from what is committed); its model config wins over `model_cfg`."""
+        training continues from what is committed); its model config wins over `model_cfg`. In a process group
+        (distributed.join first) every rank builds its trainer the same way; each draws its own share of the
+        objects, rank 0 writes the run folder."""
         self.cfg = cfg or TrainConfig()
+        self.ranks = distributed.current()
         # K > 0 appends turned copies of every hand (seeded: a resumed run rebuilds the same); 0 returns data as is
         self._own_hands = len(data.hands)  # the hands in their own frames come first, any turned copies after
         data = self.data = with_root_variants(data, self.cfg.root_variants, math.radians(self.cfg.root_max_angle),
@@ -76,8 +97,9 @@ class Trainer:
         if self.device.type == 'cuda' and not torch.cuda.is_available():
             raise ValueError(f'device {self.cfg.device!r} requested but torch sees no CUDA device')
         self.out = Path(out_dir)
-        self.out.mkdir(parents=True, exist_ok=True)
-        torch.manual_seed(self.cfg.seed)
+        if self.ranks.main:
+            self.out.mkdir(parents=True, exist_ok=True)
+        torch.manual_seed(self.cfg.seed)  # the same initial weights on every rank (DDP also broadcasts rank 0's)
         init_state = None
         if init is not None and not (self.out / 'last.pt').is_file():
             init_state, init_cfg = read_weights(init)
@@ -87,15 +109,32 @@ class Trainer:
             self.model.load_state_dict(init_state)
         self.model.to(self.device)
         self.opt = torch.optim.AdamW(self.model.parameters(), lr=self.cfg.lr, weight_decay=self.cfg.weight_decay)
-        self.sampler = ObjectGroupedSampler(data, self.cfg.objects_per_batch, self.cfg.grasps_per_object,
-                                            self.model.config.num_points, seed=self.cfg.seed,
-                                            variant_share=self.cfg.root_share)
+        self.sampler = self._sampler(self._rank_seed())
+        if self.ranks.world > 1:  # each rank's own noise and timesteps from here on
+            torch.manual_seed(int(np.random.SeedSequence(self._rank_seed()).generate_state(1)[0]))
         self.geometry = [HandGeometry(h, self.model.config.hand_points) for h in data.hands]
         self.weights = [torch.as_tensor(h.graph.loss_weights, dtype=torch.float32) for h in data.hands]
         self.step = 0
         self.history: list[dict] = []
         self.init = str(init) if init_state is not None else None
         self._resume()
+        steps = distributed.gather(self.step)
+        if len(set(steps)) > 1:
+            raise RuntimeError(f'the ranks resumed at different steps {steps}: every rank must read the same run '
+                               f'folder ({self.out}: a filesystem they share, or the same copy of last.pt on each)')
+        self._loss_module = _Losses(self)
+        # after the resume: every rank holds the same weights; DDP checks that and keeps them in step
+        self._ddp = DistributedDataParallel(self._loss_module) if self.ranks.world > 1 else None
+
+    def _rank_seed(self, *more: int) -> int | list[int]:
+        """The sampler's seed: the run's seed alone in one process (as before distributed training existed),
+        (seed, rank, ...) in a group, so every rank draws differently."""
+        return [self.cfg.seed, self.ranks.rank, *more] if self.ranks.world > 1 or more else self.cfg.seed
+
+    def _sampler(self, seed: int | list[int]) -> ObjectGroupedSampler:
+        return ObjectGroupedSampler(self.data, self.cfg.objects_per_batch, self.cfg.grasps_per_object,
+                                    self.model.config.num_points, seed=seed, variant_share=self.cfg.root_share,
+                                    rank=self.ranks.rank, world=self.ranks.world)
 
     # -- checkpoints -------------------------------------------------------------------------------------
     def _resume(self) -> None:
@@ -105,19 +144,36 @@ class Trainer:
         ck = torch.load(path, map_location='cpu', weights_only=False)
         self.model.load_state_dict(ck['model'])
         self.opt.load_state_dict(ck['optimizer'])
-        self.sampler.load_state(ck['sampler'])
-        torch.set_rng_state(ck['torch_rng'])
         self.step, self.history = ck['step'], ck.get('history', [])
         self.init = ck.get('init')
+        # each rank's draws go on where they stopped; a run resumed on another number of ranks shares the objects
+        # out anew, and each rank starts a fresh stream seeded by (seed, rank, step)
+        ranks = ck.get('ranks') or [{'sampler': ck['sampler'], 'torch_rng': ck['torch_rng']}]
+        if len(ranks) == self.ranks.world:
+            self.sampler.load_state(ranks[self.ranks.rank]['sampler'])
+            torch.set_rng_state(ranks[self.ranks.rank]['torch_rng'])
+        else:
+            self.sampler = self._sampler(self._rank_seed(self.step))
+            torch.manual_seed(int(np.random.SeedSequence(self._rank_seed(self.step)).generate_state(1)[0]))
 
     def save(self) -> None:
+        """last.pt (and history.json) in the run folder, by rank 0; in a group every rank must call it (their
+        sampler and RNG states are gathered into the checkpoint)."""
+        ranks = distributed.gather({'sampler': self.sampler.state(), 'torch_rng': torch.get_rng_state()})
+        if not self.ranks.main:
+            distributed.barrier()
+            return
         ck = {'model': self.model.state_dict(), 'optimizer': self.opt.state_dict(), 'step': self.step,
-              'sampler': self.sampler.state(), 'torch_rng': torch.get_rng_state(), 'history': self.history,
-              'model_config': self.model.config_dict(), 'train_config': asdict(self.cfg), 'init': self.init}
+              'sampler': ranks[0]['sampler'], 'torch_rng': ranks[0]['torch_rng'], 'history': self.history,
+              'model_config': self.model.config_dict(), 'train_config': asdict(self.cfg), 'init': self.init,
+              'world': self.ranks.world}
+        if self.ranks.world > 1:
+            ck['ranks'] = ranks
         tmp = self.out / 'last.pt.tmp'
         torch.save(ck, tmp)
         os.replace(tmp, self.out / 'last.pt')
         (self.out / 'history.json').write_text(json.dumps(self.history))
+        distributed.barrier()  # no rank goes on (or reads last.pt) before rank 0 has written it
 
     # -- one step --------------------------------------------------------------------------------------
     def losses(self, b: Batch, with_physics: bool, t: torch.Tensor | None = None,
@@ -171,24 +227,18 @@ class Trainer:
         steps = steps or self.cfg.steps
         started = time.monotonic()
         self.model.train()
-        bar = tqdm(total=steps, initial=self.step, disable=not progress, desc='train', dynamic_ncols=True)
+        bar = tqdm(total=steps, initial=self.step, disable=not progress or not self.ranks.main, desc='train',
+                   dynamic_ncols=True)
         t0 = time.time() - (self.history[-1]['time'] if self.history else 0.0)
         while self.step < steps:
-            if time_limit > 0 and time.monotonic() - started > time_limit:
+            # ranks stop together: one that left the loop alone would leave the others waiting in a collective
+            if time_limit > 0 and distributed.any_rank(time.monotonic() - started > time_limit):
                 self.save()
                 break
-            for g in self.opt.param_groups:
-                g['lr'] = _lr(self.step, self.cfg)
             batch = self.sampler(self.model.point_encoder)
-            loss = self.losses(batch, with_physics=self.step % self.cfg.physics_every == 0)
-            self.opt.zero_grad(set_to_none=True)
-            loss['total'].backward()
-            torch.nn.utils.clip_grad_norm_(self.model.parameters(), self.cfg.grad_clip)
-            self.opt.step()
-            self.step += 1
-            rec = {k: v.detach().item() for k, v in loss.items()} | {'step': self.step, 'time': time.time() - t0,
-                                                                       'batch': int(batch.x0.shape[0])}
-            if callback is not None and callback_every and self.step % callback_every == 0:
+            loss, grasps = self.train_step(batch, with_physics=self.step % self.cfg.physics_every == 0)
+            rec = loss | {'step': self.step, 'time': time.time() - t0, 'batch': grasps}
+            if callback is not None and callback_every and self.step % callback_every == 0 and self.ranks.main:
                 self.model.eval()
                 rec |= callback(self) or {}
                 self.model.train()
@@ -199,6 +249,21 @@ class Trainer:
                 self.save()
         bar.close()
         return self.history
+
+    def train_step(self, batch: Batch, with_physics: bool, t: torch.Tensor | None = None,
+                   noise: torch.Tensor | None = None) -> tuple[dict[str, float], int]:
+        """One optimizer step on this rank's batch (in a group DDP averages the gradients over the ranks, so every
+        rank takes the same step); returns the losses averaged over the ranks and the grasps of the global batch."""
+        for g in self.opt.param_groups:
+            g['lr'] = _lr(self.step, self.cfg)
+        loss = (self._ddp or self._loss_module)(batch, with_physics, t, noise)
+        self.opt.zero_grad(set_to_none=True)
+        loss['total'].backward()
+        torch.nn.utils.clip_grad_norm_(self.model.parameters(), self.cfg.grad_clip)
+        self.opt.step()
+        self.step += 1
+        values = distributed.mean(torch.stack([v.detach().float().cpu() for v in loss.values()]))
+        return dict(zip(loss, values.tolist())), distributed.total(int(batch.x0.shape[0]))
 
     def export(self, path: str | Path, meta: dict | None = None) -> Path:
         """Weights only, fp16 (half the size; the planner loads them back to fp32), plus the model config and, in
