@@ -9,12 +9,16 @@ import argparse
 import json
 import os
 import sys
+from pathlib import Path
 
 
 def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser('train', help='train the UniMorphGrasp diffusion model')
     p.add_argument('--data', default='data/grasps_v1', help='dataset root (unimorph-grasp synthesize output)')
     p.add_argument('--out', default='runs/unimorph_v2', help='run folder: last.pt (resume point), history.json')
+    p.add_argument('--resume', action='store_true', help='continue the run in --out from its last.pt (an error '
+                   'if it has none; a run folder with one is continued without the flag too); under torchrun every '
+                   'rank reads it')
     p.add_argument('--init', default=None, help='weights to start from when --out has no last.pt (e.g. the '
                                                 'shipped checkpoint); its model config is used')
     p.add_argument('--steps', type=int, default=20000)
@@ -163,10 +167,17 @@ def _train(args: argparse.Namespace, ranks) -> int:
     from ..model.network import ModelConfig
     from ..training.data import training_set
     from ..training.train import TrainConfig, Trainer
+    if args.resume and not (Path(args.out) / 'last.pt').is_file():
+        print(f'error: --resume: {args.out} has no last.pt', file=sys.stderr)
+        return 2
     local = int(os.environ.get('LOCAL_WORLD_SIZE', '1'))  # processes on this machine (torchrun sets it)
     torch.set_num_threads(args.threads or max(1, (os.cpu_count() or 1) // local))
-    data = training_set(args.data, 'train', num_points=args.cloud_points, min_quality=args.min_quality,
-                        mesh_paths=args.mesh_path)
+    try:
+        data = training_set(args.data, 'train', num_points=args.cloud_points, min_quality=args.min_quality,
+                            mesh_paths=args.mesh_path)
+    except (OSError, ValueError) as exc:
+        print(f'error: {exc}', file=sys.stderr)
+        return 2
     if len(data) == 0:
         print(f'error: no training grasps in {args.data}', file=sys.stderr)
         return 2

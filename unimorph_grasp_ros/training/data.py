@@ -22,15 +22,20 @@ def training_set(root: str | os.PathLike, split: str = 'train', num_points: int 
     since the same object is synthesized at a different scale for each hand. The model's normals are estimated from
     the points as the diffusion planner estimates them from a request's cloud; the mesh's own normals are kept
     for the training losses and the probe, which measure contact and should measure it right. Hands load with their
-    recorded mesh folders (a URDF file's own), then `mesh_paths`."""
+    recorded mesh folders (a URDF file's own), then `mesh_paths`. A dataset that carries a cloud pack of
+    `num_points` (a training bundle: training/bundle.py) is read from it, with no mesh at all."""
     root = Path(root)
+    pack = read_cloud_pack(root, num_points)
     rec = load_records(root, split, hands, mesh_paths=mesh_paths)
     keep = rec['quality'] >= min_quality
     hand_list = [load_dataset_hand(root, h, mesh_paths) for h in rec['hand_ids']]
     keys = [(o, round(float(s), 4)) for o, s in zip(rec['object_id'][keep], rec['object_scale'][keep])]
     uniq = sorted(set(keys))
     index = {k: i for i, k in enumerate(uniq)}
-    clouds = [object_cloud(object_id, scale, num_points) for object_id, scale in uniq]
+    missing = [k for k in uniq if k not in pack]
+    if pack and missing:
+        raise ValueError(f'{root}: its cloud pack lacks {len(missing)} clouds, e.g. {missing[0]}')
+    clouds = [pack[k] if pack else object_cloud(k[0], k[1], num_points) for k in uniq]
     pts, nrm, true = (list(c) for c in zip(*clouds)) if clouds else ([], [], [])
     return TrainingSet(hand_list, pts, nrm, rec['hand_index'][keep], np.array([index[k] for k in keys]),
                        rec['t'][keep], rec['rot6d'][keep], rec['angles'][keep], true)
@@ -58,9 +63,33 @@ def object_cloud(object_id: str, scale: float, num_points: int) -> tuple[np.ndar
     return out
 
 
+CLOUD_PACK = 'clouds_{points}.npz'  # in a dataset folder: its clouds, packed (training/bundle.py)
+
+
+def read_cloud_pack(root: Path, num_points: int) -> dict[tuple[str, float], tuple[np.ndarray, ...]]:
+    """{(object, scale): (points, normals, surface normals)} from a dataset's pack of `num_points`-point clouds;
+    {} when it has none. A pack of another size is an error: the run would fall back to meshes that a bundle's
+    machine does not have."""
+    path = Path(root) / CLOUD_PACK.format(points=num_points)
+    if not path.is_file():
+        other = sorted(p.name for p in Path(root).glob(CLOUD_PACK.format(points='*')))
+        if other:
+            raise ValueError(f'{root} packs its clouds as {", ".join(other)}: train with that --cloud-points')
+        return {}
+    with np.load(path) as z:
+        return {(str(o), round(float(s), 4)): (p.astype(np.float32), _unit(n), _unit(sn))
+                for o, s, p, n, sn in zip(z['object_id'], z['scale'], z['points'], z['normals'],
+                                          z['surface_normals'])}
+
+
+def _unit(packed: np.ndarray) -> np.ndarray:
+    """int8 normals (x 127) back to unit vectors."""
+    v = packed.astype(np.float32) / 127.0
+    return v / np.linalg.norm(v, axis=-1, keepdims=True).clip(1e-6)
+
+
 def cloud_cache_path(object_id: str, scale: float, num_points: int) -> Path:
-    """Where object_cloud keeps (object, scale, size): also how scripts/device_train.py hands clouds to a machine
-    without the meshes."""
+    """Where object_cloud keeps (object, scale, size)."""
     key = hashlib.sha1(f'{object_id}|{scale:.4f}|{num_points}|{INPUT_NORMALS}|{CLOUD_VERSION}'.encode()).hexdigest()
     return _cache_dir() / f'{key[:16]}.npz'
 
