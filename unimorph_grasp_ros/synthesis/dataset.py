@@ -118,7 +118,8 @@ def write_shard(root: Path, plan: ShardPlan, hand: Hand, results: list) -> Path:
             'objects': [{'object_id': r.object_id, 'scale': r.scale, 'candidates': r.candidates,
                          'plausible': r.plausible, 'checked': r.checked, 'verified': r.verified,
                          'seconds_optimize': round(r.seconds_optimize, 3),
-                         'seconds_verify': round(r.seconds_verify, 3)} for r in results]}
+                         'seconds_verify': round(r.seconds_verify, 3),
+                         'cpu_seconds': round(r.cpu_seconds, 3)} for r in results]}
     tmp = path.with_name(f'.{path.name}.{os.getpid()}.tmp')  # never matches shards/*/*.npz
     with open(tmp, 'wb') as f:
         np.savez_compressed(f, meta=np.array(json.dumps(meta)), **arrays)

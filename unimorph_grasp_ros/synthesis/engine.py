@@ -48,6 +48,7 @@ class ObjectResult:
     seconds_optimize: float
     seconds_verify: float
     records: dict[str, np.ndarray]
+    cpu_seconds: float = 0.0  # CPU time of the whole job in its process (what sizes a cluster; 0: not measured)
 
 
 def job_seed(seed: int, hand: Hand, object_id: str) -> int:

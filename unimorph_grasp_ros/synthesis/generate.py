@@ -126,7 +126,9 @@ def shard_results(plan: ShardPlan, source: HandSource | str, cfg: EngineConfig, 
     info = hand_info(hand)
     results = []
     for oid in plan.object_ids:
+        cpu = time.process_time()
         res = synthesize_object(hand, oid, seed, cfg, info=info, workers=1)
+        res.cpu_seconds = time.process_time() - cpu
         results.append(res)
         if events is not None:
             events.put((plan.hand_id, res.candidates, res.verified, res.seconds_optimize + res.seconds_verify))
