@@ -32,6 +32,9 @@ def cluster(address: str | None, num_cpus: int | None = None) -> Iterator[int]:
 
     if address in (None, '', LOCAL) and not os.environ.get('RAY_ADDRESS'):
         os.environ.setdefault('RAY_USAGE_STATS_ENABLED', '0')  # a local instance reports nothing anywhere
+        # its workers at this process's priority, as the local pool's (Ray's default, nice 15, hands the cores
+        # to anything else running: measured half the pool's speed beside other work, docs/scale.md)
+        os.environ.setdefault('RAY_worker_niceness', '0')
         ray.init(num_cpus=num_cpus, include_dashboard=False, log_to_driver=False)
     else:
         ray.init(address=None if address in (None, '', LOCAL) else address, log_to_driver=False)
