@@ -205,21 +205,34 @@ def report() -> str:
     return '\n'.join(lines)
 
 
+def dataset_rate(root: Path = REPO / 'data' / 'grasps_v1') -> float:
+    """Verified grasps per worker-second of job time over a whole dataset (its shard metadata): the mix of hands
+    and objects a real data set has, where the two embedded hands of the benchmark yield more than most."""
+    from unimorph_grasp_ros.synthesis.dataset import shard_meta
+    manifest = json.loads((root / 'manifest.json').read_text())
+    jobs = [o for e in manifest['shards'] for o in shard_meta(root / e['file'])['objects']]
+    return sum(o['verified'] for o in jobs) / sum(o['seconds_optimize'] + o['seconds_verify'] for o in jobs)
+
+
 def extrapolate(syn: list[dict], tr: list[dict]) -> str:
-    """On paper, from one worker's measured rate per CPU-second (one core that nothing else uses): N such workers,
-    no scaling loss assumed."""
+    """On paper, from one worker's measured rate (per CPU-second of its jobs: one core that nothing else uses, and
+    the committed dataset's own mix): N such workers, no scaling loss assumed."""
     per_core = next(r['grasps_per_cpu_s'] for r in syn if r['runner'] == 'ray' and r['workers'] == 1)
+    mix = dataset_rate()
     samples = next(r['samples_per_cpu_s'] for r in tr if r['ranks'] == 1 and r['threads_per_rank'] == 1)
-    rows = [f'| CPU workers | to {PAPER_GRASPS // 1000}k verified grasps ({per_core:.2f}/s each) | to 1M steps x '
-            f'{PAPER_BATCH} grasps ({samples:.1f} samples/s each) |', '|---|---|---|']
+    rows = [f'| CPU workers | to {PAPER_GRASPS // 1000}k verified grasps: embedded hands ({per_core:.2f}/s each) | '
+            f'the grasps_v1 mix ({mix:.2f}/s each) | to the paper\'s 1M steps x {PAPER_BATCH} grasps = 128M samples '
+            f'({samples:.0f} samples/s each) |', '|---|---|---|---|']
     for n in (1, 2, 16, 64, 256, 1024):
         rows.append(f'| {n} | {_days(PAPER_GRASPS / (per_core * n) / 86400)} | '
+                    f'{_days(PAPER_GRASPS / (mix * n) / 86400)} | '
                     f'{_days(PAPER_STEPS * PAPER_BATCH / (samples * n) / 86400)} |')
     return '\n'.join(rows)
 
 
 def _days(d: float) -> str:
-    return f'{d * 24:.1f} h' if d < 2 else f'{d:.0f} days' if d < 730 else f'{d / 365:.0f} years'
+    return (f'{d * 1440:.0f} min' if d < 1 / 24 else f'{d * 24:.1f} h' if d < 2 else f'{d:.0f} days' if d < 730
+            else f'{d / 365:.0f} years')
 
 
 def main(argv: list[str] | None = None) -> int:

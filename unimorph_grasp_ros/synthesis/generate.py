@@ -13,6 +13,7 @@ import multiprocessing as mp
 import os
 import queue
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -161,6 +162,9 @@ def extension_error(old: dict, new: dict) -> str:
     return ''
 
 
+MANIFEST_EVERY = 10.0  # seconds between manifest rebuilds while a run writes shards (and once at its end)
+
+
 def _new_stats() -> dict:
     return {'objects': 0, 'candidates': 0, 'verified': 0, 'shards': 0, 'worker_seconds': 0.0}
 
@@ -169,6 +173,71 @@ def pending_shards(cfg: RunConfig, hands: list[Hand]) -> tuple[list[ShardPlan], 
     """(all planned shards, those without a shard file yet)."""
     plans = plan_shards(hands, cfg.split, cfg.objects_per_hand, cfg.shard_size)
     return plans, [p for p in plans if not (cfg.root / p.relpath).is_file()]
+
+
+@dataclass
+class _Work:
+    """The shards still to make and what the runners report to: one run's state, whichever runner makes them."""
+
+    root: Path
+    waiting: list[ShardPlan]
+    source_of: dict[str, HandSource]
+    cfg: RunConfig
+    note: Callable[[str, int, int, float], None]  # per object: hand, candidates, verified, worker seconds
+    finished: Callable[[ShardPlan], None]  # per shard, once its file is written
+    may_start: Callable[[], bool]
+
+
+def _in_process(w: _Work) -> None:
+    while w.waiting and w.may_start():
+        p = w.waiting.pop(0)
+        meta = run_shard(w.root, p, w.source_of[p.hand_id], w.cfg.engine, w.cfg.seed)
+        for o in meta['objects']:
+            w.note(p.hand_id, o['candidates'], o['verified'], o['seconds_optimize'] + o['seconds_verify'])
+        w.finished(p)
+
+
+def _on_pool(w: _Work) -> None:
+    """Worker processes that write their shards; per-object progress comes back through a queue."""
+    ctx = mp.get_context('spawn')
+    with ctx.Manager() as manager, ctx.Pool(w.cfg.workers, initializer=_worker_init) as pool:
+        events = manager.Queue()
+        jobs: dict = {}
+
+        def submit() -> None:  # as many shards in flight as workers: a time limit then stops within a shard
+            while w.waiting and len(jobs) < w.cfg.workers and w.may_start():
+                p = w.waiting.pop(0)
+                jobs[p] = pool.apply_async(run_shard, (w.root, p, w.source_of[p.hand_id], w.cfg.engine,
+                                                       w.cfg.seed, events))
+
+        submit()
+        while jobs:
+            try:
+                w.note(*events.get(timeout=1.0))
+            except queue.Empty:
+                pass
+            for p in [p for p, j in jobs.items() if j.ready()]:
+                jobs.pop(p).get()  # re-raises a worker's error
+                w.finished(p)
+            submit()
+        while True:
+            try:
+                w.note(*events.get_nowait())
+            except queue.Empty:
+                break
+
+
+def _on_ray(w: _Work, hand_of: dict[str, Hand], address: str, retries: int) -> None:
+    """Ray tasks that return their shards' records; this process writes each shard as it comes back."""
+    from ..ray_tasks import cluster, map_unordered
+    with cluster(address, w.cfg.workers) as cpus:
+        items = ((p, (p, w.source_of[p.hand_id], w.cfg.engine, w.cfg.seed)) for p in w.waiting)
+        # twice the cluster's CPUs in flight: a worker never waits for the driver to write a shard
+        for p, results in map_unordered(shard_results, items, retries, 2 * cpus, w.may_start):
+            write_shard(w.root, p, hand_of[p.hand_id], results)
+            for r in results:
+                w.note(p.hand_id, r.candidates, r.verified, r.seconds_optimize + r.seconds_verify)
+            w.finished(p)
 
 
 def generate(cfg: RunConfig, sources: list[HandSource], command: str = '', progress: bool = True,
@@ -222,56 +291,28 @@ def generate(cfg: RunConfig, sources: list[HandSource], command: str = '', progr
     def may_start() -> bool:
         return time_limit <= 0 or time.monotonic() - t0 < time_limit
 
+    last_manifest = [time.monotonic(), 0.0]  # when, and how long it took
+
     def finished(p: ShardPlan) -> None:
         run.setdefault(p.hand_id, _new_stats())['shards'] += 1
+        # the manifest is derived from the shard files (resume never reads it) and rebuilding it reads every
+        # shard's metadata: every MANIFEST_EVERY seconds at most, and never more than a fifth of the driver's time,
+        # not after each of a cluster's thousands of shards
+        now = time.monotonic()
+        if now - last_manifest[0] >= max(MANIFEST_EVERY, 5 * last_manifest[1]):
+            update_manifest(root)
+            last_manifest[:] = [time.monotonic(), time.monotonic() - now]
+
+    work = _Work(root, list(todo), source_of, cfg, note, finished, may_start)
+    try:
+        if ray is not None and todo:
+            _on_ray(work, {h.hand_id: h for h in hands}, ray, retries)
+        elif cfg.workers <= 1:
+            _in_process(work)
+        elif todo:
+            _on_pool(work)
+    finally:  # also when interrupted: the manifest lists every shard written
+        bar.close()
         update_manifest(root)
-
-    waiting = list(todo)
-    if ray is not None and todo:
-        from ..ray_tasks import cluster, map_unordered
-        hand_of = {h.hand_id: h for h in hands}
-        with cluster(ray, cfg.workers) as cpus:
-            items = ((p, (p, source_of[p.hand_id], cfg.engine, cfg.seed)) for p in waiting)
-            # twice the cluster's CPUs in flight: a worker never waits for the driver to write a shard
-            for p, results in map_unordered(shard_results, items, retries, 2 * cpus, may_start):
-                write_shard(root, p, hand_of[p.hand_id], results)
-                for r in results:
-                    note(p.hand_id, r.candidates, r.verified, r.seconds_optimize + r.seconds_verify)
-                finished(p)
-    elif cfg.workers <= 1:
-        while waiting and may_start():
-            p = waiting.pop(0)
-            meta = run_shard(root, p, source_of[p.hand_id], cfg.engine, cfg.seed)
-            for o in meta['objects']:
-                note(p.hand_id, o['candidates'], o['verified'], o['seconds_optimize'] + o['seconds_verify'])
-            finished(p)
-    elif todo:
-        ctx = mp.get_context('spawn')
-        with ctx.Manager() as manager, ctx.Pool(cfg.workers, initializer=_worker_init) as pool:
-            events = manager.Queue()
-            jobs: dict = {}
-
-            def submit() -> None:  # as many shards in flight as workers: a time limit then stops within a shard
-                while waiting and len(jobs) < cfg.workers and may_start():
-                    p = waiting.pop(0)
-                    jobs[p] = pool.apply_async(run_shard, (root, p, source_of[p.hand_id], cfg.engine, cfg.seed,
-                                                           events))
-
-            submit()
-            while jobs:
-                try:
-                    note(*events.get(timeout=1.0))
-                except queue.Empty:
-                    pass
-                for p in [p for p, j in jobs.items() if j.ready()]:
-                    jobs.pop(p).get()  # re-raises a worker's error
-                    finished(p)
-                submit()
-            while True:
-                try:
-                    note(*events.get_nowait())
-                except queue.Empty:
-                    break
-    bar.close()
     remaining = len(pending_shards(cfg, hands)[1])
     return {'manifest': update_manifest(root), 'run': run, 'seconds': time.monotonic() - t0, 'remaining': remaining}
