@@ -141,14 +141,14 @@ def run(args) -> int:
               f'{sum(cell["paper"])}/{cell["proposed"]}, robust {sum(cell["robust"])}/{cell["proposed"]}, plan '
               f'{cell["plan_seconds"]:.1f} s ({el / 60:.1f} min)', flush=True)
 
-    if args.ray is not None:
+    if args.ray is not None and jobs:
         import eval_planners  # the cell task by module name, so each Ray worker keeps its planners and verifiers
 
         from unimorph_grasp_ros.ray_tasks import cluster, map_unordered
         with cluster(args.ray, args.workers) as cpus:
             for key, cell in map_unordered(eval_planners.cell_task, jobs, args.ray_retries, 2 * cpus):
                 keep(key, cell)
-    else:
+    elif args.ray is None:
         specs = {p: planner_spec(p) for p in args.planners}
         planners = {p: make_planner(name, **kwargs) for p, (name, kwargs) in specs.items()}
         for key, (pname, label, group, urdf, object_id, samples, seed) in jobs:
