@@ -2,7 +2,7 @@
 SHELL := /bin/bash
 ENV := source scripts/env.sh
 
-.PHONY: setup demo test lint bench clean
+.PHONY: setup demo test lint bench clean params params-check
 
 setup:
 	@bash scripts/setup.sh
@@ -21,3 +21,11 @@ bench: setup
 
 clean:
 	rm -rf build install log .venv
+
+# config/params.yaml and the parameter table of docs/node.md, from unimorph_grasp_ros/grasp_service/parameters.py
+PARAMS_MAIN := python -c 'import sys; from unimorph_grasp_ros.grasp_service.parameters import main; sys.exit(main(sys.argv[1:]))'
+params: setup
+	@$(ENV) && $(PARAMS_MAIN) --write
+
+params-check: setup
+	@$(ENV) && $(PARAMS_MAIN)

@@ -1,74 +1,147 @@
-# Default parameters of the unimorph_grasp node (the same values the node declares; test_node_params checks it).
+# Default parameters of the unimorph_grasp node, generated from unimorph_grasp_ros/grasp_service/parameters.py
+# (make params); edit the schema, not this file.
 # Use: ros2 run unimorph_grasp_ros server --ros-args --params-file config/params.yaml
 /**:
   ros__parameters:
-    # topics (read at start-up)
-    robot_description_topic: robot_description   # std_msgs/String, transient local + reliable
-    cloud_topic: object_cloud                     # sensor_msgs/PointCloud2, sensor-data QoS
-    # planning defaults (a request's 0 / empty fields fall back to these)
+    # go through configure and activate at start, so `ros2 run` serves at once; false: wait unconfigured for `ros2
+    # lifecycle set` or a lifecycle manager (the managed launch: `autostart:=false`) (read-only)
+    autostart: true
+    # URDF topic (std_msgs/String, transient local) (read-only)
+    robot_description_topic: robot_description
+    # object point cloud topic (sensor_msgs/PointCloud2) (read-only)
+    cloud_topic: object_cloud
+    # default planner name: `auto` (each part of the search to the planner that has verified best on this hand so
+    # far; docs/node.md: Behaviour, "Planner per hand" under Latency), `optimization` (the baseline: no learned
+    # weights) or `diffusion` (the shipped UniMorphGrasp checkpoint: 10 DDIM steps, each sample refined 50 steps;
+    # a hand whose palm faces outside the training hands' spread is planned re-rooted, docs/model.md choice 9)
     planner: auto
+    # grasps returned when a request says 0 (range: what a request may ask for)
     num_grasps: 5
+    # candidates proposed per round when a request says 0
     num_samples: 64
-    verify: true            # streaming mode only: requests carry their own flag
-    timeout: 60.0           # s, preprocessing + planning + verification
+    # streaming mode: verify grasps in pybullet (requests carry their own flag)
+    verify: true
+    # seconds allowed per request when it says 0 (preprocessing + planning + verification)
+    timeout: 60.0
+    # random seed when a request says 0
     seed: 0
     anytime:
-      max_rounds: 0         # proposal rounds per request at most; 0 = until num_grasps passed or the deadline
-      part_size: 16         # candidates per part of a round, each verified as it comes; 0 = the whole round
-      prefetch: true        # propose the next part while the verifier checks the current one
-      adaptive_first_part: true  # first part of a round sized to the hand's pass rate so far (1-2 parts)
+      # proposal rounds per request at most (0 = until num_grasps passed or the deadline)
+      max_rounds: 0
+      # candidates per part of a round, each verified as it comes (0 = the whole round at once); chosen in
+      # docs/node.md, Latency
+      part_size: 16
+      # propose the next part while the verifier checks the current one (one part ahead, cancelled when not
+      # needed)
+      prefetch: true
+      # size each round's first part to the candidates the hand needed so far (its pass rate over earlier
+      # requests), in whole parts, at most two; measured in docs/node.md, Latency
+      adaptive_first_part: true
     optimization:
-      steps: 75             # Adam steps per round (read at start-up); the library's default is 150
-    device: cpu             # learned planners only
-    checkpoint: ''          # learned planners only; empty = the shipped checkpoint
+      # Adam steps per round of the optimization planner: 75 halves the time to 5 robust grasps against the
+      # library's 150 for barrett_like and allegro_like (docs/node.md, Latency) (read-only)
+      steps: 75
+    # torch device for learned planners ("cpu", "cuda"): `diffusion` runs its network there, FK and ranking stay
+    # on the CPU; without CUDA, "cuda" fails configure with that reason (read-only)
+    device: cpu
+    # model checkpoint for learned planners (empty = the one the package ships) (read-only)
+    checkpoint: ''
     verifier:
-      profile: robust       # robust (node default) | paper (reference protocol of the paper's tables)
-      workers: 0            # verification processes; 0 = one per CPU core
-    # cloud preprocessing, in the cloud's frame (no TF look-up)
+      # pybullet check: "robust" (node default) or "paper" (reference protocol)
+      profile: robust
+      # verification processes (0 = one per CPU core)
+      workers: 0
     crop_box:
+      # keep only points inside [crop_box.min, crop_box.max] (cloud frame)
       enabled: false
+      # crop box lower corner x, y, z [m] in the cloud frame
       min: [-1.0, -1.0, -1.0]
+      # crop box upper corner x, y, z [m] in the cloud frame
       max: [1.0, 1.0, 1.0]
-    remove_table: false     # drop the dominant support plane (clouds that still contain the table)
+    # remove the dominant plane (support surface) and what lies behind it
+    remove_table: false
+    # plane inlier distance for table removal [m]
     table_distance: 0.01
-    voxel_size: 0.002       # m, 0 = off
-    max_points: 2048        # farthest-point sampling down to this budget
-    min_points: 32          # fewer usable points -> INVALID_CLOUD
-    # streaming: plan on each new cloud, publish on ~/grasps
+    # voxel grid downsampling cell [m] (0 = off)
+    voxel_size: 0.002
+    # point budget after downsampling (farthest-point sampling)
+    max_points: 2048
+    # fewer usable points than this is INVALID_CLOUD
+    min_points: 32
     streaming:
+      # plan on every new cloud and publish on ~/grasps
       enabled: false
-      max_rate: 1.0         # Hz at most (read at start-up); clouds arriving in between are dropped
-      max_age: 5.0          # s; older clouds are not planned on
-    # hands
-    hand_wait: 5.0          # s a request waits for a hand to arrive (one being loaded: up to its timeout)
-    hand_root_link: ''      # the hand's root link inside a full robot description; empty = the URDF root
-    pose_link: ''           # link whose pose grasp_pose reports (e.g. the arm's flange); empty = the hand root
-    hand_override_file: ''  # mapping override YAML; empty = config/hands/<robot name>.yaml when present
-    mesh_search_paths: ['']  # folders for package:// and relative mesh URIs ('' entries are ignored)
-    # MoveIt-shaped results: straight approach before the grasp pose, retreat after closing [m]
+      # streaming plans per second at most (stale clouds are dropped) (read-only)
+      max_rate: 1.0
+      # streaming skips clouds received longer ago than this [s]
+      max_age: 5.0
+    # seconds a request with no hand in service waits for a URDF on robot_description before NO_HAND (one being
+    # loaded is waited for up to the request's timeout; action feedback stage `waiting for hand`)
+    hand_wait: 5.0
+    # root link of the hand inside robot_description (empty = the URDF root: a bare hand); arm joints above it are
+    # ignored
+    hand_root_link: ''
+    # link whose pose grasp_pose reports (empty = the hand root; any link rigidly attached to it, e.g. the arm
+    # flange, or a hand link)
+    pose_link: ''
+    # mapping override YAML (empty = config/hands/<robot name>.yaml if present)
+    hand_override_file: ''
+    # folders searched for package:// and relative mesh URIs (empty entries are ignored)
+    mesh_search_paths: ['']
     approach:
+      # approach distance before the grasp pose [m]
       desired_distance: 0.1
+      # least approach distance that still counts [m]
       min_distance: 0.05
     retreat:
+      # retreat distance after closing [m]
       desired_distance: 0.1
+      # least retreat distance that still counts [m]
       min_distance: 0.05
-    # the scene (docs/scenes.md): the table the object stands on, where the hand may come from, one camera's view
-    support_plane:
-      coef: [0.0, 0.0, 0.0, 0.0]  # a b c d in the cloud frame, normal toward free space; all zero = none
-      from_table: true      # the plane remove_table found is the support plane
-      tolerance: 0.005      # m hand collision points may reach below it
-    approach_cone:
-      axis: [0.0, 0.0, 0.0]  # hand-toward-object direction in the cloud frame
-      half_angle: 0.0       # rad; 0 = any direction
-      standoff: 0.0         # m of free approach before the grasp; 0 = not checked
-    single_view:
-      detect: auto          # auto | always | never: one sensor's view? (auto: only where a sensor could be)
-      min_range: 0.1        # m: a frame origin closer than this to the cloud is not a sensor
-      completion: mirror_shadow  # mirror_shadow | mirror | shadow | none: the hidden side of a single-view cloud
-      shadow_depth: 1.0     # occluded depth: back = nearest + this x smaller extent across the view; ray: x larger
-      shadow_bound: back    # back | ray: all rays end at the guessed back, or the cap behind each seen point
-      mirror_frame: auto    # auto | view | upright: the back's symmetry plane (upright needs a support plane)
-      lean_check: true      # mirror_shadow: a grasp must also hold the mirror alone
     markers:
+      # grasps drawn on ~/markers
       max_grasps: 10
+      # marker opacity
       alpha: 0.6
+    support_plane:
+      # default support plane a b c d (cloud frame, normal toward free space; all zero = none); requests may
+      # give their own
+      coef: [0.0, 0.0, 0.0, 0.0]
+      # the plane `remove_table` found becomes the support plane
+      from_table: true
+      # how far hand collision points may reach below the support plane [m]
+      tolerance: 0.005
+    approach_cone:
+      # default approach cone axis (hand toward object, cloud frame)
+      axis: [0.0, 0.0, 0.0]
+      # default approach cone half angle [rad] (0 = any direction)
+      half_angle: 0.0
+      # free travel required along the approach before the grasp [m] (0 = not checked)
+      standoff: 0.0
+    single_view:
+      # is a cloud one sensor's view? `auto`: only where a sensor could be (a camera optical frame, the
+      # request's viewpoint, or a frame origin outside the cloud's bounding box and farther than
+      # `single_view.min_range` from it) and the cloud looks like one view from there; `always`; `never` (a full
+      # cloud). The request's `single_view` field overrides it (docs/scenes.md)
+      detect: auto
+      # a frame origin closer than this to any cloud point is not a sensor [m] (depth cameras see from 0.07-0.5
+      # m)
+      min_range: 0.1
+      # hidden side of a single-view cloud: `mirror_shadow` (planners: mirrored in; verifier: mirrored in +
+      # occluded volume), `mirror`, `shadow` or `none` (docs/scenes.md)
+      completion: mirror_shadow
+      # depth of the occluded volume: with `shadow_bound` `back`, x the cloud's smaller extent across the view
+      # beyond its nearest depth; with `ray`, x its larger extent behind each seen point (it also ends at the
+      # support plane)
+      shadow_depth: 1.0
+      # where the occluded volume's rays end: `ray` (the depth cap behind each seen point) or `back` (all at one
+      # depth, the mirror's guessed back: nearest depth + `shadow_depth` x the smaller extent across the view;
+      # docs/scenes.md)
+      shadow_bound: back
+      # where the hidden back is guessed: `view` (mirror perpendicular to the viewing direction), `upright`
+      # (perpendicular to the support plane and the view's horizontal direction: exact for cans and bottles),
+      # `auto` (upright unless the camera's view rules out its back; docs/scenes.md)
+      mirror_frame: auto
+      # with `mirror_shadow`, a verified grasp must also hold the mirror completion alone (the union with the
+      # occluded volume gives fingers more to hold than is there; docs/scenes.md)
+      lean_check: true

@@ -519,7 +519,7 @@ def _wait_until(condition, timeout: float = 60.0) -> bool:
 
 
 def test_settings_defaults_match_the_node_parameters():
-    from unimorph_grasp_ros.server import PARAMETERS
+    from unimorph_grasp_ros.grasp_service.parameters import PARAMETERS
 
     params = {p.name: p for p in PARAMETERS}
     s = Settings()

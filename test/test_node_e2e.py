@@ -178,7 +178,7 @@ def test_server_executable_resolves_through_the_ament_index():
 def test_params_yaml_holds_the_declared_defaults():
     import yaml
 
-    from unimorph_grasp_ros.server import PARAMETERS
+    from unimorph_grasp_ros.grasp_service.parameters import PARAMETERS
 
     data = yaml.safe_load((REPO / 'config' / 'params.yaml').read_text())['/**']['ros__parameters']
 

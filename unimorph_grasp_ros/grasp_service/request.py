@@ -16,6 +16,7 @@ import numpy as np
 
 from ..clouds.preprocess import CloudConfig
 from ..clouds.viewpoint import DETECT_MODES
+from .parameters import SPECS, cloud_config, defaults, setting_defaults
 
 if TYPE_CHECKING:
     from .scene_input import SceneSettings
@@ -66,30 +67,36 @@ class GraspRequest:
     frame_id: str = ''  # the cloud's frame (a camera's optical frame puts the sensor at its origin)
 
 
+_DEFAULTS = setting_defaults()  # the node parameters' defaults (grasp_service.parameters), by Settings field
+_RANGES = {name: SPECS[name].range for name in ('num_grasps', 'num_samples', 'timeout')}
+
+
 @dataclass(frozen=True)
 class Settings:
-    """The node's parameters when a request arrives (read per request, so `ros2 param set` applies to the next)."""
+    """The node's parameters when a request arrives (read per request, so `ros2 param set` applies to the next).
+    Every default is the parameter's (grasp_service.parameters, `Spec.feeds` names the field), except
+    `verifier_workers`: the parameter's 0 means one per core, resolved by parameters.settings()."""
 
-    num_grasps: int = 5
-    num_samples: int = 64
-    timeout: float = 60.0
-    seed: int = 0
-    planner: str = 'auto'  # grasp_service.choice: per hand, the planner that verifies best so far
-    verifier_profile: str = 'robust'
+    num_grasps: int = _DEFAULTS['num_grasps']
+    num_samples: int = _DEFAULTS['num_samples']
+    timeout: float = _DEFAULTS['timeout']
+    seed: int = _DEFAULTS['seed']
+    planner: str = _DEFAULTS['planner']  # 'auto' = grasp_service.choice: per hand, the planner verifying best
+    verifier_profile: str = _DEFAULTS['verifier_profile']
     verifier_workers: int = 1
-    num_grasps_range: tuple[int, int] = (1, 256)
-    num_samples_range: tuple[int, int] = (1, 8192)
-    timeout_range: tuple[float, float] = (0.01, 3600.0)
-    max_rounds: int = 0  # 0 = until num_grasps passed or the deadline
-    part_size: int = 16  # candidates per verified part of a round (0 = the whole round; anytime.search)
-    prefetch: bool = True  # propose the next part while the verifier checks this one
-    adaptive_first_part: bool = True  # size each round's first part to the hand's pass rate so far (anytime)
-    cloud: CloudConfig = field(default_factory=CloudConfig)
-    approach_distance: tuple[float, float] = (0.10, 0.05)  # desired, min [m]
-    retreat_distance: tuple[float, float] = (0.10, 0.05)
-    cloud_topic: str = 'object_cloud'  # named in NO_CLOUD messages
-    description_topic: str = 'robot_description'  # named in NO_HAND messages
-    hand_wait: float = 5.0  # s a request waits for a hand still to arrive or being loaded (never past its timeout)
+    num_grasps_range: tuple[int, int] = _RANGES['num_grasps']
+    num_samples_range: tuple[int, int] = _RANGES['num_samples']
+    timeout_range: tuple[float, float] = _RANGES['timeout']
+    max_rounds: int = _DEFAULTS['max_rounds']  # 0 = until num_grasps passed or the deadline
+    part_size: int = _DEFAULTS['part_size']  # candidates per verified part of a round (0 = the whole round)
+    prefetch: bool = _DEFAULTS['prefetch']  # propose the next part while the verifier checks this one
+    adaptive_first_part: bool = _DEFAULTS['adaptive_first_part']  # first part sized to the hand's pass rate
+    cloud: CloudConfig = field(default_factory=lambda: cloud_config(defaults()))
+    approach_distance: tuple[float, float] = _DEFAULTS['approach_distance']  # desired, min [m]
+    retreat_distance: tuple[float, float] = _DEFAULTS['retreat_distance']
+    cloud_topic: str = _DEFAULTS['cloud_topic']  # named in NO_CLOUD messages
+    description_topic: str = _DEFAULTS['description_topic']  # named in NO_HAND messages
+    hand_wait: float = _DEFAULTS['hand_wait']  # s a request waits for a hand to arrive or load (within its timeout)
     scene: SceneSettings = field(default_factory=lambda: _scene_settings())
 
 

@@ -32,7 +32,6 @@ from ..clouds.normals import estimate_normals
 from ..clouds.viewpoint import (
     DETECT_MODES,
     FRAMES,
-    SENSOR_MIN_RANGE,
     ViewVerdict,
     classify_view,
     mirror_completion,
@@ -42,42 +41,38 @@ from ..clouds.viewpoint import (
     transfer_normals,
 )
 from ..planning.scene import Scene, SupportPlane, approach_cone
+from .parameters import fields, setting_defaults
 from .request import InvalidRequest
 
 SHADOW_BOUNDS = ('ray', 'back')
 COMPLETION_MODES = ('mirror', 'none', 'shadow', 'mirror_shadow')
 
 
+_DEFAULTS = setting_defaults('scene')  # the node parameters' defaults (grasp_service.parameters), by field
+
+
 @dataclass(frozen=True)
 class SceneSettings:
-    """Node parameters of the scene (support_plane.*, approach_cone.*, single_view.*)."""
+    """Node parameters of the scene (support_plane.*, approach_cone.*, single_view.*); defaults: the parameters'."""
 
-    support_plane: tuple[float, ...] = (0.0, 0.0, 0.0, 0.0)
-    plane_from_table: bool = True
-    plane_tolerance: float = 0.005
-    approach_axis: tuple[float, ...] = (0.0, 0.0, 0.0)
-    approach_half_angle: float = 0.0
-    approach_standoff: float = 0.0
-    detect: str = 'auto'  # one sensor's view? 'auto' | 'always' | 'never' (clouds.viewpoint.classify_view)
-    min_range: float = SENSOR_MIN_RANGE  # m: an untrusted viewpoint closer to the cloud is not a sensor
-    completion: str = 'mirror_shadow'  # measured best on table scenes (docs/scenes.md)
-    shadow_depth: float = 1.0  # the shadow's depth (see shadow_bound and clouds.viewpoint.shadow_completion)
-    shadow_bound: str = 'back'  # 'back': rays end at the mirror's guessed back; 'ray': a cap behind each seen point
-    mirror_frame: str = 'auto'  # 'auto' | 'view' | 'upright' (clouds.viewpoint.mirror_frame; docs/scenes.md)
-    lean_check: bool = True  # mirror_shadow: a grasp must also hold the mirror alone (docs/scenes.md)
+    support_plane: tuple[float, ...] = _DEFAULTS['support_plane']
+    plane_from_table: bool = _DEFAULTS['plane_from_table']
+    plane_tolerance: float = _DEFAULTS['plane_tolerance']
+    approach_axis: tuple[float, ...] = _DEFAULTS['approach_axis']
+    approach_half_angle: float = _DEFAULTS['approach_half_angle']
+    approach_standoff: float = _DEFAULTS['approach_standoff']
+    detect: str = _DEFAULTS['detect']  # one sensor's view? 'auto' | 'always' | 'never' (clouds.viewpoint)
+    min_range: float = _DEFAULTS['min_range']  # m: an untrusted viewpoint closer to the cloud is not a sensor
+    completion: str = _DEFAULTS['completion']  # 'mirror_shadow': measured best on table scenes (docs/scenes.md)
+    shadow_depth: float = _DEFAULTS['shadow_depth']  # the shadow's depth (shadow_bound, clouds.viewpoint)
+    shadow_bound: str = _DEFAULTS['shadow_bound']  # 'back': rays end at the mirror's guessed back; 'ray': a cap
+    mirror_frame: str = _DEFAULTS['mirror_frame']  # 'auto' | 'view' | 'upright' (clouds.viewpoint.mirror_frame)
+    lean_check: bool = _DEFAULTS['lean_check']  # mirror_shadow: a grasp must also hold the mirror alone
 
 
 def scene_settings(values: dict) -> SceneSettings:
-    """SceneSettings from the node's parameter values (names as in config/params.yaml)."""
-    return SceneSettings(
-        support_plane=tuple(values['support_plane.coef']), plane_from_table=bool(values['support_plane.from_table']),
-        plane_tolerance=float(values['support_plane.tolerance']), approach_axis=tuple(values['approach_cone.axis']),
-        approach_half_angle=float(values['approach_cone.half_angle']),
-        approach_standoff=float(values['approach_cone.standoff']), detect=values['single_view.detect'],
-        min_range=float(values['single_view.min_range']),
-        completion=values['single_view.completion'], shadow_depth=float(values['single_view.shadow_depth']),
-        shadow_bound=values['single_view.shadow_bound'], mirror_frame=values['single_view.mirror_frame'],
-        lean_check=bool(values['single_view.lean_check']))
+    """SceneSettings from the node's parameter values (grasp_service.parameters names each field's parameter)."""
+    return SceneSettings(**fields(values, 'scene'))
 
 
 def scene_problem(values: dict) -> str:
