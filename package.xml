@@ -23,6 +23,7 @@
   <exec_depend>trajectory_msgs</exec_depend>
   <exec_depend>shape_msgs</exec_depend>
   <exec_depend>action_msgs</exec_depend>
+  <exec_depend>lifecycle_msgs</exec_depend>
   <!-- launch/unimorph_grasp.launch.py -->
   <exec_depend>launch</exec_depend>
   <exec_depend>launch_ros</exec_depend>

@@ -17,8 +17,9 @@
         {"op": "outputs"}                                     what arrived on the node's output topics
         {"op": "set_params", "params": {name: value}} / {"op": "describe_params", "names": [...]}
         {"op": "goal", "request": {...}, "cloud": .., "cancel_after_feedback": n, "cancel_on_stage": "verifying",
-         "during": {"call": {...}, "goal": {...}}}                ~/plan_grasps with feedback, cancel, and
-                                                              what a service call / second goal get meanwhile
+         "during": {"call": {...}, "goal": {...}}, "mark_verified": "file"}   ~/plan_grasps with feedback, cancel,
+                                                              what a service call / second goal get meanwhile, and
+                                                              a file touched once a grasp passed
         {"op": "late_subscribe", "topics": ["grasps", ...], "wait": s}   new latched subscribers, after the fact
         {"op": "quit"}
 """
@@ -263,6 +264,8 @@ class Client(Node):
                              'num_verified': f.num_verified, 'elapsed': f.elapsed, 'n_best': len(f.best_grasps),
                              'best_joint_names': [list(g.grasp_posture.joint_names) for g in f.best_grasps]})
             first_feedback.set()
+            if cmd.get('mark_verified') and f.num_verified > 0:  # the test acts once a grasp passed
+                Path(cmd['mark_verified']).touch()
         handle = self._await(self.action.send_goal_async(goal, feedback_callback=on_feedback), 30, 'goal response')
         out: dict = {'accepted': bool(handle.accepted), 't_accept': time.monotonic() - t0, 'feedback': feedback}
         if not handle.accepted:

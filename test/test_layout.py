@@ -38,7 +38,7 @@ ALLOWED: dict[str, set[str]] = {
     'commands': BELOW_NODE - {'local_dds'},
     'cli': {'commands'},
     'server': BELOW_NODE | {'msg_adapters'},
-    'msg_adapters': {'clouds', 'morphology', 'planning'},
+    'msg_adapters': {'clouds', 'morphology', 'planning', 'grasp_service'},  # grasp_service: GraspRequest
 }
 # transitional aliases kept for files another session is rewriting; each names who still imports it
 TRANSITIONAL: dict[str, str] = {}

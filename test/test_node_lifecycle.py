@@ -1,0 +1,251 @@
+"""The node as a managed (lifecycle) node, driven by the real `ros2 lifecycle set/get` and by the launch file.
+
+`ros2 run unimorph_grasp_ros server -p autostart:=false` starts unconfigured (no service, no action, no worker);
+configure makes an inactive node that answers with the reason; activate serves; deactivate while a goal verifies
+ends the goal CANCELED with its verified grasps; activate again serves the same hand; cleanup ends every verifier
+worker (process table); shutdown ends the process. `ros2 launch ... autostart:=false` configures and activates the
+node through lifecycle events, and a shutdown from active ends the node, its workers and the launch. The tools come
+from ../shared/ros2 (installed into the venv by its script) or a ROS install's PATH; without either the module is
+skipped. Tests run in file order against one node.
+"""
+
+from __future__ import annotations
+
+import re
+import signal
+import threading
+import time
+from pathlib import Path
+
+import node_harness
+import proc_stats
+import pytest
+import yaml
+from node_harness import REPO, ClientProc, DescriptionPublisher, Ros2, ros2_cli_environment, wait_for_output
+
+from unimorph_grasp_ros.morphology import embedded_hands_dir
+
+pytestmark = pytest.mark.timeout(600)
+ros_domain = node_harness.ros_domain
+NODE = 'lc_grasp'
+HAND = 'barrett_like'
+FRAME = 'camera_depth_optical_frame'
+OK, FAILED, CANCELED = 0, 7, 9
+GOAL_CANCELED = 5  # action_msgs/GoalStatus
+PARAMS = ('-p', 'autostart:=false', '-p', 'verifier.workers:=2', '-p', 'voxel_size:=0.0', '-p', 'timeout:=240.0')
+INACTIVE = f'node inactive: activate it (ros2 lifecycle set /{NODE} activate)'
+
+
+@pytest.fixture(scope='module')
+def logs(tmp_path_factory) -> Path:
+    return tmp_path_factory.mktemp('node_lifecycle')
+
+
+@pytest.fixture(scope='module')
+def ros2(ros_domain, logs):
+    additions, why = ros2_cli_environment()
+    if additions is None:
+        pytest.skip(why)
+    tools = Ros2(additions, logs)
+    yield tools
+    tools.stop_daemon()
+
+
+@pytest.fixture(scope='module')
+def cloud_file(logs) -> Path:
+    import numpy as np
+
+    from unimorph_grasp_ros.synthesis.catalog import sample_cloud, scaled_mesh
+
+    pts, _ = sample_cloud(scaled_mesh('pb_duck', 0.08), 2048, seed=0)
+    path = logs / 'duck.npy'
+    np.save(path, pts.astype(np.float64) + np.array([0.42, -0.07, 0.55]))
+    return path
+
+
+@pytest.fixture(scope='module')
+def descriptions(ros_domain, logs):
+    d = DescriptionPublisher(logs)
+    yield d
+    d.stop()
+
+
+@pytest.fixture(scope='module')
+def node(ros2, logs):
+    """`ros2 run` of the server, waiting unconfigured; its process tree is checked by the tests."""
+    proc = ros2.start('run', 'run', 'unimorph_grasp_ros', 'server', '--ros-args', '-r', f'__node:={NODE}', *PARAMS)
+    wait_for_output(proc, 'unconfigured: configure and activate it', 120)
+    yield proc
+    proc.stop(signal.SIGINT, timeout=30)
+
+
+@pytest.fixture(scope='module')
+def client(node, logs):
+    c = ClientProc(logs, args=('--node', NODE))
+    c.wait_ready()
+    yield c
+    c.close()
+
+
+def lifecycle(ros2: Ros2, verb: str, *args: str, wait: float = 90.0) -> str:
+    """`ros2 lifecycle VERB ...` (no daemon, 5 s discovery), again while discovery has not found the node yet."""
+    end = time.monotonic() + wait
+    while True:
+        out = ros2.run('lifecycle', verb, '--no-daemon', '--spin-time', '5', *args, timeout=240)
+        text = out.stdout + out.stderr
+        if 'Node not found' not in text or time.monotonic() > end:
+            return text
+
+
+def state(ros2: Ros2, name: str = NODE) -> str:
+    text = lifecycle(ros2, 'get', f'/{name}')
+    match = re.search(r'^(\w+) \[\d+\]$', text, re.M)
+    assert match, text
+    return match[1]
+
+
+def transition(ros2: Ros2, verb: str, name: str = NODE) -> None:
+    text = lifecycle(ros2, 'set', f'/{name}', verb)
+    assert 'Transitioning successful' in text, text
+
+
+def servers(ros2: Ros2, name: str = NODE) -> str:
+    """The node's service and action servers as `ros2 node info` lists them (its lifecycle services included)."""
+    end = time.monotonic() + 60
+    while True:
+        out = ros2.run('node', 'info', '--no-daemon', '--spin-time', '5', f'/{name}', timeout=120)
+        if f'/{name}/get_state' in out.stdout or time.monotonic() > end:
+            return out.stdout
+
+
+def workers(proc, n: int, wait: float = 120.0) -> list[int]:
+    """The node's verifier worker pids once there are `n` (0: once none is left)."""
+    end = time.monotonic() + wait
+    while time.monotonic() < end:
+        pids = proc_stats.worker_pids(proc.p.pid)
+        if len(pids) == n:
+            return pids
+        time.sleep(0.1)
+    raise AssertionError(f'{n} workers expected, found {proc_stats.worker_pids(proc.p.pid)}')
+
+
+def use_hand(descriptions: DescriptionPublisher, client: ClientProc) -> None:
+    seen = client.send('status_count')['n']
+    sha1 = descriptions.publish(embedded_hands_dir() / f'{HAND}.urdf')
+    assert client.send('wait_hand', state='loaded', sha1=sha1, after=seen, wait=120).get('state') == 'loaded'
+
+
+def test_unconfigured_at_start_serves_nothing(ros2, node):
+    assert state(ros2) == 'unconfigured'
+    info = servers(ros2)
+    assert f'/{NODE}/change_state' in info and 'generate_grasps' not in info and 'plan_grasps' not in info, info
+    get = ros2.run('param', 'get', '--no-daemon', '--spin-time', '5', f'/{NODE}', 'autostart')
+    assert 'Boolean value is: False' in get.stdout, get.stdout + get.stderr  # parameters work in every state
+    assert proc_stats.worker_pids(node.p.pid) == []
+
+
+def test_configured_but_inactive_answers_with_the_reason(ros2, node, client, cloud_file):
+    transition(ros2, 'configure')
+    assert state(ros2) == 'inactive'
+    info = servers(ros2)
+    assert f'/{NODE}/generate_grasps' in info and f'/{NODE}/plan_grasps' in info, info
+    out = client.send('call', request={'num_grasps': 1, 'verify': False}, cloud=str(cloud_file), frame_id=FRAME)
+    assert out['status'] == FAILED and out['message'] == INACTIVE, out
+    goal = client.send('goal', request={'num_grasps': 1, 'verify': False}, cloud=str(cloud_file), frame_id=FRAME)
+    assert goal['accepted'] is False, goal
+    assert f'plan_grasps goal rejected: {INACTIVE}' in node.stderr() + node.stdout()
+    assert proc_stats.worker_pids(node.p.pid) == []  # no hand taken, no verifier started while inactive
+
+
+def test_activate_serves(ros2, node, client, descriptions, cloud_file):
+    transition(ros2, 'activate')
+    assert state(ros2) == 'active'
+    use_hand(descriptions, client)
+    workers(node, 2)  # the hand's verifier started with it
+    out = client.send('call', request={'num_grasps': 1, 'num_samples': 4, 'verify': False}, cloud=str(cloud_file),
+                      frame_id=FRAME)
+    assert out['status'] == OK and out['hand_name'] == HAND, out
+
+
+def test_deactivate_with_a_goal_running_cancels_it_and_keeps_its_grasps(ros2, node, client, cloud_file, logs):
+    mark = logs / 'verified'
+    box: list[dict] = []
+    goal = threading.Thread(target=lambda: box.append(client.send(
+        'goal', request={'num_grasps': 60, 'num_samples': 16, 'verify': True, 'seed': 5, 'timeout': 200.0},
+        cloud=str(cloud_file), frame_id=FRAME, mark_verified=str(mark))), daemon=True)
+    goal.start()
+    end = time.monotonic() + 200
+    while not mark.exists() and goal.is_alive() and time.monotonic() < end:
+        time.sleep(0.05)
+    assert mark.exists(), box
+    before = proc_stats.worker_pids(node.p.pid)
+    transition(ros2, 'deactivate')
+    goal.join(60)
+    out = box[0]
+    assert out['accepted'] and out['goal_status'] == GOAL_CANCELED, out
+    res = out['result']
+    assert res['status'] == CANCELED and res['message'].startswith('canceled:'), res
+    assert res['grasps'] and all(g['verified'] for g in res['grasps']), res
+    assert state(ros2) == 'inactive'
+    assert proc_stats.worker_pids(node.p.pid) == before  # the hand and its workers stay for the next activate
+    again = client.send('call', request={'num_grasps': 1, 'verify': False}, cloud=str(cloud_file), frame_id=FRAME)
+    assert again['status'] == FAILED and again['message'] == INACTIVE, again
+
+
+def test_activate_again_serves_the_same_hand(ros2, node, client, cloud_file):
+    transition(ros2, 'activate')
+    out = client.send('call', request={'num_grasps': 1, 'num_samples': 8, 'verify': True}, cloud=str(cloud_file),
+                      frame_id=FRAME)
+    assert out['status'] == OK and out['hand_name'] == HAND and out['grasps'][0]['verified'], out
+
+
+def test_cleanup_ends_every_worker(ros2, node):
+    transition(ros2, 'deactivate')
+    assert len(proc_stats.worker_pids(node.p.pid)) == 2
+    transition(ros2, 'cleanup')
+    assert state(ros2) == 'unconfigured'
+    workers(node, 0, wait=30)
+    info = servers(ros2)
+    assert 'generate_grasps' not in info and 'plan_grasps' not in info, info
+
+
+def test_shutdown_ends_the_process(ros2, node):
+    tree = proc_stats.descendants(node.p.pid)
+    transition(ros2, 'shutdown')
+    node.p.wait(60)
+    assert node.p.returncode == 0, node.stderr()[-3000:]
+    assert not [p for p in tree if proc_stats.alive(p)]
+    assert 'Traceback' not in node.stderr(), node.stderr()[-3000:]
+
+
+def test_the_launch_file_manages_the_node_and_a_shutdown_from_active_ends_it(ros2, logs, descriptions):
+    """`autostart:=false`: the launch file configures the node at start and activates it when it reached inactive
+    (launch_ros lifecycle events); `ros2 lifecycle set shutdown` from active then ends the node, its verifier
+    workers and the launch."""
+    params = yaml.safe_load((REPO / 'config' / 'params.yaml').read_text())
+    params['/**']['ros__parameters']['verifier']['workers'] = 2
+    params_file = logs / 'params.yaml'
+    params_file.write_text(yaml.safe_dump(params))
+    launch = ros2.start('launch', 'launch', 'unimorph_grasp_ros', 'unimorph_grasp.launch.py', 'autostart:=false',
+                        f'params_file:={params_file}')
+    client = None
+    try:
+        wait_for_output(launch, 'ready:', 180)
+        text = launch.stdout() + launch.stderr()
+        assert text.index('unconfigured: configure and activate it') < text.index('configured: planner') \
+            < text.index('ready:'), text[-3000:]
+        assert state(ros2, 'unimorph_grasp') == 'active'
+        client = ClientProc(logs, name='launch_client')
+        client.wait_ready()
+        use_hand(descriptions, client)
+        workers(launch, 2)
+        tree = proc_stats.descendants(launch.p.pid)
+        transition(ros2, 'shutdown', 'unimorph_grasp')
+        launch.p.wait(60)
+        assert launch.p.returncode == 0, launch.stderr()[-3000:]
+        assert not [p for p in tree if proc_stats.alive(p)]
+        assert 'Traceback' not in launch.stdout() + launch.stderr()
+    finally:
+        if client is not None:
+            client.close()
+        launch.stop(signal.SIGINT, timeout=30)
