@@ -141,6 +141,10 @@ def test_unconfigured_at_start_serves_nothing(ros2, node):
     assert f'/{NODE}/change_state' in info and 'generate_grasps' not in info and 'plan_grasps' not in info, info
     get = ros2.run('param', 'get', '--no-daemon', '--spin-time', '5', f'/{NODE}', 'autostart')
     assert 'Boolean value is: False' in get.stdout, get.stdout + get.stderr  # parameters work in every state
+    put = ros2.run('param', 'set', '--no-daemon', '--spin-time', '5', f'/{NODE}', 'hand_root_link', 'palm')
+    assert 'Set parameter successful' in put.stdout, put.stdout + put.stderr  # a hand parameter, no hand to reload
+    put = ros2.run('param', 'set', '--no-daemon', '--spin-time', '5', f'/{NODE}', 'hand_root_link', '')
+    assert 'Set parameter successful' in put.stdout and node.alive(), put.stdout + put.stderr
     assert proc_stats.worker_pids(node.p.pid) == []
 
 

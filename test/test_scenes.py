@@ -383,8 +383,8 @@ def test_shadow_bounded_at_the_mirrors_back_covers_the_box_and_ends_at_one_depth
 
 
 def test_scene_settings_defaults_match_the_node_parameters():
-    from unimorph_grasp_ros.grasp_service.scene_input import COMPLETION_MODES, scene_problem, scene_settings
     from unimorph_grasp_ros.grasp_service.parameters import PARAMETERS
+    from unimorph_grasp_ros.grasp_service.scene_input import COMPLETION_MODES, scene_problem, scene_settings
 
     values = {p.name: p.default for p in PARAMETERS}
     assert scene_settings(values) == SceneSettings() and scene_problem(values) == ''

@@ -30,7 +30,6 @@ from sensor_msgs.msg import JointState, PointCloud2
 from std_msgs.msg import Header, String
 from visualization_msgs.msg import MarkerArray
 
-from msg_adapters import status_name
 from msg_adapters.parameters import descriptor
 from msg_adapters.requests import grasp_request
 from msg_adapters.results import fill_answer, fill_feedback, hand_status, hand_summary, outputs, refusal, summary
@@ -60,11 +59,9 @@ class GraspServer(LifecycleNode):
             self.declare_parameter(spec.name, spec.default, descriptor(spec))
         self.add_on_set_parameters_callback(self._on_set_parameters)
         self.add_post_set_parameters_callback(self._on_parameters_set)
-        self._share, self._serving, self.problem = schema.share_dir(), None, ''  # problem: why configure failed
-        self.finalized = threading.Event()
-        self._pubs: dict[str, Any] = {}
-        self._served: list[Any] = []  # configure .. cleanup: the service and the action server
-        self._inputs: list[Any] = []  # activate .. deactivate: subscriptions and timers
+        self._share, self._serving, self.finalized, self.problem = schema.share_dir(), None, threading.Event(), ''
+        # configure .. cleanup: publishers, the service and the action server; activate .. deactivate: inputs, timers
+        self._pubs, self._served, self._inputs = {}, [], []
         self._groups = {name: MutuallyExclusiveCallbackGroup() for name in ('hand', 'cloud', 'stream')}
         self._groups['request'] = ReentrantCallbackGroup()  # BUSY answers, rejections, cancels while a plan runs
 
@@ -86,7 +83,7 @@ class GraspServer(LifecycleNode):
 
     def on_activate(self, state) -> T:
         super().on_activate(state)  # the lifecycle publishers first: a hand loaded from here on is reported
-        g, p = self._groups, self._p
+        g, p, name = self._groups, self._p, self.get_fully_qualified_name()
         self._serving.activate()
         self._inputs = [
             self.create_subscription(String, p('robot_description_topic'), self._on_description, LATCHED,
@@ -94,7 +91,6 @@ class GraspServer(LifecycleNode):
             self.create_subscription(PointCloud2, p('cloud_topic'), self._serving.put_cloud, qos_profile_sensor_data,
                                      callback_group=g['cloud']),
             self.create_timer(1.0 / p('streaming.max_rate'), self._on_stream_tick, callback_group=g['stream'])]
-        name = self.get_fully_qualified_name()
         self.get_logger().info(f'ready: planner {p("planner")!r}, waiting for a URDF on '
                                f'{p("robot_description_topic")!r} and clouds on {p("cloud_topic")!r}; service '
                                f'{name}/generate_grasps, action {name}/plan_grasps')
@@ -115,13 +111,12 @@ class GraspServer(LifecycleNode):
         self._served, self._pubs, self._serving = [], {}, None
         return T.SUCCESS
 
+    on_error = on_cleanup  # an exception in a transition: release everything, back to unconfigured
+
     def on_shutdown(self, state) -> T:
         self.on_cleanup(state)
         self.finalized.set()  # main() ends the process
         return T.SUCCESS
-
-    def on_error(self, state) -> T:
-        return self.on_cleanup(state)
 
     def _stop(self, stop) -> None:
         """Drop inputs and timers, then `stop` serving: a running plan is cancelled and waited for."""
@@ -149,19 +144,19 @@ class GraspServer(LifecycleNode):
 
     # -- inputs ------------------------------------------------------------------------------------------------------
     def _on_description(self, msg: String | None) -> None:
-        """Parse, map and build the graph once per URDF (None: reload the one in service with new hand parameters);
-        a bad URDF is reported and the old hand stays."""
+        """Map a URDF once (None: reload the one in service with new hand parameters); a bad one keeps the old hand."""
         def report(status) -> None:
             if status.loaded:
                 self.get_logger().info(hand_summary(status))
             else:
                 self.get_logger().error(hand_summary(status))
             self._pubs['hand_status'].publish(hand_status(status, Header(stamp=self.get_clock().now().to_msg())))
-        self._serving.load(None if msg is None else msg.data, report)
+        if (serving := self._serving) is not None:  # None: unconfigured (hand parameters apply at activate)
+            serving.load(None if msg is None else msg.data, report)
 
-    # -- requests ----------------------------------------------------------------------------------------------------
+    # -- requests and results ------------------------------------------------------------------------------------------
     def _plan(self, job, fields: Any, latest: PointCloud2 | None = None, feedback=None) -> tuple[Outcome, Header]:
-        latest = self._serving.latest_cloud() if latest is None else latest
+        latest = self._serving.latest_cloud() if latest is None else latest  # streaming: the cloud it took
         req, header = grasp_request(fields, latest, self.get_clock().now().to_msg())
         wrapped = (lambda f: feedback(fill_feedback(PlanGrasps.Feedback(), f, header))) if feedback else None
         return self._serving.plan(job, req, wrapped), header
@@ -208,17 +203,16 @@ class GraspServer(LifecycleNode):
             return  # nothing new, or a request is running: this cloud is dropped, a later tick takes a newer one
         with job:
             outcome, header = self._plan(job, GenerateGrasps.Request(verify=self._p('verify')), latest=msg)
-            resp = self._answer(GenerateGrasps.Response(), outcome, header)
-        self.get_logger().info(f'streaming: {status_name(resp.status)}: {resp.message} ({resp.time_total:.2f} s)')
+            self._answer(GenerateGrasps.Response(), outcome, header, 'streaming: ')
 
-    def _answer(self, msg: Any, outcome: Outcome, header: Header) -> Any:
+    def _answer(self, msg: Any, outcome: Outcome, header: Header, prefix: str = '') -> Any:
         """Fill the response/result, log it, and publish the result when the search ran."""
         fill_answer(msg, outcome, header)
         # one call site per severity: rclpy raises "Logger severity cannot be changed between calls" otherwise
         if msg.status == Status.FAILED:
-            self.get_logger().error(summary(msg))
+            self.get_logger().error(prefix + summary(msg))
         else:
-            self.get_logger().info(summary(msg))
+            self.get_logger().info(prefix + summary(msg))
         if outcome.planned:
             out, problem = outputs(outcome, msg.grasps, header, self._p('markers.alpha'), self._p('markers.max_grasps'))
             for topic, message in out.items():
@@ -229,8 +223,7 @@ class GraspServer(LifecycleNode):
 
 
 def main(args: list[str] | None = None) -> None:
-    """`ros2 run unimorph_grasp_ros server`. SIGINT, SIGTERM or the shutdown transition end it with exit code 0 and
-    no traceback, after the shutdown transition (from whatever state) cancelled a plan and ended every worker."""
+    """`ros2 run unimorph_grasp_ros server`; SIGINT, SIGTERM or the shutdown transition end it (exit 0)."""
     rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
     stop = threading.Event()
     for sig in (signal.SIGINT, signal.SIGTERM):
@@ -247,7 +240,7 @@ def main(args: list[str] | None = None) -> None:
             executor.spin_once(timeout_sec=0.1)  # an exception from a callback ends the node with its traceback
     finally:
         if not node.finalized.is_set():
-            node.trigger_shutdown()
+            node.trigger_shutdown()  # from whatever state: cancels a running plan, ends every worker process
         if failed:
             node.get_logger().fatal(f'cannot start: {failed}')
         executor.shutdown()
