@@ -63,7 +63,9 @@ def test_every_fed_field_exists_and_values_reach_it():
     """Each `feeds` names a real field: changing the parameter changes that field of what settings() builds."""
     import dataclasses
 
-    targets = {'': Settings, 'cloud': CloudConfig, 'scene': SceneSettings}
+    from unimorph_grasp_ros.grasp_service.planners import PlannerOptions
+
+    targets = {'': Settings, 'cloud': CloudConfig, 'scene': SceneSettings, 'planner': PlannerOptions}
     for spec in schema.PARAMETERS:
         if spec.feeds is None:
             continue
@@ -100,19 +102,13 @@ def test_hand_changes_are_checked_against_the_hand_in_service():
 
 
 def test_planner_options_go_to_the_planners_that_take_them():
+    from unimorph_grasp_ros.grasp_service.planners import PlannerOptions
+
     values = schema.defaults()
-    assert schema.planner_options('optimization', values) == {'steps': 75}
-    assert schema.planner_options('diffusion', values) == {'device': 'cpu'}  # empty checkpoint: the shipped one
-    assert schema.planner_options('diffusion', {**values, 'checkpoint': '/x.pt'})['checkpoint'] == '/x.pt'
-    assert schema.planners_with_option('checkpoint') == ['diffusion']
-    import inspect
-
-    from unimorph_grasp_ros.planning import planner_class
-
-    for spec in schema.PARAMETERS:  # each option is a keyword of its planner's constructor
-        if spec.planner_option:
-            name, keyword = spec.planner_option
-            assert keyword in inspect.signature(planner_class(name)).parameters, spec
+    assert schema.planner_options(values) == PlannerOptions()  # the CLI's defaults are the node's
+    assert schema.planner_options(values).keywords('optimization') == {'steps': 75}
+    assert schema.planner_options(values).keywords('diffusion') == {'device': 'cpu'}  # '': the shipped checkpoint
+    assert schema.planner_options({**values, 'checkpoint': '/x.pt'}).keywords('diffusion')['checkpoint'] == '/x.pt'
 
 
 def test_descriptors_carry_type_range_and_read_only():

@@ -22,6 +22,7 @@ from typing import Any
 from ..clouds.preprocess import CloudConfig
 from ..planning import available_planners
 from .choice import AUTO
+from .planners import PlannerOptions
 
 Values = Mapping[str, Any]
 
@@ -29,8 +30,8 @@ Values = Mapping[str, Any]
 @dataclass(frozen=True)
 class Spec:
     """One node parameter. `feeds`: the field its value sets, 'name' of Settings, 'cloud.name' of CloudConfig,
-    'scene.name' of SceneSettings, 'name[i]' element i of a tuple field (None: read by the node itself).
-    `planner_option`: (planner, constructor keyword) for options given to one planner when it is built."""
+    'scene.name' of SceneSettings, 'planner.name' of PlannerOptions (how planners are built), 'name[i]' element i of
+    a tuple field (None: read by the node itself)."""
 
     name: str
     default: Any
@@ -38,7 +39,6 @@ class Spec:
     range: tuple[float, float] | None = None
     read_only: bool = False
     feeds: str | None = None
-    planner_option: tuple[str, str] | None = None
 
     @property
     def type_name(self) -> str:
@@ -80,12 +80,12 @@ PARAMETERS: list[Spec] = [
       feeds='adaptive_first_part'),
     P('optimization.steps', 75, 'Adam steps per round of the optimization planner: 75 halves the time to 5 robust '
       'grasps against the library\'s 150 for barrett_like and allegro_like (docs/node.md, Latency)', (1, 2000),
-      read_only=True, planner_option=('optimization', 'steps')),
+      read_only=True, feeds='planner.optimization_steps'),
     P('device', 'cpu', 'torch device for learned planners ("cpu", "cuda"): `diffusion` runs its network there, FK '
       'and ranking stay on the CPU; without CUDA, "cuda" fails configure with that reason', read_only=True,
-      planner_option=('diffusion', 'device')),
+      feeds='planner.device'),
     P('checkpoint', '', 'model checkpoint for learned planners (empty = the one the package ships)',
-      read_only=True, planner_option=('diffusion', 'checkpoint')),
+      read_only=True, feeds='planner.checkpoint'),
     P('verifier.profile', 'robust', 'pybullet check: "robust" (node default) or "paper" (reference protocol)',
       feeds='verifier_profile'),
     P('verifier.workers', 0, 'verification processes (0 = one per CPU core)', (0, 256), feeds='verifier_workers'),
@@ -237,16 +237,10 @@ def share_dir() -> Path | None:
         return None
 
 
-def planner_options(name: str, values: Values) -> dict[str, Any]:
-    """Constructor keywords of planner `name` from its options (`Spec.planner_option`); empty values are left
-    to the planner's own default."""
-    return {spec.planner_option[1]: values[spec.name] for spec in PARAMETERS
-            if spec.planner_option and spec.planner_option[0] == name and values[spec.name] not in ('', None)}
-
-
-def planners_with_option(keyword: str) -> list[str]:
-    """Planners that take constructor keyword `keyword` (e.g. 'checkpoint')."""
-    return [s.planner_option[0] for s in PARAMETERS if s.planner_option and s.planner_option[1] == keyword]
+def planner_options(values: Values) -> PlannerOptions:
+    """How the node builds planners (grasp_service.planners.PlannerOptions: each planner takes the keywords it
+    knows): device, checkpoint and optimizer steps from the parameters."""
+    return PlannerOptions(**fields(values, 'planner'))
 
 
 def planner_problems(service: Any, values: Values) -> list[str]:
@@ -256,8 +250,8 @@ def planner_problems(service: Any, values: Values) -> list[str]:
     checkpoint) is built instead of a default that cannot be. A `checkpoint` given for a planner that is not the
     default is checked now as well; with `auto`, every planner is (auto chooses among those that build)."""
     default, available = values['planner'], available_planners()
-    names = [default] + ([n for n in planners_with_option('checkpoint') if n != default and n in available]
-                         if values['checkpoint'] else [])
+    takes_checkpoint = [n for n in available if 'checkpoint' in planner_options(values).keywords(n)]
+    names = [default] + ([n for n in takes_checkpoint if n != default] if values['checkpoint'] else [])
     if default == AUTO:
         names = [n for n in available if n not in names] + names
     out = []

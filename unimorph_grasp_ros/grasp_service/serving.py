@@ -26,13 +26,13 @@ BUSY = 'busy: another grasp request or goal is being planned; retry later'
 def configure(values: Callable[[], Mapping[str, Any]], node_name: str,
               share_dir: Path | None = None) -> tuple[Serving | None, str, list[str]]:
     """What the configure transition does without ROS: check the parameter values, build the GraspService and its
-    default planner (reading the checkpoint; planners get their options from the values of when they are built).
+    default planner (reading the checkpoint; a planner gets the options of when it is built).
     Returns (the Serving, '', lines to log: planners out of service) or (None, why it cannot serve: a bad value,
     device or setting, [])."""
     problem = parameters.problem(values())
     if problem:
         return None, problem, []
-    service = GraspService(lambda name: make_planner(name, **parameters.planner_options(name, values())))
+    service = GraspService(lambda name: make_planner(name, **parameters.planner_options(values()).keywords(name)))
     try:
         lines = parameters.planner_problems(service, values())
     except (ValueError, FileNotFoundError) as exc:
