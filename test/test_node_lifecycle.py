@@ -4,7 +4,8 @@
 configure makes an inactive node that answers with the reason; activate serves; deactivate while a goal verifies
 ends the goal CANCELED with its verified grasps; activate again serves the same hand; cleanup ends every verifier
 worker (process table); shutdown ends the process. `ros2 launch ... autostart:=false` configures and activates the
-node through lifecycle events, and a shutdown from active ends the node, its workers and the launch. The tools come
+node through lifecycle events, and a shutdown from active ends the node, its workers and the launch. A bad start
+value fails configure with its reason (exit code 1 with autostart). The tools come
 from ../shared/ros2 (installed into the venv by its script) or a ROS install's PATH; without either the module is
 skipped. Tests run in file order against one node.
 """
@@ -21,7 +22,16 @@ import node_harness
 import proc_stats
 import pytest
 import yaml
-from node_harness import REPO, ClientProc, DescriptionPublisher, Ros2, ros2_cli_environment, wait_for_output
+from node_harness import (
+    REPO,
+    ClientProc,
+    DescriptionPublisher,
+    Proc,
+    Ros2,
+    ros2_cli_environment,
+    server_executable,
+    wait_for_output,
+)
 
 from unimorph_grasp_ros.morphology import embedded_hands_dir
 
@@ -220,6 +230,24 @@ def test_shutdown_ends_the_process(ros2, node):
     assert node.p.returncode == 0, node.stderr()[-3000:]
     assert not [p for p in tree if proc_stats.alive(p)]
     assert 'Traceback' not in node.stderr(), node.stderr()[-3000:]
+
+
+def test_a_bad_start_value_fails_configure_with_its_reason(ros2, logs):
+    """With autostart the process ends with exit code 1 and the reason; managed, the transition fails with the
+    reason in the log and the node stays unconfigured."""
+    bad = Proc([str(server_executable()), '--ros-args', '-p', 'planner:=magic'], logs, 'bad_autostart')
+    rc = bad.p.wait(120)
+    assert rc == 1 and "cannot start: unknown planner 'magic'" in bad.stderr(), bad.stderr()[-3000:]
+    assert 'Traceback' not in bad.stderr()
+    managed = ros2.start('bad_managed', 'run', 'unimorph_grasp_ros', 'server', '--ros-args', '-r', '__node:=lc_bad',
+                         '-p', 'autostart:=false', '-p', 'planner:=magic')
+    try:
+        wait_for_output(managed, 'unconfigured: configure and activate it', 120)
+        assert 'Transitioning failed' in lifecycle(ros2, 'set', '/lc_bad', 'configure')
+        assert state(ros2, 'lc_bad') == 'unconfigured'
+        assert "configure failed: unknown planner 'magic'" in managed.stderr() + managed.stdout()
+    finally:
+        managed.stop(signal.SIGINT, timeout=30)
 
 
 def test_the_launch_file_manages_the_node_and_a_shutdown_from_active_ends_it(ros2, logs, descriptions):

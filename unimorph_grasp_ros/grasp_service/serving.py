@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import threading
 import time
+import traceback
 from collections.abc import Callable, Iterator, Mapping
 from contextlib import contextmanager
 from pathlib import Path
@@ -35,9 +36,12 @@ def configure(values: Callable[[], Mapping[str, Any]], node_name: str,
     service = GraspService(lambda name: make_planner(name, **parameters.planner_options(values()).keywords(name)))
     try:
         lines = parameters.planner_problems(service, values())
-    except (ValueError, FileNotFoundError) as exc:
+    except (ValueError, FileNotFoundError) as exc:  # a bad device or setting: its reason
         service.close()
         return None, str(exc), []
+    except Exception:  # a bug: its traceback (a lifecycle transition that raises says nothing itself)
+        service.close()
+        return None, f'building the planners raised\n{traceback.format_exc()}', []
     return Serving(service, values, node_name, share_dir), '', lines
 
 
