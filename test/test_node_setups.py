@@ -127,8 +127,11 @@ def test_the_cli_and_the_node_return_the_same_grasps(client, descriptions, logs,
     import subprocess
     import sys
 
-    res = client.send('set_params', params={'verifier.workers': 1, 'voxel_size': 0.0, 'num_samples': 64,
-                                                'hand_wait': 120.0})['results']
+    from unimorph_grasp_ros.grasp_service.parameters import defaults
+
+    # the CLI plans with Settings(), whose defaults are the node parameters' (voxel_size included)
+    res = client.send('set_params', params={'verifier.workers': 1, 'voxel_size': defaults()['voxel_size'],
+                                            'num_samples': 64, 'hand_wait': 120.0})['results']
     assert all(r['successful'] for r in res), res
     descriptions.publish(embedded_hands_dir() / f'{HAND}.urdf')
     cloud = np.load(object_cloud(logs, 'box 5 mm above its origin')) + [0.3, -0.1, 0.5]

@@ -16,6 +16,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from unimorph_grasp_ros.clouds.preprocess import CloudConfig
 from unimorph_grasp_ros.grasp_service import GraspRequest, GraspService, HandOptions, Settings
 from unimorph_grasp_ros.morphology import embedded_hands_dir
 from unimorph_grasp_ros.planning import make_planner
@@ -43,7 +44,8 @@ def run_requests() -> list[dict]:
                 job = svc.begin()
                 with job:
                     o = svc.plan(job, GraspRequest(cloud=cloud, num_grasps=2, num_samples=32, seed=5,
-                                                   planner=planner), Settings(verifier_workers=1))
+                                                   planner=planner),
+                                 Settings(verifier_workers=1, cloud=CloudConfig(voxel_size=0.0)))  # as recorded
                 out.append({'hand': hand, 'planner': planner, 'status': o.status.name,
                             'num_candidates': o.num_candidates, 'num_checked': o.num_checked,
                             'grasps': [_record(e.grasp) for e in o.grasps]})
