@@ -22,7 +22,10 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help='object mesh (.obj/.stl/.ply ...; a seeded surface sample is planned on) or point cloud '
                         '(.npy/.npz/.xyz/.txt/.csv/.pcd, .ply cloud), in the frame the grasps come back in')
     p.add_argument('--planner', default='auto', help='optimization, diffusion or auto (the node default)')
-    p.add_argument('--checkpoint', default='', help='diffusion weights (default: the shipped checkpoint)')
+    p.add_argument('--checkpoint', default='', help='diffusion weights (default: the hand\'s specialized checkpoint '
+                                                    'in --checkpoint-dir where one is sound, else the shipped one)')
+    p.add_argument('--checkpoint-dir', default=None, help='specialized checkpoints by hand hash (default '
+                   '$UNIMORPH_SPECIALIZED_DIR or ~/.local/share/unimorph_grasp_ros/specialized; `specialize`)')
     p.add_argument('--num-grasps', type=int, default=0, help='verified grasps wanted (0: the node default, 5)')
     p.add_argument('--num-samples', type=int, default=0, help='candidates per round (0: the node default, 64)')
     p.add_argument('--timeout', type=float, default=0.0, help='seconds for the whole request (0: the node default)')
@@ -86,6 +89,17 @@ def planner_options(args: argparse.Namespace):
     return PlannerOptions(checkpoint=args.checkpoint, diffusion=extra)
 
 
+def hand_weights(args: argparse.Namespace, options):
+    """Where the hand's own weights are looked up (none when --checkpoint names the weights to use)."""
+    from ..grasp_service.weights import SpecializedWeights
+    from ..specialization.registry import default_folder
+
+    if args.checkpoint:
+        return None
+    return SpecializedWeights(Path(args.checkpoint_dir) if args.checkpoint_dir else default_folder(),
+                              options.specialized)
+
+
 def run(args: argparse.Namespace) -> int:
     from dataclasses import replace
 
@@ -99,13 +113,16 @@ def run(args: argparse.Namespace) -> int:
     except (OSError, ValueError) as exc:
         print(f'error: {exc}', file=sys.stderr)
         return 2
-    svc = GraspService(planner_options(args).factory())
+    options = planner_options(args)
+    svc = GraspService(options.factory(), weights=hand_weights(args, options))
     try:
-        options = HandOptions(mesh_search_paths=(str(Path(args.urdf).resolve().parent), *args.mesh_path))
-        status = svc.set_description(urdf, options)
+        status = svc.set_description(urdf, HandOptions(mesh_search_paths=(str(Path(args.urdf).resolve().parent),
+                                                                          *args.mesh_path)))
         if not status.loaded:
             print(f'error: {args.urdf}: {status.error}', file=sys.stderr)
             return 2
+        if status.weights and args.planner in ('auto', 'diffusion'):
+            _log(status.weights)
         _log(f'hand {status.entry.hand.name} ({len(status.entry.hand.dof_names)} DoF), object {args.object} '
              f'({len(cloud)} points), planner {args.planner}')
         t0 = time.perf_counter()
