@@ -46,6 +46,12 @@
     device: cpu
     # model checkpoint for learned planners (empty = the one the package ships) (read-only)
     checkpoint: ''
+    # folder of hands' own diffusion weights (`unimorph-grasp specialize`), found by the hash of
+    # robot_description: a hand with a sound file there is planned on it (auto gives it the first part), every
+    # other hand on `checkpoint`; a bad file is refused with its reason in the log and results (empty =
+    # $UNIMORPH_SPECIALIZED_DIR or ~/.local/share/unimorph_grasp_ros/specialized; "none" = look nowhere) (read-
+    # only)
+    checkpoint_dir: ''
     verifier:
       # pybullet check: "robust" (node default) or "paper" (reference protocol)
       profile: robust

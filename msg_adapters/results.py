@@ -131,7 +131,7 @@ def hand_summary(status: Any) -> str:
     ignored = f', ignoring {len(entry.ignored_joints)} joints outside the hand' if entry.ignored_joints else ''
     return (f'hand {entry.hand.name!r} (root {entry.root_link!r}): {len(entry.hand.joint_names)} joints '
             f'({len(entry.hand.dof_names)} DoF), grasp poses of {entry.pose_link!r}{ignored}, mapped in '
-            f'{entry.seconds:.2f} s')
+            f'{entry.seconds:.2f} s' + (f'; {status.weights}' if getattr(status, 'weights', '') else ''))
 
 
 def hand_status_record(msg: HandStatus) -> dict[str, Any]:

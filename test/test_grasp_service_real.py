@@ -82,10 +82,12 @@ def test_a_tiny_timeout_returns_timeout_at_once(service, cloud):
 
 
 def test_a_timeout_returns_the_verified_part(service, cloud):
-    out = _plan(service, cloud=cloud, num_grasps=60, num_samples=8, timeout=12.0)
+    # 256 robust grasps in 8 s would take 30+ passing checks a second: several times what any 2-core machine does
+    # (a pass costs 0.4-1 s of CPU, docs/node.md), so the deadline ends the search whatever the load
+    out = _plan(service, cloud=cloud, num_grasps=256, num_samples=8, timeout=8.0)
     assert out.status == Status.TIMEOUT, out.message
-    assert len(out.grasps) < 60 and all(e.grasp.verified for e in out.grasps)
-    assert out.time_total < 12.0 + 3.0
+    assert len(out.grasps) < 256 and all(e.grasp.verified for e in out.grasps)
+    assert out.time_total < 8.0 + 10.0  # the search stops at its next deadline check, a part's verification at most
 
 
 @pytest.mark.parametrize('stage', ['proposing', 'verifying'])

@@ -7,6 +7,8 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
+import node_harness
+import numpy as np
 import pytest
 import torch
 import trimesh
@@ -174,8 +176,6 @@ def test_the_service_plans_a_hand_on_its_own_weights_and_every_other_hand_on_the
     """The request path (node and CLI) with a checkpoint folder: the hand's own weights serve 'diffusion' and
     'auto' (which gives them the first part and starts from what they measured); another hand, and the same hand
     once its file is corrupt, get the base weights; each result says which."""
-    import numpy as np
-
     from unimorph_grasp_ros.grasp_service import GraspRequest, GraspService, HandOptions, Settings
     from unimorph_grasp_ros.grasp_service.planners import PlannerOptions
     from unimorph_grasp_ros.grasp_service.weights import SpecializedWeights
@@ -222,3 +222,46 @@ def test_the_service_plans_a_hand_on_its_own_weights_and_every_other_hand_on_the
         assert np.isfinite(out.grasps[0].grasp.joints).all()
     finally:
         svc.close()
+
+
+ros_domain = node_harness.ros_domain  # fixture: fresh ROS_DOMAIN_ID + loopback DDS for this module's processes
+
+
+def test_the_node_started_with_the_folder_plans_that_hand_on_its_own_weights(small_run, ros_domain, tmp_path):
+    """The small run's checkpoint in a folder the node is started with (`checkpoint_dir`): requests for that hand
+    run on it, another hand's on the base weights, and each result says which. The tiny run's held-out evaluation
+    (one object, two samples) is noise either way, so its record is set to say it won in the node's setting."""
+    from node_harness import ClientProc, DescriptionPublisher, ServerProc
+
+    urdf, run, _ = small_run
+    folder = tmp_path / 'ckpts'
+    ck = torch.load(run.out / 'specialized.pt', weights_only=True)
+    ck['meta']['specialized']['use_for'] = ['node']
+    torch.save(ck, tmp_path / 'won.pt')
+    installed = registry.install(tmp_path / 'won.pt', folder)
+    assert installed == registry.checkpoint_path(folder, node_key(urdf.read_text()))
+    server = ServerProc(tmp_path, {'checkpoint_dir': str(folder), 'mesh_search_paths': [str(urdf.parent)],
+                                   'planner': 'diffusion', 'verifier.workers': 1})
+    client, descriptions = ClientProc(tmp_path), DescriptionPublisher(tmp_path)
+    cloud = tmp_path / 'box.npy'
+    np.save(cloud, trimesh.creation.box(extents=(0.05, 0.05, 0.08)).sample(1024) + [0.3, 0.0, 0.5])
+    try:
+        server.wait_ready()
+        client.wait_ready()
+        answers = {}
+        for hand in (urdf, embedded_hands_dir() / 'allegro_like.urdf'):
+            seen = client.send('status_count')['n']
+            st = client.send('wait_hand', state='loaded', sha1=descriptions.publish(hand), after=seen, wait=120)
+            assert st.get('state') == 'loaded', st
+            answers[hand.stem] = client.send('call', cloud=str(cloud), request={'num_grasps': 2, 'num_samples': 4,
+                                                                                'verify': False, 'seed': 1})
+        own, other = answers[urdf.stem], answers['allegro_like']
+        assert own['status'] == 0 and own['hand_name'] == 'barrett_like_meshed', own
+        assert f'(weights: specialized weights for this hand: {installed})' in own['message']
+        assert other['status'] == 0 and other['hand_name'] == 'allegro_like', other
+        assert 'no specialized checkpoint' in other['message'] and 'base weights' in other['message']
+        assert f'specialized weights for this hand: {installed}' in server.stderr()  # the hand's log line says so
+    finally:
+        client.close()
+        descriptions.stop()
+        server.stop()

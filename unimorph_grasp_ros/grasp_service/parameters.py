@@ -86,6 +86,11 @@ PARAMETERS: list[Spec] = [
       feeds='planner.device'),
     P('checkpoint', '', 'model checkpoint for learned planners (empty = the one the package ships)',
       read_only=True, feeds='planner.checkpoint'),
+    P('checkpoint_dir', '', 'folder of hands\' own diffusion weights (`unimorph-grasp specialize`), found by the hash '
+      'of robot_description: a hand with a sound file there is planned on it (auto gives it the first part), every '
+      'other hand on `checkpoint`; a bad file is refused with its reason in the log and results (empty = '
+      '$UNIMORPH_SPECIALIZED_DIR or ~/.local/share/unimorph_grasp_ros/specialized; "none" = look nowhere)',
+      read_only=True),
     P('verifier.profile', 'robust', 'pybullet check: "robust" (node default) or "paper" (reference protocol)',
       feeds='verifier_profile'),
     P('verifier.workers', 0, 'verification processes (0 = one per CPU core)', (0, 256), feeds='verifier_workers'),
@@ -235,6 +240,17 @@ def share_dir() -> Path | None:
         return Path(get_package_share_directory('unimorph_grasp_ros'))
     except Exception:  # noqa: BLE001  not installed through ament
         return None
+
+
+def hand_weights(values: Values, options: PlannerOptions):
+    """Where hands' own weights are looked up (grasp_service.weights), or None (`checkpoint_dir` "none")."""
+    from ..specialization.registry import default_folder
+    from .weights import SpecializedWeights
+
+    folder = values['checkpoint_dir']
+    if folder == 'none':
+        return None
+    return SpecializedWeights(folder or default_folder(), options.specialized, options.checkpoint or None)
 
 
 def planner_options(values: Values) -> PlannerOptions:

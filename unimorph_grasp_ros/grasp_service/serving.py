@@ -33,7 +33,8 @@ def configure(values: Callable[[], Mapping[str, Any]], node_name: str,
     problem = parameters.problem(values())
     if problem:
         return None, problem, []
-    service = GraspService(lambda name: make_planner(name, **parameters.planner_options(values()).keywords(name)))
+    service = GraspService(lambda name: make_planner(name, **parameters.planner_options(values()).keywords(name)),
+                           weights=parameters.hand_weights(values(), parameters.planner_options(values())))
     try:
         lines = parameters.planner_problems(service, values())
     except (ValueError, FileNotFoundError) as exc:  # a bad device or setting: its reason
