@@ -74,16 +74,28 @@ def test_a_cancel_ends_the_optimizer_within_a_step(hand, duck):
     assert time.monotonic() - t0 < 1.5 and len(out) == 16
 
 
-def test_a_cancel_while_the_distance_field_builds_returns_nothing_at_once(hand, duck):
-    """A new cloud's distance field takes about a second to build (one numpy call): the planner stops waiting for
-    it at a cancel and returns no candidate; the field is still cached for the next request."""
-    from unimorph_grasp_ros.planning import make_planner
+def test_a_cancel_while_the_distance_field_builds_returns_nothing_at_once(hand, duck, monkeypatch):
+    """A new cloud's distance field takes about a second to build (one numpy call, on a helper thread): the planner
+    stops waiting for it at a cancel and returns no candidate; the field is still cached for the next request. The
+    build is held until the cancel was answered (however fast this machine builds it), then let go."""
+    from unimorph_grasp_ros.planning import make_planner, optimization
 
+    building, release = threading.Event(), threading.Event()
+    real = optimization.ObjectField.from_cloud
+
+    def held_build(*args, **kwargs):
+        building.set()
+        release.wait(60)
+        return real(*args, **kwargs)
+    monkeypatch.setattr(optimization.ObjectField, 'from_cloud', held_build)
     other = duck + 0.5  # a cloud the planner has not seen
     planner = make_planner('optimization', steps=10)
     deadline = Deadline.after(300)
-    threading.Timer(0.1, deadline.cancel).start()
+    threading.Thread(target=lambda: building.wait(60) and deadline.cancel(), daemon=True).start()
     t0 = time.monotonic()
-    assert planner.propose(hand, other, 8, seed=0, deadline=deadline) == []
-    assert time.monotonic() - t0 < 0.6
+    try:
+        assert planner.propose(hand, other, 8, seed=0, deadline=deadline) == []
+        assert building.is_set() and time.monotonic() - t0 < 30  # answered while the build was still held
+    finally:
+        release.set()
     assert len(planner.propose(hand, other, 8, seed=0)) == 8
