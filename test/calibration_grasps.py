@@ -27,7 +27,7 @@ from unimorph_grasp_ros.morphology.hand import Hand
 from unimorph_grasp_ros.physics.parts_builder import build_parts
 from unimorph_grasp_ros.physics.shapes.sim_object import SimObject, make_object
 from unimorph_grasp_ros.physics.sim.config import VerifierConfig
-from unimorph_grasp_ros.physics.sim.results import GraspCandidate
+from unimorph_grasp_ros.physics.sim.verdicts import GraspCandidate
 from unimorph_grasp_ros.physics.sim.world import World
 from unimorph_grasp_ros.physics.task_builder import relative_poses
 

@@ -23,7 +23,7 @@ import torch
 
 from unimorph_grasp_ros.morphology import EMBEDDED_HANDS, embedded_hands_dir, load_hand
 from unimorph_grasp_ros.planning.diffusion import DiffusionPlanner
-from unimorph_grasp_ros.planning.rotations import ApproachCone
+from unimorph_grasp_ros.planning.wrist_rotations import ApproachCone
 from unimorph_grasp_ros.synthesis.catalog import object_scale, sample_cloud, scaled_mesh
 from unimorph_grasp_ros.synthesis.handinfo import hand_info
 

@@ -16,7 +16,7 @@ from unimorph_grasp_ros.model.pose import X_DIM, decode
 from unimorph_grasp_ros.model.sampling import PoseDenoiser, sample
 from unimorph_grasp_ros.model.scheduler import DDIMScheduler
 from unimorph_grasp_ros.morphology import EMBEDDED_HANDS, embedded_hands_dir, load_hand
-from unimorph_grasp_ros.planning.rotations import uniform_rotations
+from unimorph_grasp_ros.planning.wrist_rotations import uniform_rotations
 
 
 @pytest.fixture(scope='module')

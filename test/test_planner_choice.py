@@ -16,8 +16,8 @@ from unimorph_grasp_ros.planning import PlannedGrasp
 
 
 class _Hand:
-    def __init__(self, hand_id: str):
-        self.hand_id = hand_id
+    def __init__(self, sha1: str):
+        self.sha1 = sha1
 
 
 class SharePlanner:
@@ -96,8 +96,8 @@ def test_the_choice_weighs_proposal_time_per_candidate():
     """Same pass rate, one planner 30x slower per candidate than a failing check: the fast one wins."""
     choice = PlannerChoice({'slow': SharePlanner(4), 'fast': SharePlanner(4)})
     hand = _Hand('h')
-    choice._records[(hand.hand_id, 'slow')] = Record(passed=25, failed=75, proposed=100, seconds=240.0)
-    choice._records[(hand.hand_id, 'fast')] = Record(passed=25, failed=75, proposed=100, seconds=2.0)
+    choice._records[(hand.sha1, 'slow')] = Record(passed=25, failed=75, proposed=100, seconds=240.0)
+    choice._records[(hand.sha1, 'fast')] = Record(passed=25, failed=75, proposed=100, seconds=2.0)
     picks = [choice.choose(hand, s) for s in range(50)]
     assert picks.count('fast') >= 45
     assert choice.expected(hand) == 'fast'
@@ -107,7 +107,7 @@ def test_choices_are_seeded_and_a_new_hand_starts_with_the_preferred_planner():
     choice = PlannerChoice({'a': SharePlanner(2), 'b': SharePlanner(2)})
     hand = _Hand('h')
     assert {choice.choose(hand, s) for s in range(40)} == {'a'}  # nothing proposed yet: the first one
-    choice._records[(hand.hand_id, 'a')] = Record(passed=3, failed=3, proposed=6, seconds=0.3)
+    choice._records[(hand.sha1, 'a')] = Record(passed=3, failed=3, proposed=6, seconds=0.3)
     picks = [choice.choose(hand, s) for s in range(40)]
     assert picks == [choice.choose(hand, s) for s in range(40)]
     assert set(picks) == {'a', 'b'}  # 'b' untried: its speed counts as fast, so it gets calls

@@ -18,7 +18,7 @@ from unimorph_grasp_ros.planning.diffusion import (
     DiffusionPlanner,
     contact_gap,
 )
-from unimorph_grasp_ros.planning.rotations import ApproachCone, rotation_proposals, uniform_rotations
+from unimorph_grasp_ros.planning.wrist_rotations import ApproachCone, rotation_proposals, uniform_rotations
 from unimorph_grasp_ros.synthesis.handinfo import hand_info
 from unimorph_grasp_ros.training.train import TrainConfig, Trainer
 

@@ -70,7 +70,7 @@ class PlannerChoice:
         self._lock = threading.Lock()  # parts are proposed on the search's helper thread, verdicts come on another
 
     def _record(self, hand: Hand, name: str) -> Record:
-        return self._records.setdefault((hand.hand_id, name), Record())
+        return self._records.setdefault((hand.sha1, name), Record())
 
     def choose(self, hand: Hand, seed: int) -> str:
         """The planner for a call with this seed: the highest sampled rate of passes per second; on a hand none

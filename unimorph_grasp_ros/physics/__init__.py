@@ -15,8 +15,8 @@ from typing import TYPE_CHECKING
 _EXPORTS = {
     'Verifier': '.verifier',
     'VerifierConfig': '.sim.config',
-    'GraspCandidate': '.sim.results',
-    'VerificationResult': '.sim.results',
+    'GraspCandidate': '.sim.verdicts',
+    'VerificationResult': '.sim.verdicts',
     'make_object': '.shapes.sim_object',
     'SimObject': '.shapes.sim_object',
     'render_grasp': '.render_grasp',
@@ -31,7 +31,7 @@ if TYPE_CHECKING:
     from .render_grasp import render_grasp
     from .shapes.sim_object import SimObject, is_cloud_file, load_points, make_object
     from .sim.config import PROFILES, VerifierConfig
-    from .sim.results import GraspCandidate, VerificationResult
+    from .sim.verdicts import GraspCandidate, VerificationResult
     from .verifier import Verifier
 
 

@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 
 from ..morphology.hand import Hand
-from .sim.results import GraspCandidate
+from .sim.verdicts import GraspCandidate
 
 
 def candidate_from_dict(hand: Hand, d: dict) -> GraspCandidate:

@@ -18,7 +18,7 @@ from scipy.spatial.transform import Rotation
 from ..morphology.hand import Hand
 from .shapes.sim_object import SimObject
 from .sim.bullet import pb, quiet
-from .sim.results import GraspCandidate, VerificationResult
+from .sim.verdicts import GraspCandidate, VerificationResult
 
 OBJECT_RGBA = (0.95, 0.55, 0.15, 1.0)
 HAND_RGBA = (0.62, 0.68, 0.80, 1.0)  # one colour for every hand: vendor materials range from white to black

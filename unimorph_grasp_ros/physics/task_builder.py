@@ -15,7 +15,7 @@ from .shapes.sim_object import SimObject
 from .sim.config import VerifierConfig
 from .sim.parts import HandParts
 from .sim.protocol import SimTask, perturbation_set
-from .sim.results import GraspCandidate
+from .sim.verdicts import GraspCandidate
 
 
 def outer_inner(hand: Hand, q: np.ndarray, closing: np.ndarray, cfg: VerifierConfig) -> tuple[np.ndarray, np.ndarray]:

@@ -22,7 +22,7 @@ from .shapes.sim_object import SimObject
 from .sim.config import VerifierConfig
 from .sim.pool import WorkerCrashedError, WorldPool
 from .sim.protocol import run_task
-from .sim.results import GraspCandidate, RunRecord, VerificationResult
+from .sim.verdicts import GraspCandidate, RunRecord, VerificationResult
 from .sim.world import World
 from .task_builder import make_tasks
 

@@ -1,6 +1,6 @@
 """The diffusion planner (name 'diffusion'): UniMorphGrasp samples for (hand, cloud), decoded to the hand's joints.
 
-For n wrist rotations drawn by planning.rotations (uniform, or inside the caller's approach cone), the model
+For n wrist rotations drawn by planning.wrist_rotations (uniform, or inside the caller's approach cone), the model
 generates the wrist position and joint angles in each rotation's canonical frame (paper Sec. 4.1); the samples are
 optionally refined by the optimization planner's grasp energy, ranked, and given the common pre-grasp. This module
 prepares the conditioning and turns poses into candidates; sampling itself is model/sampling.py's loop.
@@ -34,7 +34,7 @@ from .interface import PlannedGrasp
 from .optimization import cloud_points_normals, object_field, planned_grasps, start_object_field
 from .pregrasp import object_in_root_frames, pre_grasp
 from .registry import register_planner
-from .rotations import ApproachCone, rotation_proposals
+from .wrist_rotations import ApproachCone, rotation_proposals
 
 __all__ = ['DiffusionPlanner', 'contact_gap']
 
@@ -145,10 +145,10 @@ class DiffusionPlanner:
         self.weights = LossWeights()
 
     def _hand(self, hand: Hand) -> tuple[MorphologyBatch, HandGeometry]:
-        if hand.hand_id not in self._hand_cache:
-            self._hand_cache[hand.hand_id] = (MorphologyBatch.from_graph(hand.graph),
+        if hand.sha1 not in self._hand_cache:
+            self._hand_cache[hand.sha1] = (MorphologyBatch.from_graph(hand.graph),
                                               HandGeometry(hand, self.model.config.hand_points))
-        return self._hand_cache[hand.hand_id]
+        return self._hand_cache[hand.sha1]
 
     def propose(self, hand: Hand, cloud: np.ndarray, num_samples: int, seed: int, deadline: float | None = None,
                 *, support_plane=None, approach: ApproachCone | None = None) -> list[PlannedGrasp]:
@@ -170,9 +170,9 @@ class DiffusionPlanner:
         if not self.align_approach:
             return self._propose(hand, cloud, num_samples, seed, deadline, support_plane=support_plane,
                                  approach=approach)
-        if hand.hand_id not in self._reframed:
-            self._reframed[hand.hand_id] = reframed(hand, self.align_spread, self.align_target)
-        inner, R = self._reframed[hand.hand_id]
+        if hand.sha1 not in self._reframed:
+            self._reframed[hand.sha1] = reframed(hand, self.align_spread, self.align_target)
+        inner, R = self._reframed[hand.sha1]
         out = self._propose(inner, cloud, num_samples, seed, deadline, support_plane=support_plane, approach=approach)
         if inner is hand:
             return out

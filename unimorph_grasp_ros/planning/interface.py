@@ -42,9 +42,9 @@ class Planner(Protocol):
         are optional (a planner may leave them out of its signature: it is then called without them):
         `support_plane` (planning.scene.SupportPlane: unit `normal` toward free space, `offset`, `tolerance`;
         `signed_distance(points)`) is the surface the object stands on: propose hands above it. `approach`
-        (planning.rotations.ApproachCone: `axis`, `half_angle`, `contains(directions)`) bounds the approach
+        (planning.wrist_rotations.ApproachCone: `axis`, `half_angle`, `contains(directions)`) bounds the approach
         direction (palm toward the object, planning.scene.approach_directions): draw wrist rotations inside it
-        (planning.rotations.rotation_proposals). Either may be None (no constraint). Whatever the planner does,
+        (planning.wrist_rotations.rotation_proposals). Either may be None (no constraint). Whatever the planner does,
         the search drops candidates that cross the plane or leave the cone before verification
         (planning.scene.filter_grasps), so honouring them only saves proposals.
 

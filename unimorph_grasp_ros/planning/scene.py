@@ -18,7 +18,7 @@ from scipy.spatial.transform import Rotation
 from ..morphology import Hand
 from ..morphology.closing import closing_directions, move_along
 from .interface import PlannedGrasp
-from .rotations import ApproachCone
+from .wrist_rotations import ApproachCone
 
 PLANE_TOLERANCE = 0.005  # m a hand collision point may lie below the plane (the verifier's penetration threshold)
 STANDOFF_CLEARANCE = 0.005  # m the hand backed off by the standoff must keep from every cloud point
@@ -223,11 +223,11 @@ ABOVE_PLANE_HALF_ANGLE = np.pi / 2 + 0.2
 def optimizer_scene(hand: Hand, n: int, seed: int, support_plane: SupportPlane | None = None,
                     approach: ApproachCone | None = None):
     """(synthesis.energy.SceneTerms or None, (n, 3, 3) starting wrist rotations or None) for the optimization
-    planner: the plane and cone as energy terms, and wrist rotations drawn inside the cone (planning.rotations) or,
-    with only a plane, from above it."""
+    planner: the plane and cone as energy terms, and wrist rotations drawn inside the cone
+    (planning.wrist_rotations) or, with only a plane, from above it."""
     from ..synthesis.energy import SceneTerms
     from ..synthesis.handinfo import hand_info
-    from .rotations import rotation_proposals
+    from .wrist_rotations import rotation_proposals
 
     if support_plane is None and approach is None:
         return None, None

@@ -94,7 +94,7 @@ def initial_poses(info: HandInfo, field: ObjectField, n: int, cfg: OptimizerConf
                   g: torch.Generator, rotations: np.ndarray | None = None) -> tuple[torch.Tensor, torch.Tensor,
                                                                                    torch.Tensor]:
     """Root translation (n, 3), rotation (n, 3, 3) and DoF angles (n, D) of the starting hands. `rotations`
-    (n, 3, 3) fixes the wrist rotations (e.g. drawn inside an approach cone by planning.rotations); the hand then
+    (n, 3, 3) fixes the wrist rotations (e.g. drawn inside an approach cone by planning.wrist_rotations); the hand then
     comes from the side its palm faces away from."""
     a = torch.as_tensor(info.approach_axis, dtype=torch.float32)
     if rotations is None:

@@ -20,7 +20,7 @@ from typing import TYPE_CHECKING
 from .config import VerifierConfig
 from .parts import HandParts
 from .protocol import SimTask, run_task
-from .results import RunRecord
+from .verdicts import RunRecord
 from .world import World
 
 if TYPE_CHECKING:  # the object arrives pickled; sim/ itself imports only sim/

@@ -22,8 +22,8 @@ import numpy as np
 from scipy.spatial.transform import Rotation
 
 from .config import VerifierConfig
-from .results import RunRecord
 from .settle import SettleDetector
+from .verdicts import RunRecord
 from .world import World
 
 FORCE_DIRECTIONS = np.array([[1, 0, 0], [0, 1, 0], [0, 0, 1], [-1, 0, 0], [0, -1, 0], [0, 0, -1]], dtype=float)
