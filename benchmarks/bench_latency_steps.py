@@ -107,7 +107,7 @@ def run(configs: list[str], hands: list[str], clouds: list[np.ndarray], timeout:
                     svc = services[cfg]
                     settings = Settings(verifier_workers=2, timeout=timeout, num_samples=samples, part_size=part,
                                         prefetch=prefetch, adaptive_first_part=first != 0)
-                    optimization._FIELD_CACHE.clear()  # every request pays for its cloud's field, as a new cloud
+                    optimization.CLOUDS.clear()  # every request pays for its cloud's field, as a new cloud
                     job = svc.begin()
                     t0 = time.monotonic()
                     with job:

@@ -60,7 +60,7 @@ def main() -> None:
                 for i, cloud in enumerate(clouds):
                     for mode in (('full', 'narrow') if (i + rep) % 2 == 0 else ('narrow', 'full')):
                         energy.ObjectField.from_cloud = classmethod(full_grid if mode == 'full' else NARROW_BAND)
-                        optimization._FIELD_CACHE.clear()  # every request builds its field
+                        optimization.CLOUDS.clear()  # every request builds its field
                         job = svc.begin()
                         t0 = time.monotonic()
                         with job:

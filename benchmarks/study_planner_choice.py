@@ -75,7 +75,7 @@ def main() -> None:
                 for c in range(len(args.configs)):
                     spec = args.configs[(c + i) % len(args.configs)]
                     svc = services[spec]
-                    optimization._FIELD_CACHE.clear()  # every request pays for its cloud's field, as a new cloud
+                    optimization.CLOUDS.clear()  # every request pays for its cloud's field, as a new cloud
                     job = svc.begin()
                     t0 = time.monotonic()
                     with job:

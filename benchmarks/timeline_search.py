@@ -63,7 +63,7 @@ def main() -> None:
         for i in args.requests:
             cloud = request_cloud(objects[i], i)
             verifier.set_object(make_object(cloud))
-            optimization._FIELD_CACHE.clear()  # a new cloud, as in the node's requests
+            optimization.CLOUDS.clear()  # a new cloud, as in the node's requests
             events.clear()
             t0[0] = time.monotonic()
             res = anytime.search(planner, hand, cloud, 5, 64, 1 + i, verifier=anytime.ready(verifier),

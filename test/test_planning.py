@@ -60,7 +60,7 @@ def test_cloud_normals_are_estimated_once_per_cloud_and_handed_out_as_copies():
             sub = cloud[np.random.default_rng(seed).choice(len(cloud), 200, replace=False)]
             p, n = optimization.cloud_points_normals(cloud, 200, seed, orientation)
             assert np.array_equal(p, sub) and np.array_equal(n, estimate_normals(sub, orientation=orientation))
-    assert len(optimization._NORMALS_CACHE) <= 2
+    assert len(optimization.CLOUDS) <= 2
 
 
 def test_the_object_field_started_early_is_the_one_the_planner_waits_for():

@@ -25,10 +25,55 @@ from .registry import register_planner
 from .scene import optimizer_scene
 
 
+class CloudCache:
+    """Normals and distance fields of the newest clouds, shared by the planners of this process for as long as it
+    runs (one instance, CLOUDS): the parts of one request propose on the same cloud, and the diffusion planner's
+    refinement reads the optimizer's field of it; a new request's cloud pushes out the oldest (`keep` clouds each).
+    Fields build on one helper thread, so a caller can start one and do other work meanwhile."""
+
+    def __init__(self, keep: int = 2):
+        self.keep = keep
+        self._normals: dict[tuple, np.ndarray] = {}
+        self._fields: dict[str, Future] = {}
+        self._builder = ThreadPoolExecutor(max_workers=1, thread_name_prefix='object-field')
+
+    def normals(self, cloud: np.ndarray, orientation: str) -> np.ndarray:
+        """Outward unit normals of `cloud` (clouds.normals), estimated once per cloud; a copy goes out."""
+        key = (hashlib.sha1(np.ascontiguousarray(cloud).tobytes()).hexdigest(), orientation)
+        return self._newest(self._normals, key, lambda: estimate_normals(cloud, orientation=orientation)).copy()
+
+    def start_field(self, points: np.ndarray, normals: np.ndarray) -> tuple[str, Future]:
+        """The build of the cloud's distance field, started now (or found built or under way): (key, future)."""
+        key = hashlib.sha1(np.ascontiguousarray(points).tobytes() + np.ascontiguousarray(normals).tobytes()).hexdigest()
+        return key, self._newest(self._fields, key, lambda: self._builder.submit(ObjectField.from_cloud, points,
+                                                                                  normals, workers=-1))
+
+    def drop_field(self, key: str) -> None:
+        self._fields.pop(key, None)
+
+    def clear(self) -> None:
+        """Forget every cloud (benchmarks that time a new cloud's cost)."""
+        self._normals.clear()
+        self._fields.clear()
+
+    def __len__(self) -> int:
+        return max(len(self._normals), len(self._fields))
+
+    def _newest(self, cache: dict, key, make):
+        if key not in cache:
+            while len(cache) >= self.keep:
+                cache.pop(next(iter(cache)))
+            cache[key] = make()
+        return cache[key]
+
+
+CLOUDS = CloudCache()
+
+
 def cloud_points_normals(cloud: np.ndarray, max_points: int, seed: int,
                          orientation: str = 'centroid') -> tuple[np.ndarray, np.ndarray]:
     """(N, 3) or (N, 6: xyz + normal) cloud -> at most `max_points` points and outward unit normals (estimated with
-    `orientation`, clouds.normals, when the cloud has none)."""
+    `orientation`, clouds.normals, when the cloud has none; once per cloud, CLOUDS)."""
     cloud = np.asarray(cloud, dtype=np.float64)
     if cloud.ndim != 2 or cloud.shape[1] not in (3, 6) or len(cloud) < 16:
         raise ValueError(f'object cloud must be (N>=16, 3) or (N, 6) with normals, got {cloud.shape}')
@@ -36,40 +81,20 @@ def cloud_points_normals(cloud: np.ndarray, max_points: int, seed: int,
         cloud = cloud[np.random.default_rng(seed).choice(len(cloud), max_points, replace=False)]
     if cloud.shape[1] == 6:
         return cloud[:, :3], cloud[:, 3:]
-    # the anytime search proposes several parts on one cloud: its normals are estimated once (copies go out)
-    key = (hashlib.sha1(np.ascontiguousarray(cloud).tobytes()).hexdigest(), orientation)
-    return cloud, _keep_newest(_NORMALS_CACHE, key, lambda: estimate_normals(cloud, orientation=orientation)).copy()
-
-
-def _keep_newest(cache: dict, key, make):
-    """cache[key], made by `make()` if absent; the cache keeps the two newest entries (a node sees a new cloud per
-    request, and the parts of one request share it)."""
-    if key not in cache:
-        while len(cache) >= 2:
-            cache.pop(next(iter(cache)))
-        cache[key] = make()
-    return cache[key]
-
-
-_NORMALS_CACHE: dict[tuple, np.ndarray] = {}
-_FIELD_CACHE: dict[str, Future] = {}
-_FIELD_BUILDER = ThreadPoolExecutor(max_workers=1, thread_name_prefix='object-field')
+    return cloud, CLOUDS.normals(cloud, orientation)
 
 
 def start_object_field(points: np.ndarray, normals: np.ndarray) -> tuple[str, Future]:
     """Start building the cloud's distance field on the helper thread (or find it built or under way) and return
     at once: a caller with other work before it needs the field (the diffusion planner denoises first) overlaps
     the build with that work. Returns the cache key and the build's future."""
-    key = hashlib.sha1(np.ascontiguousarray(points).tobytes() + np.ascontiguousarray(normals).tobytes()).hexdigest()
-    return key, _keep_newest(_FIELD_CACHE, key,
-                             lambda: _FIELD_BUILDER.submit(ObjectField.from_cloud, points, normals, workers=-1))
+    return CLOUDS.start_field(points, normals)
 
 
 def object_field(points: np.ndarray, normals: np.ndarray, deadline: float | None = None) -> ObjectField | None:
-    """The object's distance field, built once per cloud (about 1 s: the anytime search proposes several rounds on
-    the same cloud, and the field is only read; the last two clouds are kept). The build is one long numpy call, so it
-    runs on a helper thread and this waits in short slices: None once `deadline` passed (a cancel included); the
-    build then finishes in the background for the next request on that cloud."""
+    """The object's distance field, built once per cloud (about 1 s; CLOUDS keeps the last two). The build is one
+    long numpy call, so it runs on a helper thread and this waits in short slices: None once `deadline` passed (a
+    cancel included); the build then finishes in the background for the next request on that cloud."""
     key, future = start_object_field(points, normals)
     while True:
         try:
@@ -78,7 +103,7 @@ def object_field(points: np.ndarray, normals: np.ndarray, deadline: float | None
             if deadline is not None and time.monotonic() > deadline:
                 return None
         except Exception:
-            _FIELD_CACHE.pop(key, None)  # a failed build is not kept
+            CLOUDS.drop_field(key)  # a failed build is not kept
             raise
 
 
