@@ -17,6 +17,9 @@ import trimesh.transformations as tra
 import yourdfpy
 
 ACTUATED_TYPES = ('revolute', 'continuous', 'prismatic')
+# the widest limits a joint keeps: a URDF that writes "unlimited" as +-1e30 would give the graph features and the
+# planners' normalised joints infinite spans (a revolute joint past two turns either way is as good as continuous)
+MAX_SPAN = {'revolute': 2 * np.pi, 'prismatic': 1.0}  # rad, m
 
 
 @dataclass
@@ -60,7 +63,8 @@ class HandTree:
             if j.type == 'continuous':
                 lo, hi = -np.pi, np.pi
             else:
-                lo, hi = float(j.limit.lower), float(j.limit.upper)
+                span = MAX_SPAN[j.type]
+                lo, hi = (float(np.clip(v, -span, span)) for v in (j.limit.lower, j.limit.upper))
             axis = np.asarray(j.axis if j.axis is not None else (1.0, 0.0, 0.0), dtype=float)
             axis = axis / max(np.linalg.norm(axis), 1e-12)
             info = JointInfo(j.name, j.type, j.parent, j.child, np.asarray(j.origin, dtype=float), axis, lo, hi)
