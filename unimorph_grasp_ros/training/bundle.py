@@ -5,8 +5,8 @@ from. There, with torch, numpy, scipy, lxml and matplotlib installed (REQUIRES),
 unimorph_grasp_ros.cli train ...` (or torchrun) trains as here; the bundle's README.txt gives the commands.
 
 Clouds are packed as the training reads them (training/data.py `read_cloud_pack`): `--cloud-points` points per (object,
-scale), fp16 coordinates (0.1 mm at 10 cm) and int8 normals (the model's estimated and the mesh's), so a bundle of
-the 54-hand dataset at 1024 points is ~40 MB.
+scale), fp16 coordinates (0.1 mm at 10 cm) and int8 normals (the model's estimated and the mesh's): the bundle of
+the 54-hand dataset and its validation set at 1024 points, with the start weights, is 59 MB.
 """
 
 from __future__ import annotations
