@@ -92,3 +92,14 @@ def test_nothing_mutates_the_cached_urdf_model():
     for h in (shadow, allegro):
         np.testing.assert_array_equal(h.tree.model.cfg, before[h.name])
         np.testing.assert_array_equal(h.tree.model.cfg, fresh_urdf_model(h).cfg)
+
+
+def test_the_cache_never_gives_one_text_another_texts_identity():
+    """Two texts that resolve to the same XML (here a comment apart) are two hands by sha1: the cache keyed by the
+    resolved XML once handed the first text's sha1 (and URDF) to the second, so a dataset or a weights lookup by
+    hash saw another hand's identity depending on what the process had loaded before."""
+    text = (embedded_hands_dir() / 'barrett_like.urdf').read_text()
+    other = load_hand(text.replace('<robot', '<!-- the same hand --><robot', 1))
+    hand = load_hand(text)
+    assert other.urdf.xml == hand.urdf.xml and other.sha1 != hand.sha1
+    assert hand.urdf.source_xml == text and hand.sha1 == load_hand(embedded_hands_dir() / 'barrett_like.urdf').sha1

@@ -143,10 +143,12 @@ _CACHE_SIZE = 16
 def load_hand(source: str | os.PathLike, mesh_search_paths: list[str | os.PathLike] | None = None,
               override: dict | None = None, num_surface_points: int = 1024) -> Hand:
     """Load and map a hand from URDF text or a path; cached by URDF content, search paths and override.
-    Without an explicit override, a mapping the URDF carries (<unimorph_mapping>, e.g. a variant) is used."""
+    Without an explicit override, a mapping the URDF carries (<unimorph_mapping>, e.g. a variant) is used.
+    The key holds the text's own hash too: two texts that resolve to the same XML (a comment, other mesh paths)
+    are two hands by sha1, and a cached one must not hand out the other's identity (datasets, weights by hash)."""
     urdf = load_urdf(source, mesh_search_paths)
     override = override or urdf.embedded_mapping
-    key = hashlib.sha1(json.dumps([urdf.xml, override or {}, num_surface_points], sort_keys=True,
+    key = hashlib.sha1(json.dumps([urdf.sha1, urdf.xml, override or {}, num_surface_points], sort_keys=True,
                                   default=str).encode()).hexdigest()
     if key in _CACHE:
         _CACHE.move_to_end(key)
