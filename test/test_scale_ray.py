@@ -5,6 +5,7 @@ has only loopback (`unshare -n`): its traffic never leaves the machine."""
 
 from __future__ import annotations
 
+import json
 import os
 import signal
 import subprocess
@@ -15,8 +16,6 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from unimorph_grasp_ros.cli import main as cli_main
-from unimorph_grasp_ros.morphology import embedded_hands_dir, load_hand
 from unimorph_grasp_ros.ray_tasks import FAULT_ENV
 
 REPO = Path(__file__).resolve().parents[1]
@@ -40,9 +39,12 @@ def netns() -> None:
 
 @pytest.fixture(scope='module')
 def reference(tmp_path_factory) -> Path:
-    """The dataset of the local path (no Ray, one worker): what every Ray run must reproduce."""
+    """The dataset of the local path (no Ray, one worker): what every Ray run must reproduce. In a process of its
+    own, as the Ray runs: nothing that this test process loaded before can reach it."""
     out = tmp_path_factory.mktemp('local') / 'ds'
-    assert cli_main([*ARGS, '--workers', '1', '--out', str(out)]) == 0
+    run = subprocess.run([sys.executable, '-m', 'unimorph_grasp_ros.cli', *ARGS, '--workers', '1', '--out', str(out)],
+                         cwd=REPO, capture_output=True, text=True, timeout=300)
+    assert run.returncode == 0, run.stderr[-3000:]
     assert len(_shards(out)) == 4
     return out
 
@@ -51,8 +53,10 @@ def _shards(root: Path) -> list[Path]:
     return sorted(p.relative_to(root) for p in root.glob('shards/*/*.npz'))
 
 
-def _relpath(hand: str, index: int) -> str:
-    return f'shards/{load_hand(embedded_hands_dir() / f"{hand}.urdf").hand_id}/{index:04d}.npz'
+def _relpath(reference: Path, hand: str, index: int) -> str:
+    """A shard of the plan, by hand name, as the reference run named it."""
+    (hand_id,) = (p.stem for p in (reference / 'hands').glob('*.json') if json.loads(p.read_text())['name'] == hand)
+    return f'shards/{hand_id}/{index:04d}.npz'
 
 
 def _assert_same_grasps(root: Path, reference: Path) -> None:
@@ -87,7 +91,7 @@ def test_ray_gives_the_local_grasps_with_1_and_2_workers_and_when_a_worker_dies(
     # 2 workers; the first attempt of one shard ends its worker process after its first object
     marker = tmp_path / 'killed'
     two = tmp_path / 'two'
-    killed = _relpath('allegro_like', 0)
+    killed = _relpath(reference, 'allegro_like', 0)
     _finish(_ray([*ARGS, '--workers', '2', '--out', str(two)], {FAULT_ENV: f'exit-once:{killed}:{marker}'}))
     assert marker.is_file(), 'the fault hook never ran: no worker was killed'
     _assert_same_grasps(two, reference)
@@ -96,7 +100,7 @@ def test_ray_gives_the_local_grasps_with_1_and_2_workers_and_when_a_worker_dies(
 @pytest.mark.timeout(600)
 def test_an_interrupted_ray_run_resumes_without_redoing_finished_shards(netns, reference, tmp_path):
     out = tmp_path / 'ds'
-    stuck = _relpath('barrett_like', 1)
+    stuck = _relpath(reference, 'barrett_like', 1)
     proc = _ray([*ARGS, '--workers', '2', '--out', str(out)], {FAULT_ENV: f'hang:{stuck}'})
     deadline = time.monotonic() + 240
     while len(_shards(out)) < 3 and proc.poll() is None and time.monotonic() < deadline:

@@ -57,9 +57,11 @@ def _free_port() -> int:
 @pytest.mark.timeout(400)
 def test_a_bundle_trains_under_torchrun_with_its_own_files_only(tmp_path):
     ds = tmp_path / 'ds'
-    assert cli_main(['synthesize', '--hands', 'barrett_like', '--objects-per-hand', '2', '--grasps-per-object', '2',
-                     '--candidates', '8', '--steps', '30', '--shard-size', '1', '--workers', '1', '--no-progress',
-                     '--out', str(ds)]) == 0
+    made = subprocess.run([sys.executable, '-m', 'unimorph_grasp_ros.cli', 'synthesize', '--hands', 'barrett_like',
+                           '--objects-per-hand', '2', '--grasps-per-object', '2', '--candidates', '8', '--steps', '30',
+                           '--shard-size', '1', '--workers', '1', '--no-progress', '--out', str(ds)],
+                          cwd=REPO, capture_output=True, text=True, timeout=300)
+    assert made.returncode == 0 and json.loads((ds / 'manifest.json').read_text())['num_grasps'] > 0, made.stderr
     tar = tmp_path / 'b.tar'
     assert cli_main(['train', '--bundle', str(tar), '--data', str(ds), '--cloud-points', '256']) == 0
     with tarfile.open(tar) as t:
