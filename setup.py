@@ -22,7 +22,7 @@ def tree(src: str, dst: str) -> list[tuple[str, list[str]]]:
 setup(
     name=PACKAGE,
     version='0.1.0',
-    packages=find_packages(exclude=['test', 'test.*']),
+    packages=find_packages(exclude=['test', 'test.*', 'unimorph_harness', 'unimorph_harness.*']),
     package_data={PACKAGE: ['hands/*.urdf', 'hands/*.yaml', 'checkpoints/*.pt', 'checkpoints/*.json']},
     data_files=[
         ('share/ament_index/resource_index/packages', ['resource/' + PACKAGE]),

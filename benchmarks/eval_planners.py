@@ -27,11 +27,12 @@ import time
 from pathlib import Path
 
 import numpy as np
-from startup import EMBEDDED_HANDS, RESULTS, VerifierCache, hand_path, option_value, table_cell
+from startup import EMBEDDED_HANDS, RESULTS, hand_path, option_value, table_cell
+
+from unimorph_grasp_ros.evaluation import CLOUD_POINTS, Verifiers, evaluate_cell, held_out_objects
 
 OUT = RESULTS / 'eval'
-CLOUD_POINTS = 2048
-VERIFIERS = VerifierCache()
+VERIFIERS = Verifiers()  # for the whole run (or, under Ray, for the worker process's life)
 
 
 def hands(unseen: list[int], seen: tuple[str, ...] = EMBEDDED_HANDS, real: tuple[str, ...] = (),
@@ -61,34 +62,6 @@ def turned_hand(name: str, angle: float) -> str:
     return rerooted(load_hand(hand_path(name)), R).xml
 
 
-def evaluate_cell(planner, hand, object_id: str, samples: int, seed: int, workers: int) -> dict:
-    """Propose `samples` grasps of one object, verify each with both profiles on the mesh."""
-    from unimorph_grasp_ros.physics import GraspCandidate, VerifierConfig, make_object
-    from unimorph_grasp_ros.synthesis.catalog import object_scale, sample_cloud, scaled_mesh
-    from unimorph_grasp_ros.synthesis.handinfo import hand_info
-
-    scale = object_scale(object_id, hand_info(hand).object_size())
-    mesh = scaled_mesh(object_id, scale)
-    cloud = sample_cloud(mesh, CLOUD_POINTS, seed)[0].astype(np.float64)
-    t0 = time.perf_counter()
-    proposals = planner.propose(hand, cloud, samples, seed)[:samples]
-    plan_s = time.perf_counter() - t0
-    cands = [GraspCandidate(g.position, g.quaternion, g.joints) for g in proposals]
-    cell = {'object': object_id, 'scale': scale, 'proposed': len(cands), 'plan_seconds': plan_s,
-            'joints': [np.asarray(g.joints, dtype=float).round(5).tolist() for g in proposals]}
-    obj = make_object(mesh, name=object_id)
-    for profile in ('paper', 'robust'):
-        res = VERIFIERS.get(hand, obj, VerifierConfig.from_profile(profile), workers).verify(cands)
-        cell[profile] = [bool(r.success) for r in res]
-        cell[f'{profile}_displacement'] = [None if r.displacement is None else round(float(r.displacement), 5)
-                                           for r in res]  # None: refused before simulation (penetrating)
-        cell[f'{profile}_status'] = [r.status for r in res]
-        if profile == 'paper':  # the start-pose overlap is the same in both profiles (same shapes, same pose)
-            cell['penetration'] = [round(float(r.penetration), 5) for r in res]
-            cell['penetration_links'] = [list(r.penetration_links) for r in res]
-    return cell
-
-
 def planner_spec(spec: str) -> tuple[str, dict]:
     """'name' or 'name:key=value,key=value' (e.g. 'diffusion:refine_steps=50') -> (name, constructor kwargs)."""
     name, _, opts = spec.partition(':')
@@ -104,7 +77,6 @@ def run(args) -> int:
 
     from unimorph_grasp_ros.morphology import load_hand
     from unimorph_grasp_ros.planning import make_planner
-    from unimorph_grasp_ros.synthesis.catalog import objects_in_split
 
     torch.set_num_threads(args.threads)
     OUT.mkdir(parents=True, exist_ok=True)
@@ -112,8 +84,7 @@ def run(args) -> int:
     data = json.loads(path.read_text()) if path.is_file() else {'cells': {}}
     data['config'] = {'samples': args.samples, 'objects': args.objects, 'seed': args.seed, 'cloud_points': CLOUD_POINTS,
                       'unseen': args.unseen, 'command': ' '.join(sys.argv)}
-    split = [o.object_id for o in objects_in_split('test')]
-    test_objects = split[:: max(len(split) // args.objects, 1)][: args.objects]  # spread over the set's kinds
+    test_objects = held_out_objects(args.objects)
     todo = [(p, h, o) for p in args.planners
             for h in hands(args.unseen, tuple(args.seen), tuple(args.real), tuple(args.turned), args.turn_angle)
             for o in test_objects]
@@ -152,7 +123,7 @@ def run(args) -> int:
         specs = {p: planner_spec(p) for p in args.planners}
         planners = {p: make_planner(name, **kwargs) for p, (name, kwargs) in specs.items()}
         for key, (pname, label, group, urdf, object_id, samples, seed) in jobs:
-            cell = evaluate_cell(planners[pname], load_hand(urdf), object_id, samples, seed, args.workers)
+            cell = evaluate_cell(planners[pname], load_hand(urdf), object_id, samples, seed, VERIFIERS, args.workers)
             keep(key, cell | {'planner': pname, 'hand': label, 'group': group})
     VERIFIERS.close()
     data['meta'] = {'cpus': os.cpu_count(), 'load_average_end': os.getloadavg(),
@@ -181,7 +152,7 @@ def cell_task(pname: str, label: str, group: str, urdf: str | Path, object_id: s
         name, kwargs = planner_spec(pname)
         _PLANNERS[pname] = make_planner(name, **kwargs)
     fault_point(f'{pname}|{label}|{object_id}')
-    cell = evaluate_cell(_PLANNERS[pname], load_hand(urdf), object_id, samples, seed, workers=1)
+    cell = evaluate_cell(_PLANNERS[pname], load_hand(urdf), object_id, samples, seed, VERIFIERS, workers=1)
     return cell | {'planner': pname, 'hand': label, 'group': group}
 
 

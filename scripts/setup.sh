@@ -121,6 +121,10 @@ if [ "$(cat install/.build_stamp 2>/dev/null)" != "$SRC_HASH" ] || [ ! -x instal
   )
   echo "$SRC_HASH" > install/.build_stamp
 fi
+# The repository root on the venv's path, after everything else: tests, benchmarks and scripts import their shared
+# harness (unimorph_harness/) from it without editing sys.path.
+SITE=$("$VENV/bin/python" -c 'import sysconfig; print(sysconfig.get_paths()["purelib"])')
+[ "$(cat "$SITE/unimorph_repo.pth" 2>/dev/null)" = "$ROOT" ] || echo "$ROOT" > "$SITE/unimorph_repo.pth"
 # The CLI on PATH inside the venv (ament_python puts console scripts in lib/<pkg>/ for `ros2 run`).
 ln -sf "$ROOT/install/unimorph_grasp_ros/lib/unimorph_grasp_ros/unimorph-grasp" "$VENV/bin/unimorph-grasp"
 say "ready ($MODE): source scripts/env.sh"

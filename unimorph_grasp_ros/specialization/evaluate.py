@@ -13,64 +13,11 @@ import sys
 import time
 from pathlib import Path
 
-import numpy as np
-
+from ..evaluation import PROFILES, Verifiers, evaluate_cell
 from .state import write_json
 
-CLOUD_POINTS = 2048
-PROFILES = ('paper', 'robust')
 #: planner options of each setting (DiffusionPlanner defaults otherwise: the measured best of each)
 SETTING_OPTIONS = {'pure': {'refine_steps': 0}, 'node': {}}
-
-
-def held_out_objects(count: int) -> list[str]:
-    """`count` test-split objects spread over the catalogue's kinds (the selection of benchmarks/eval_planners)."""
-    from ..synthesis.catalog import objects_in_split
-
-    split = [o.object_id for o in objects_in_split('test')]
-    return split[:: max(len(split) // max(count, 1), 1)][:count]
-
-
-class _Verifiers:
-    """One verifier per profile for the hand, switched between objects (worlds and workers start once)."""
-
-    def __init__(self, hand, workers: int):
-        self.hand, self.workers, self._v = hand, workers, {}
-
-    def get(self, profile: str, obj):
-        from ..physics import Verifier, VerifierConfig
-
-        if profile not in self._v:
-            self._v[profile] = Verifier(self.hand, obj, VerifierConfig.from_profile(profile), workers=self.workers)
-            self._v[profile].start()
-        self._v[profile].set_object(obj)
-        return self._v[profile]
-
-    def close(self) -> None:
-        for v in self._v.values():
-            v.close()
-
-
-def evaluate_cell(planner, hand, object_id: str, samples: int, seed: int, verifiers: _Verifiers) -> dict:
-    """Proposals of one planner on one object, each verified in both profiles."""
-    from ..physics import GraspCandidate, make_object
-    from ..synthesis.catalog import object_scale, sample_cloud, scaled_mesh
-    from ..synthesis.handinfo import hand_info
-
-    scale = object_scale(object_id, hand_info(hand).object_size())
-    mesh = scaled_mesh(object_id, scale)
-    cloud = sample_cloud(mesh, CLOUD_POINTS, seed)[0].astype(np.float64)
-    t0 = time.perf_counter()
-    proposals = planner.propose(hand, cloud, samples, seed)[:samples]
-    cell = {'object': object_id, 'scale': scale, 'proposed': len(proposals),
-            'plan_seconds': round(time.perf_counter() - t0, 3),
-            'grasps': [{'position': np.round(g.position, 5).tolist(), 'quaternion': np.round(g.quaternion, 6).tolist(),
-                        'joints': np.round(g.joints, 5).tolist()} for g in proposals]}
-    cands = [GraspCandidate(g.position, g.quaternion, g.joints) for g in proposals]
-    obj = make_object(mesh, name=object_id)
-    for profile in PROFILES:
-        cell[profile] = [bool(r.success) for r in verifiers.get(profile, obj).verify(cands)]
-    return cell
 
 
 def evaluate(hand, weights: dict[str, str], objects: list[str], settings: tuple[str, ...], samples: int, seed: int,
@@ -85,7 +32,7 @@ def evaluate(hand, weights: dict[str, str], objects: list[str], settings: tuple[
 
     data = json.loads(cells_path.read_text()) if cells_path.is_file() else {'cells': {}}
     planners = {}
-    verifiers = _Verifiers(hand, workers)
+    verifiers = Verifiers()
     threads = torch.get_num_threads()
     prior, started, done = data.get('seconds', 0.0), time.monotonic(), []
 
@@ -104,7 +51,8 @@ def evaluate(hand, weights: dict[str, str], objects: list[str], settings: tuple[
                     continue
                 if (w, s) not in planners:
                     planners[(w, s)] = make_planner('diffusion', checkpoint=weights[w], **SETTING_OPTIONS[s])
-                cell = evaluate_cell(planners[(w, s)], hand, object_id, samples, seed + i, verifiers)
+                cell = evaluate_cell(planners[(w, s)], hand, object_id, samples, seed + i, verifiers, workers,
+                                     poses=True)
                 data['cells'][key] = cell | {'weights': w, 'setting': s}
             if not cached:
                 data['seconds'] = round(spent(), 1)

@@ -128,7 +128,8 @@ class Specialization:
         return result
 
     def _evaluate(self) -> dict:
-        from .evaluate import evaluate, held_out_objects
+        from ..evaluation import held_out_objects
+        from .evaluate import evaluate
         c, e = self.config, self.config.evaluation
         weights = {'base': c.base, 'specialized': self.state.result('finetune')['export']}
         result = evaluate(self._hand(), weights, held_out_objects(e.objects), e.settings, e.samples, c.seed + 1,

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .evaluate import PROFILES
+from ..evaluation import PROFILES
 
 
 def passing_grasp(cells: dict, objects: list[str], settings: tuple[str, ...]):
