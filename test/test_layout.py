@@ -21,7 +21,7 @@ REPO = Path(__file__).resolve().parents[1]
 PKG = 'unimorph_grasp_ros'
 BASE = {'clouds', 'deadline', 'ray_tasks'}  # shared utilities every room may use
 BELOW_NODE = {'morphology', 'clouds', 'deadline', 'ray_tasks', 'physics', 'model', 'synthesis', 'training', 'planning',
-              'specialization', 'grasp_service', 'local_dds'}
+              'evaluation', 'specialization', 'grasp_service', 'local_dds'}
 # room -> the rooms its modules may import (besides itself)
 ALLOWED: dict[str, set[str]] = {
     'morphology': set(),
@@ -36,7 +36,8 @@ ALLOWED: dict[str, set[str]] = {
     'synthesis': {'physics', 'morphology'} | BASE,
     'training': {'model', 'synthesis', 'morphology'} | BASE,
     'planning': {'model', 'synthesis', 'physics', 'morphology'} | BASE,
-    'specialization': {'training', 'planning', 'model', 'synthesis', 'physics', 'morphology'} | BASE,
+    'evaluation': {'planning', 'synthesis', 'physics', 'morphology'} | BASE,
+    'specialization': {'evaluation', 'training', 'planning', 'model', 'synthesis', 'physics', 'morphology'} | BASE,
     'grasp_service': {'specialization', 'planning', 'model', 'synthesis', 'physics', 'morphology'} | BASE,
     'commands': BELOW_NODE - {'local_dds'},
     'cli': {'commands'},
