@@ -29,3 +29,8 @@ params: setup
 
 params-check: setup
 	@$(ENV) && $(PARAMS_MAIN)
+
+# docs/images/grasp.png, the README picture: scripts/readme_image.py (plan, then verify --png; fixed seed)
+.PHONY: readme-image
+readme-image: setup
+	@$(ENV) && python scripts/readme_image.py

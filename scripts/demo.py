@@ -16,43 +16,23 @@ import sys
 import time
 from pathlib import Path
 
+from unimorph_grasp_ros.local_dds import isolate_dds
+
 REPO = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(REPO))
-
-from unimorph_grasp_ros.local_dds import isolate_dds  # noqa: E402
 
 
-def render(hand, points, grasps, out: Path, title: str) -> Path:
-    """Object cloud + hand at each of the best grasps (one panel each, two viewing angles)."""
-    import matplotlib
+def render(hand, mesh, grasps, out: Path, title: str) -> Path:
+    """The object and the hand at each of the best grasps: a row per grasp, two framed views, its score above."""
     import numpy as np
 
-    matplotlib.use('Agg')
-    import matplotlib.pyplot as plt
-    from scipy.spatial.transform import Rotation
+    from unimorph_grasp_ros.physics import GraspCandidate
+    from unimorph_grasp_ros.physics.render_grasp import render_grasps
 
-    from unimorph_grasp_ros.morphology.render_hand import draw_hand, set_equal
-
-    n = len(grasps)
-    fig = plt.figure(figsize=(4.2 * n, 8))
-    for row, (elev, azim) in enumerate([(25, -60), (70, 40)]):
-        for i, g in enumerate(grasps):
-            ax = fig.add_subplot(2, n, row * n + i + 1, projection='3d')
-            rot = Rotation.from_quat(g.quaternion).as_matrix()
-            verts = draw_hand(ax, hand, hand.joints_from_dict(g.joints_dict()), g.position, rot, alpha=0.55)
-            ax.scatter(points[:, 0], points[:, 1], points[:, 2], s=2, c='#8c564b', depthshade=False)
-            set_equal(ax, np.vstack([verts, points]) if len(verts) else points)
-            ax.view_init(elev=elev, azim=azim)
-            ax.set_axis_off()
-            if row == 0:
-                ax.set_title(f'#{i + 1} score {g.score:.3f}\n{"verified" if g.verified else "unverified"}, '
-                             f'moved {1000 * g.displacement:.1f} mm', fontsize=9)
-    fig.suptitle(title)
-    fig.subplots_adjust(left=0.0, right=1.0, bottom=0.0, top=0.9, wspace=0.0, hspace=0.02)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(out, dpi=90)
-    plt.close(fig)
-    return out
+    items = [(GraspCandidate(g.position, g.quaternion, hand.joints_from_dict(g.joints_dict())), None,
+              f'{title} #{i + 1}: score {g.score:.3f}, {"verified" if g.verified else "unverified"}, '
+              f'moved {1000 * g.displacement:.1f} mm') for i, g in enumerate(grasps)]
+    # the cloud's frame is a camera's optical frame: y points down
+    return render_grasps(hand, mesh, items, out, height=300, up=np.array([0.0, -1.0, 0.0]))
 
 
 def main() -> int:
@@ -146,8 +126,8 @@ def main() -> int:
                 print('      joints: ' + ', '.join(f'{n}={v:+.2f}' for n, v in list(r.joints_dict().items())[:8])
                       + (' ...' if len(r.joint_names) > 8 else ''))
             if records:
-                png = render(hand, points, records, out_dir / f'demo_{hand_name}.png',
-                             f'{hand_name} on {args.object}: best {len(records)} verified grasps')
+                png = render(hand, mesh.copy().apply_translation(center), records,
+                             out_dir / f'demo_{hand_name}.png', f'{hand_name} on {args.object}')
                 print(f'  wrote {png}')
             summary.append((hand_name, ma.status_name(resp.status), len(records), dt))
         print('\n[demo] summary: ' + '; '.join(f'{h} {s} {n} grasps {t:.1f} s' for h, s, n, t in summary))

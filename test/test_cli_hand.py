@@ -12,6 +12,8 @@ from conftest import REPO, shared_hand
 
 from unimorph_grasp_ros.cli import main
 from unimorph_grasp_ros.morphology import SLOT_NAMES
+from unimorph_grasp_ros.physics.render_mapping import LEGEND_HEIGHT
+from unimorph_harness.pictures import framing_problems, load_rgb, panels
 
 
 def _cli() -> str:
@@ -36,6 +38,8 @@ def test_hand_table_and_png(tmp_path):
                          capture_output=True, text=True, check=True)
     assert 'FFJ4  finger_1_prox_joint' in out.stdout
     assert png.stat().st_size > 10_000 and png.read_bytes()[:4] == b'\x89PNG'
+    for panel in panels(load_rgb(png)[:-LEGEND_HEIGHT], 2):  # a vendor hand's meshes, framed in both views
+        assert not framing_problems(panel), framing_problems(panel)
 
 
 def test_unmappable_hand_exits_nonzero_with_reason(tmp_path, capsys):

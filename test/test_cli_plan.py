@@ -10,6 +10,7 @@ from unimorph_grasp_ros.cli import main
 from unimorph_grasp_ros.morphology import embedded_hands_dir, load_hand
 from unimorph_grasp_ros.synthesis.catalog import object_scale, scaled_mesh
 from unimorph_grasp_ros.synthesis.handinfo import hand_info
+from unimorph_harness.pictures import framing_problems, load_rgb, panels
 
 URDF = embedded_hands_dir() / 'barrett_like.urdf'
 
@@ -34,7 +35,10 @@ def test_plan_writes_grasps_that_verify_passes(tmp_path, capsys):
     for g in data['grasps']:
         assert g['verified'] and g['verifier_profile'] == 'paper' and set(g['joints']) == set(hand.joint_names)
         assert np.isfinite(g['wrist']['position']).all()
-    assert len(list((tmp_path / 'png').glob('*.png'))) == len(data['grasps'])
+    pngs = sorted((tmp_path / 'png').glob('*.png'))
+    assert len(pngs) == len(data['grasps'])
+    for png in pngs:  # two views, each framed on the hand and the object
+        assert not [framing_problems(p) for p in panels(load_rgb(png), 2) if framing_problems(p)], png.name
     rc = main(['verify', '--urdf', str(URDF), '--object', str(tmp_path / 'duck.npy'), '--grasps', str(out),
                '--profile', 'paper', '--json'])
     lines = [json.loads(s) for s in capsys.readouterr().out.strip().splitlines()]

@@ -13,6 +13,8 @@ from unimorph_grasp_ros.cli import main
 from unimorph_grasp_ros.morphology import embedded_hands_dir, load_hand
 from unimorph_grasp_ros.physics import GraspCandidate, make_object
 from unimorph_grasp_ros.physics.grasps_io import load_grasps, save_grasps
+from unimorph_grasp_ros.physics.render_grasp import OBJECT_RGBA
+from unimorph_harness.pictures import colour_pixels, framing_problems, panels
 
 URDF = embedded_hands_dir() / 'barrett_like.urdf'
 
@@ -55,10 +57,9 @@ def test_verify_json_lines_and_png(tmp_path, capsys):
     pngs = sorted((tmp_path / 'png').glob('*.png'))
     assert [p.name for p in pngs] == ['grasp_000.png']
     img = np.asarray(Image.open(pngs[0]).convert('RGB')).astype(int)
-    assert img.shape[1] == 2 * img.shape[0] * 480 // 400  # two panels side by side
-    orange = (img[..., 0] > 200) & (img[..., 1] > 90) & (img[..., 1] < 180) & (img[..., 2] < 90)
-    assert orange.sum() > 500, 'the object is not in the picture'
-    assert (img.std(axis=(0, 1)) > 10).all(), 'blank picture'
+    for panel in panels(img, 2):  # two views side by side, each framed on the hand and the object
+        assert not framing_problems(panel), framing_problems(panel)
+        assert colour_pixels(panel, OBJECT_RGBA[:3]) > 500, 'the object is not in the picture'
 
 
 def test_verify_point_cloud_object_and_errors(tmp_path, capsys):

@@ -14,7 +14,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser('hand', help='print (and render) the canonical mapping of a hand URDF')
     p.add_argument('urdf', help='URDF file')
     p.add_argument('--json', action='store_true', help='print the mapping as JSON')
-    p.add_argument('--png', metavar='OUT.png', help='render the hand with slot colours')
+    p.add_argument('--png', metavar='OUT.png', help='render the hand with its links coloured by canonical finger')
     p.add_argument('--override', metavar='YAML', help='mapping override file (config/hands/*.yaml format)')
     add_mesh_path(p)
     p.set_defaults(func=run)
@@ -43,7 +43,8 @@ def run(args: argparse.Namespace) -> int:
             print('mimic (coupled, not slots): ' + ', '.join(
                 f'{n} <- {hand.tree.joints[n].mimic_of}' for n in mimic))
     if args.png:
-        from ..morphology.render_hand import render_hand
-        out = render_hand(hand, args.png)
+        from ..physics.render_mapping import render_mapping
+
+        out = render_mapping(hand, args.png)
         print(f'wrote {out}', file=sys.stderr)
     return 0

@@ -28,7 +28,7 @@ def passing_grasp(cells: dict, objects: list[str], settings: tuple[str, ...]):
 
 def render_passing(hand, cells: dict, objects: list[str], settings: tuple[str, ...], path: Path) -> str | None:
     """Render `passing_grasp` to `path` (pybullet TinyRenderer); its caption, or None when there is none."""
-    from ..physics import GraspCandidate, make_object
+    from ..physics import GraspCandidate
     from ..physics.render_grasp import render_grasp
     from ..synthesis.catalog import scaled_mesh
 
@@ -37,7 +37,7 @@ def render_passing(hand, cells: dict, objects: list[str], settings: tuple[str, .
         return None
     object_id, scale, g, caption = found
     cand = GraspCandidate(np.asarray(g['position']), np.asarray(g['quaternion']), np.asarray(g['joints']))
-    render_grasp(hand, make_object(scaled_mesh(object_id, scale), name=object_id), cand, path)
+    render_grasp(hand, scaled_mesh(object_id, scale), cand, path, height=360)  # the surface alone: no collision shape
     return f'{object_id}: {caption}'
 
 

@@ -1,0 +1,78 @@
+"""PNG of a hand alone with its links coloured by canonical finger (`unimorph-grasp hand --png`): how the hand
+maps onto the canonical slots, two framed views (physics.framing) above a legend.
+
+The views follow the hand's own shape, not its root frame, so any URDF convention reads the same way: the fingers
+point up the picture (the longest principal axis of the link origins, palm toward fingertips) and the two views
+look at the flat side of the hand (its thinnest axis) from the front and the back, turned and raised a little so
+the fingers do not hide one another.
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import numpy as np
+from PIL import Image, ImageDraw, ImageFont
+
+from ..morphology.hand import Hand
+from ..morphology.render_hand import FINGER_COLOURS, link_fingers
+from .framing import BACKGROUND, common_aspect, frame, shoot
+from .render_grasp import GraspScene, save_png
+from .sim.verdicts import GraspCandidate
+
+LEGEND_HEIGHT = 52  # px below the views: the title, then one swatch per finger the hand has
+
+
+def rgba(hex_colour: str) -> tuple[float, float, float, float]:
+    h = hex_colour.lstrip('#')
+    return tuple(int(h[i:i + 2], 16) / 255 for i in (0, 2, 4)) + (1.0,)
+
+
+def hand_axes(scene: GraspScene) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(along the fingers, across the fingers, palm normal up to sign) from the link origins' principal axes."""
+    names = list(scene.link_index)
+    pts = np.stack([scene.link_position(n) for n in names])
+    _, _, vt = np.linalg.svd(pts - pts.mean(0), full_matrices=True)
+    along, across = vt[0], vt[1]
+    palm = scene.hand.mapping.palm_link
+    fingers = [n for n, f in link_fingers(scene.hand).items() if f not in ('palm', 'wrist') and n in scene.link_index]
+    if palm in scene.link_index and fingers:
+        tips = np.stack([scene.link_position(n) for n in fingers]).mean(0)
+        if (tips - scene.link_position(palm)) @ along < 0:
+            along = -along
+    return along, across, np.cross(along, across)
+
+
+def legend_strip(hand: Hand, width: int, used: set[str]) -> np.ndarray:
+    img = Image.new('RGB', (width, LEGEND_HEIGHT), BACKGROUND)
+    draw = ImageDraw.Draw(img)
+    font = ImageFont.load_default(size=14)
+    title = f'{hand.name}: {len(hand.dof_names)} DoF, canonical mapping'
+    draw.text((10, LEGEND_HEIGHT // 4), title, fill=(40, 40, 40), font=font, anchor='lm')
+    x, y = 10, 3 * LEGEND_HEIGHT // 4
+    for finger, colour in FINGER_COLOURS.items():
+        if finger not in used:
+            continue
+        draw.rectangle((x, y - 7, x + 14, y + 7), fill=colour)
+        draw.text((x + 20, y), finger, fill=(40, 40, 40), font=font, anchor='lm')
+        x += 20 + int(draw.textlength(finger, font=font)) + 16
+    return np.asarray(img)
+
+
+def render_mapping(hand: Hand, path: str | os.PathLike, q: np.ndarray | None = None, height: int = 400,
+                   supersample: int = 2) -> Path:
+    """Write the PNG (two views of `height` px, legend strip of LEGEND_HEIGHT px below); returns its path."""
+    fingers = link_fingers(hand)
+    colours = {link: rgba(FINGER_COLOURS[f]) for link, f in fingers.items()}
+    q = hand.zero_joints() if q is None else np.asarray(q, float)
+    with GraspScene(hand, None, link_rgba=colours) as scene:
+        scene.place(GraspCandidate(np.zeros(3), np.array([0.0, 0.0, 0.0, 1.0]), q))
+        along, across, normal = hand_axes(scene)
+        centre, radius = scene.sphere()
+        shots = [frame(scene.client, centre, radius, side * normal + 0.45 * side * across + 0.3 * along, along)
+                 for side in (1.0, -1.0)]
+        width = max(16, round(height * common_aspect(shots)))
+        views = np.concatenate([shoot(scene.client, s, width, height, supersample) for s in shots], axis=1)
+    legend = legend_strip(hand, views.shape[1], set(fingers.values()))
+    return save_png(np.concatenate([views, legend], axis=0), path)
