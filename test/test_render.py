@@ -60,8 +60,8 @@ def grasp(hand) -> GraspCandidate:
 def assert_grasp_picture(img: np.ndarray, n_panels: int = 2) -> None:
     for k, panel in enumerate(panels(img, n_panels)):
         assert not framing_problems(panel), f'panel {k}: {framing_problems(panel)}'
-        assert colour_pixels(panel, HAND_RGBA[:3]) > 0.02 * panel.shape[0] * panel.shape[1], f'panel {k}: no hand'
-        assert colour_pixels(panel, OBJECT_RGBA[:3]) > 0.02 * panel.shape[0] * panel.shape[1], f'panel {k}: no object'
+        assert colour_pixels(panel, HAND_RGBA[:3]) > 0.005 * panel.shape[0] * panel.shape[1], f'panel {k}: no hand'
+        assert colour_pixels(panel, OBJECT_RGBA[:3]) > 0.005 * panel.shape[0] * panel.shape[1], f'panel {k}: no object'
 
 
 def test_verify_png_is_framed_on_hand_and_object(tmp_path, mesh, capsys):

@@ -20,7 +20,7 @@ MARGIN = 0.05  # of the picture's width and height, on each side
 PROBE_PX = 200
 ASPECT_RANGE = (0.75, 1.6)  # width / height a picture may take when its subject chooses
 BACKGROUND = (255, 255, 255)
-LIGHT = {'lightDirection': [1, 1, 2], 'lightAmbientCoeff': 0.55, 'lightDiffuseCoeff': 0.6, 'shadow': 0}
+LIGHT = {'lightAmbientCoeff': 0.55, 'lightDiffuseCoeff': 0.6, 'shadow': 0}
 
 
 @dataclass(frozen=True)
@@ -81,9 +81,10 @@ def sphere_shot(centre: np.ndarray, radius: float, direction: np.ndarray,
                 (-half, half, -half, half))
 
 
-def visible_pixels(client: int, shot: Shot, body: int, size: int = 96) -> int:
-    """How many pixels of a `size`-square picture of `shot` show `body` (not hidden behind another)."""
-    return int((_segmentation(client, shot, size, size) == body).sum())
+def visible_pixels(client: int, shot: Shot, bodies: list[int], size: int = 96) -> list[int]:
+    """How many pixels of a `size`-square picture of `shot` show each of `bodies` (not hidden behind another)."""
+    seg = _segmentation(client, shot, size, size)
+    return [int((seg == b).sum()) for b in bodies]
 
 
 def frame(client: int, centre: np.ndarray, radius: float, direction: np.ndarray,
@@ -118,9 +119,11 @@ def shoot(client: int, shot: Shot, width: int, height: int, supersample: int = 2
     """(height, width, 3) uint8 picture of `shot` (widened to the picture's aspect), background white; rendered
     `supersample` times larger and scaled down, which smooths the edges TinyRenderer leaves jagged."""
     view, proj = shot.widened(width / height).matrices()
+    toward_eye = (shot.eye - shot.target) / np.linalg.norm(shot.eye - shot.target)
+    light = toward_eye + 0.7 * shot.up + 0.4 * np.cross(shot.up, toward_eye)  # over the viewer's right shoulder
     W, H = width * supersample, height * supersample
     _, _, rgba, _, seg = pb.getCameraImage(W, H, view, proj, renderer=pb.ER_TINY_RENDERER, physicsClientId=client,
-                                           **LIGHT)
+                                           lightDirection=light.tolist(), **LIGHT)
     rgb = np.asarray(rgba, dtype=np.uint8).reshape(H, W, 4)[:, :, :3].copy()
     rgb[np.asarray(seg).reshape(H, W) < 0] = BACKGROUND
     if supersample == 1:

@@ -156,15 +156,15 @@ def ring_directions(approach: np.ndarray, up: Sequence[float] = WORLD_UP, n: int
 
 def choose_views(scene: GraspScene, centre: np.ndarray, radius: float, approach: np.ndarray,
                  up: Sequence[float] = WORLD_UP, min_angle_deg: float = 75.0) -> list[np.ndarray]:
-    """Two directions that show the most of the object (a probe render of each of ring_directions counts its
-    unhidden pixels), preferring an elevation near 30 degrees, at least `min_angle_deg` apart; view_directions
-    when there is no object."""
+    """Two directions that show the most of both the hand and the object (a probe render of each of
+    ring_directions counts their unhidden pixels; the geometric mean scores), preferring an elevation near 30
+    degrees, at least `min_angle_deg` apart; view_directions when there is no object."""
     if scene.object_id is None:
         return view_directions(approach, up)
     up = np.asarray(up, float) / np.linalg.norm(up)
     cands = ring_directions(approach, up)
-    seen = np.array([visible_pixels(scene.client, sphere_shot(centre, radius, d, up), scene.object_id)
-                     for d in cands], float)
+    seen = np.array([np.sqrt(np.prod(visible_pixels(scene.client, sphere_shot(centre, radius, d, up),
+                                                    [scene.hand_id, scene.object_id]))) for d in cands])
     elevation = np.arcsin(np.clip([d @ up for d in cands], -1.0, 1.0))
     score = seen * (0.7 + 0.3 * np.cos(elevation - np.deg2rad(30.0)))
     order = np.argsort(-score, kind='stable')

@@ -30,17 +30,26 @@ def rgba(hex_colour: str) -> tuple[float, float, float, float]:
 
 
 def hand_axes(scene: GraspScene) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(along the fingers, across the fingers, palm normal up to sign) from the link origins' principal axes."""
+    """(along the fingers, across them, palm normal up to sign): along runs from the palm to the finger links'
+    centroid, across is the finger links' widest spread at right angles to it; the principal axes of all link
+    origins stand in for a hand without a mapped palm or fingers."""
     names = list(scene.link_index)
     pts = np.stack([scene.link_position(n) for n in names])
-    _, _, vt = np.linalg.svd(pts - pts.mean(0), full_matrices=True)
-    along, across = vt[0], vt[1]
+    along = np.linalg.svd(pts - pts.mean(0))[2][0]
     palm = scene.hand.mapping.palm_link
     fingers = [n for n, f in link_fingers(scene.hand).items() if f not in ('palm', 'wrist') and n in scene.link_index]
     if palm in scene.link_index and fingers:
-        tips = np.stack([scene.link_position(n) for n in fingers]).mean(0)
-        if (tips - scene.link_position(palm)) @ along < 0:
-            along = -along
+        tips = np.stack([scene.link_position(n) for n in fingers])
+        to_tips = tips.mean(0) - scene.link_position(palm)
+        if np.linalg.norm(to_tips) > 1e-6:
+            along = to_tips / np.linalg.norm(to_tips)
+        pts = tips
+    flat = (pts - pts.mean(0)) - np.outer((pts - pts.mean(0)) @ along, along)
+    across = np.linalg.svd(np.vstack([flat, np.zeros((2, 3))]))[2][0]
+    across = across - along * (across @ along)
+    if np.linalg.norm(across) < 1e-6:
+        across = np.cross(along, [1.0, 0.0, 0.0] if abs(along[0]) < 0.9 else [0.0, 1.0, 0.0])
+    across /= np.linalg.norm(across)
     return along, across, np.cross(along, across)
 
 
