@@ -1,10 +1,11 @@
 """Every picture the product writes is framed on what it shows: `verify --png`, `plan --png` (the same renderer
 without a result), the demo's sheet, the specialize report's grasp and `hand --png`.
 
-The oracle (unimorph_harness.pictures): in each panel the non-background pixels span at least 60 % of the width
-or the height and touch no border, and both the hand's and the object's colours show. A camera that ignores the
-subject's size (the hand and object in a tenth of the picture), a crop that cuts the hand off, or a view where the
-palm hides the object fails it. The grasp is a verified barrett_like grasp of a catalog box (test/data).
+The oracle (unimorph_harness.pictures): in each panel the non-background pixels span at least 80 % of the width
+or the height and touch no border, and both the hand's and the object's colours show. A camera placed by the
+object's size alone (a small gripper and object in a fraction of the picture), a crop that cuts the hand off, or
+a view where the palm hides the object fails it. The grasps (test/data): a verified barrett_like grasp of a 6 cm
+catalog box, and a two_finger_like gripper closed on a 4.5 cm box (placed, not verified: pictures only).
 """
 
 from __future__ import annotations
@@ -38,8 +39,10 @@ from unimorph_harness.pictures import colour_pixels, framing_problems, load_rgb,
 pytestmark = pytest.mark.integration
 
 URDF = embedded_hands_dir() / 'barrett_like.urdf'
-GRASPS = Path(__file__).resolve().parent / 'data' / 'render_grasp.json'
+DATA = Path(__file__).resolve().parent / 'data'
+GRASPS = DATA / 'render_grasp.json'
 OBJECT_ID, OBJECT_SIZE = 'box_04', 0.06
+GRIPPER, GRIPPER_GRASP, GRIPPER_OBJECT_SIZE = 'two_finger_like', DATA / 'render_grasp_gripper.json', 0.045
 
 
 @pytest.fixture(scope='module')
@@ -75,8 +78,17 @@ def test_verify_png_is_framed_on_hand_and_object(tmp_path, mesh, capsys):
     assert_grasp_picture(img)
 
 
+def test_a_small_gripper_fills_the_picture(tmp_path):
+    """plan --png's call (no verification result, the panel size left to the renderer) on a small subject."""
+    hand = load_hand(embedded_hands_dir() / f'{GRIPPER}.urdf')
+    grasp = load_grasps(hand, GRIPPER_GRASP)[0]
+    img = load_rgb(render_grasp(hand, scaled_mesh(OBJECT_ID, GRIPPER_OBJECT_SIZE), grasp, tmp_path / 'g.png'))
+    assert img.shape[0] == 400
+    assert_grasp_picture(img)
+
+
 def test_a_size_the_caller_fixes_is_kept_and_filled(tmp_path, hand, mesh, grasp):
-    """plan --png's call (no verification result) at a small fixed panel size, wider than the subject."""
+    """A small fixed panel size, wider than the subject: kept, and the subject fills its height."""
     img = load_rgb(render_grasp(hand, mesh, grasp, tmp_path / 'g.png', size=(200, 100)))
     assert img.shape == (100, 400, 3)
     assert_grasp_picture(img)

@@ -28,7 +28,7 @@ def content_box(img: np.ndarray) -> tuple[int, int, int, int] | None:
     return int(rows[0]), int(rows[-1]), int(cols[0]), int(cols[-1])
 
 
-def framing_problems(img: np.ndarray, fill: float = 0.6) -> list[str]:
+def framing_problems(img: np.ndarray, fill: float = 0.8) -> list[str]:
     """Why `img` is not framed on its content (empty list when it is)."""
     box = content_box(img)
     if box is None:
