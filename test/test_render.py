@@ -10,6 +10,8 @@ catalog box, and a two_finger_like gripper closed on a 4.5 cm box (placed, not v
 
 from __future__ import annotations
 
+import subprocess
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -162,3 +164,16 @@ def test_views_stand_beside_the_approach_on_the_object_side_and_not_below():
             assert d1 @ up > 0.4 and d2 @ up > 0.4, 'a side grasp not seen from above'
             assert d1 @ a < -0.2 and d2 @ a < -0.2, 'a side grasp not seen from the object side'
         assert d1 @ d2 < 0.5, 'the two views show the same side'
+
+
+def test_the_readme_picture_is_committed_small_and_framed():
+    """docs/images/grasp.png (`make readme-image`): under 200 kB, two framed views of a hand and an object."""
+    path = Path(__file__).resolve().parents[1] / 'docs' / 'images' / 'grasp.png'
+    assert path.stat().st_size < 200_000
+    assert_grasp_picture(load_rgb(path))
+
+
+def test_the_readme_picture_script_documents_its_options():
+    script = Path(__file__).resolve().parents[1] / 'scripts' / 'readme_image.py'
+    out = subprocess.run([sys.executable, str(script), '--help'], capture_output=True, text=True, timeout=60)
+    assert out.returncode == 0 and '--seed' in out.stdout and '--hand' in out.stdout
