@@ -22,7 +22,7 @@ from unimorph_grasp_ros.cli import main
 from unimorph_grasp_ros.morphology import embedded_hands_dir, load_hand
 from unimorph_grasp_ros.morphology.render_hand import FINGER_COLOURS, link_fingers
 from unimorph_grasp_ros.physics import GraspCandidate
-from unimorph_grasp_ros.physics.framing import frame, shoot
+from unimorph_grasp_ros.physics.framing import ASPECT_RANGE, frame, shoot
 from unimorph_grasp_ros.physics.grasps_io import load_grasps
 from unimorph_grasp_ros.physics.render_grasp import (
     CAPTION_HEIGHT,
@@ -76,7 +76,8 @@ def test_verify_png_is_framed_on_hand_and_object(tmp_path, mesh, capsys):
     assert rc == 0 and '1/1 passed' in capsys.readouterr().err
     (png,) = sorted((tmp_path / 'png').glob('*.png'))
     img = load_rgb(png)
-    assert 0.75 <= img.shape[1] / 2 / img.shape[0] <= 1.6  # each panel's aspect chosen from what it shows
+    lo, hi = ASPECT_RANGE
+    assert lo <= img.shape[1] / 2 / img.shape[0] <= hi  # each panel's aspect chosen from what it shows
     assert_grasp_picture(img)
 
 

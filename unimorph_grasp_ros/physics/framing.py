@@ -18,7 +18,7 @@ from .sim.bullet import pb
 
 MARGIN = 0.05  # of the picture's width and height, on each side
 PROBE_PX = 200
-ASPECT_RANGE = (0.75, 1.6)  # width / height a picture may take when its subject chooses
+ASPECT_RANGE = (0.6, 1.8)  # width / height a picture may take when its subject chooses
 BACKGROUND = (255, 255, 255)
 LIGHT = {'lightAmbientCoeff': 0.55, 'lightDiffuseCoeff': 0.6, 'shadow': 0}
 

@@ -53,19 +53,27 @@ def hand_axes(scene: GraspScene) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     return along, across, np.cross(along, across)
 
 
-def legend_strip(hand: Hand, width: int, used: set[str]) -> np.ndarray:
+def _legend_items(hand: Hand, used: set[str]) -> tuple[str, list[tuple[str, str]]]:
+    title = f'{hand.name}: {len(hand.dof_names)} DoF, canonical mapping'
+    return title, [(f, c) for f, c in FINGER_COLOURS.items() if f in used]
+
+
+def legend_strip(hand: Hand, used: set[str], width: int = 0) -> np.ndarray:
+    """The title above a swatch per finger in `used`, LEGEND_HEIGHT px tall and at least `width` wide (wider
+    when the text needs it)."""
+    font = ImageFont.load_default(size=14)
+    title, items = _legend_items(hand, used)
+    probe = ImageDraw.Draw(Image.new('RGB', (1, 1)))
+    steps = [20 + int(probe.textlength(f, font=font)) + 16 for f, _ in items]
+    width = max(width, 20 + int(probe.textlength(title, font=font)), 10 + sum(steps))
     img = Image.new('RGB', (width, LEGEND_HEIGHT), BACKGROUND)
     draw = ImageDraw.Draw(img)
-    font = ImageFont.load_default(size=14)
-    title = f'{hand.name}: {len(hand.dof_names)} DoF, canonical mapping'
     draw.text((10, LEGEND_HEIGHT // 4), title, fill=(40, 40, 40), font=font, anchor='lm')
     x, y = 10, 3 * LEGEND_HEIGHT // 4
-    for finger, colour in FINGER_COLOURS.items():
-        if finger not in used:
-            continue
+    for (finger, colour), step in zip(items, steps):
         draw.rectangle((x, y - 7, x + 14, y + 7), fill=colour)
         draw.text((x + 20, y), finger, fill=(40, 40, 40), font=font, anchor='lm')
-        x += 20 + int(draw.textlength(finger, font=font)) + 16
+        x += step
     return np.asarray(img)
 
 
@@ -81,7 +89,8 @@ def render_mapping(hand: Hand, path: str | os.PathLike, q: np.ndarray | None = N
         centre, radius = scene.sphere()
         shots = [frame(scene.client, centre, radius, side * normal + 0.45 * side * across + 0.3 * along, along)
                  for side in (1.0, -1.0)]
-        width = max(16, round(height * common_aspect(shots)))
+        legend = legend_strip(hand, set(fingers.values()))
+        width = max(round(height * common_aspect(shots)), -(-legend.shape[1] // 2))  # the legend fits below
         views = np.concatenate([shoot(scene.client, s, width, height, supersample) for s in shots], axis=1)
-    legend = legend_strip(hand, views.shape[1], set(fingers.values()))
+    legend = legend_strip(hand, set(fingers.values()), views.shape[1])
     return save_png(np.concatenate([views, legend], axis=0), path)
