@@ -2,9 +2,10 @@
 
 Uses pybullet's TinyRenderer in a DIRECT client of its own, so it needs no display and no GPU. Each view is framed
 on what it shows (physics.framing: the hand at the grasp pose and the object fill the picture, with a small
-margin); the views look from beside the approach, a little from the object's side and from above, so the palm
-does not hide the object. The hand is drawn with the joints it held at the end of the squeeze when the result has
-them (what the simulation saw), else with the candidate's joints; the object where the simulation left it.
+margin). The two views are the ones, around the approach and a little toward the object's side, whose probe
+renders show most of both the hand and the object (choose_views), so neither hides the other. The hand is drawn
+with the joints it held at the end of the squeeze when the result has them (what the simulation saw), else with
+the candidate's joints; the object where the simulation left it.
 """
 
 from __future__ import annotations
