@@ -10,9 +10,11 @@ catalog box, and a two_finger_like gripper closed on a 4.5 cm box (placed, not v
 
 from __future__ import annotations
 
+import runpy
 import subprocess
 import sys
 from pathlib import Path
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -30,7 +32,6 @@ from unimorph_grasp_ros.physics.render_grasp import (
     OBJECT_RGBA,
     GraspScene,
     render_grasp,
-    render_grasps,
     view_directions,
 )
 from unimorph_grasp_ros.physics.render_mapping import LEGEND_HEIGHT, rgba
@@ -41,7 +42,8 @@ from unimorph_harness.pictures import colour_pixels, framing_problems, load_rgb,
 pytestmark = pytest.mark.integration
 
 URDF = embedded_hands_dir() / 'barrett_like.urdf'
-DATA = Path(__file__).resolve().parent / 'data'
+REPO = Path(__file__).resolve().parents[1]
+DATA = REPO / 'test' / 'data'
 GRASPS = DATA / 'render_grasp.json'
 OBJECT_ID, OBJECT_SIZE = 'box_04', 0.06
 GRIPPER, GRIPPER_GRASP, GRIPPER_OBJECT_SIZE = 'two_finger_like', DATA / 'render_grasp_gripper.json', 0.045
@@ -98,15 +100,20 @@ def test_a_size_the_caller_fixes_is_kept_and_filled(tmp_path, hand, mesh, grasp)
 
 
 def test_the_demo_sheet_frames_every_row(tmp_path, hand, mesh, grasp):
-    """The demo's frame: a camera optical frame (y down), the object off the origin, captions above the rows."""
+    """scripts/demo.py's picture, in the demo's frame (a camera optical frame, y down, the object off the origin):
+    a caption above each grasp's row, every panel framed. The second grasp is the same pose with open fingers."""
+    render = runpy.run_path(str(REPO / 'scripts' / 'demo.py'))['render']
     shift = np.array([0.45, 0.0, 0.10])
-    turned = GraspCandidate(grasp.position + shift, grasp.quaternion, grasp.joints)
-    opened = GraspCandidate(grasp.position + shift, grasp.quaternion, np.zeros_like(grasp.joints))
-    path = render_grasps(hand, mesh.copy().apply_translation(shift), [(turned, None, '#1'), (opened, None, '#2')],
-                         tmp_path / 'sheet.png', height=120, up=(0.0, -1.0, 0.0))
+
+    def record(joints):
+        named = dict(zip(hand.joint_names, joints))
+        return SimpleNamespace(position=grasp.position + shift, quaternion=grasp.quaternion, score=0.9, verified=True,
+                               displacement=0.001, joints_dict=lambda: named)
+
+    path = render(hand, mesh.copy().apply_translation(shift), [record(grasp.joints), record(0 * grasp.joints)],
+                  tmp_path / 'demo.png', 'barrett_like on box_04')
     img = load_rgb(path)
-    row = CAPTION_HEIGHT + 120
-    assert img.shape[0] == 2 * row
+    row = img.shape[0] // 2
     for r in range(2):
         caption, picture = img[r * row:r * row + CAPTION_HEIGHT], img[r * row + CAPTION_HEIGHT:(r + 1) * row]
         assert (caption < 128).any(), 'caption missing'
@@ -169,12 +176,12 @@ def test_views_stand_beside_the_approach_on_the_object_side_and_not_below():
 
 def test_the_readme_picture_is_committed_small_and_framed():
     """docs/images/grasp.png (`make readme-image`): under 200 kB, two framed views of a hand and an object."""
-    path = Path(__file__).resolve().parents[1] / 'docs' / 'images' / 'grasp.png'
+    path = REPO / 'docs' / 'images' / 'grasp.png'
     assert path.stat().st_size < 200_000
     assert_grasp_picture(load_rgb(path))
 
 
 def test_the_readme_picture_script_documents_its_options():
-    script = Path(__file__).resolve().parents[1] / 'scripts' / 'readme_image.py'
+    script = REPO / 'scripts' / 'readme_image.py'
     out = subprocess.run([sys.executable, str(script), '--help'], capture_output=True, text=True, timeout=60)
     assert out.returncode == 0 and '--seed' in out.stdout and '--hand' in out.stdout
