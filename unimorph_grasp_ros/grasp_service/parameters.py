@@ -58,10 +58,10 @@ PARAMETERS: list[Spec] = [
     P('cloud_topic', 'object_cloud', 'object point cloud topic (sensor_msgs/PointCloud2)', read_only=True,
       feeds='cloud_topic'),
     P('planner', 'auto', 'default planner name: `auto` (each part of the search to the planner that has verified '
-      'best on this hand so far; docs/node.md: Behaviour, "Planner per hand" under Latency), `optimization` (the '
+      'best on this hand so far; docs/planners.md), `optimization` (the '
       'baseline: no learned weights) or `diffusion` (the shipped UniMorphGrasp checkpoint: 10 DDIM steps, each '
       'sample refined 50 steps; a hand whose palm faces outside the training hands\' spread is planned re-rooted, '
-      'docs/model.md choice 9)', feeds='planner'),
+      'docs/decisions.md)', feeds='planner'),
     P('num_grasps', 5, 'grasps returned when a request says 0 (range: what a request may ask for)', (1, 256),
       feeds='num_grasps'),
     P('num_samples', 64, 'candidates proposed per round when a request says 0', (1, 8192), feeds='num_samples'),
@@ -72,14 +72,14 @@ PARAMETERS: list[Spec] = [
     P('anytime.max_rounds', 0, 'proposal rounds per request at most (0 = until num_grasps passed or the deadline)',
       (0, 100_000), feeds='max_rounds'),
     P('anytime.part_size', 16, 'candidates per part of a round, each verified as it comes (0 = the whole round at '
-      'once); chosen in docs/node.md, Latency', (0, 8192), feeds='part_size'),
+      'once); chosen in docs/decisions.md', (0, 8192), feeds='part_size'),
     P('anytime.prefetch', True, 'propose the next part while the verifier checks the current one (one part ahead, '
       'cancelled when not needed)', feeds='prefetch'),
     P('anytime.adaptive_first_part', True, 'size each round\'s first part to the candidates the hand needed so far '
-      '(its pass rate over earlier requests), in whole parts, at most two; measured in docs/node.md, Latency',
+      '(its pass rate over earlier requests), in whole parts, at most two (docs/decisions.md)',
       feeds='adaptive_first_part'),
     P('optimization.steps', 75, 'Adam steps per round of the optimization planner: 75 halves the time to 5 robust '
-      'grasps against the library\'s 150 for barrett_like and allegro_like (docs/node.md, Latency)', (1, 2000),
+      'grasps against the library\'s 150 for barrett_like and allegro_like (docs/decisions.md)', (1, 2000),
       read_only=True, feeds='planner.optimization_steps'),
     P('device', 'cpu', 'torch device for learned planners ("cpu", "cuda"): `diffusion` runs its network there, FK '
       'and ranking stay on the CPU; without CUDA, "cuda" fails configure with that reason', read_only=True,
