@@ -44,7 +44,7 @@ PROGRESS_PERIOD_S = 0.2  # progress reports at most this often, except when a gr
 MAX_PROPOSAL_BATCH = 256
 #: niceness of the thread that proposes a part ahead (Linux schedules threads, so only it is lowered): the part in
 #: hand is being verified and gives grasps sooner, so its worker processes come first and the speculative part takes
-#: what they leave (measured in docs/node.md "Latency"; 0 = same priority)
+#: what they leave (docs/decisions.md; 0 = same priority)
 PREFETCH_NICENESS = 10
 
 
@@ -193,9 +193,9 @@ def first_part_size(num_grasps: int, checked: int, passed: int, part_size: int, 
     """How many candidates a round's first part should hold for a hand whose earlier requests passed `passed` of
     `checked` verified candidates: the expected number needed for `num_grasps` passes, (passed + 1) / (checked + 2)
     as the pass rate, rounded up to whole parts, at least one part and at most MAX_FIRST_PARTS parts and the round.
-    A planner call costs ~0.4 s whatever its size plus ~0.025 s per candidate (75 steps; docs/node.md "First part
-    sized to the hand"), so a hand that needs several parts gets two from one call instead of waiting for a helper
-    that the verifier's workers starve; with no history (a rate of 0.5) it stays one part."""
+    A planner call costs ~0.4 s whatever its size plus ~0.025 s per candidate (75 steps; docs/decisions.md), so a
+    hand that needs several parts gets two from one call instead of waiting for a proposing thread that the
+    verifier's workers starve; with no history (a rate of 0.5) it stays one part."""
     if part_size <= 0 or num_samples <= part_size:
         return 0
     rate = (passed + 1) / (checked + 2)

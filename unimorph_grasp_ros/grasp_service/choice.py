@@ -1,7 +1,7 @@
 """The 'auto' planner: each part of the anytime search goes to the planner that verifies best on this hand so far.
 
-Which planner gets a hand's grasps verified soonest depends on the hand and is known only by trying (docs/node.md
-"Planner per hand": the optimizer for barrett_like, allegro_like and the real Allegro and Shadow, the diffusion
+Which planner gets a hand's grasps verified soonest depends on the hand and is known only by trying (docs/decisions.md:
+the optimizer for barrett_like, allegro_like and the real Allegro and Shadow, the diffusion
 model for shadow_like and the real Barrett, whose optimizer candidates pass rarely; the model fails the real Shadow).
 `PlannerChoice` keeps, per hand, how many of each planner's candidates the verifier passed and failed and how long
 each planner took per candidate, and gives each call to the planner whose *sampled* rate of passes per second is
@@ -25,8 +25,8 @@ from ..planning import PlannedGrasp, Planner
 from ..planning.scene import propose_with
 
 AUTO = 'auto'
-PREFERRED = 'optimization'  # first for a new hand (no weights, serves any hand: docs/node.md "Planner per hand")
-#: verifier CPU seconds of a failing candidate (docs/node.md "Latency": 0.05-0.08 s): every candidate costs at
+PREFERRED = 'optimization'  # first for a new hand (no weights, serves any hand: docs/planners.md)
+#: verifier CPU seconds of a failing candidate (docs/node.md "Performance": 0.025-0.08 s): every candidate costs at
 #: least this on top of its proposal, so a planner cannot look fast by proposing junk quickly
 CHECK_SECONDS = 0.08
 PLANNER_KEY = 'planner'  # PlannedGrasp.metrics key naming the planner that proposed a candidate

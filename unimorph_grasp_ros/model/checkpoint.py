@@ -41,8 +41,8 @@ class TrainingFrame:
 
 
 def training_frame(meta: dict) -> TrainingFrame:
-    """The frame of a file's meta: the hands' own frames when recorded (exports since session 16), else all hands'
-    (root-variant copies included: the session-11 exports), else the step-6000 constants."""
+    """The frame of a file's meta: the hands' own frames when recorded (`own_approach` / `own_spread`), else all
+    hands' (root-variant copies included: exports that record only those), else the step-6000 constants."""
     frame = meta.get('training_frame')
     if not frame:
         return TrainingFrame(TRAINING_APPROACH, TRAINING_SPREAD)

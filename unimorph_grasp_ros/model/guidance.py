@@ -2,7 +2,7 @@
 terms (ERF + SRF, model/losses.py) of its hand surface points against the object cloud.
 
 SPF is left out: its pull (the gradient of sqrt(d) grows without bound near the surface) drove samples into the
-object, and the verifier's squeeze closes the last millimetres anyway (docs/evaluation.md "Sampling variants").
+object, and the verifier's squeeze closes the last millimetres anyway (docs/decisions.md).
 The gradient is taken on the CPU, where FK and the KD-tree live, whatever device the network runs on.
 """
 

@@ -41,7 +41,7 @@ __all__ = ['DiffusionPlanner', 'contact_gap']
 PLANE_CONE = np.deg2rad(75.0)  # approaches at most this far from straight down onto a support plane
 #: physics guidance of pure sampling (no refinement) unless one is given: measured to pay there at steps 500 and
 #: 6000 (pure success seen 9.6 -> 13.8 %, unseen 3.5 -> 6.2 %, real 0.8 -> 5.4 %; 3000 is worse) and to hurt
-#: before refinement, which then gets none (docs/evaluation.md "Sampling variants")
+#: before refinement, which then gets none (docs/decisions.md)
 PURE_GUIDANCE = 1000.0
 THREADS = 1  # torch intra-op threads while proposing (measured in docs/node.md "Planner per hand")
 #: DDIM steps unless given: the paper's 20 for pure sampling; 10 before refinement, where the refinement's 50
@@ -110,7 +110,7 @@ class DiffusionPlanner:
     model.checkpoint.TrainingFrame) from the training hands' mean is planned re-rooted so that it faces that way
     (planning.hand_frame). `threads` > 0 caps torch's intra-op threads while proposing (0 = torch's setting): in the
     node a part is proposed beside the verifier's worker processes, and only the proposing thread is reniced, not
-    torch's pool (docs/node.md "Planner per hand"). The defaults are the measured best (docs/evaluation.md: 50
+    torch's pool (docs/decisions.md). The defaults are the measured best (docs/evaluation.md: 50
     refinement steps for the node)."""
 
     def __init__(self, checkpoint: str | Path | None = None, steps: int | None = None, guidance: float | None = None,

@@ -2,7 +2,7 @@
 
 The diffusion model generates the pose of a URDF's root link, and a URDF's root frame is its author's choice. The
 network learned that choice per hand, not where the palm faces: turning an embedded hand's root by 5-37 degrees
-costs it most of its grasps (docs/evaluation.md "The hand's root frame"), and the real Allegro, whose palm faces
+costs it most of its grasps (docs/decisions.md), and the real Allegro, whose palm faces
 53 degrees away from any training hand's, got 5 % of its refined samples verified against the optimizer's 56 %.
 So a hand whose approach axis (palm centre toward grasp centre, in its root frame) lies outside the training
 hands' spread gets a fixed link above its root, turned so that the approach axis is the training hands' mean; the

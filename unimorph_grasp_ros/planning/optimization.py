@@ -111,7 +111,7 @@ def object_field(points: np.ndarray, normals: np.ndarray, deadline: float | None
 class OptimizationPlanner:
     """Batched energy optimization per request; no learned weights, so it works for any hand at once."""
 
-    fixed_call_cost = True  # 75 steps: ~0.4 s per call + 0.025 s per candidate (docs/node.md "First part")
+    fixed_call_cost = True  # 75 steps: ~0.4 s per call + 0.025 s per candidate (docs/decisions.md)
 
     def __init__(self, steps: int = 150, max_cloud_points: int = 2048, config: OptimizerConfig | None = None):
         self.config = config or OptimizerConfig(steps=steps)

@@ -53,7 +53,7 @@ def cluster_shape(points: np.ndarray, k: int = CLUSTERS, cells: int = 24) -> lis
     up to a few cells wide, and hulls reaching into those cells stood 2-6 mm proud of the true surface (98th
     percentile), so a cell joins only if it is on the inner side of its nearest points' tangent planes. With
     that filter 16 clusters agree with the mesh's verdicts as often as 24 or 32 (more often in the robust
-    profile: fewer false passes) and cost ~0.8x their simulation CPU (docs/verifier.md "How many hulls")."""
+    profile: fewer false passes) and cost ~0.8x their simulation CPU (docs/decisions.md)."""
     centres, weights, pitch = solid_cells(points, cells)
     solid = np.concatenate([points, behind_surface(points, centres[weights == 1.0], pitch)])
     k = max(1, min(k, len(solid) // 8))

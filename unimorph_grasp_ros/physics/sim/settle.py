@@ -8,7 +8,7 @@ Two tests, either ends the phase:
   the first half: the drift that remains is below `settle_window_speed` (object points; joints:
   `settle_joint_speed`), with the jitter averaged out. What a skipped rest of the phase could still add is bounded
   by that speed times the phase's remaining time (< 1 mm per phase at 1 mm/s and 1 s phases).
-Measured against full runs in docs/verifier.md ("Settle window"). Both tests run every control period, so the
+Measured against full runs: docs/decisions.md. Both tests run every control period, so the
 window keeps running sums of its two halves rather than averaging 20 readings each time.
 """
 
