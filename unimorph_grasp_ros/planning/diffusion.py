@@ -43,10 +43,10 @@ PLANE_CONE = np.deg2rad(75.0)  # approaches at most this far from straight down 
 #: 6000 (pure success seen 9.6 -> 13.8 %, unseen 3.5 -> 6.2 %, real 0.8 -> 5.4 %; 3000 is worse) and to hurt
 #: before refinement, which then gets none (docs/decisions.md)
 PURE_GUIDANCE = 1000.0
-THREADS = 1  # torch intra-op threads while proposing (measured in docs/node.md "Planner per hand")
+THREADS = 1  # torch intra-op threads while proposing (measured: docs/decisions.md)
 #: DDIM steps unless given: the paper's 20 for pure sampling; 10 before refinement, where the refinement's 50
 #: energy steps make up for the coarser steps (verified share level or better on every group, 0.6x the planner time:
-#: docs/evaluation.md "Denoising steps before refinement")
+#: docs/decisions.md)
 PURE_STEPS = 20
 REFINED_STEPS = 10
 CLIP_X0 = 3.0  # clean-pose estimates are clipped to this (normalized units: 30 cm, twice the joint range)
@@ -110,8 +110,8 @@ class DiffusionPlanner:
     model.checkpoint.TrainingFrame) from the training hands' mean is planned re-rooted so that it faces that way
     (planning.hand_frame). `threads` > 0 caps torch's intra-op threads while proposing (0 = torch's setting): in the
     node a part is proposed beside the verifier's worker processes, and only the proposing thread is reniced, not
-    torch's pool (docs/decisions.md). The defaults are the measured best (docs/evaluation.md: 50
-    refinement steps for the node)."""
+    torch's pool (docs/decisions.md). The defaults are the measured best (docs/decisions.md: 10 DDIM
+    steps and 50 refinement steps for the node)."""
 
     def __init__(self, checkpoint: str | Path | None = None, steps: int | None = None, guidance: float | None = None,
                  eta: float = 0.0, refine_steps: int = 50, max_cloud_points: int = 2048, device: str = 'cpu',
