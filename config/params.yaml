@@ -11,9 +11,9 @@
     # object point cloud topic (sensor_msgs/PointCloud2) (read-only)
     cloud_topic: object_cloud
     # default planner name: `auto` (each part of the search to the planner that has verified best on this hand so
-    # far; docs/node.md: Behaviour, "Planner per hand" under Latency), `optimization` (the baseline: no learned
-    # weights) or `diffusion` (the shipped UniMorphGrasp checkpoint: 10 DDIM steps, each sample refined 50 steps;
-    # a hand whose palm faces outside the training hands' spread is planned re-rooted, docs/model.md choice 9)
+    # far; docs/planners.md), `optimization` (the baseline: no learned weights) or `diffusion` (the shipped
+    # UniMorphGrasp checkpoint: 10 DDIM steps, each sample refined 50 steps; a hand whose palm faces outside the
+    # training hands' spread is planned re-rooted, docs/decisions.md)
     planner: auto
     # grasps returned when a request says 0 (range: what a request may ask for)
     num_grasps: 5
@@ -29,17 +29,17 @@
       # proposal rounds per request at most (0 = until num_grasps passed or the deadline)
       max_rounds: 0
       # candidates per part of a round, each verified as it comes (0 = the whole round at once); chosen in
-      # docs/node.md, Latency
+      # docs/decisions.md
       part_size: 16
       # propose the next part while the verifier checks the current one (one part ahead, cancelled when not
       # needed)
       prefetch: true
       # size each round's first part to the candidates the hand needed so far (its pass rate over earlier
-      # requests), in whole parts, at most two; measured in docs/node.md, Latency
+      # requests), in whole parts, at most two (docs/decisions.md)
       adaptive_first_part: true
     optimization:
       # Adam steps per round of the optimization planner: 75 halves the time to 5 robust grasps against the
-      # library's 150 for barrett_like and allegro_like (docs/node.md, Latency) (read-only)
+      # library's 150 for barrett_like and allegro_like (docs/decisions.md) (read-only)
       steps: 75
     # torch device for learned planners ("cpu", "cuda"): `diffusion` runs its network there, FK and ranking stay
     # on the CPU; without CUDA, "cuda" fails configure with that reason (read-only)

@@ -146,12 +146,18 @@ def defines(path: Path, name: str) -> bool:
 def path_problem(name: str, root: Path = REPO) -> str:
     name = name.rstrip('.,:;')
     target, _, test_name = name.partition('::')
-    if not (root / target).exists():
+    if not (root / target).exists() and not is_interface(target, root):
         return 'no such file or folder'
     if test_name:
         if not (root / target).is_file() or not defines(root / target, test_name.split('[')[0].split('::')[0]):
             return f'{target} has no {test_name}'
     return ''
+
+
+def is_interface(name: str, root: Path = REPO) -> bool:
+    """A ROS interface type written as its name (`unimorph_grasp_interfaces/action/PlanGrasps`): its file exists."""
+    kind = name.split('/')[-2] if name.count('/') >= 2 else ''
+    return kind in ('msg', 'srv', 'action') and (root / f'{name}.{kind}').is_file()
 
 
 def is_pattern(name: str) -> bool:
@@ -214,25 +220,20 @@ def command_problems(tokens: list[str], root: Path = REPO) -> Iterator[tuple[str
                 if module == f'{PACKAGE}.cli':
                     continue
                 if module.split('.')[0] in (PACKAGE, 'unimorph_harness', 'msg_adapters'):
-                    found = module_file(module, root)
-                    if found is None:
-                        yield f'python -m {module}', 'no such module'
-                    else:
+                    found = module_file(module, root)  # a missing module is reported as a dotted name
+                    if found is not None:
                         yield from script_option_problems(found, f'python -m {module}', rest[2:], root)
                 return
             script = rest[0]
-            if re.fullmatch(r'[\w./-]+\.(py|sh)', script) and not script.startswith(('/', '~', '.')):
-                if not (root / script).is_file():
-                    yield script, 'no such script'
-                else:
-                    yield from script_option_problems(root / script, script, rest[1:], root)
+            if re.fullmatch(r'[\w./-]+\.(py|sh)', script) and (root / script).is_file():
+                yield from script_option_problems(root / script, script, rest[1:], root)  # a missing one: a path
             return
 
 
 def script_option_problems(path: Path, name: str, args: list[str], root: Path) -> Iterator[tuple[str, str]]:
     source = source_with_imports(path, root)
     for opt in long_options(args):
-        if not re.search(rf"""['"]{re.escape(opt)}['"=]|\b{re.escape(opt)}\)""", source):
+        if not re.search(rf"""['"]{re.escape(opt)}['"=]|(?<![\w-]){re.escape(opt)}(?:\||\))""", source):
             yield f'{name} {opt}', 'the script declares no such option'
 
 
@@ -261,8 +262,8 @@ def problems_in(text: str, doc: str = 'doc', root: Path = REPO, base: Path | Non
         if why:
             found.append(Problem(doc, name, why))
     for target in LINK.findall(text):
-        if re.match(r'[a-z]+:', target) or target.startswith('#'):
-            continue
+        if re.match(r'[a-z]+:', target) or target.startswith('#') or PATH.fullmatch(target.split('#')[0]):
+            continue  # a web address, an anchor, or a repository path the path check reads
         path = ((base or root) / target.split('#')[0]).resolve()
         if not path.exists():
             found.append(Problem(doc, target, 'the link leads nowhere'))
@@ -277,7 +278,8 @@ def problems_in(text: str, doc: str = 'doc', root: Path = REPO, base: Path | Non
 
 
 GOOD_PAGE = """
-See `docs/node.md` and docs/architecture.md; the test `test/test_docs_references.py::test_the_docs_name_only_what_exists`;
+See `docs/node.md` and docs/architecture.md;
+the test `test/test_docs_references.py::test_the_docs_name_only_what_exists`;
 [the node](node.md), [its parameters](node.md#parameters); `unimorph_grasp_ros.deadline.Deadline`.
 
 ```bash
@@ -285,6 +287,7 @@ make test   # the whole suite
 unimorph-grasp plan --urdf hand.urdf --object mug.obj --out data/mine/grasps.json
 ros2 run unimorph_grasp_ros server
 ros2 launch unimorph_grasp_ros unimorph_grasp.launch.py autostart:=false cloud_topic:=/camera/points
+ros2 action send_goal /unimorph_grasp/plan_grasps unimorph_grasp_interfaces/action/PlanGrasps "{num_grasps: 5}"
 python -m unimorph_grasp_ros.cli train --data data/grasps_v1 --steps 10
 ```
 """
@@ -302,7 +305,8 @@ BAD_NAMES = [
      'ros2 launch unimorph_grasp_ros unimorph_grasp.launch.py no_such_argument:='),
     ('```bash\nnice -n 10 python benchmarks/no_such_bench.py --repeats 3\n```', 'benchmarks/no_such_bench.py'),
     ('`python scripts/demo.py --no-such-flag`', 'scripts/demo.py --no-such-flag'),
-    ('`python -m unimorph_grasp_ros.no_such_module`', 'python -m unimorph_grasp_ros.no_such_module'),
+    ('`python -m unimorph_grasp_ros.no_such_module`', 'unimorph_grasp_ros.no_such_module'),
+    ('`unimorph_grasp_interfaces/action/NoSuchAction`', 'unimorph_grasp_interfaces/action/NoSuchAction'),
     ('`unimorph_grasp_ros.deadline.NoSuchThing`', 'unimorph_grasp_ros.deadline.NoSuchThing'),
 ]
 

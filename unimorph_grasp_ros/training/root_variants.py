@@ -58,7 +58,8 @@ def training_frame(hands: list, own: int | None = None) -> dict:
     hands trained on ('approach', 'spread') and over the first `own` of them, the hands in their own frames without
     the root-variant copies ('own_approach', 'own_spread'; all of them when None). The planner re-roots a new hand
     whose palm faces outside the own spread (planning/hand_frame.py): the copies teach the network to read turned
-    frames, but it still plans best in the frames its hands came in (docs/decisions.md). Stored in exported checkpoints."""
+    frames, but it still plans best in the frames its hands came in (docs/decisions.md). Stored in exported
+    checkpoints."""
     approach, spread = _frame(hands)
     own_approach, own_spread = _frame(hands[:own]) if own is not None else (approach, spread)
     return {'approach': approach, 'spread': spread, 'hands': len(hands), 'own_approach': own_approach,

@@ -222,8 +222,8 @@ class Trainer:
             callback: Callable[[Trainer], dict | None] | None = None, callback_every: int = 0,
             time_limit: float = 0.0) -> list[dict]:
         """Train to `steps`, or for `time_limit` seconds of this call (> 0: then checkpoint and return, so a run
-        on a machine held for a fixed time ends with its weights saved); `callback(trainer)` every `callback_every` steps may return
-        numbers (e.g. the probe) that are stored in the history."""
+        on a machine held for a fixed time ends with its weights saved); `callback(trainer)` every `callback_every`
+        steps may return numbers (e.g. the probe) that are stored in the history."""
         steps = steps or self.cfg.steps
         started = time.monotonic()
         self.model.train()
