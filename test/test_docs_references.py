@@ -105,6 +105,13 @@ def executables(root: Path = REPO) -> frozenset[str]:
     return frozenset(re.findall(r"'([\w-]+)\s*=\s*[\w.]+:\w+'", (root / 'setup.py').read_text()))
 
 
+@cache
+def node_parameters(root: Path = REPO) -> frozenset[str]:
+    """The node's parameter names, from their one schema."""
+    text = (root / PACKAGE / 'grasp_service' / 'parameters.py').read_text()
+    return frozenset(re.findall(r"^\s*P\('([\w.]+)'", text, re.M))
+
+
 def launch_arguments(path: Path) -> frozenset[str]:
     return frozenset(re.findall(r"DeclareLaunchArgument\(\s*'(\w+)'", path.read_text()))
 
@@ -204,6 +211,8 @@ def command_problems(tokens: list[str], root: Path = REPO) -> Iterator[tuple[str
             verb, what = rest[0], rest[2]
             if verb == 'run' and what not in executables(root):
                 yield f'ros2 run {PACKAGE} {what}', 'setup.py installs no such executable'
+            if verb == 'run':
+                yield from parameter_problems(rest[3:], root)
             if verb == 'launch':
                 launch = root / 'launch' / what
                 if not launch.is_file():
@@ -228,6 +237,14 @@ def command_problems(tokens: list[str], root: Path = REPO) -> Iterator[tuple[str
             if re.fullmatch(r'[\w./-]+\.(py|sh)', script) and (root / script).is_file():
                 yield from script_option_problems(root / script, script, rest[1:], root)  # a missing one: a path
             return
+
+
+def parameter_problems(args: list[str], root: Path = REPO) -> Iterator[tuple[str, str]]:
+    """`-p NAME:=VALUE` of a node's command line: NAME is one of the node's parameters."""
+    for flag, value in zip(args, args[1:]):
+        name = value.split(':=', 1)[0]
+        if flag == '-p' and ':=' in value and name not in node_parameters(root):
+            yield f'-p {name}:=', 'the node has no such parameter'
 
 
 def script_option_problems(path: Path, name: str, args: list[str], root: Path) -> Iterator[tuple[str, str]]:
@@ -274,18 +291,25 @@ def problems_in(text: str, doc: str = 'doc', root: Path = REPO, base: Path | Non
     for span in code_spans(text):
         for tokens in commands(span):
             found += [Problem(doc, name, why) for name, why in command_problems(tokens, root)]
+            if tokens[0].endswith('/server'):  # the installed executable run by its path
+                found += [Problem(doc, name, why) for name, why in parameter_problems(tokens[1:], root)]
+    launch_args = set().union(*(launch_arguments(p) for p in (root / 'launch').glob('*.py')))
+    for span in INLINE.findall(FENCE.sub('', text)):
+        for setting in re.findall(r'(?:^|\s)(?:-p\s+)?([a-z][\w.]*):=', span):
+            if setting not in node_parameters(root) | launch_args and not span.lstrip().startswith('ros2 launch'):
+                found.append(Problem(doc, f'{setting}:=', 'neither a node parameter nor a launch argument'))
     return sorted(set(found), key=str)
 
 
 GOOD_PAGE = """
 See `docs/node.md` and docs/architecture.md;
 the test `test/test_docs_references.py::test_the_docs_name_only_what_exists`;
-[the node](node.md), [its parameters](node.md#parameters); `unimorph_grasp_ros.deadline.Deadline`.
+[the node](node.md), [its parameters](node.md#parameters); `unimorph_grasp_ros.deadline.Deadline`; `autostart:=false`.
 
 ```bash
 make test   # the whole suite
 unimorph-grasp plan --urdf hand.urdf --object mug.obj --out data/mine/grasps.json
-ros2 run unimorph_grasp_ros server
+ros2 run unimorph_grasp_ros server --ros-args -p planner:=optimization -p anytime.part_size:=8
 ros2 launch unimorph_grasp_ros unimorph_grasp.launch.py autostart:=false cloud_topic:=/camera/points
 ros2 action send_goal /unimorph_grasp/plan_grasps unimorph_grasp_interfaces/action/PlanGrasps "{num_grasps: 5}"
 python -m unimorph_grasp_ros.cli train --data data/grasps_v1 --steps 10
@@ -307,6 +331,8 @@ BAD_NAMES = [
     ('`python scripts/demo.py --no-such-flag`', 'scripts/demo.py --no-such-flag'),
     ('`python -m unimorph_grasp_ros.no_such_module`', 'unimorph_grasp_ros.no_such_module'),
     ('`unimorph_grasp_interfaces/action/NoSuchAction`', 'unimorph_grasp_interfaces/action/NoSuchAction'),
+    ('```bash\nros2 run unimorph_grasp_ros server --ros-args -p no_such_parameter:=1\n```', '-p no_such_parameter:='),
+    ('(`no_such.parameter:=false` fixes it)', 'no_such.parameter:='),
     ('`unimorph_grasp_ros.deadline.NoSuchThing`', 'unimorph_grasp_ros.deadline.NoSuchThing'),
 ]
 
