@@ -12,6 +12,7 @@ from __future__ import annotations
 import argparse
 import re
 import shlex
+import subprocess
 from collections.abc import Iterator
 from dataclasses import dataclass
 from functools import cache
@@ -351,3 +352,45 @@ def test_the_docs_name_only_what_exists() -> None:
     for page in doc_files():
         problems += problems_in(page.read_text(), str(page.relative_to(REPO)), base=page.parent)
     assert not problems, f'{len(problems)} names in the docs do not resolve:\n' + '\n'.join(map(str, problems))
+
+
+# -- sections of the docs that code and docs cite by title ----------------------------------------------------------
+
+SECTION = re.compile(r'docs/([a-z_]+\.md)[,:]?\s*\(?\s*"([^"]+)"')
+
+
+def section_titles(page: str) -> list[str]:
+    """What a citation may name in a page: its headings and the bold leads of its paragraphs and items."""
+    return [line.lower() for line in page.splitlines() if line.startswith('#') or '**' in line]
+
+
+def section_problems(text: str, where: str, root: Path = REPO) -> list[Problem]:
+    """Each `docs/PAGE.md "Title"` in `text` whose page has no heading or bold lead starting with that title."""
+    found = []
+    flat = re.sub(r'\n\s*(#:?|//)?\s*', ' ', text)  # citations wrap across comment and docstring lines
+    for m in SECTION.finditer(flat):
+        page = root / 'docs' / m.group(1)
+        title = ' '.join(m.group(2).split()).lower()
+        if not page.is_file():
+            found.append(Problem(where, m.group(0), 'no such page'))
+        elif not any(title[:40] in line for line in section_titles(page.read_text())):
+            found.append(Problem(where, m.group(0), f'docs/{m.group(1)} has no such section'))
+    return found
+
+
+def test_the_oracle_tells_cited_sections_that_exist() -> None:
+    text = ('# see docs/node.md "Lifecycle" and docs/planners.md "auto"\n'
+            '# and docs/node.md "Planner per\n#: hand" and docs/no_such.md "Anything"')
+    assert [p.name for p in section_problems(text, 'x.py')] == ['docs/node.md "Planner per hand"',
+                                                                 'docs/no_such.md "Anything"']
+
+
+def test_code_and_docs_cite_sections_that_exist() -> None:
+    listed = subprocess.run(['git', 'ls-files', '--cached', '--others', '--exclude-standard'], cwd=REPO,
+                            capture_output=True, text=True, check=True).stdout.split('\n')
+    problems = []
+    for name in sorted(set(filter(None, listed))):
+        path = REPO / name
+        if path.suffix in ('.py', '.md', '.yaml', '.sh') and path.is_file() and path != Path(__file__).resolve():
+            problems += section_problems(path.read_text(errors='replace'), name)
+    assert not problems, f'{len(problems)} citations of doc sections lead nowhere:\n' + '\n'.join(map(str, problems))
