@@ -1,12 +1,12 @@
 """Antipodal starting poses for two-finger hands (parallel jaws, mimic grippers).
 
-A gripper holds an object between two pads: the grasp is stable when the line between the contacts lies inside
-both friction cones (the classic antipodal condition), and an off-centre chord of a round object squeezes it out.
-The random approach of `optimizer.initial_poses` rarely starts near such a chord, and the energy's descent does not
-find one from far away (docs/scenes.md measured 25 % of parallel-jaw proposals verified). So two-finger hands start
-from surface point pairs that satisfy the condition on the cloud's normals: the pads' closing axis along the pair,
-their midpoint on the pair's midpoint, the palm on the side where the object extends least toward it (or inside
-the caller's approach cone), jaws open.
+A gripper holds an object between two pads: the grasp is stable when the line between the contacts lies inside both
+friction cones (the classic antipodal condition), and an off-centre chord of a round object squeezes it out. The
+random approach of `optimizer.initial_poses` rarely starts near such a chord, and the energy's descent does not find
+one from far away (25 % of parallel-jaw proposals verified from random starts: docs/decisions.md). So two-finger
+hands start from surface point pairs that satisfy the condition on the cloud's normals: the pads' closing axis along
+the pair, their midpoint on the pair's midpoint, the palm on the side where the object extends least toward it (or
+inside the caller's approach cone), jaws open.
 """
 
 from __future__ import annotations
