@@ -394,3 +394,19 @@ def test_code_and_docs_cite_sections_that_exist() -> None:
         if path.suffix in ('.py', '.md', '.yaml', '.sh') and path.is_file() and path != Path(__file__).resolve():
             problems += section_problems(path.read_text(errors='replace'), name)
     assert not problems, f'{len(problems)} citations of doc sections lead nowhere:\n' + '\n'.join(map(str, problems))
+
+
+def unlinked_pages(readme: str, pages: list[str]) -> list[str]:
+    """The pages (docs/NAME.md) that `readme` does not link."""
+    linked = {target.split('#')[0] for target in LINK.findall(readme)}
+    return [page for page in pages if page not in linked]
+
+
+def test_the_oracle_finds_an_unlinked_page() -> None:
+    assert unlinked_pages('[a](docs/a.md), [b](docs/b.md#part)', ['docs/a.md', 'docs/b.md', 'docs/c.md']) == \
+        ['docs/c.md']
+
+
+def test_the_readme_links_every_reference_page() -> None:
+    pages = [f'docs/{p.name}' for p in sorted((REPO / 'docs').glob('*.md'))]
+    assert unlinked_pages((REPO / 'README.md').read_text(), pages) == []
