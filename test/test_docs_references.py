@@ -36,6 +36,7 @@ OUTPUT_OPTIONS = ('--out', '--export', '--png', '--bundle', '-o', '--results')
 FENCE = re.compile(r'^```([^\n]*)\n(.*?)^```', re.S | re.M)
 INLINE = re.compile(r'`([^`\n]+)`')
 LINK = re.compile(r'\]\(([^)\s]+)\)')
+FILE_SUFFIXES = {'py', 'json', 'jsonl', 'yaml', 'md', 'png', 'pt', 'sh', 'txt', 'npz', 'xml', 'urdf'}
 DOTTED = re.compile(r'(?<![\w.])(?:' + PACKAGE + r'|msg_adapters|unimorph_harness)(?:\.\w+)+')
 
 
@@ -115,6 +116,14 @@ def node_parameters(root: Path = REPO) -> frozenset[str]:
 
 def launch_arguments(path: Path) -> frozenset[str]:
     return frozenset(re.findall(r"DeclareLaunchArgument\(\s*'(\w+)'", path.read_text()))
+
+
+@cache
+def package_relative(root: Path = REPO) -> re.Pattern:
+    """Names the docs write relative to the package (`planning.scene.filter_grasps`): its modules first."""
+    names = sorted(p.stem for p in (root / PACKAGE).iterdir()
+                   if p.stem != '__init__' and (p.suffix == '.py' or (p / '__init__.py').is_file()))
+    return re.compile(r'`((?:' + '|'.join(names) + r')(?:\.\w+)+)')
 
 
 def module_file(dotted: str, root: Path = REPO) -> Path | None:
@@ -289,6 +298,12 @@ def problems_in(text: str, doc: str = 'doc', root: Path = REPO, base: Path | Non
         why = dotted_problem(m.group(0), root)
         if why:
             found.append(Problem(doc, m.group(0), why))
+    for m in package_relative(root).finditer(text):
+        if m.group(1).rsplit('.', 1)[1] in FILE_SUFFIXES:  # a file name (`server.py`), read as a path
+            continue
+        why = dotted_problem(f'{PACKAGE}.{m.group(1)}', root)
+        if why:
+            found.append(Problem(doc, m.group(1), why))
     for span in code_spans(text):
         for tokens in commands(span):
             found += [Problem(doc, name, why) for name, why in command_problems(tokens, root)]
@@ -305,7 +320,8 @@ def problems_in(text: str, doc: str = 'doc', root: Path = REPO, base: Path | Non
 GOOD_PAGE = """
 See `docs/node.md` and docs/architecture.md;
 the test `test/test_docs_references.py::test_the_docs_name_only_what_exists`;
-[the node](node.md), [its parameters](node.md#parameters); `unimorph_grasp_ros.deadline.Deadline`; `autostart:=false`.
+[the node](node.md), [its parameters](node.md#parameters); `unimorph_grasp_ros.deadline.Deadline`; `autostart:=false`;
+`planning.scene.filter_grasps`, `server.py`, `grasp_service.anytime`.
 
 ```bash
 make test   # the whole suite
@@ -335,6 +351,7 @@ BAD_NAMES = [
     ('```bash\nros2 run unimorph_grasp_ros server --ros-args -p no_such_parameter:=1\n```', '-p no_such_parameter:='),
     ('(`no_such.parameter:=false` fixes it)', 'no_such.parameter:='),
     ('`unimorph_grasp_ros.deadline.NoSuchThing`', 'unimorph_grasp_ros.deadline.NoSuchThing'),
+    ('`planning.scene.no_such_filter`', 'planning.scene.no_such_filter'),
 ]
 
 
