@@ -2,7 +2,7 @@
 SHELL := /bin/bash
 ENV := source scripts/env.sh
 
-.PHONY: setup demo test lint bench clean params params-check
+.PHONY: setup demo test lint bench figures clean params params-check
 
 setup:
 	@bash scripts/setup.sh
@@ -16,8 +16,15 @@ test: setup
 lint: setup
 	@$(ENV) && ruff check .
 
+# The quick regression benchmarks at their full settings (a few minutes on 2 cores), then the figures page. The
+# others run longer and by hand: docs/figures.md names each one's command, and every benchmark's --help its options.
 bench: setup
-	@$(ENV) && python benchmarks/bench_morphology.py
+	@$(ENV) && python benchmarks/bench_morphology.py && python benchmarks/bench_single_view.py \
+		&& python benchmarks/bench_node_startup.py && python benchmarks/figures.py
+
+# docs/figures.md and README's figures block from benchmarks/results/ (JSON only: no venv needed)
+figures:
+	@python3 benchmarks/figures.py
 
 clean:
 	rm -rf build install log .venv

@@ -7,12 +7,12 @@ cancel sent `--cancel-after` seconds after acceptance (during proposal or verifi
 from the cancel request to the result. Results: benchmarks/results/node_action.json and a table on stdout.
 
   source scripts/env.sh && python benchmarks/bench_node_action.py [--goals 10] [--hand barrett_like]
+  python benchmarks/bench_node_action.py --goals 2 --cancel-after 0.5 3 --out /tmp/node_action.json   # smoke
 """
 
 from __future__ import annotations
 
 import argparse
-import json
 import os
 import signal
 import subprocess
@@ -21,21 +21,23 @@ import threading
 import time
 from pathlib import Path
 
-import numpy as np
-from startup import REPO, RESULTS
-
-from unimorph_grasp_ros.local_dds import isolate_dds
+from unimorph_harness.bench import REPO, Run, result_path, write_result
 
 
 def main() -> int:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument('--hand', default='barrett_like')
     ap.add_argument('--goals', type=int, default=10)
     ap.add_argument('--cancel-after', type=float, nargs=2, default=(1.0, 6.0),
                     help='seconds after acceptance; goals alternate between the two (proposing, verifying)')
     ap.add_argument('--workers', type=int, default=2)
-    ap.add_argument('--out', default=str(RESULTS / 'node_action.json'))
+    ap.add_argument('--out', default=str(result_path('node_action')))
     args = ap.parse_args()
+    run = Run('node_action')
+    import numpy as np
+
+    from unimorph_grasp_ros.local_dds import isolate_dds
+
     isolate_dds()
 
     import rclpy
@@ -128,10 +130,9 @@ def main() -> int:
     ff = np.array([r['first_feedback_after_accept_s'] for r in rows])
     cr = {s: np.array([r['cancel_to_result_s'] for r in rows if r['stage_at_cancel'] == s])
           for s in ('proposing', 'verifying')}
-    meta = {'hand': args.hand, 'goals': args.goals, 'workers': args.workers, 'cpu_count': os.cpu_count(),
-            'load_average_1min_at_end': os.getloadavg()[0],
-            'command': 'python benchmarks/bench_node_action.py ' + ' '.join(sys.argv[1:])}
-    Path(args.out).write_text(json.dumps({'meta': meta, 'rows': rows}, indent=1))
+    meta = {'hand': args.hand, 'goals': args.goals, 'workers': args.workers,
+            'cancel_after_s': list(args.cancel_after), 'load_average_1min_at_end': os.getloadavg()[0]}
+    write_result(args.out, run.record({'settings': meta, 'rows': rows}))
     print(f'\n{args.hand}, {args.goals} goals, {args.workers} verifier workers on {os.cpu_count()} cores '
           '(client clock)\n')
     print('| measure | p50 (s) | max (s) |')

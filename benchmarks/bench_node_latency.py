@@ -7,6 +7,8 @@ call to answer, so it includes DDS transport and the node's preprocessing; the n
 verification) is reported too. Results: benchmarks/results/node_latency.json and a markdown table on stdout.
 
   source scripts/env.sh && python benchmarks/bench_node_latency.py [--planners optimization] [--repeats 10]
+  python benchmarks/bench_node_latency.py --hands barrett_like --planners optimization --repeats 1 \
+      --out /tmp/node_latency.json                                                  # smoke: one request
 """
 
 from __future__ import annotations
@@ -14,30 +16,36 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import platform
 import signal
 import subprocess
 import sys
 import time
 from pathlib import Path
 
-import numpy as np
-from startup import EMBEDDED_HANDS, REPO, RESULTS, SHARED_HANDS, hand_path, latency_requests
-
-from unimorph_grasp_ros.local_dds import isolate_dds
+from unimorph_harness.bench import (
+    REPO,
+    SHARED_HANDS,
+    Run,
+    embedded_hands,
+    hand_path,
+    latency_requests,
+    result_path,
+    write_result,
+)
 
 
 def percentile(xs: list[float], q: float) -> float:
+    import numpy as np
+
     return float(np.percentile(np.asarray(xs), q)) if xs else float('nan')
 
 
 def main() -> int:
-    from unimorph_grasp_ros.grasp_service.core import planner_names
-
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument('--planners', nargs='+', default=None, help='default: every registered planner, and auto')
-    ap.add_argument('--hands', nargs='+', default=list(EMBEDDED_HANDS),
-                    help='embedded hands, or real (test-only) ones of ../shared/hands, e.g. allegro_hand')
+    ap.add_argument('--hands', nargs='+', default=None,
+                    help='embedded hands (the default: all), or real (test-only) ones of ../shared/hands, e.g. '
+                         'allegro_hand')
     ap.add_argument('--repeats', type=int, default=10,
                     help='requests per (planner, hand), one test object each (5 flattered allegro_like: docs/node.md)')
     ap.add_argument('--num-grasps', type=int, default=5)
@@ -48,9 +56,16 @@ def main() -> int:
     ap.add_argument('--checkpoint', default='',
                     help="the node's checkpoint parameter (empty: the shipped weights); to compare weights through the"
                          ' node, alternate short runs (one node serves one checkpoint)')
-    ap.add_argument('--out', default=str(RESULTS / 'node_latency.json'))
+    ap.add_argument('--out', default=str(result_path('node_latency')))
     args = ap.parse_args()
+    run = Run('node_latency')
+    import numpy as np
+
+    from unimorph_grasp_ros.grasp_service.core import planner_names
+    from unimorph_grasp_ros.local_dds import isolate_dds
+
     planners = args.planners or planner_names()
+    args.hands = args.hands or list(embedded_hands())
     isolate_dds()
 
     import rclpy
@@ -66,8 +81,8 @@ def main() -> int:
     exe = Path(get_package_prefix('unimorph_grasp_ros')) / 'lib' / 'unimorph_grasp_ros' / 'server'
     paths = {h: hand_path(h) for h in args.hands}
     if None in paths.values():
-        raise SystemExit(f'unknown hands: {[h for h, p in paths.items() if p is None]} (embedded: {EMBEDDED_HANDS}; '
-                         f'real: the folders of {SHARED_HANDS})')
+        raise SystemExit(f'unknown hands: {[h for h, p in paths.items() if p is None]} (embedded: '
+                         f'{embedded_hands()}; real: the folders of {SHARED_HANDS})')
     meshes = sorted({str(p.parent) for p in paths.values()})
     log_path = REPO / 'out' / 'bench_node_latency.server.log'  # out/ is not committed
     log_path.parent.mkdir(parents=True, exist_ok=True)
@@ -101,8 +116,8 @@ def main() -> int:
             runs: dict[str, list[dict]] = {planner: [] for planner in planners}
             for i, pts in enumerate(clouds):
                 # planners take turns on each cloud, in an order that rotates per cloud: a node's speed drifts over
-                # a run (before session 13 each planner ran its 10 requests in a block, and the first block per
-                # hand came out up to 1.5 s slower per request whatever the planner: docs/node.md "Planner per hand")
+                # a run (with each planner's requests in one block, the first block per hand came out up to 1.5 s
+                # slower per request whatever the planner)
                 for c in range(len(planners)):
                     k = (c + i) % len(planners)
                     planner = planners[k]
@@ -145,11 +160,9 @@ def main() -> int:
             server.kill()
         log.close()
     meta = {'num_grasps': args.num_grasps, 'num_samples': args.num_samples, 'points': args.points,
-            'repeats': args.repeats, 'workers': args.workers or os.cpu_count(), 'cpu_count': os.cpu_count(),
-            'machine': platform.processor() or platform.machine(), 'verifier_profile': 'robust',
-            'load_average_1min_at_end': os.getloadavg()[0],
-            'command': 'python benchmarks/bench_node_latency.py ' + ' '.join(sys.argv[1:])}
-    Path(args.out).write_text(json.dumps({'meta': meta, 'rows': rows}, indent=1))
+            'repeats': args.repeats, 'workers': args.workers or os.cpu_count(), 'verifier_profile': 'robust',
+            'checkpoint': args.checkpoint or 'shipped', 'load_average_1min_at_end': os.getloadavg()[0]}
+    write_result(args.out, run.record({'settings': meta, 'rows': rows}))
     print(f'\n{args.num_grasps} verified grasps from a {args.points}-point cloud, {args.num_samples} samples, '
           f'{meta["workers"]} verifier workers on {os.cpu_count()} cores (client round trip)\n')
     print('| planner | hand | p50 (s) | p95 (s) | sampling (s, mean) | verification (s, mean) | rounds (mean) | '

@@ -6,12 +6,12 @@ written out (the first torch.optim optimizer of a process imports torch._dynamo)
 alternating order. `--breakdown` adds one run under `python -X importtime` and lists the slowest top-level imports.
 
     python benchmarks/bench_node_startup.py --repeats 5 --preload '' torch._dynamo   # ~2 min
+    python benchmarks/bench_node_startup.py --repeats 1 --out /tmp/node_startup.json  # smoke: one start
 """
 
 from __future__ import annotations
 
 import argparse
-import json
 import os
 import re
 import signal
@@ -22,13 +22,11 @@ import tempfile
 import time
 from pathlib import Path
 
-from startup import RESULTS
-
-from unimorph_grasp_ros.local_dds import isolated_ros_env, random_domain
+from unimorph_harness.bench import Run, result_path, write_result
 
 
 def command(preload: str, importtime: bool = False) -> list[str]:
-    from node_harness import server_executable  # test/ is on the path once startup is imported
+    from unimorph_harness.node_harness import server_executable
 
     exe = str(server_executable())
     flags = ['-X', 'importtime'] if importtime else []
@@ -76,8 +74,11 @@ def main() -> None:
     ap.add_argument('--repeats', type=int, default=5)
     ap.add_argument('--preload', nargs='+', default=[''], help="modules imported first ('' = none): A/B rows")
     ap.add_argument('--breakdown', action='store_true', help='one more run under -X importtime')
-    ap.add_argument('--out', default=str(RESULTS / 'node_startup.json'))
+    ap.add_argument('--out', default=str(result_path('node_startup')))
     args = ap.parse_args()
+    run = Run('node_startup')
+    from unimorph_grasp_ros.local_dds import isolated_ros_env, random_domain
+
     env = {**os.environ, **isolated_ros_env(random_domain(1, 101))}
     seconds: dict[str, list[float]] = {p: [] for p in args.preload}
     with tempfile.TemporaryDirectory() as tmp:
@@ -97,7 +98,7 @@ def main() -> None:
         print(f'| {p or "(none)"} | {statistics.median(s):.2f} | {min(s):.2f} / {max(s):.2f} |')
     for name, sec in result.get('slowest_imports', []):
         print(f'import {name}: {sec:.2f} s')
-    Path(args.out).write_text(json.dumps(result, indent=1))
+    write_result(args.out, run.record(result))
 
 
 if __name__ == '__main__':

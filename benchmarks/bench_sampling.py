@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Sampling speed of the diffusion planner (issue 11 target: >= 300 grasps/s on 2 cores).
+"""Sampling speed of the diffusion planner (grasps per second on 2 cores; the target is 300).
 
 Settings of the shipped checkpoint: `pure` (20 DDIM steps, no refinement, no guidance: the network alone),
 `guided` (the planner's pure-sampling default: 20 steps with physics guidance, what the paper-method rows run) and
@@ -7,35 +7,38 @@ Settings of the shipped checkpoint: `pure` (20 DDIM steps, no refinement, no gui
 cached after the warm-up call, as it is after a request's first part). Per embedded hand, batch size and torch
 thread count, on a 2048-point cloud of a test-split object; the median of `--repeats` timed calls after a warm-up
 call, with the wall seconds spent in the contact inputs (FK, KD-tree, features) beside it.
+Results: benchmarks/results/sampling.json.
 
-  source scripts/env.sh && python benchmarks/bench_sampling.py --out benchmarks/results/sampling.json
-  # another checkout for an A/B on the same machine: startup.py puts the script's own repository first on sys.path,
-  # so copy this script into that checkout and run it there (PYTHONPATH alone does not switch checkouts):
-  git worktree add --detach /tmp/base <commit> && cp benchmarks/bench_sampling.py /tmp/base/benchmarks/
-  cd /tmp/base && python benchmarks/bench_sampling.py --label base --out /tmp/sampling_base.json
+  source scripts/env.sh && python benchmarks/bench_sampling.py
+  python benchmarks/bench_sampling.py --hands barrett_like --batches 4 --threads 1 --settings pure --repeats 1 \
+      --out /tmp/sampling.json                                                 # smoke
+  # an A/B against another checkout on the same machine: run this script with that checkout's environment. Each
+  # checkout's own venv (made by its `make setup`) puts its own root on the path, so sourcing its scripts/env.sh
+  # is enough for this file to import that checkout's unimorph_grasp_ros and unimorph_harness:
+  (cd OTHER_CHECKOUT && source scripts/env.sh && python "$OLDPWD/benchmarks/bench_sampling.py" --label base \
+      --out /tmp/sampling_base.json)
 """
 
 from __future__ import annotations
 
 import argparse
-import json
-import platform
 import statistics
 import time
 from pathlib import Path
 
-import torch
-from startup import EMBEDDED_HANDS, latency_requests
-
-from unimorph_grasp_ros.morphology import embedded_hands_dir, load_hand
-from unimorph_grasp_ros.planning import make_planner
-
-try:  # the module whose denoiser calls contact_inputs (the script also runs in older checkouts for an A/B)
-    from unimorph_grasp_ros.model import sampling as sampling_module
-except ImportError:  # before the sampler split (issue 30) the network sampled itself
-    from unimorph_grasp_ros.model import network as sampling_module
+from unimorph_harness.bench import Run, latency_requests, result_path, write_result
 
 SETTINGS = {'pure': {'refine_steps': 0, 'guidance': 0.0, 'steps': 20}, 'guided': {'refine_steps': 0}, 'node': {}}
+
+
+def sampling_module():
+    """The module whose denoiser calls contact_inputs (an older checkout's network sampled itself)."""
+    try:
+        from unimorph_grasp_ros.model import sampling
+        return sampling
+    except ImportError:
+        from unimorph_grasp_ros.model import network
+        return network
 
 
 class StageClock:
@@ -43,7 +46,8 @@ class StageClock:
 
     def __init__(self):
         self.seconds = 0.0
-        self._orig = sampling_module.contact_inputs
+        self.module = sampling_module()
+        self._orig = self.module.contact_inputs
 
     def __enter__(self) -> StageClock:
         def timed(*args, **kwargs):
@@ -51,23 +55,28 @@ class StageClock:
             out = self._orig(*args, **kwargs)
             self.seconds += time.perf_counter() - t
             return out
-        sampling_module.contact_inputs = timed
+        self.module.contact_inputs = timed
         return self
 
     def __exit__(self, *exc) -> None:
-        sampling_module.contact_inputs = self._orig
+        self.module.contact_inputs = self._orig
 
 
 def main() -> None:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument('--hands', nargs='+', default=list(EMBEDDED_HANDS))
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument('--hands', nargs='+', default=None, help='embedded hands (default: all)')
     ap.add_argument('--batches', type=int, nargs='+', default=[16, 64, 256])
     ap.add_argument('--threads', type=int, nargs='+', default=[1, 2])
     ap.add_argument('--settings', nargs='+', default=['pure', 'node'], choices=list(SETTINGS))
     ap.add_argument('--repeats', type=int, default=3)
     ap.add_argument('--label', default='', help='what this run measures (kept in the results)')
-    ap.add_argument('--out', type=Path)
+    ap.add_argument('--out', type=Path, default=result_path('sampling'))
     args = ap.parse_args()
+    run = Run('sampling')
+    from unimorph_grasp_ros.morphology import EMBEDDED_HANDS, embedded_hands_dir, load_hand
+    from unimorph_grasp_ros.planning import make_planner
+
+    args.hands = args.hands or list(EMBEDDED_HANDS)
 
     _, clouds = latency_requests(3)
     cloud = clouds[2]
@@ -95,12 +104,8 @@ def main() -> None:
                 print(f'{setting:4s} {planner.steps:2d} steps {name:13s} threads {threads} batch {n:4d}: '
                       f'{s:6.3f} s  {n / s:6.1f} grasps/s  '
                       f'(contact inputs {row["contact_inputs_s"]:.3f} s)', flush=True)
-    if args.out:
-        args.out.parent.mkdir(parents=True, exist_ok=True)
-        doc = {'label': args.label, 'torch': torch.__version__, 'machine': platform.node(),
-               'started': time.strftime('%Y-%m-%d %H:%M:%S'), 'rows': rows}
-        args.out.write_text(json.dumps(doc, indent=1))
-        print(f'wrote {args.out}')
+    write_result(args.out, run.record({'label': args.label, 'rows': rows}))
+    print(f'wrote {args.out}')
 
 
 if __name__ == '__main__':

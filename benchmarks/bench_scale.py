@@ -4,11 +4,13 @@
     python benchmarks/bench_scale.py eval        # cells/s of eval_planners.py: local and Ray, 1 and 2 workers
     python benchmarks/bench_scale.py train       # samples/s: 1 process (1 and 2 threads), 2 DDP ranks (gloo)
     python benchmarks/bench_scale.py report      # the markdown table from the results, and the extrapolation
+    python benchmarks/bench_scale.py train --configs 1x1 --steps 1 --warm 0 --out /tmp/scale.json   # smoke
 
 Every timing is end to end: a command's wall clock, Ray's start and its workers' imports included (what a user
 waits for), next to the seconds of work inside. Ray runs in a network namespace of its own with only loopback
 (`unshare -n`, root) unless `--no-netns`: it binds its workers to the machine's network address otherwise.
-Results: benchmarks/results/scale/{synthesis,eval,train}.json.
+Results: benchmarks/results/scale.json, one part per job (synthesis, eval, train), each with the command, date and
+machine of the run that measured it; a run replaces its own part.
 """
 
 from __future__ import annotations
@@ -25,9 +27,10 @@ import time
 from pathlib import Path
 
 import numpy as np
-from startup import REPO, RESULTS
 
-OUT = RESULTS / 'scale'
+from unimorph_harness.bench import REPO, Run, read_result, result_path, write_result
+
+PARTS = ('synthesis', 'eval', 'train')
 LOOPBACK_NS = ['unshare', '-n', 'sh', '-c', 'ip link set lo up && exec "$0" "$@"']
 HANDS = ('barrett_like', 'allegro_like')
 PAPER_GRASPS = 436_000  # the paper's dataset (five hands)
@@ -67,8 +70,8 @@ def synthesis(args) -> dict:
             '1', '--no-progress']
     rows, ref = [], None
     with tempfile.TemporaryDirectory() as tmp:
-        for ray in (False, True):
-            for workers in (1, 2):
+        for ray in runners(args):
+            for workers in args.workers:
                 out = Path(tmp) / f'{"ray" if ray else "pool"}{workers}'
                 load = _load()
                 wall, text = _run([*base, '--workers', str(workers), '--out', str(out),
@@ -105,8 +108,8 @@ def evaluation(args) -> dict:
             '--seen', *HANDS, '--unseen', '--real', '--objects', str(args.objects), '--samples', '8']
     rows, ref = [], None
     with tempfile.TemporaryDirectory() as tmp:
-        for ray in (False, True):
-            for workers in (1, 2):
+        for ray in runners(args):
+            for workers in args.workers:
                 out = Path(tmp) / f'{"ray" if ray else "local"}{workers}.json'
                 extra = ['--ray'] if ray else ['--threads', str(workers)]  # local: a verifier pool of `workers`
                 load = _load()
@@ -116,7 +119,7 @@ def evaluation(args) -> dict:
                 ref = ref if ref is not None or not ray else cells
                 rows.append({'runner': 'ray' if ray else 'local', 'workers': workers, 'wall_s': round(wall, 1),
                              'cells': len(cells), 'cells_per_s': round(len(cells) / wall, 4),
-                             'inside_s': data['meta']['seconds'], 'load_before': load,
+                             'inside_s': data['runs'][-1]['seconds'], 'load_before': load,
                              'same_cells_as_ray1': None if not ray else cells == ref})
                 print(rows[-1], flush=True)
     return {'rows': rows, 'settings': {'planners': ['optimization', 'diffusion:steps=10'], 'hands': HANDS,
@@ -159,7 +162,7 @@ def _train_rank(rank: int, world: int, threads: int, port: int, steps: int, warm
 def train(args) -> dict:
     import torch.multiprocessing as mp
     rows = []
-    for world, threads in ((1, 1), (1, 2), (2, 1)):
+    for world, threads in (tuple(int(x) for x in c.split('x')) for c in args.configs):
         with tempfile.TemporaryDirectory() as tmp:
             with socket.socket() as s:
                 s.bind(('127.0.0.1', 0))
@@ -177,10 +180,14 @@ def train(args) -> dict:
                                        'batch_per_rank': '8 objects x 16 grasps', 'physics': 'every step'}}
 
 
-def report() -> str:
+def runners(args) -> list[bool]:
+    """Whether each run of a job uses Ray: the local pool first, then Ray (--runners)."""
+    return [r == 'ray' for r in ('local', 'ray') if r in args.runners]
+
+
+def report(path: Path) -> str:
     lines = []
-    load = {k: json.loads((OUT / f'{k}.json').read_text()) for k in ('synthesis', 'eval', 'train')
-            if (OUT / f'{k}.json').is_file()}
+    load = (read_result(path, 'scale') or {}).get('parts', {})
     if 'synthesis' in load:
         lines += ['| synthesis | workers | wall (s) | verified grasps | grasps/s (wall) | grasps per job CPU-s | '
                   'load before | same grasps |', '|---|---|---|---|---|---|---|---|']
@@ -217,9 +224,11 @@ def dataset_rate(root: Path = REPO / 'data' / 'grasps_v1') -> float:
 def extrapolate(syn: list[dict], tr: list[dict]) -> str:
     """On paper, from one worker's measured rate (per CPU-second of its jobs: one core that nothing else uses, and
     the committed dataset's own mix): N such workers, no scaling loss assumed."""
-    per_core = next(r['grasps_per_cpu_s'] for r in syn if r['runner'] == 'ray' and r['workers'] == 1)
+    per_core = next((r['grasps_per_cpu_s'] for r in syn if r['runner'] == 'ray' and r['workers'] == 1), None)
+    samples = next((r['samples_per_cpu_s'] for r in tr if r['ranks'] == 1 and r['threads_per_rank'] == 1), None)
+    if per_core is None or samples is None:
+        return '(no extrapolation: it needs the Ray synthesis row of 1 worker and the 1 x 1 training row)'
     mix = dataset_rate()
-    samples = next(r['samples_per_cpu_s'] for r in tr if r['ranks'] == 1 and r['threads_per_rank'] == 1)
     rows = [f'| CPU workers | to {PAPER_GRASPS // 1000}k verified grasps: embedded hands ({per_core:.2f}/s each) | '
             f'the grasps_v1 mix ({mix:.2f}/s each) | to the paper\'s 1M steps x {PAPER_BATCH} grasps = 128M samples '
             f'({samples:.0f} samples/s each) |', '|---|---|---|---|']
@@ -236,22 +245,29 @@ def _days(d: float) -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
-    p = argparse.ArgumentParser(description=__doc__.split('\n')[0])
-    p.add_argument('what', choices=('synthesis', 'eval', 'train', 'report'))
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument('what', choices=(*PARTS, 'report'))
     p.add_argument('--objects', type=int, default=4, help='objects per hand (synthesis: 4, eval: pass 3)')
     p.add_argument('--steps', type=int, default=12, help='timed training steps')
     p.add_argument('--warm', type=int, default=3, help='training steps before the clock starts')
+    p.add_argument('--runners', nargs='+', choices=('local', 'ray'), default=['local', 'ray'],
+                   help='synthesis, eval: the local process pool, Ray, or both')
+    p.add_argument('--workers', type=int, nargs='+', default=[1, 2], help='synthesis, eval: worker counts')
+    p.add_argument('--configs', nargs='+', default=['1x1', '1x2', '2x1'],
+                   help='train: RANKSxTHREADS per rank, one timed run each')
     p.add_argument('--no-netns', dest='netns', action='store_false', help='start Ray without unshare -n')
+    p.add_argument('--out', default=str(result_path('scale')))
     args = p.parse_args(argv)
     if args.what == 'report':
-        print(report())
+        print(report(Path(args.out)))
         return 0
-    OUT.mkdir(parents=True, exist_ok=True)
+    run = Run('scale')
     result = {'synthesis': synthesis, 'eval': evaluation, 'train': train}[args.what](args)
-    result['meta'] = {'cpus': os.cpu_count(), 'load_average_end': os.getloadavg(),
-                      'date': time.strftime('%Y-%m-%d %H:%M'), 'command': ' '.join(sys.argv)}
-    (OUT / f'{args.what}.json').write_text(json.dumps(result, indent=1) + '\n')
-    print(report())
+    result['run'] = {**run.header(), 'load_average_end': [round(x, 2) for x in os.getloadavg()]}
+    parts = (read_result(args.out, 'scale') or {}).get('parts', {})
+    parts[args.what] = result
+    write_result(args.out, run.record({'parts': {k: parts[k] for k in PARTS if k in parts}}))
+    print(report(Path(args.out)))
     return 0
 
 

@@ -14,6 +14,10 @@ paper profile.
 
   source scripts/env.sh && nice -n 10 python benchmarks/bench_scenes.py [--hands ...] [--objects 10]
       [--completion mirror none ...] [--skip-gripper | --skip-scenes] [--out FILE]
+  python benchmarks/bench_scenes.py --hands parallel_jaw_like --objects 1 --grasps 1 --samples 4 --rounds 1 \
+      --skip-gripper --out /tmp/scenes.json                                    # smoke
+Results: benchmarks/results/scenes.json; with --skip-gripper (--skip-scenes) the file's gripper (scenes) entries
+stay, with the command, date and machine of the run that measured them (`gripper_run`, `scenes_run`).
 """
 
 from __future__ import annotations
@@ -24,7 +28,6 @@ import time
 from pathlib import Path
 
 import numpy as np
-from startup import RESULTS
 
 from unimorph_grasp_ros.clouds.preprocess import CloudConfig
 from unimorph_grasp_ros.grasp_service import GraspRequest, GraspService, HandOptions, Settings
@@ -37,6 +40,7 @@ from unimorph_grasp_ros.planning import make_planner
 from unimorph_grasp_ros.planning.scene import SupportPlane, hand_points
 from unimorph_grasp_ros.synthesis.catalog import object_scale, scaled_mesh
 from unimorph_grasp_ros.synthesis.handinfo import hand_info
+from unimorph_harness.bench import Run, read_result, result_path, write_result
 
 OBJECTS = ('ru_008', 'ru_045', 'ru_101', 'ru_163', 'ru_226', 'box_04', 'box_16', 'cyl_10', 'cyl_22', 'cap_07')
 
@@ -157,7 +161,7 @@ def summarize(rows: list[dict], mode: str | None = None) -> dict:
 
 
 def main() -> None:
-    ap = argparse.ArgumentParser(description=__doc__.split('\n')[0])
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument('--hands', nargs='+', default=[*EMBEDDED_HANDS, *EMBEDDED_GRIPPERS])
     ap.add_argument('--objects', type=int, default=len(OBJECTS))
     ap.add_argument('--object-ids', nargs='+', choices=OBJECTS,
@@ -181,42 +185,43 @@ def main() -> None:
     ap.add_argument('--skip-gripper', action='store_true', help='keep the gripper entry of --out as it is')
     ap.add_argument('--cloud-shape', default=sim_object.DEFAULT_CLOUD_SHAPE,
                     help="the verifier's collision shape of the clouds planned on (make_object, e.g. clusters:32)")
-    ap.add_argument('--out', default=str(RESULTS / 'scenes.json'))
+    ap.add_argument('--out', default=str(result_path('scenes')))
     args = ap.parse_args()
+    run = Run('scenes')
     sim_object.DEFAULT_CLOUD_SHAPE = args.cloud_shape  # read by make_object when a request's object is built
     objects = list(args.object_ids or OBJECTS[:args.objects])
     t0 = time.monotonic()
     report: dict = {'args': vars(args), 'objects': objects}
     out = Path(args.out)
-    previous = json.loads(out.read_text()) if out.is_file() else {}
+    previous = read_result(out, 'scenes') or {}
     if args.skip_gripper:
         if 'gripper' in previous:  # the gripper entry of the file stays, with the arguments it was measured with
-            report['gripper'] = previous['gripper']
-            if 'grippers' in previous:
-                report['grippers'] = previous['grippers']
-            report['gripper_args'] = previous.get('gripper_args', previous.get('args'))
+            for key in ('gripper', 'grippers', 'gripper_args', 'gripper_run'):
+                if key in previous:
+                    report[key] = previous[key]
     else:
         report['grippers'] = {f'{name}/{"antipodal" if anti else "random"}': gripper_rate(objects, args.gripper_samples,
                                                                                           name, anti)
                               for name in EMBEDDED_GRIPPERS for anti in (True, False)}
         report['gripper'] = report['grippers']['parallel_jaw_like/antipodal']  # the issue's target
         report['gripper_args'] = vars(args)
+        report['gripper_run'] = run.header()
         for key, g in report['grippers'].items():
             print(f"{key}: {g['verified']}/{g['proposed']} proposals verified (paper)", flush=True)
     if args.skip_scenes:
-        for key in ('rows', 'summary', 'by_completion'):  # the scenes of the file stay
+        for key in ('rows', 'summary', 'by_completion', 'scenes_run'):  # the scenes of the file stay
             if key in previous:
                 report[key] = previous[key]
     else:
         rows = table_scenes(args.hands, objects, args)
         report['rows'] = rows
         report['summary'] = summarize(rows)
+        report['scenes_run'] = run.header()
         if len(args.completion) > 1:
             report['by_completion'] = {mode: summarize(rows, mode) for mode in args.completion}
         print(json.dumps(report.get('by_completion', report['summary']), indent=1))
     report['seconds'] = time.monotonic() - t0
-    with open(out, 'w') as f:
-        json.dump(report, f, indent=1, default=str)
+    write_result(out, run.record(report))
     print(f'wrote {args.out} in {report["seconds"]:.0f} s')
 
 

@@ -10,20 +10,19 @@
 Each row also says what the share-of-visible-points test alone (the rule before the sensor test) would have said.
 
   source scripts/env.sh && python benchmarks/bench_single_view.py [--hands ...] [--objects N] [--out FILE]
+  python benchmarks/bench_single_view.py --hands barrett_like --objects 1 --out /tmp/single_view.json   # smoke
+Results: benchmarks/results/single_view.json.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
-import os
-import platform
 import time
 from collections import Counter
 
 import numpy as np
 from bench_scenes import OBJECTS
-from startup import RESULTS
 
 from unimorph_grasp_ros.clouds.preprocess import CloudConfig, preprocess
 from unimorph_grasp_ros.clouds.viewpoint import SINGLE_VIEW_FRACTION, single_view_fraction
@@ -32,6 +31,7 @@ from unimorph_grasp_ros.morphology import EMBEDDED_GRIPPERS, EMBEDDED_HANDS, emb
 from unimorph_grasp_ros.physics.camera import render_table_scene
 from unimorph_grasp_ros.synthesis.catalog import object_scale, scaled_mesh
 from unimorph_grasp_ros.synthesis.handinfo import hand_info
+from unimorph_harness.bench import Run, result_path, write_result
 
 CAMERA_FRAME = 'camera_depth_optical_frame'
 
@@ -83,11 +83,12 @@ def summarize(rows: list[dict]) -> dict:
 
 
 def main() -> None:
-    ap = argparse.ArgumentParser(description=__doc__.split('\n')[0])
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument('--hands', nargs='+', default=[*EMBEDDED_HANDS, *EMBEDDED_GRIPPERS])
     ap.add_argument('--objects', type=int, default=len(OBJECTS))
-    ap.add_argument('--out', default=str(RESULTS / 'single_view.json'))
+    ap.add_argument('--out', default=str(result_path('single_view')))
     args = ap.parse_args()
+    run = Run('single_view')
     t0 = time.monotonic()
     rows = run(args.hands, list(OBJECTS[:args.objects]))
     summary = summarize(rows)
@@ -98,11 +99,8 @@ def main() -> None:
     wrong = [r for r in rows if r['single'] != (r['kind'] == 'camera view')]
     for r in wrong:
         print('WRONG', json.dumps(r))
-    result = {'command': 'python benchmarks/bench_single_view.py', 'args': vars(args),
-              'machine': f'{platform.machine()}, {os.cpu_count()} cores', 'date': time.strftime('%Y-%m-%d'),
-              'seconds': round(time.monotonic() - t0, 1), 'summary': summary, 'rows': rows}
-    with open(args.out, 'w') as f:
-        json.dump(result, f)
+    result = {'args': vars(args), 'seconds': round(time.monotonic() - t0, 1), 'summary': summary, 'rows': rows}
+    write_result(args.out, run.record(result), indent=None)
     print(f'wrote {args.out} ({result["seconds"]} s)')
 
 

@@ -2,34 +2,34 @@
 
     python benchmarks/bench_synthesis.py run [--objects 8 --workers 2]   # fresh timed runs, one hand at a time
     python benchmarks/bench_synthesis.py dataset data/grasps_v1          # the same statistics from a dataset
+    python benchmarks/bench_synthesis.py --out /tmp/synthesis.json run --hands barrett_like --objects 1 \
+        --candidates 8 --steps 20 --workers 1                            # smoke
 
 Per hand: verified grasps per minute (wall clock, `--workers` processes), yield (verified / optimized candidates),
 pass rate (verified / candidates checked in simulation), seconds per verified grasp, and diversity of the kept
 grasps: the std of each DoF over the hand's verified grasps averaged over DoFs (rad), and the same with the wrist's
 6 DoF (translation in m, rotation as a rotation vector in rad) appended, as the paper's tables report it.
 In `dataset` mode the rate is verified grasps per worker-minute (busy time of the worker that made them) x workers.
+Results: benchmarks/results/synthesis.json, one part per mode, each with the command, date and machine of its run.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
-import platform
 import sys
 import tempfile
 import time
 from pathlib import Path
 
 import numpy as np
-from startup import EMBEDDED_HANDS, RESULTS, table_cell
 
-from unimorph_grasp_ros.morphology import load_hand
+from unimorph_grasp_ros.morphology import EMBEDDED_HANDS, load_hand
 from unimorph_grasp_ros.synthesis import generate as gen
 from unimorph_grasp_ros.synthesis.dataset import shard_meta
 from unimorph_grasp_ros.synthesis.engine import EngineConfig
 from unimorph_grasp_ros.synthesis.optimizer import OptimizerConfig
-
-OUT = RESULTS / 'synthesis'
+from unimorph_harness.bench import Run, read_result, result_path, table_cell, write_result
 
 
 def diversity(root: Path, hand_id: str) -> dict:
@@ -111,7 +111,7 @@ def cmd_dataset(args: argparse.Namespace) -> list[dict]:
 
 
 def main() -> int:
-    p = argparse.ArgumentParser(description=__doc__.split('\n')[0])
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = p.add_subparsers(dest='mode', required=True)
     r = sub.add_parser('run')
     r.add_argument('--hands', nargs='+', default=[*EMBEDDED_HANDS, 'random:0'])
@@ -123,17 +123,17 @@ def main() -> int:
     d = sub.add_parser('dataset')
     d.add_argument('root')
     d.add_argument('--workers', type=int, default=2, help='workers the dataset was made with')
-    p.add_argument('--out', default=None, help='JSON file (default benchmarks/results/synthesis/<mode>.json)')
+    p.add_argument('--out', default=str(result_path('synthesis')),
+                   help='JSON file (default benchmarks/results/synthesis.json; the mode\'s part is replaced)')
     args = p.parse_args()
+    run = Run('synthesis')
     t0 = time.time()
     rows = cmd_run(args) if args.mode == 'run' else cmd_dataset(args)
     print(table(rows))
-    out = Path(args.out) if args.out else OUT / f'{args.mode}.json'
-    out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(json.dumps({'mode': args.mode, 'args': {k: v for k, v in vars(args).items() if k != 'out'},
-                               'machine': {'cpus': __import__('os').cpu_count(), 'platform': platform.platform()},
-                               'load_average': list(__import__('os').getloadavg()),
-                               'seconds': time.time() - t0, 'rows': rows}, indent=1))
+    parts = (read_result(args.out, 'synthesis') or {}).get('parts', {})
+    parts[args.mode] = {'run': run.header(), 'args': {k: v for k, v in vars(args).items() if k != 'out'},
+                        'seconds': time.time() - t0, 'rows': rows}
+    write_result(args.out, run.record({'parts': {k: parts[k] for k in ('run', 'dataset') if k in parts}}))
     return 0
 
 

@@ -1,15 +1,20 @@
 """Benchmarks of the simulation check (docs/verifier.md quotes the numbers this writes).
 
-    python benchmarks/bench_verifier.py grasps      # build the grasp sets (cached in benchmarks/results/verifier/)
+    python benchmarks/bench_verifier.py grasps      # build the grasp sets (cached under out/bench_verifier/)
     python benchmarks/bench_verifier.py agreement   # point-cloud collision shapes vs the mesh, on pybullet_data objects
     python benchmarks/bench_verifier.py simplify    # fast settings vs unsimplified runs (verdict agreement)
     python benchmarks/bench_verifier.py speed       # grasps per second per core and with the pool
     python benchmarks/bench_verifier.py calibration # built box grasps per hand (embedded and vendor hands)
     python benchmarks/bench_verifier.py all
-    python benchmarks/bench_verifier.py report      # markdown tables from the result files
+    python benchmarks/bench_verifier.py report      # markdown tables from the result file
+    python benchmarks/bench_verifier.py calibration --hands barrett_like --profiles paper --no-vendor \
+        --out /tmp/verifier.json                    # smoke
 
 Grasp sets: for every hand and object, enveloping grasps built from the six axis directions (GraspBuilder on the
 mesh, cached), each also with every free joint opened by 20 % of its range, so the set holds passes and failures.
+Results: benchmarks/results/verifier.json, one part per measurement (calibration, agreement, simplify, speed), each
+with the command, date and machine of the run that made it; a run replaces the parts it measures. The grasp sets,
+an interrupted agreement run's cells and the agreement's per-grasp records stay under out/bench_verifier/.
 """
 
 from __future__ import annotations
@@ -17,7 +22,6 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import platform
 import re
 import sys
 import time
@@ -25,15 +29,17 @@ from pathlib import Path
 
 import numpy as np
 import trimesh
-from startup import EMBEDDED_HANDS, RESULTS, VerifierCache, hand_path
 
-from unimorph_grasp_ros.morphology import load_hand
+from unimorph_grasp_ros.morphology import EMBEDDED_HANDS, load_hand
 from unimorph_grasp_ros.morphology.closing import joint_span
 from unimorph_grasp_ros.physics import GraspCandidate, Verifier, VerifierConfig, make_object
 from unimorph_grasp_ros.physics.grasps_io import candidate_from_dict, candidate_to_dict
 from unimorph_grasp_ros.physics.shapes.from_cloud import CLOUD_SHAPES
+from unimorph_harness.bench import REPO, Run, VerifierCache, hand_path, read_result, result_path, write_result
+from unimorph_harness.calibration_grasps import GraspBuilder
 
-OUT = RESULTS / 'verifier'
+WORK = REPO / 'out' / 'bench_verifier'  # grasp sets, interrupted agreement cells, per-grasp records (not committed)
+PARTS = ('calibration', 'agreement', 'simplify', 'speed')
 VENDOR = ('barrett_hand', 'allegro_hand', 'shadow_hand')
 DIRECTIONS = np.concatenate([np.eye(3), -np.eye(3)])
 CLOUD_POINTS = 2048
@@ -71,8 +77,6 @@ def cloud_of(mesh: trimesh.Trimesh, noise: float = 0.0, seed: int = 0) -> np.nda
 
 
 def built_grasps(hand, mesh_obj) -> list[GraspCandidate]:
-    from calibration_grasps import GraspBuilder  # test/calibration_grasps.py; startup puts test/ on sys.path
-
     builder = GraspBuilder(hand, mesh_obj)
     try:
         return [g for g in (builder.build(d) for d in DIRECTIONS) if g is not None]
@@ -99,7 +103,7 @@ def load_or_build_grasps(hands: list[str], objects, rebuild: bool = False) -> di
         if path is None:
             continue
         hand = load_hand(path)
-        cache = OUT / 'grasps' / f'{name}.json'
+        cache = WORK / 'grasps' / f'{name}.json'
         data = json.loads(cache.read_text()) if cache.is_file() and not rebuild else {}
         changed = False
         for oname, mesh in objects:
@@ -179,7 +183,7 @@ def run_agreement(args, objects) -> dict:
             t0 = time.perf_counter()
             clouds[oname, s] = make_object(pts, shape=base, name=oname)
             build_s[s].append(time.perf_counter() - t0)
-    partial_path = OUT / f'{args.result}.partial.json'
+    partial_path = WORK / 'agreement.partial.json'
     partial = json.loads(partial_path.read_text()) if partial_path.is_file() else {}
     out = {'objects': [o for o, _ in objects], 'cloud_points': CLOUD_POINTS, 'profiles': {},
            'build_seconds': {s: float(np.median(v)) for s, v in build_s.items()}, 'grasps': {}}
@@ -230,20 +234,16 @@ def run_agreement(args, objects) -> dict:
     return out
 
 
-def merge_agreement(path: Path, new: dict) -> dict:
+def merge_agreement(old: dict | None, new: dict) -> dict:
     """Profiles measured now replace their earlier entries; other profiles of an earlier run on the same objects
-    stay, so a long study can run one profile at a time."""
-    if not path.is_file():
-        return new
-    old = json.loads(path.read_text())
-    if old.get('objects') != new['objects'] or old.get('cloud_points') != new['cloud_points']:
-        return new
-    runs = old.get('runs', [old.get('meta', {})])
-    side = path.with_suffix('.grasps.json')
+    and shapes stay, so a long study can run one profile at a time (`runs` says which run measured what)."""
+    if not old or old.get('objects') != new['objects'] or old.get('cloud_points') != new['cloud_points']:
+        return {**new, 'runs': [new['run']]}
+    side = WORK / 'agreement.grasps.json'
     grasps = {**(json.loads(side.read_text()) if side.is_file() else {}), **new['grasps']}
     return {**old, 'profiles': {**old['profiles'], **new['profiles']}, 'grasps': grasps,
-            'build_seconds': {**old['build_seconds'], **new['build_seconds']}, 'runs': [*runs, new['meta']],
-            'meta': new['meta']}
+            'build_seconds': {**old['build_seconds'], **new['build_seconds']},
+            'runs': [*old.get('runs', []), new['run']], 'run': new['run']}
 
 
 SIMPLIFY_VARIANTS = {
@@ -259,7 +259,7 @@ SIMPLIFY_VARIANTS = {
 def run_simplify(args, objects) -> dict:
     """Default settings vs each variant (unsimplified, or faster), same grasps, mesh objects; `cpu_ratio` is the
     variant's CPU time over the default's."""
-    hands = list(args.hands) + [h for h in VENDOR if hand_path(h) is not None]
+    hands = list(args.hands) + vendor_hands(args)
     sets = load_or_build_grasps(hands, objects)
     out = {'objects': [o for o, _ in objects], 'profiles': {}}
     for profile in args.profiles:
@@ -298,7 +298,7 @@ def run_simplify(args, objects) -> dict:
 
 def run_speed(args, objects) -> dict:
     """CPU seconds per grasp on one core, and wall-clock grasps/s with the pool, per hand, mesh and cloud."""
-    hands = list(args.hands) + [h for h in VENDOR if hand_path(h) is not None]
+    hands = list(args.hands) + vendor_hands(args)
     sets = load_or_build_grasps(hands, objects[:args.speed_objects])
     out = {'objects': [o for o, _ in objects[:args.speed_objects]], 'workers': args.workers, 'rows': []}
     for profile in args.profiles:
@@ -330,9 +330,7 @@ def run_speed(args, objects) -> dict:
 
 def run_calibration(args, objects) -> dict:
     """Built grasps of boxes (4 and 5 cm, four approach directions) per hand: how many pass in each profile."""
-    from calibration_grasps import GraspBuilder
-
-    hands = list(args.hands) + [h for h in VENDOR if hand_path(h) is not None]
+    hands = list(args.hands) + vendor_hands(args)
     rows = []
     for name in hands:
         hand = load_hand(hand_path(name))
@@ -355,15 +353,16 @@ def _pct(x) -> str:
     return '-' if x is None else f'{100 * x:.1f} %'
 
 
-def report() -> str:
-    """Markdown tables from the result files (what docs/verifier.md shows)."""
+def report(path: Path) -> str:
+    """Markdown tables from the result file."""
+    parts = (read_result(path, 'verifier') or {}).get('parts', {})
     lines = []
-    f = OUT / 'speed.json'
-    if f.is_file():
-        d = json.loads(f.read_text())
-        w = d['workers']
-        lines += [f'### Speed ({len(d["objects"])} objects, {d["meta"]["date"]}, load average at start '
-                  f'{d["meta"]["load_average_at_start"][0]:.1f} on {d["meta"]["cpus"]} cores)', '',
+    d = parts.get('speed')
+    if d:
+        w, m = d['workers'], d['run']['machine']
+        load = m['load_average'][0] if isinstance(m['load_average'], list) else m['load_average']
+        lines += [f'### Speed ({len(d["objects"])} objects, {d["run"]["date"]}, load average at start {load} on '
+                  f'{m["logical_cores"]} cores)', '',
                   f'| profile | hand | object | grasps (passed) | CPU s / grasp | grasps/s per core | '
                   f'wall grasps/s, 1 worker | wall grasps/s, {w} workers |', '|---|---|---|---|---|---|---|---|']
         for r in d['rows']:
@@ -371,10 +370,8 @@ def report() -> str:
                          f'{r["cpu_s_per_grasp"]:.3f} | {r["grasps_per_s_per_core"]:.1f} | '
                          f'{r["wall_grasps_per_s_1_worker"]:.1f} | {r[f"wall_grasps_per_s_{w}_workers"]:.1f} |')
         lines.append('')
-    for f in sorted(OUT.glob('agreement*.json')):
-        if f.name.endswith(('.partial.json', '.grasps.json')):
-            continue
-        d = json.loads(f.read_text())
+    d = parts.get('agreement')
+    if d:
         for profile, res in d['profiles'].items():
             shapes = list(res['all'])
             lines += [f'### Point cloud vs mesh verdicts, `{profile}` profile ({len(d["objects"])} pybullet_data '
@@ -395,9 +392,8 @@ def report() -> str:
             for hand, per in res['per_hand'].items():
                 lines.append(f'| {hand} | ' + ' | '.join(_pct(per[s_]['agree']) for s_ in shapes) + ' |')
             lines.append('')
-    f = OUT / 'simplify.json'
-    if f.is_file():
-        d = json.loads(f.read_text())
+    d = parts.get('simplify')
+    if d:
         for profile, res in d['profiles'].items():
             lines += [f'### Default settings vs variants, `{profile}` profile ({len(d["objects"])} objects, all hands)',
                       '', '| variant | agreement with the default | default passes | variant passes | '
@@ -406,9 +402,8 @@ def report() -> str:
                 ratio = '-' if a.get('cpu_ratio') is None else f'{a["cpu_ratio"]:.2f}'
                 lines.append(f'| {k} | {_pct(a["agree"])} ({a["n"]}) | {a["pass"]} | {a["ref_pass"]} | {ratio} |')
             lines.append('')
-    f = OUT / 'calibration.json'
-    if f.is_file():
-        d = json.loads(f.read_text())
+    d = parts.get('calibration')
+    if d:
         lines += ['### Built box grasps (four approach directions) that pass', '',
                   '| hand | box | fingers touching when built | paper | robust |', '|---|---|---|---|---|']
         for r in d['rows']:
@@ -418,46 +413,53 @@ def report() -> str:
     return '\n'.join(lines)
 
 
+def vendor_hands(args) -> list[str]:
+    """The vendor-derived hands of ../shared/hands that exist here, unless --no-vendor."""
+    return [] if args.no_vendor else [h for h in VENDOR if hand_path(h) is not None]
+
+
 def main(argv: list[str] | None = None) -> int:
-    p = argparse.ArgumentParser(description=__doc__.split('\n')[0])
-    p.add_argument('what', choices=('grasps', 'agreement', 'simplify', 'speed', 'calibration', 'all', 'report'))
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument('what', choices=('grasps', *PARTS, 'all', 'report'))
     p.add_argument('--objects', type=int, default=20)
     p.add_argument('--speed-objects', type=int, default=5)
     p.add_argument('--hands', nargs='+', default=list(EMBEDDED_HANDS))
+    p.add_argument('--no-vendor', action='store_true', help='leave out the vendor hands of ../shared/hands')
     p.add_argument('--profiles', nargs='+', default=['paper', 'robust'])
     p.add_argument('--workers', type=int, default=2)
     p.add_argument('--shapes', nargs='+', default=None,
-                   help='agreement: cloud shapes to measure (default all + clusters@noise1mm); results are merged '
-                        'into an existing result file per profile')
-    p.add_argument('--result', default='agreement',
-                   help='agreement: result file name under benchmarks/results/verifier/ (without .json)')
+                   help='agreement: cloud shapes to measure (default all + clusters@noise1mm); a run on the same '
+                        'objects keeps the other profiles of the part')
     p.add_argument('--rebuild', action='store_true', help='rebuild cached grasp sets')
+    p.add_argument('--out', default=str(result_path('verifier')))
     args = p.parse_args(argv)
+    out = Path(args.out)
     if args.what == 'report':
-        print(report())
+        print(report(out))
         return 0
+    run = Run('verifier')
     objects = pybullet_objects(args.objects)
-    OUT.mkdir(parents=True, exist_ok=True)
-    meta = {'machine': platform.processor() or platform.machine(), 'cpus': os.cpu_count(),
-            'load_average_at_start': os.getloadavg(), 'date': time.strftime('%Y-%m-%d %H:%M')}
-    todo = ['calibration', 'agreement', 'simplify', 'speed'] if args.what == 'all' else [args.what]
     if args.what == 'grasps':
-        load_or_build_grasps(list(args.hands) + [h for h in VENDOR if hand_path(h)], objects, args.rebuild)
+        load_or_build_grasps(list(args.hands) + vendor_hands(args), objects, args.rebuild)
         return 0
+    todo = list(PARTS) if args.what == 'all' else [args.what]
     for what in todo:
         t0 = time.perf_counter()
         result = {'agreement': run_agreement, 'simplify': run_simplify, 'speed': run_speed,
                   'calibration': run_calibration}[what](args, objects)
-        result['meta'] = {**meta, 'seconds': time.perf_counter() - t0, 'command': ' '.join(sys.argv)}
         VERIFIERS.close()
-        name = args.result if what == 'agreement' else what
+        result['run'] = {**run.header(), 'seconds': time.perf_counter() - t0}
+        previous = read_result(out, 'verifier') or {}
+        parts = previous.get('parts', {})
         if what == 'agreement':
-            result = merge_agreement(OUT / f'{name}.json', result)
-            # per-grasp records (why verdicts differ) go to a compact side file
-            (OUT / f'{name}.grasps.json').write_text(json.dumps(result.pop('grasps')) + '\n')
-        (OUT / f'{name}.json').write_text(json.dumps(result, indent=1) + '\n')
-        (OUT / f'{name}.partial.json').unlink(missing_ok=True)
-        print(f'{what}: wrote {OUT / (name + ".json")} in {time.perf_counter() - t0:.0f} s', flush=True)
+            result = merge_agreement(parts.get('agreement'), result)
+            # per-grasp records (why verdicts differ) go to a side file of the work folder
+            WORK.mkdir(parents=True, exist_ok=True)
+            (WORK / 'agreement.grasps.json').write_text(json.dumps(result.pop('grasps')) + '\n')
+            (WORK / 'agreement.partial.json').unlink(missing_ok=True)
+        parts[what] = result
+        write_result(out, run.record({'parts': {k: parts[k] for k in PARTS if k in parts}}))
+        print(f'{what}: wrote {out} in {time.perf_counter() - t0:.0f} s', flush=True)
     return 0
 
 

@@ -1,8 +1,10 @@
 """Evaluation of the planners (the paper's tables, on this project's hands and objects).
 
     python benchmarks/eval_planners.py run --planners optimization diffusion   # resumable: cells are cached
-    python benchmarks/eval_planners.py report                                   # markdown + PNG from the results
+    python benchmarks/eval_planners.py report [--png FILE]                      # markdown (+ PNG) from the results
     python benchmarks/eval_planners.py run ... --ray [ADDRESS]   # the cells as Ray tasks (docs/scale.md)
+    python benchmarks/eval_planners.py run --planners optimization --seen barrett_like --unseen --real \
+        --objects 1 --samples 2 --out /tmp/eval_planners.json                  # smoke: one cell
 
 For every (planner, hand, test-split object) cell: the planner proposes `--samples` grasps from a seeded
 2048-point surface cloud of the object (no verification inside the planner), and every proposal is then checked
@@ -15,23 +17,25 @@ used (`--unseen`, default random_hand 1000-1004), and the real vendor-derived ha
 (`--real`, zero-shot: never trained on; skipped where that folder is absent): cross-embodiment generalisation,
 the paper's headline claim.
 Objects come from the test split of synthesis.catalog, which neither training nor synthesis touched.
+Results: benchmarks/results/eval_planners.json, every cell with its proposals' joints and verdicts, the summary
+rows, and each run that added cells (command, date, machine): a resumed or extended run keeps the cells it finds.
 """
 
 from __future__ import annotations
 
 import argparse
-import json
 import os
 import sys
 import time
 from pathlib import Path
 
 import numpy as np
-from startup import EMBEDDED_HANDS, RESULTS, hand_path, option_value, table_cell
 
 from unimorph_grasp_ros.evaluation import CLOUD_POINTS, Verifiers, evaluate_cell, held_out_objects
+from unimorph_grasp_ros.morphology import EMBEDDED_HANDS
+from unimorph_harness.bench import Run, hand_path, option_value, read_result, result_path, table_cell, write_result
 
-OUT = RESULTS / 'eval'
+OUT = result_path('eval_planners')
 VERIFIERS = Verifiers()  # for the whole run (or, under Ray, for the worker process's life)
 
 
@@ -78,12 +82,14 @@ def run(args) -> int:
     from unimorph_grasp_ros.morphology import load_hand
     from unimorph_grasp_ros.planning import make_planner
 
+    run_info = Run('eval_planners')
     torch.set_num_threads(args.threads)
-    OUT.mkdir(parents=True, exist_ok=True)
-    path = Path(args.out) if args.out else OUT / 'planners.json'
-    data = json.loads(path.read_text()) if path.is_file() else {'cells': {}}
+    path = Path(args.out)
+    data = read_result(path, 'eval_planners') or {'cells': {}, 'runs': []}
+    for key in ('benchmark', 'schema', 'command', 'date', 'machine', 'summary'):
+        data.pop(key, None)
     data['config'] = {'samples': args.samples, 'objects': args.objects, 'seed': args.seed, 'cloud_points': CLOUD_POINTS,
-                      'unseen': args.unseen, 'command': ' '.join(sys.argv)}
+                      'unseen': args.unseen}
     test_objects = held_out_objects(args.objects)
     todo = [(p, h, o) for p in args.planners
             for h in hands(args.unseen, tuple(args.seen), tuple(args.real), tuple(args.turned), args.turn_angle)
@@ -105,7 +111,7 @@ def run(args) -> int:
         # cells in plan order, whoever finished first: the same file from 1 or N workers
         data['cells'] = {k: data['cells'][k] for k in [*(k for k in data['cells'] if k not in order), *order]
                          if k in data['cells']}
-        write_json(path, data)  # after every cell: a killed run resumes here
+        write_result(path, run_info.record(data), indent=None)  # after every cell: a killed run resumes here
         done += 1
         el = time.monotonic() - t_start
         print(f'[{done}/{len(todo)}] {cell["planner"]:>12} {cell["hand"]:>16} {cell["object"]:>14}: paper '
@@ -126,10 +132,11 @@ def run(args) -> int:
             cell = evaluate_cell(planners[pname], load_hand(urdf), object_id, samples, seed, VERIFIERS, args.workers)
             keep(key, cell | {'planner': pname, 'hand': label, 'group': group})
     VERIFIERS.close()
-    data['meta'] = {'cpus': os.cpu_count(), 'load_average_end': os.getloadavg(),
-                    'date': time.strftime('%Y-%m-%d %H:%M'), 'seconds': round(time.monotonic() - t_start, 1),
-                    'cells_run': len(jobs), 'ray': args.ray}
-    write_json(path, data)
+    data['runs'] = [*data.get('runs', []), {**run_info.header(), 'load_average_end': os.getloadavg(),
+                                            'seconds': round(time.monotonic() - t_start, 1), 'cells_run': len(jobs),
+                                            'planners': args.planners, 'ray': args.ray}]
+    data['summary'] = summarize(data)
+    write_result(path, run_info.record(data), indent=None)
     print(report(path))
     return 0
 
@@ -154,13 +161,6 @@ def cell_task(pname: str, label: str, group: str, urdf: str | Path, object_id: s
     fault_point(f'{pname}|{label}|{object_id}')
     cell = evaluate_cell(_PLANNERS[pname], load_hand(urdf), object_id, samples, seed, VERIFIERS, workers=1)
     return cell | {'planner': pname, 'hand': label, 'group': group}
-
-
-def write_json(path: Path, data: dict) -> None:
-    """The results file, replaced atomically (tmp + rename): a file that exists is whole."""
-    tmp = path.with_name(f'.{path.name}.{os.getpid()}.tmp')
-    tmp.write_text(json.dumps(data) + '\n')
-    os.replace(tmp, path)
 
 
 def summarize(data: dict) -> list[dict]:
@@ -189,10 +189,10 @@ def summarize(data: dict) -> list[dict]:
     return sorted(out, key=lambda r: (order.get(r['group'], 3), r['hand'], r['planner']))
 
 
-def report(path: Path = OUT / 'planners.json') -> str:
+def report(path: Path = OUT, png: Path | None = None) -> str:
     if not path.is_file():
         return 'no results yet: python benchmarks/eval_planners.py run'
-    data = json.loads(path.read_text())
+    data = read_result(path, 'eval_planners')
     rows = summarize(data)
     c = data['config']
     lines = [f'### Planners on test objects ({c["samples"]} proposals per object, {CLOUD_POINTS}-point clouds, '
@@ -211,9 +211,9 @@ def report(path: Path = OUT / 'planners.json') -> str:
                 n = sum(r['proposed'] for r in sel)
                 lines.append(f'| **all {group}** | | {planner} | | {100 * sum(r["paper"] for r in sel) / n:.1f} % | '
                              f'{100 * sum(r["robust"] for r in sel) / n:.1f} % | | | |')
-    png = path.with_suffix('.png')
-    plot(rows, png)
-    lines += ['', f'Plot: `{png.name}` next to the results file.']
+    if png is not None:
+        plot(rows, png)
+        lines += ['', f'Plot: `{png}`.']
     return '\n'.join(lines)
 
 
@@ -257,7 +257,8 @@ def main(argv: list[str] | None = None) -> int:
                    help='vendor-derived hands in ../shared/hands (zero-shot rows; skipped when absent)')
     p.add_argument('--turned', nargs='*', default=[], help='embedded hands also evaluated in a turned root frame')
     p.add_argument('--turn-angle', type=float, default=75.0, help='degrees, for --turned')
-    p.add_argument('--out', default=None, help='results file (default benchmarks/results/eval/planners.json)')
+    p.add_argument('--out', default=str(OUT), help='results file (default benchmarks/results/eval_planners.json)')
+    p.add_argument('--png', default=None, help='report: also a bar plot of the success rates, to this file')
     p.add_argument('--workers', type=int, default=2, help='verifier processes (with --ray and no cluster: the '
                                                           'local Ray instance\'s CPUs)')
     p.add_argument('--ray', nargs='?', const='local', default=None, metavar='ADDRESS',
@@ -268,7 +269,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument('--seed', type=int, default=0)
     args = p.parse_args(argv)
     if args.what == 'report':
-        print(report(Path(args.out) if args.out else OUT / 'planners.json'))
+        print(report(Path(args.out), Path(args.png) if args.png else None))
         return 0
     return run(args)
 

@@ -3,8 +3,9 @@ with measurement recording on, and reports what each fault cost: a corrupt or mi
 killed mid-request, a URDF update mid-request, a 200 Hz cloud flood, SIGINT and SIGTERM mid-request.
 
   source scripts/env.sh
-  nice -n 10 python benchmarks/faults.py --runs 3        # ~3 min per run on the loaded 2-core machine
-Writes benchmarks/results/faults.json and docs/figures/faults.png.
+  nice -n 10 python benchmarks/faults.py --runs 3 --figure docs/figures/faults.png   # ~3 min per run, 2 cores
+  python benchmarks/faults.py --runs 1 -k sigint --out /tmp/faults.json           # smoke: one fault
+Writes benchmarks/results/faults.json and, with --figure, a figure.
 """
 
 from __future__ import annotations
@@ -17,11 +18,12 @@ import sys
 import tempfile
 from pathlib import Path
 
-import numpy as np
-from startup import REPO, RESULTS
+from unimorph_harness.bench import REPO, Run, result_path, write_result
 
 
 def summarize(records: list[dict]) -> dict:
+    import numpy as np
+
     by: dict[str, list[dict]] = {}
     for r in records:
         by.setdefault(r['fault'], []).append(r)
@@ -71,24 +73,28 @@ def figure(path: Path, records: list[dict]) -> None:
 
 
 def main() -> int:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument('--runs', type=int, default=3)
-    ap.add_argument('--out', default=str(RESULTS / 'faults.json'))
-    ap.add_argument('--figure', default=str(REPO / 'docs' / 'figures' / 'faults.png'))
+    ap.add_argument('-k', dest='select', default='', help="pytest's -k: only the fault tests it selects")
+    ap.add_argument('--out', default=str(result_path('faults')))
+    ap.add_argument('--figure', default='', help='a PNG of the timings (default: none)')
     args = ap.parse_args()
+    run = Run('faults')
     records_path = Path(tempfile.mkdtemp(prefix='faults_')) / 'faults.jsonl'
     env = {**os.environ, 'UNIMORPH_FAULTS_OUT': str(records_path)}
     failed = 0
     for k in range(args.runs):
         print(f'faults: run {k + 1}/{args.runs}', flush=True)
         proc = subprocess.run([sys.executable, '-m', 'pytest', '-q', '-p', 'no:cacheprovider',
+                               *(['-k', args.select] if args.select else []),
                                str(REPO / 'test' / 'test_node_faults.py')], cwd=REPO, env=env, capture_output=True,
                               text=True)
         print(proc.stdout.strip().splitlines()[-1] if proc.stdout.strip() else proc.stderr[-2000:], flush=True)
         failed += proc.returncode != 0
     records = [json.loads(line) for line in records_path.read_text().splitlines()] if records_path.is_file() else []
-    summary = {'runs': args.runs, 'failed_runs': failed, 'faults': summarize(records), 'records': records}
-    Path(args.out).write_text(json.dumps(summary, indent=1))
+    summary = {'runs': args.runs, 'failed_runs': failed, 'selected': args.select or 'all',
+               'faults': summarize(records), 'records': records}
+    write_result(args.out, run.record(summary))
     if args.figure and records:
         figure(Path(args.figure), records)
     print(json.dumps(summary['faults'], indent=1)[:4000], flush=True)

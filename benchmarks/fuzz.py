@@ -1,5 +1,5 @@
-"""Fuzz benchmark: the test suite's hostile-input properties (test/hostile.py) for thousands of hypothesis cases, at
-the library boundary and over the wire, with every case's outcome and time recorded.
+"""Fuzz benchmark: the test suite's hostile-input properties (unimorph_harness/hostile.py) for thousands of
+hypothesis cases, at the library boundary and over the wire, with every case's outcome and time recorded.
 
 Boundaries (--boundary, several allowed):
   library   clouds (decode + preprocess + collision shape), URDFs (hand loading), requests (grasp service with
@@ -8,14 +8,16 @@ Boundaries (--boundary, several allowed):
             goals, cancelled after 1 s), URDFs on robot_description; answers within deadline + 2 s, node alive after
   hands     mutated URDFs that load, then planned and verified (real optimization planner and pybullet, 8 s
             requests): SUCCESS / TIMEOUT / FAILED with a reason, never 'planning failed'
---cases is split over each boundary's inputs by --mix. Failures do not stop the run: each is recorded with its
+--cases is split over each boundary's inputs by MIX. Failures do not stop the run: each is recorded with its
 spec (a hypothesis example prints nothing; rerun one with `hostile.check_*`). Chunked: --seed picks the
-hypothesis seed, so several smaller runs with different seeds add up (results merge into --out by seed).
+hypothesis seed, so several smaller runs with different seeds add up (results merge into --out by boundary and
+seed, each with the command, date and machine of its own run).
 
   source scripts/env.sh
   nice -n 10 python benchmarks/fuzz.py --boundary library --cases 8000 --seed 1
   nice -n 10 python benchmarks/fuzz.py --boundary wire --cases 2400 --seed 1
-  nice -n 10 python benchmarks/fuzz.py --boundary hands --cases 60 --seed 1
+  nice -n 10 python benchmarks/fuzz.py --boundary hands --cases 500 --seed 1
+  python benchmarks/fuzz.py --boundary library --cases 40 --out /tmp/fuzz.json     # smoke
 """
 
 from __future__ import annotations
@@ -29,11 +31,10 @@ from collections import Counter
 from pathlib import Path
 
 import numpy as np
-from startup import REPO, RESULTS
+from hypothesis import HealthCheck, Phase, given, seed, settings
 
-sys.path.insert(0, str(REPO / 'test'))
-import hostile  # noqa: E402
-from hypothesis import HealthCheck, Phase, given, seed, settings  # noqa: E402
+from unimorph_harness import hostile
+from unimorph_harness.bench import REPO, Run, read_result, result_path, write_result
 
 MIX = {'library': {'cloud': 0.5, 'urdf': 0.25, 'request': 0.25},
        'wire': {'cloud': 0.55, 'request': 0.3, 'urdf': 0.15}, 'hands': {'urdf': 1.0}}
@@ -106,10 +107,9 @@ def library(n: dict[str, int], seed_value: int, work: Path) -> dict:
 
 
 def wire(n: dict[str, int], seed_value: int, work: Path) -> dict:
-    from node_harness import ServerProc
-
     from unimorph_grasp_ros.local_dds import isolate_dds
     from unimorph_grasp_ros.morphology import embedded_hands_dir
+    from unimorph_harness.node_harness import ServerProc
 
     isolate_dds()
     assets = hostile.mesh_assets(work / 'meshes')
@@ -207,21 +207,22 @@ def figure(path: Path, results: dict) -> None:
 
 
 def main() -> int:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument('--boundary', nargs='+', choices=list(MIX), default=['library'])
     ap.add_argument('--cases', type=int, default=1000, help='cases per boundary, split by MIX')
     ap.add_argument('--seed', type=int, default=1)
-    ap.add_argument('--out', default=str(RESULTS / 'fuzz.json'))
-    ap.add_argument('--figure', default=str(REPO / 'docs' / 'figures' / 'fuzz.png'), help="'' = none")
-    ap.add_argument('--figure-only', action='store_true', help='redraw the figure from --out and exit')
+    ap.add_argument('--out', default=str(result_path('fuzz')))
+    ap.add_argument('--figure', default='', help='a PNG of per-case times (default: none)')
+    ap.add_argument('--figure-only', action='store_true', help='redraw --figure from --out and exit')
     args = ap.parse_args()
+    out_path = Path(args.out)
     if args.figure_only:
-        figure(Path(args.figure), json.loads(Path(args.out).read_text()))
+        figure(Path(args.figure), read_result(out_path, 'fuzz')['boundaries'])
         return 0
+    run = Run('fuzz')
     work = REPO / 'out' / 'fuzz'
     work.mkdir(parents=True, exist_ok=True)
-    out_path = Path(args.out)
-    results = json.loads(out_path.read_text()) if out_path.is_file() else {}
+    results = (read_result(out_path, 'fuzz') or {}).get('boundaries', {})
     runners = {'library': library, 'wire': wire, 'hands': hands}
     failures = 0
     for b in args.boundary:
@@ -229,10 +230,10 @@ def main() -> int:
         t0 = time.monotonic()
         res = runners[b](n, args.seed, work)
         res['seconds'] = time.monotonic() - t0
+        res['run'] = run.header()
         results.setdefault(b, {})[str(args.seed)] = res
         failures += sum(v.get('failures', 0) for v in res.values() if isinstance(v, dict))
-        out_path.parent.mkdir(parents=True, exist_ok=True)
-        out_path.write_text(json.dumps(results, indent=1))
+        write_result(out_path, run.record({'boundaries': results}))
         print(json.dumps({b: {k: {kk: v[kk] for kk in ('cases', 'failures', 'outcomes', 'seconds_per_case')}
                               for k, v in res.items() if isinstance(v, dict) and 'cases' in v}}, indent=1),
               flush=True)

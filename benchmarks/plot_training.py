@@ -1,10 +1,11 @@
 """Training curve of a run: loss (smoothed) and the probe's numbers per checkpoint, as a PNG and a compact JSON.
 
 Reads a run's history.json (`unimorph-grasp train` writes it next to last.pt, also in a bundle's run on another
-machine: docs/scale.md); keeps every probe row and the loss every --every steps, so the record fits in git.
+machine: docs/scale.md); keeps every probe row and the loss every --every steps, so the record is small. A tool
+for a training run's figures (docs/figures/training_*.png), not a regression benchmark.
 
-  source scripts/env.sh && python benchmarks/plot_training.py runs/rootvar/history.json \
-      --out benchmarks/results/training/rootvar.json --png docs/figures/training_rootvar.png
+  source scripts/env.sh && python benchmarks/plot_training.py runs/NAME/history.json \
+      --png docs/figures/training_NAME.png [--out runs/NAME/curve.json]
 """
 
 from __future__ import annotations
@@ -63,9 +64,9 @@ def plot(record: dict, png: Path, title: str) -> None:
 
 
 def main() -> int:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument('history', help="a run's history.json")
-    ap.add_argument('--out', required=True, help='compact JSON record to write')
+    ap.add_argument('--out', default=None, help='also the compact JSON record (loss every --every steps, probes)')
     ap.add_argument('--png', required=True)
     ap.add_argument('--every', type=int, default=25, help='loss averaged over this many steps')
     ap.add_argument('--baseline', default=None, help='`unimorph-grasp probe --json` of the starting weights '
@@ -78,12 +79,12 @@ def main() -> int:
     for path, prefix in ((args.baseline, ''), (args.baseline_turned, 'turned_')):
         if path:
             record['baseline'] |= {f'probe/{prefix}{k}': v for k, v in json.loads(Path(path).read_text()).items()}
-    out = Path(args.out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(json.dumps(record) + '\n')
+    if args.out:
+        Path(args.out).parent.mkdir(parents=True, exist_ok=True)
+        Path(args.out).write_text(json.dumps(record) + '\n')
     Path(args.png).parent.mkdir(parents=True, exist_ok=True)
     plot(record, Path(args.png), args.title or Path(args.history).parent.name)
-    print(f'wrote {out} and {args.png}')
+    print(f'wrote {args.png}' + (f' and {args.out}' if args.out else ''))
     return 0
 
 

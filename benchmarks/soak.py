@@ -3,8 +3,9 @@ re-published now and then; memory, threads and file descriptors of the node and 
 throughout; requests lost, answered twice or crashed counted; processes left behind checked after shutdown.
 
 Processes (each its own, talking over DDS on a private domain, loopback only): the installed `server`, a
-robot_description publisher (test/ros_tools.py), a cloud streamer at --stream-hz (test/load_tools.py), and this
-script, which is the client (service, action, parameters) and samples /proc.
+robot_description publisher (unimorph_harness/ros_tools.py), a cloud streamer at --stream-hz
+(unimorph_harness/load_tools.py), and this script, which is the client (service, action, parameters) and samples
+/proc.
 
 Requests are drawn from a seeded mix of cheap kinds (optimization planner, 4 samples, 1-6 s timeouts, 1024-point
 clouds, verification on for some): `fast` (service, unverified, topic cloud), `verify` (service, paper profile),
@@ -15,10 +16,11 @@ and service calls meet BUSY. Every --republish-every requests the same hand is p
 --switch-every requests the other hand (a new verifier: its worker processes are replaced).
 
   source scripts/env.sh
-  nice -n 10 python benchmarks/soak.py --requests 1000                          # the full soak (~30-50 min)
-  nice -n 10 python benchmarks/soak.py --requests 200 --out /tmp/soak.json      # a shorter one
-Writes the summary (JSON), the per-request records and samples (JSON lines, written as the run goes: a run cut
-short still leaves them), and a figure. Stops early, with a full report, after --max-minutes.
+  nice -n 10 python benchmarks/soak.py --requests 1000 --figure docs/figures/soak.png  # the full soak (~11 min)
+  nice -n 10 python benchmarks/soak.py --requests 200 --out /tmp/soak.json             # a shorter one
+Writes the summary (benchmarks/results/soak.json), the per-request records and samples (JSON lines in the run's
+folder under out/, written as the run goes: a run cut short still leaves them) and, with --figure, a figure.
+Stops early, with a full report, after --max-minutes. test/test_soak.py is its smoke run (30 requests).
 """
 
 from __future__ import annotations
@@ -34,12 +36,10 @@ from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
 import numpy as np
-from startup import REPO, RESULTS
 
-sys.path.insert(0, str(REPO / 'test'))
-import proc_stats  # noqa: E402
-
-from unimorph_grasp_ros.local_dds import isolate_dds  # noqa: E402
+from unimorph_grasp_ros.local_dds import isolate_dds
+from unimorph_harness import proc_stats
+from unimorph_harness.bench import REPO, Run, result_path, write_result
 
 KINDS = {'fast': 0.40, 'verify': 0.12, 'own_cloud': 0.10, 'action': 0.10, 'cancel': 0.06, 'invalid': 0.22}
 HANDS = ('barrett_like', 'allegro_like')
@@ -386,7 +386,7 @@ def figure(path: Path, summary: dict, records: list[Record], samples: list[ProcS
 
 
 def main() -> int:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument('--requests', type=int, default=1000)
     ap.add_argument('--max-minutes', type=float, default=55.0, help='stop early (with a full report) after this')
     ap.add_argument('--seed', type=int, default=0)
@@ -401,9 +401,12 @@ def main() -> int:
                     help='seconds between requests while streaming is on (room for the node\'s own plans)')
     ap.add_argument('--warmup', type=float, default=0.1, help='share of requests before slopes are measured')
     ap.add_argument('--sample-every', type=float, default=2.0, help='seconds between /proc samples')
-    ap.add_argument('--out', default=str(RESULTS / 'soak.json'))
-    ap.add_argument('--figure', default=str(REPO / 'docs' / 'figures' / 'soak.png'), help="'' = none")
+    ap.add_argument('--out', default=str(result_path('soak')))
+    ap.add_argument('--records', default='', help="the JSON lines of requests and samples (default: soak.jsonl in "
+                                                  "the run's folder under out/)")
+    ap.add_argument('--figure', default='', help='a PNG of memory, threads and latency over the run (default: none)')
     args = ap.parse_args()
+    run = Run('soak')
     NODE_PARAMS['verifier.workers'] = args.workers
     NODE_PARAMS['max_points'] = args.points
     out = Path(args.out)
@@ -413,18 +416,17 @@ def main() -> int:
     domain = isolate_dds()
     print(f'soak: {args.requests} requests, seed {args.seed}, ROS_DOMAIN_ID {domain}, logs in {work}', flush=True)
 
-    from node_harness import TOOLS, DescriptionPublisher, Proc, ServerProc
-
     from unimorph_grasp_ros.morphology import embedded_hands_dir
+    from unimorph_harness.node_harness import DescriptionPublisher, Proc, ServerProc
 
     stream_files, own_cloud = clouds(work, args.points)
     server = ServerProc(work, NODE_PARAMS)
     server.wait_ready(180)
     describer = DescriptionPublisher(work)
-    streamer = Proc([sys.executable, str(TOOLS.parent / 'load_tools.py'), 'stream-clouds', *map(str, stream_files),
+    streamer = Proc([sys.executable, '-m', 'unimorph_harness.load_tools', 'stream-clouds', *map(str, stream_files),
                      '--rate', str(args.stream_hz), '--switch-every', '30', '--frame', FRAME], work, 'streamer')
     client = Client()
-    lines = open(out.with_suffix('.jsonl'), 'w')
+    lines = open(args.records or work / 'soak.jsonl', 'w')
 
     def sink(obj) -> None:
         lines.write(json.dumps({'sample' if isinstance(obj, ProcSample) else 'request': asdict(obj)}) + '\n')
@@ -513,7 +515,7 @@ def main() -> int:
     summary['events'] = events
     summary['streaming_plans'] = server.stderr().count(']: streaming: ')
     summary['node_tracebacks'] = server.stderr().count('Traceback')
-    out.write_text(json.dumps(summary, indent=1))
+    write_result(out, run.record(summary))
     if args.figure:
         figure(Path(args.figure), summary, records, sampler.samples, events)
     print(json.dumps({k: summary[k] for k in ('requests', 'statuses', 'lost', 'answered_twice', 'exit_code',

@@ -129,7 +129,7 @@ class FuzzClient:
         return future.result() if future.done() else None
 
     def _fill(self, req, fields: dict):
-        import hostile
+        from unimorph_harness import hostile
         for k, v in hostile.request_fields(fields).items():
             setattr(req, k, v)
         return req
@@ -141,7 +141,7 @@ class FuzzClient:
                 'latency': time.monotonic() - t0}
 
     def op_cloud(self, cmd: dict) -> dict:
-        import hostile
+        from unimorph_harness import hostile
         msg = hostile.five_million_points() if cmd['spec'] == 'five_million' else hostile.build_cloud(cmd['spec'])
         req = self._fill(self.Request(), {'num_grasps': 1, 'num_samples': 4, 'timeout': 2.0, 'verify': False,
                                           **cmd.get('request', {})})

@@ -8,7 +8,6 @@ from __future__ import annotations
 
 import time
 
-import hostile
 import numpy as np
 import pytest
 from hypothesis import HealthCheck, given, settings
@@ -16,6 +15,7 @@ from hypothesis import HealthCheck, given, settings
 from unimorph_grasp_ros.clouds.preprocess import CloudConfig
 from unimorph_grasp_ros.grasp_service import HandOptions
 from unimorph_grasp_ros.morphology import embedded_hands_dir
+from unimorph_harness import hostile
 
 pytestmark = pytest.mark.timeout(600)
 FUZZ = settings(max_examples=150, derandomize=True, database=None, deadline=None,

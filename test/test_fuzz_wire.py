@@ -9,13 +9,13 @@ from __future__ import annotations
 import time
 from pathlib import Path
 
-import hostile
 import node_harness
 import pytest
 from hypothesis import HealthCheck, given, settings
 from node_harness import ServerProc
 
 from unimorph_grasp_ros.morphology import embedded_hands_dir
+from unimorph_harness import hostile
 
 pytestmark = pytest.mark.timeout(900)
 ros_domain = node_harness.ros_domain

@@ -27,11 +27,11 @@ from pathlib import Path
 
 import node_harness
 import numpy as np
-import proc_stats
 import pytest
 from node_harness import TOOLS, ClientProc, DescriptionPublisher, Proc, server_executable
 
 from unimorph_grasp_ros.morphology import embedded_hands_dir
+from unimorph_harness import proc_stats
 
 pytestmark = pytest.mark.timeout(300)
 ros_domain = node_harness.ros_domain

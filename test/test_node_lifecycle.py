@@ -19,7 +19,6 @@ import time
 from pathlib import Path
 
 import node_harness
-import proc_stats
 import pytest
 import yaml
 from node_harness import (
@@ -34,6 +33,7 @@ from node_harness import (
 )
 
 from unimorph_grasp_ros.morphology import embedded_hands_dir
+from unimorph_harness import proc_stats
 
 pytestmark = pytest.mark.timeout(600)
 ros_domain = node_harness.ros_domain

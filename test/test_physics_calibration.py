@@ -10,12 +10,12 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import trimesh
-from calibration_grasps import GraspBuilder
 from scipy.spatial.transform import Rotation
 
 from unimorph_grasp_ros.morphology import embedded_hands_dir, load_hand
 from unimorph_grasp_ros.morphology.closing import closing_directions
 from unimorph_grasp_ros.physics import GraspCandidate, Verifier, VerifierConfig, make_object
+from unimorph_harness.calibration_grasps import GraspBuilder
 
 # box edge per hand: the three-finger hand spans wider, and closes one finger short on a 4 cm box; on a 4 cm box
 # allegro_like's built grasp is marginal (paper displacement 14 mm of the 20 allowed, one robust perturbation lost

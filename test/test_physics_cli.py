@@ -6,13 +6,13 @@ import json
 
 import numpy as np
 import trimesh
-from calibration_grasps import GraspBuilder
 from PIL import Image
 
 from unimorph_grasp_ros.cli import main
 from unimorph_grasp_ros.morphology import embedded_hands_dir, load_hand
 from unimorph_grasp_ros.physics import GraspCandidate, make_object
 from unimorph_grasp_ros.physics.grasps_io import load_grasps, save_grasps
+from unimorph_harness.calibration_grasps import GraspBuilder
 
 URDF = embedded_hands_dir() / 'barrett_like.urdf'
 

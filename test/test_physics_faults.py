@@ -11,9 +11,9 @@ import time
 
 import numpy as np
 import pytest
-from proc_stats import alive
 
 from unimorph_grasp_ros.morphology import embedded_hands_dir, load_hand
+from unimorph_harness.proc_stats import alive
 
 pytestmark = pytest.mark.timeout(300)
 
