@@ -7,6 +7,7 @@ alternating order. `--breakdown` adds one run under `python -X importtime` and l
 
     python benchmarks/bench_node_startup.py --repeats 5 --preload '' torch._dynamo   # ~2 min
     python benchmarks/bench_node_startup.py --repeats 1 --out /tmp/node_startup.json  # smoke: one start
+Results: benchmarks/results/node_startup.json.
 """
 
 from __future__ import annotations

@@ -88,7 +88,7 @@ def main() -> None:
     ap.add_argument('--objects', type=int, default=len(OBJECTS))
     ap.add_argument('--out', default=str(result_path('single_view')))
     args = ap.parse_args()
-    run = Run('single_view')
+    started = Run('single_view')
     t0 = time.monotonic()
     rows = run(args.hands, list(OBJECTS[:args.objects]))
     summary = summarize(rows)
@@ -100,7 +100,7 @@ def main() -> None:
     for r in wrong:
         print('WRONG', json.dumps(r))
     result = {'args': vars(args), 'seconds': round(time.monotonic() - t0, 1), 'summary': summary, 'rows': rows}
-    write_result(args.out, run.record(result), indent=None)
+    write_result(args.out, started.record(result), indent=None)
     print(f'wrote {args.out} ({result["seconds"]} s)')
 
 

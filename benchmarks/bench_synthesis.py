@@ -24,17 +24,15 @@ from pathlib import Path
 
 import numpy as np
 
-from unimorph_grasp_ros.morphology import EMBEDDED_HANDS, load_hand
-from unimorph_grasp_ros.synthesis import generate as gen
-from unimorph_grasp_ros.synthesis.dataset import shard_meta
-from unimorph_grasp_ros.synthesis.engine import EngineConfig
-from unimorph_grasp_ros.synthesis.optimizer import OptimizerConfig
 from unimorph_harness.bench import Run, read_result, result_path, table_cell, write_result
 
 
 def diversity(root: Path, hand_id: str) -> dict:
     """Std over a hand's verified grasps: DoF angles only, and DoFs + wrist 6-DoF."""
     from scipy.spatial.transform import Rotation
+
+    from unimorph_grasp_ros.morphology import load_hand
+
     hand = load_hand((root / 'hands' / f'{hand_id}.urdf').read_text())
     dof = [hand.joint_names.index(n) for n in hand.dof_names]
     q, wrist = [], []
@@ -51,6 +49,8 @@ def diversity(root: Path, hand_id: str) -> dict:
 
 
 def shard_stats(root: Path, hand_id: str) -> dict:
+    from unimorph_grasp_ros.synthesis.dataset import shard_meta
+
     s = {'objects': 0, 'candidates': 0, 'checked': 0, 'verified': 0, 'seconds_optimize': 0.0, 'seconds_verify': 0.0}
     for path in sorted((root / 'shards' / hand_id).glob('[0-9]*.npz')):
         for o in shard_meta(path)['objects']:
@@ -85,6 +85,11 @@ def table(rows: list[dict]) -> str:
 
 
 def cmd_run(args: argparse.Namespace) -> list[dict]:
+    from unimorph_grasp_ros.morphology import load_hand
+    from unimorph_grasp_ros.synthesis import generate as gen
+    from unimorph_grasp_ros.synthesis.engine import EngineConfig
+    from unimorph_grasp_ros.synthesis.optimizer import OptimizerConfig
+
     eng = EngineConfig(candidates=args.candidates, grasps_per_object=args.grasps_per_object,
                        optimizer=OptimizerConfig(steps=args.steps))
     rows = []
@@ -114,7 +119,7 @@ def main() -> int:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = p.add_subparsers(dest='mode', required=True)
     r = sub.add_parser('run')
-    r.add_argument('--hands', nargs='+', default=[*EMBEDDED_HANDS, 'random:0'])
+    r.add_argument('--hands', nargs='+', default=None, help="hand specs (default: the embedded hands and 'random:0')")
     r.add_argument('--objects', type=int, default=8)
     r.add_argument('--candidates', type=int, default=48)
     r.add_argument('--grasps-per-object', type=int, default=16)
@@ -128,6 +133,10 @@ def main() -> int:
     args = p.parse_args()
     run = Run('synthesis')
     t0 = time.time()
+    if args.mode == 'run' and args.hands is None:
+        from unimorph_grasp_ros.morphology import EMBEDDED_HANDS
+
+        args.hands = [*EMBEDDED_HANDS, 'random:0']
     rows = cmd_run(args) if args.mode == 'run' else cmd_dataset(args)
     print(table(rows))
     parts = (read_result(args.out, 'synthesis') or {}).get('parts', {})

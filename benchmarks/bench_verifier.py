@@ -407,8 +407,8 @@ def report(path: Path) -> str:
         lines += ['### Built box grasps (four approach directions) that pass', '',
                   '| hand | box | fingers touching when built | paper | robust |', '|---|---|---|---|---|']
         for r in d['rows']:
-            lines.append(f'| {r["hand"]} | {r["box_cm"]:.0f} cm | {r["fingers_touching"]} | {r["paper"]}/{r["built"]} '
-                         f'| {r["robust"]}/{r["built"]} |')
+            lines.append(f'| {r["hand"]} | {r["box_cm"]:.0f} cm | {r["fingers_touching"]} | '
+                         f'{r.get("paper", "-")}/{r["built"]} | {r.get("robust", "-")}/{r["built"]} |')
         lines.append('')
     return '\n'.join(lines)
 

@@ -31,22 +31,30 @@ from pathlib import Path
 
 import numpy as np
 
-from unimorph_grasp_ros.evaluation import CLOUD_POINTS, Verifiers, evaluate_cell, held_out_objects
-from unimorph_grasp_ros.morphology import EMBEDDED_HANDS
 from unimorph_harness.bench import Run, hand_path, option_value, read_result, result_path, table_cell, write_result
 
 OUT = result_path('eval_planners')
-VERIFIERS = Verifiers()  # for the whole run (or, under Ray, for the worker process's life)
+_VERIFIERS: list = []  # one Verifiers for the whole run (or, under Ray, for the worker process's life)
 
 
-def hands(unseen: list[int], seen: tuple[str, ...] = EMBEDDED_HANDS, real: tuple[str, ...] = (),
+def verifiers():
+    """The run's verifiers, made on first use (so that --help and `report` import no physics)."""
+    if not _VERIFIERS:
+        from unimorph_grasp_ros.evaluation import Verifiers
+
+        _VERIFIERS.append(Verifiers())
+    return _VERIFIERS[0]
+
+
+def hands(unseen: list[int], seen: tuple[str, ...] | None = None, real: tuple[str, ...] = (),
           turned: tuple[str, ...] = (), turn_angle: float = 75.0) -> list[tuple[str, str, str | Path]]:
     """(label, group, URDF text or path) of the evaluated hands; real hands load from their folder (meshes);
     `turned`: embedded hands under a new root link turned by `turn_angle` degrees about an axis seeded by the
     hand's name (the same hand, another author's root frame: morphology/rerooting.py)."""
+    from unimorph_grasp_ros.morphology import EMBEDDED_HANDS
     from unimorph_grasp_ros.morphology.random_hand import random_hand
 
-    out = [(h, 'seen', hand_path(h).read_text()) for h in seen]
+    out = [(h, 'seen', hand_path(h).read_text()) for h in (EMBEDDED_HANDS if seen is None else seen)]
     out += [(f'random_hand_{s}', 'unseen', random_hand(s)) for s in unseen]
     out += [(h, 'real', hand_path(h)) for h in real if hand_path(h) is not None]
     return out + [(f'{h}_turned{turn_angle:g}', 'turned', turned_hand(h, turn_angle)) for h in turned]
@@ -79,6 +87,7 @@ def planner_spec(spec: str) -> tuple[str, dict]:
 def run(args) -> int:
     import torch
 
+    from unimorph_grasp_ros.evaluation import CLOUD_POINTS, evaluate_cell, held_out_objects
     from unimorph_grasp_ros.morphology import load_hand
     from unimorph_grasp_ros.planning import make_planner
 
@@ -92,7 +101,8 @@ def run(args) -> int:
                       'unseen': args.unseen}
     test_objects = held_out_objects(args.objects)
     todo = [(p, h, o) for p in args.planners
-            for h in hands(args.unseen, tuple(args.seen), tuple(args.real), tuple(args.turned), args.turn_angle)
+            for h in hands(args.unseen, None if args.seen is None else tuple(args.seen), tuple(args.real),
+                           tuple(args.turned), args.turn_angle)
             for o in test_objects]
     done = sum(f'{p}|{h[0]}|{o}' in data['cells'] for p, h, o in todo)
     print(f'{len(todo)} cells, {done} cached', flush=True)
@@ -129,9 +139,9 @@ def run(args) -> int:
         specs = {p: planner_spec(p) for p in args.planners}
         planners = {p: make_planner(name, **kwargs) for p, (name, kwargs) in specs.items()}
         for key, (pname, label, group, urdf, object_id, samples, seed) in jobs:
-            cell = evaluate_cell(planners[pname], load_hand(urdf), object_id, samples, seed, VERIFIERS, args.workers)
+            cell = evaluate_cell(planners[pname], load_hand(urdf), object_id, samples, seed, verifiers(), args.workers)
             keep(key, cell | {'planner': pname, 'hand': label, 'group': group})
-    VERIFIERS.close()
+    verifiers().close()
     data['runs'] = [*data.get('runs', []), {**run_info.header(), 'load_average_end': os.getloadavg(),
                                             'seconds': round(time.monotonic() - t_start, 1), 'cells_run': len(jobs),
                                             'planners': args.planners, 'ray': args.ray}]
@@ -150,6 +160,7 @@ def cell_task(pname: str, label: str, group: str, urdf: str | Path, object_id: s
     planners and verifiers stay with the worker process for its next cells."""
     import torch
 
+    from unimorph_grasp_ros.evaluation import evaluate_cell
     from unimorph_grasp_ros.morphology import load_hand
     from unimorph_grasp_ros.planning import make_planner
     from unimorph_grasp_ros.ray_tasks import fault_point
@@ -159,7 +170,7 @@ def cell_task(pname: str, label: str, group: str, urdf: str | Path, object_id: s
         name, kwargs = planner_spec(pname)
         _PLANNERS[pname] = make_planner(name, **kwargs)
     fault_point(f'{pname}|{label}|{object_id}')
-    cell = evaluate_cell(_PLANNERS[pname], load_hand(urdf), object_id, samples, seed, VERIFIERS, workers=1)
+    cell = evaluate_cell(_PLANNERS[pname], load_hand(urdf), object_id, samples, seed, verifiers(), workers=1)
     return cell | {'planner': pname, 'hand': label, 'group': group}
 
 
@@ -195,7 +206,7 @@ def report(path: Path = OUT, png: Path | None = None) -> str:
     data = read_result(path, 'eval_planners')
     rows = summarize(data)
     c = data['config']
-    lines = [f'### Planners on test objects ({c["samples"]} proposals per object, {CLOUD_POINTS}-point clouds, '
+    lines = [f'### Planners on test objects ({c["samples"]} proposals per object, {c["cloud_points"]}-point clouds, '
              f'verified on the true mesh)', '',
              '| hand | group | planner | objects | success paper | success robust | diversity (rad) | '
              's / proposal | planner s / verified grasp |', '|---|---|---|---|---|---|---|---|---|']
@@ -245,14 +256,14 @@ def plot(rows: list[dict], out: Path) -> None:
 
 
 def main(argv: list[str] | None = None) -> int:
-    p = argparse.ArgumentParser(description=__doc__.split('\n')[0])
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument('what', choices=('run', 'report'))
     p.add_argument('--planners', nargs='+', default=['optimization', 'diffusion'],
                    help="planner names, optionally with constructor arguments: 'diffusion:refine_steps=50'")
     p.add_argument('--objects', type=int, default=10, help='N objects spread over the test split')
     p.add_argument('--samples', type=int, default=16, help='proposals per object')
     p.add_argument('--unseen', type=int, nargs='*', default=list(range(1000, 1005)), help='random_hand seeds')
-    p.add_argument('--seen', nargs='*', default=list(EMBEDDED_HANDS), help='embedded hands')
+    p.add_argument('--seen', nargs='*', default=None, help='embedded hands (default: all)')
     p.add_argument('--real', nargs='*', default=['barrett_hand', 'allegro_hand', 'shadow_hand'],
                    help='vendor-derived hands in ../shared/hands (zero-shot rows; skipped when absent)')
     p.add_argument('--turned', nargs='*', default=[], help='embedded hands also evaluated in a turned root frame')

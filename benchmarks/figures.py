@@ -244,8 +244,8 @@ def verifier(r: dict) -> list[str]:
         lines += provenance(p['run'], 'benchmarks/results/verifier.json', 'calibration')
         lines += table(['hand', 'box', 'fingers touching when built', 'paper', 'robust'],
                        [[x['hand'], f'{x["box_cm"]:.0f} cm', ', '.join(f'{f:g}' for f in x['fingers_touching']),
-                         f'{x["paper"]}/{x["built"]}',
-                         f'{x["robust"]}/{x["built"]}'] for x in p['rows']])
+                         f'{x.get("paper", "-")}/{x["built"]}', f'{x.get("robust", "-")}/{x["built"]}']
+                        for x in p['rows']])
     if 'agreement' in parts:
         p = parts['agreement']
         lines += [f'### Cloud collision shapes against the mesh ({len(p["objects"])} pybullet_data objects, '

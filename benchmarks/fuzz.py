@@ -18,6 +18,7 @@ seed, each with the command, date and machine of its own run).
   nice -n 10 python benchmarks/fuzz.py --boundary wire --cases 2400 --seed 1
   nice -n 10 python benchmarks/fuzz.py --boundary hands --cases 500 --seed 1
   python benchmarks/fuzz.py --boundary library --cases 40 --out /tmp/fuzz.json     # smoke
+Results: benchmarks/results/fuzz.json.
 """
 
 from __future__ import annotations
