@@ -18,6 +18,7 @@ from __future__ import annotations
 import json
 import os
 import platform
+import shlex
 import sys
 import time
 from pathlib import Path
@@ -71,7 +72,7 @@ def command_line(argv: list[str] | None = None) -> str:
             argv[0] = str(script.relative_to(REPO))
         except ValueError:
             argv[0] = str(script)
-    return ' '.join(['python', *argv])
+    return shlex.join(['python', *argv])
 
 
 class Run:
