@@ -156,7 +156,7 @@ def _cpu(v: Verifier) -> float:
 
 
 def _agree(a: list[bool], b: list[bool]) -> dict:
-    a, b = np.asarray(a), np.asarray(b)
+    a, b = np.asarray(a, dtype=bool), np.asarray(b, dtype=bool)  # bool even when empty (a variant no hand ran)
     return {'n': int(len(a)), 'agree': float((a == b).mean()) if len(a) else None, 'ref_pass': int(a.sum()),
             'pass': int(b.sum()), 'false_pass': int((~a & b).sum()), 'false_fail': int((a & ~b).sum())}
 
