@@ -98,8 +98,10 @@ def date_line(rec: dict) -> str:
 
 def provenance(run: dict, result: str, part: str = '') -> list[str]:
     """Command, machine and date of a run (a whole result, or one part of a merged one)."""
-    command = run.get('command', NOT_RECORDED)
+    command = run.get('command_now', run.get('command', NOT_RECORDED))  # command_now: an option renamed since
     cmd = f'`{command}`' if command != NOT_RECORDED else NOT_RECORDED
+    if run.get('command_note'):
+        cmd += f' ({run["command_note"]})'
     return [f'- Command: {cmd}', f'- Machine: {machine_line(run.get("machine"))}', f'- Date: {date_line(run)}',
             f'- Result: `{result}`' + (f', part `{part}`' if part else ''), '']
 
