@@ -12,6 +12,7 @@ from unimorph_harness.bench import (
     BENCHMARKS,
     HEADER_KEYS,
     MACHINE_KEYS,
+    NOT_RECORDED,
     RESULTS,
     Run,
     read_result,
@@ -51,3 +52,11 @@ def test_the_record_has_the_header_first_and_refuses_what_does_not_fit(tmp_path)
     assert record_problems({'benchmark': 'sampling', 'schema': 2}, 'sampling') != []
 
 
+
+
+def test_every_committed_result_says_when_and_where_it_was_measured():
+    """A date, or the commit that brought a converted result; the machine's fields, each a value or NOT_RECORDED."""
+    for name in BENCHMARKS:
+        data = json.loads((RESULTS / f'{name}.json').read_text())
+        assert data['date'] != NOT_RECORDED or data['source']['committed'], name
+        assert set(data['machine']) == set(MACHINE_KEYS), name

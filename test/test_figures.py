@@ -66,3 +66,14 @@ def test_the_readme_is_left_alone_without_markers_and_only_the_block_is_rewritte
     assert text.startswith('before\n<!-- figures:begin -->\n') and text.endswith('<!-- figures:end -->\nafter\n')
     assert 'stale' not in text and 'docs/figures.md' in text
     assert FIGURES['main'](['--check', '--page', str(page), '--readme', str(marked)]) == 0
+
+
+def test_the_page_needs_nothing_but_the_standard_library():
+    """`make figures` runs with the system's python3, no venv: figures.py imports only the standard library."""
+    import ast
+    import sys
+
+    tree = ast.parse((REPO / 'benchmarks' / 'figures.py').read_text())
+    names = {a.name.split('.')[0] for n in ast.walk(tree) if isinstance(n, ast.Import) for a in n.names}
+    names |= {n.module.split('.')[0] for n in ast.walk(tree) if isinstance(n, ast.ImportFrom) and n.module}
+    assert names and names <= set(sys.stdlib_module_names) | {'__future__'}, names - set(sys.stdlib_module_names)
