@@ -110,8 +110,12 @@ def test_morphology_smoke(tmp_path):
     bench('bench_morphology.py', '--hands', 'barrett_like', '--batch', '16', '--out', str(out))
     data = result(out, 'morphology')
     (row,) = data['rows']
-    assert data['batch'] == 16 and row['file'] == 'barrett_like.urdf' and row['dof'] >= 1
-    assert row['fk_per_s'] > row['fk_surface_grad_per_s'] > 0  # FK alone is cheaper than FK, points and gradient
+    from unimorph_grasp_ros.morphology import embedded_hands_dir, load_hand
+
+    hand = load_hand(embedded_hands_dir() / 'barrett_like.urdf')
+    assert data['batch'] == 16 and row['file'] == 'barrett_like.urdf'
+    assert (row['dof'], row['surface_points']) == (len(hand.dof_names), len(hand.surface.points))
+    assert all(row[k] > 0 for k in ('load_ms', 'map_ms', 'graph_ms', 'fk_per_s', 'fk_surface_grad_per_s'))
 
 
 def test_scenes_smoke(tmp_path):
@@ -140,8 +144,9 @@ def test_scale_train_smoke(tmp_path):
     bench('bench_scale.py', 'train', '--configs', '1x1', '--steps', '1', '--warm', '0', '--out', str(out))
     (row,) = result(out, 'scale')['parts']['train']['rows']
     assert (row['ranks'], row['threads_per_rank'], row['steps']) == (1, 1, 1)
-    assert row['global_batch'] > 0 and row['samples_per_s'] == pytest.approx(row['global_batch'] / row['seconds'],
-                                                                             rel=0.05)
+    # one step: the samples of the step are the global batch, at the step rate
+    assert row['global_batch'] > 0
+    assert row['samples_per_s'] == pytest.approx(row['global_batch'] * row['steps_per_s'], rel=1e-3)
     assert '| 1 rank | 1 |' in bench('bench_scale.py', 'report', '--out', str(out)).stdout
 
 

@@ -30,7 +30,10 @@ def test_node_latency_smoke(tmp_path):
     (req,) = row['requests']
     assert (row['planner'], row['hand'], row['complete']) == ('optimization', 'barrett_like', '1/1'), req
     assert row['p50'] == pytest.approx(req['seconds'])
-    assert 0.0 < req['sampling'] + req['verification'] <= req['node_total'] <= req['seconds']
+    # the node's own clock inside the client's; proposing the next part may overlap verification, so each stage
+    # (not their sum) is within the node's total
+    assert 0.0 < req['node_total'] <= req['seconds']
+    assert all(0.0 <= req[k] <= req['node_total'] for k in ('sampling', 'verification', 'preprocess')), req
 
 
 def test_node_action_smoke(tmp_path):
