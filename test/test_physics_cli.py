@@ -6,7 +6,6 @@ import json
 
 import numpy as np
 import trimesh
-from calibration_grasps import GraspBuilder
 from PIL import Image
 
 from unimorph_grasp_ros.cli import main
@@ -14,6 +13,7 @@ from unimorph_grasp_ros.morphology import embedded_hands_dir, load_hand
 from unimorph_grasp_ros.physics import GraspCandidate, make_object
 from unimorph_grasp_ros.physics.grasps_io import load_grasps, save_grasps
 from unimorph_grasp_ros.physics.render_grasp import OBJECT_RGBA
+from unimorph_harness.calibration_grasps import GraspBuilder
 from unimorph_harness.pictures import colour_pixels, framing_problems, panels
 
 URDF = embedded_hands_dir() / 'barrett_like.urdf'
