@@ -41,7 +41,7 @@ class FinetuneSettings:
     grasps_per_object: int = 16
     #: share of the training objects drawn from the base dataset (0: the hand's data alone). 0: on the real Allegro
     #: a 0.25 replay was level or worse (robust passes of 192 held-out proposals, 15 min: pure 23 vs 26, node 93 vs
-    #: 96; 100 steps: 23 vs 29, 73 vs 82 of 160; benchmarks/results/specialize/allegro_hand.json)
+    #: 96; 100 steps: 23 vs 29, 73 vs 82 of 160; docs/decisions.md)
     replay: float = 0.0
     replay_hands: int = 8  # base-dataset hands the replay draws from
     cloud_points: int = 2048
