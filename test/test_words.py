@@ -18,7 +18,7 @@ REPO = Path(__file__).resolve().parents[1]
 
 #: (pattern, what it is about); case-insensitive, matched per line
 MAKING = [
-    (r'\bsessions?\s*#?\d+', 'a numbered work period'),
+    (r'(?<![a-z])sessions?[\s_-]*#?\d+', 'a numbered work period'),
     (r"\b(this|that|another|other|next|previous|earlier|later|parallel|each|every|one|helper|a new)\s+sessions?\b"
      r"(?![_(=]|\s+(id|group|leader)\b)", 'a work period'),
     (r"\bsession's\b", 'a work period'),
@@ -63,7 +63,8 @@ def making_words(text: str) -> list[tuple[int, str, str]]:
 
 
 @pytest.mark.parametrize('text, hits', [
-    ('measured in session 18 on 2 cores', 1), ('Session 16 (2026-12-22): root variants', 1),
+    ('measured in session 18 on 2 cores', 1), ('--out results/node_latency_session18.json', 1),
+    ('Session 16 (2026-12-22): root variants', 1),
     ('this session\'s machine', 1), ('see docs/CONTRIBUTING_SESSION.md', 1), ('written by helper-4', 1),
     ('on a lent machine', 1), ('targets (issue 12)', 1), ('another session is rewriting it', 1),
     ('Popen(cmd, start_new_session=True)', 0), ('a helper thread builds the field', 0), ('torch device cuda:0', 0),
