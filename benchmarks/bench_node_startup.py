@@ -28,7 +28,7 @@ from unimorph_grasp_ros.local_dds import isolated_ros_env, random_domain
 
 
 def command(preload: str, importtime: bool = False) -> list[str]:
-    from node_harness import server_executable  # test/ is on the path once startup is imported
+    from unimorph_harness.node_harness import server_executable
 
     exe = str(server_executable())
     flags = ['-X', 'importtime'] if importtime else []

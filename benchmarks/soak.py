@@ -413,7 +413,7 @@ def main() -> int:
     domain = isolate_dds()
     print(f'soak: {args.requests} requests, seed {args.seed}, ROS_DOMAIN_ID {domain}, logs in {work}', flush=True)
 
-    from node_harness import TOOLS, DescriptionPublisher, Proc, ServerProc
+    from unimorph_harness.node_harness import TOOLS, DescriptionPublisher, Proc, ServerProc
 
     from unimorph_grasp_ros.morphology import embedded_hands_dir
 

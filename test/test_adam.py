@@ -6,9 +6,12 @@ from __future__ import annotations
 import subprocess
 import sys
 
+import pytest
 import torch
 
 from unimorph_grasp_ros.synthesis.adam import Adam
+
+pytestmark = pytest.mark.unit
 
 
 def test_adam_matches_torch_adam_exactly():

@@ -17,6 +17,8 @@ from unimorph_grasp_ros.synthesis.energy import ObjectField, hand_state, self_pe
 from unimorph_grasp_ros.synthesis.handinfo import hand_info
 from unimorph_grasp_ros.synthesis.optimizer import OptimizerConfig, optimize
 
+pytestmark = pytest.mark.integration
+
 
 def _info(name: str):
     return hand_info(load_hand(embedded_hands_dir() / f'{name}.urdf'))

@@ -18,6 +18,8 @@ from unimorph_grasp_ros.model.scheduler import DDIMScheduler
 from unimorph_grasp_ros.morphology import EMBEDDED_HANDS, embedded_hands_dir, load_hand
 from unimorph_grasp_ros.planning.wrist_rotations import uniform_rotations
 
+pytestmark = pytest.mark.integration
+
 
 @pytest.fixture(scope='module')
 def model():

@@ -8,10 +8,13 @@ import json
 import shutil
 import subprocess
 
-from conftest import REPO, shared_hand
+import pytest
 
 from unimorph_grasp_ros.cli import main
 from unimorph_grasp_ros.morphology import SLOT_NAMES
+from unimorph_harness.paths import REPO
+
+pytestmark = pytest.mark.integration
 
 
 def _cli() -> str:
@@ -19,7 +22,7 @@ def _cli() -> str:
     return shutil.which('unimorph-grasp') or str(installed)
 
 
-def test_hand_json_lists_all_slots(capsys):
+def test_hand_json_lists_all_slots(capsys, shared_hand):
     assert main(['hand', str(shared_hand('allegro_hand')), '--json']) == 0
     data = json.loads(capsys.readouterr().out)
     assert data['dof'] == 16
@@ -30,7 +33,7 @@ def test_hand_json_lists_all_slots(capsys):
     assert by_slot['WRJ1']['joint'] is None
 
 
-def test_hand_table_and_png(tmp_path):
+def test_hand_table_and_png(tmp_path, shared_hand):
     png = tmp_path / 'hand.png'
     out = subprocess.run([_cli(), 'hand', str(shared_hand('barrett_hand')), '--png', str(png)],
                          capture_output=True, text=True, check=True)

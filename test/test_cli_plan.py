@@ -5,11 +5,14 @@ from __future__ import annotations
 import json
 
 import numpy as np
+import pytest
 
 from unimorph_grasp_ros.cli import main
 from unimorph_grasp_ros.morphology import embedded_hands_dir, load_hand
 from unimorph_grasp_ros.synthesis.catalog import object_scale, scaled_mesh
 from unimorph_grasp_ros.synthesis.handinfo import hand_info
+
+pytestmark = pytest.mark.integration
 
 URDF = embedded_hands_dir() / 'barrett_like.urdf'
 

@@ -1,9 +1,12 @@
 """Normals estimated from a bare cloud match the true outward normals of simple shapes."""
 
 import numpy as np
+import pytest
 import trimesh
 
 from unimorph_grasp_ros.clouds.normals import estimate_normals
+
+pytestmark = pytest.mark.unit
 
 
 def test_sphere_and_box_normals_point_outward():

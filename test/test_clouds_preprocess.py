@@ -17,6 +17,8 @@ from unimorph_grasp_ros.clouds.preprocess import (
     voxel_downsample,
 )
 
+pytestmark = pytest.mark.unit
+
 
 def sphere(n: int, radius: float, center, rng) -> np.ndarray:
     v = rng.normal(size=(n, 3))

@@ -3,8 +3,11 @@
 from __future__ import annotations
 
 import numpy as np
+import pytest
 
 from unimorph_grasp_ros.clouds.sampling import farthest_point_indices
+
+pytestmark = pytest.mark.unit
 
 
 def test_farthest_point_sampling_covers_better_than_random():

@@ -14,7 +14,8 @@ import json
 import numpy as np
 import pytest
 import torch
-from diffusion_reference import (
+
+from unimorph_harness.diffusion_reference import (
     OPTIONS,
     PATH,
     SAMPLES,
@@ -26,6 +27,8 @@ from diffusion_reference import (
     seed_of,
     verdicts,
 )
+
+pytestmark = pytest.mark.integration
 
 REFERENCE = np.load(PATH)
 RECORDED = json.loads(str(REFERENCE['environment']))

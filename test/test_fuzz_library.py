@@ -17,7 +17,7 @@ from unimorph_grasp_ros.clouds.preprocess import CloudConfig
 from unimorph_grasp_ros.grasp_service import HandOptions
 from unimorph_grasp_ros.morphology import embedded_hands_dir
 
-pytestmark = pytest.mark.timeout(600)
+pytestmark = [pytest.mark.integration, pytest.mark.timeout(600)]
 FUZZ = settings(max_examples=150, derandomize=True, database=None, deadline=None,
                 suppress_health_check=list(HealthCheck))
 CASE_S = 5.0  # per-case bound at the library boundary (measured: < 1 s apart from first imports)

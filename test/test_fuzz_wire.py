@@ -7,25 +7,17 @@ serving and without a traceback at the end. Fixed seed, bounded examples; benchm
 from __future__ import annotations
 
 import time
-from pathlib import Path
 
 import hostile
-import node_harness
 import pytest
 from hypothesis import HealthCheck, given, settings
-from node_harness import ServerProc
 
 from unimorph_grasp_ros.morphology import embedded_hands_dir
+from unimorph_harness.node_harness import ServerProc
 
-pytestmark = pytest.mark.timeout(900)
-ros_domain = node_harness.ros_domain
+pytestmark = [pytest.mark.system, pytest.mark.timeout(900)]
 WIRE = settings(max_examples=40, derandomize=True, database=None, deadline=None,
                 suppress_health_check=list(HealthCheck))
-
-
-@pytest.fixture(scope='module')
-def logs(tmp_path_factory) -> Path:
-    return tmp_path_factory.mktemp('fuzz_wire')
 
 
 @pytest.fixture(scope='module')

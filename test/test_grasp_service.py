@@ -22,6 +22,8 @@ from unimorph_grasp_ros.grasp_service.request import resolve, round_seed
 from unimorph_grasp_ros.grasp_service.verifiers import VerifierCache
 from unimorph_grasp_ros.planning import PlannedGrasp
 
+pytestmark = pytest.mark.unit
+
 PLANNERS, PROFILES = ['diffusion', 'optimization', 'auto'], ('paper', 'robust')
 
 

@@ -18,6 +18,8 @@ from unimorph_grasp_ros.model.checkpoint import CheckpointError, load_model
 from unimorph_grasp_ros.morphology import embedded_hands_dir
 from unimorph_grasp_ros.planning import PlannedGrasp
 
+pytestmark = pytest.mark.integration
+
 SETTINGS = Settings(cloud=CloudConfig(voxel_size=0.0), timeout=10.0)
 
 

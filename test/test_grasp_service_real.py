@@ -8,7 +8,6 @@ import time
 
 import numpy as np
 import pytest
-from arm_description import ARM_JOINTS, FLANGE_TO_HAND_RPY, FLANGE_TO_HAND_XYZ, arm_with_hand
 from scipy.spatial.transform import Rotation
 
 from unimorph_grasp_ros.clouds.preprocess import CloudConfig
@@ -16,8 +15,9 @@ from unimorph_grasp_ros.grasp_service import GraspRequest, GraspService, HandOpt
 from unimorph_grasp_ros.morphology import embedded_hands_dir
 from unimorph_grasp_ros.morphology.hand_builder import rpy_matrix
 from unimorph_grasp_ros.planning import make_planner
+from unimorph_harness.arm_description import ARM_JOINTS, FLANGE_TO_HAND_RPY, FLANGE_TO_HAND_XYZ, arm_with_hand
 
-pytestmark = pytest.mark.timeout(600)
+pytestmark = [pytest.mark.integration, pytest.mark.timeout(600)]
 OBJECT_CENTER = np.array([0.42, -0.07, 0.55])
 SETTINGS = Settings(verifier_workers=2, cloud=CloudConfig(voxel_size=0.0), timeout=120.0)
 

@@ -20,6 +20,8 @@ from unimorph_grasp_ros.morphology import EMBEDDED_GRIPPERS, embedded_hands_dir,
 from unimorph_grasp_ros.morphology.closing import closing_directions
 from unimorph_grasp_ros.physics import GraspCandidate, Verifier, VerifierConfig, make_object
 
+pytestmark = pytest.mark.integration
+
 ACTUATED = {'two_finger_like': 'left_knuckle_joint', 'parallel_jaw_like': 'left_jaw_joint'}
 PADS = {'two_finger_like': ('left_pad', 'right_pad'), 'parallel_jaw_like': ('left_jaw', 'right_jaw')}
 

@@ -5,6 +5,7 @@ left as they are."""
 from __future__ import annotations
 
 import numpy as np
+import pytest
 import torch
 from scipy.spatial.transform import Rotation
 
@@ -19,6 +20,8 @@ from unimorph_grasp_ros.planning.hand_frame import (
     root_pose,
 )
 from unimorph_grasp_ros.synthesis.handinfo import hand_info
+
+pytestmark = pytest.mark.unit
 
 A = TRAINING_APPROACH / np.linalg.norm(TRAINING_APPROACH)
 

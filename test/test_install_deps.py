@@ -10,7 +10,8 @@ import importlib.metadata as md
 import importlib.util
 
 import pytest
-from install_meta import (
+
+from unimorph_harness.install_meta import (
     CLONE_DIR,
     PACKAGE_XML,
     PYTHON_SET,
@@ -25,6 +26,8 @@ from install_meta import (
     third_party_imports,
     top_level_modules,
 )
+
+pytestmark = pytest.mark.unit
 
 # Build tools in the ROS set besides the ros-* wheels: a ROS install brings them itself (colcon for the build,
 # catkin_pkg for package.xml, empy and lark for rosidl), so the workspace path must not need them from requirements.txt.

@@ -18,12 +18,13 @@ import sysconfig
 from collections.abc import Iterator
 from pathlib import Path
 
-import node_harness
 import pytest
-from install_meta import CLONE_DIR, REPO, read_package_xml, readme_recipe
-from node_harness import Proc, ServerProc, server_executable
 
-ros_domain = node_harness.ros_domain  # fixture: fresh ROS_DOMAIN_ID + loopback DDS for this module
+from unimorph_harness.install_meta import CLONE_DIR, REPO, read_package_xml, readme_recipe
+from unimorph_harness.node_harness import Proc, ServerProc, server_executable
+
+pytestmark = pytest.mark.system
+
 
 # Run by the scratch venv's Python: what it resolves (first distribution of each name wins, as imports do), where rclpy
 # comes from, and a hash of every file of the watched ROS distributions.

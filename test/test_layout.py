@@ -17,6 +17,8 @@ from pathlib import Path
 
 import pytest
 
+pytestmark = pytest.mark.integration
+
 REPO = Path(__file__).resolve().parents[1]
 PKG = 'unimorph_grasp_ros'
 BASE = {'clouds', 'deadline', 'ray_tasks'}  # shared utilities every room may use

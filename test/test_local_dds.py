@@ -9,6 +9,8 @@ import pytest
 
 from unimorph_grasp_ros.local_dds import isolate_dds, isolated_ros_env, localhost_profile, random_domain
 
+pytestmark = pytest.mark.unit
+
 
 def test_profile_keeps_udp_on_loopback():
     root = ET.parse(localhost_profile()).getroot()

@@ -4,9 +4,9 @@
 from __future__ import annotations
 
 import numpy as np
+import pytest
 import torch
 import trimesh
-from conftest import shared_hand
 
 from unimorph_grasp_ros.clouds.normals import estimate_normals
 from unimorph_grasp_ros.model.contact import PALM_TOKEN, ContactEncoder, HandGeometry, contact_inputs
@@ -32,6 +32,8 @@ from unimorph_grasp_ros.morphology.rotations import (
     quaternion_to_matrix,
     rot6d_to_matrix,
 )
+
+pytestmark = pytest.mark.unit
 
 torch.manual_seed(0)
 
@@ -205,7 +207,7 @@ def test_sampling_is_seeded_and_conditions_on_rotation():
     assert not torch.allclose(run(R.flip(0), 0), a)  # another rotation, another object view
 
 
-def test_kinematic_tree_loss_weights_proximal_joints_more():
+def test_kinematic_tree_loss_weights_proximal_joints_more(shared_hand):
     hand = load_hand(shared_hand('shadow_hand'))
     mb = MorphologyBatch.from_graph(hand.graph)
     w = torch.as_tensor(hand.graph.loss_weights, dtype=torch.float32)[None]
@@ -217,7 +219,7 @@ def test_kinematic_tree_loss_weights_proximal_joints_more():
     assert kinematic_tree_loss(prox, x0, mask, w, lo, hi) > kinematic_tree_loss(dist, x0, mask, w, lo, hi)
 
 
-def test_physics_losses_see_penetration_contact_and_self_collision():
+def test_physics_losses_see_penetration_contact_and_self_collision(shared_hand):
     hand = load_hand(shared_hand('allegro_hand'))
     surf = HandGeometry(hand, max_points=128)
     q24 = torch.zeros(1, 24)

@@ -6,7 +6,6 @@ import numpy as np
 import pytest
 import torch
 import yourdfpy
-from conftest import SHARED_HANDS, fresh_urdf_model, shared_hand
 
 from unimorph_grasp_ros.morphology import (
     SLOT_NAMES,
@@ -16,6 +15,10 @@ from unimorph_grasp_ros.morphology import (
     load_hand,
 )
 from unimorph_grasp_ros.morphology.features import UNREACHABLE
+from unimorph_harness.paths import SHARED_HANDS
+from unimorph_harness.urdf_reference import fresh_urdf_model
+
+pytestmark = pytest.mark.unit
 
 EXPECTED = {
     'shadow_hand': {n: n for n in SLOT_NAMES},  # vendor joint names are the Shadow slot names
@@ -56,7 +59,7 @@ def mimic_gripper() -> str:
 
 
 @pytest.mark.parametrize('name', sorted(EXPECTED))
-def test_shared_hands_map_without_override(name):
+def test_shared_hands_map_without_override(name, shared_hand):
     hand = load_hand(shared_hand(name))
     got = {s: j for s, j in hand.mapping.as_dict().items() if j is not None}
     assert got == EXPECTED[name]
@@ -86,7 +89,7 @@ def _fk_check(hand, n=8, seed=0):
 
 
 @pytest.mark.parametrize('name', sorted(EXPECTED))
-def test_fk_matches_yourdfpy(name):
+def test_fk_matches_yourdfpy(name, shared_hand):
     _fk_check(load_hand(shared_hand(name)))
 
 
@@ -106,7 +109,7 @@ def test_mimic_joints_are_coupled_not_slots(tmp_path):
 
 
 @pytest.mark.parametrize('name', sorted(EXPECTED))
-def test_canonical_round_trip_is_exact(name):
+def test_canonical_round_trip_is_exact(name, shared_hand):
     hand = load_hand(shared_hand(name))
     rng = np.random.default_rng(1)
     q = hand.expand_mimic(rng.uniform(hand.lower, hand.upper, size=(5, len(hand.joint_names))))
@@ -117,7 +120,7 @@ def test_canonical_round_trip_is_exact(name):
     assert torch.equal(hand.canonical_to_joints(hand.joints_to_canonical(qt)), qt)
 
 
-def test_graph_matrices_and_loss_weights():
+def test_graph_matrices_and_loss_weights(shared_hand):
     hand = load_hand(shared_hand('shadow_hand'))
     g = hand.graph
     idx = {n: i for i, n in enumerate(SLOT_NAMES)}
@@ -138,7 +141,7 @@ def test_graph_matrices_and_loss_weights():
     assert np.all(barrett.loss_weights[~barrett.mask] == 0)
 
 
-def test_features_are_the_papers_11_numbers():
+def test_features_are_the_papers_11_numbers(shared_hand):
     hand = load_hand(shared_hand('allegro_hand'))
     f = hand.graph.features[SLOT_NAMES.index('FFJ3')]
     joint = hand.tree.joints['joint_1.0']
@@ -147,7 +150,7 @@ def test_features_are_the_papers_11_numbers():
     assert np.all(f[0:3] > 0.005)  # a real link bounding box in metres
 
 
-def test_override_pins_the_mapping(tmp_path):
+def test_override_pins_the_mapping(tmp_path, shared_hand):
     from unimorph_grasp_ros.morphology import load_override
     path = tmp_path / 'swap.yaml'
     path.write_text('fingers:\n  thumb: [finger_1_prox_joint, finger_1_med_joint, finger_1_dist_joint]\n'
@@ -162,7 +165,7 @@ def test_override_pins_the_mapping(tmp_path):
         load_hand(shared_hand('barrett_hand'), override=load_override(bad))
 
 
-def test_surface_points_are_deterministic_with_link_ids():
+def test_surface_points_are_deterministic_with_link_ids(shared_hand):
     a = load_hand(shared_hand('allegro_hand'), num_surface_points=512).surface
     b = load_hand(shared_hand('allegro_hand'), num_surface_points=500).surface
     assert len(a.points) == 512 and len(b.points) == 500
@@ -216,7 +219,7 @@ def test_missing_mesh_and_search_paths(tmp_path):
     assert isinstance(loaded.model, yourdfpy.URDF)
 
 
-def test_string_and_path_give_the_same_hand():
+def test_string_and_path_give_the_same_hand(shared_hand):
     path = shared_hand('barrett_hand')
     by_path = load_hand(path)
     by_text = load_hand(path.read_text(), mesh_search_paths=[path.parent])

@@ -5,12 +5,20 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from arm_description import ARM_JOINTS, FLANGE_TO_HAND_RPY, FLANGE_TO_HAND_XYZ, arm_with_hand, hand_root_link
 from lxml import etree
 
 from unimorph_grasp_ros.morphology import UnsupportedHandError, embedded_hands_dir, load_hand
 from unimorph_grasp_ros.morphology.description import RobotDescription
 from unimorph_grasp_ros.morphology.hand_builder import rpy_matrix
+from unimorph_harness.arm_description import (
+    ARM_JOINTS,
+    FLANGE_TO_HAND_RPY,
+    FLANGE_TO_HAND_XYZ,
+    arm_with_hand,
+    hand_root_link,
+)
+
+pytestmark = pytest.mark.unit
 
 
 def _flange_to_hand() -> np.ndarray:

@@ -8,11 +8,13 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from conftest import fresh_urdf_model
 
 from unimorph_grasp_ros.morphology import embedded_hands_dir, load_hand
 from unimorph_grasp_ros.morphology.closing import closing_directions
 from unimorph_grasp_ros.morphology.variants import finger_frame, fingertip, replace_finger
+from unimorph_harness.urdf_reference import fresh_urdf_model
+
+pytestmark = pytest.mark.unit
 
 HANDS = ('barrett_like', 'allegro_like', 'shadow_like')
 

@@ -21,6 +21,8 @@ import msg_adapters as ma
 from unimorph_grasp_interfaces.srv import GenerateGrasps
 from unimorph_grasp_ros.planning import PlannedGrasp
 
+pytestmark = pytest.mark.unit
+
 R = GenerateGrasps.Response
 STRUCT = {PointField.INT8: 'b', PointField.UINT8: 'B', PointField.INT16: 'h', PointField.UINT16: 'H',
           PointField.INT32: 'i', PointField.UINT32: 'I', PointField.FLOAT32: 'f', PointField.FLOAT64: 'd'}

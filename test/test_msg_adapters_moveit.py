@@ -13,6 +13,8 @@ from std_msgs.msg import Header
 
 import msg_adapters.moveit as mv
 
+pytestmark = pytest.mark.unit
+
 # moveit_msgs/msg/Grasp.msg and GripperTranslation.msg (Jazzy), field lines only
 MOVEIT_GRASP_LAYOUT = """
 string id

@@ -8,45 +8,21 @@ from __future__ import annotations
 import re
 import signal
 
-import node_harness
 import pytest
 import yaml
-from node_harness import REPO, ClientProc, DescriptionPublisher, Ros2, ros2_cli_environment, wait_for_output
 
 from unimorph_grasp_ros.morphology import embedded_hands_dir
+from unimorph_harness.node_harness import (
+    REPO,
+    ClientProc,
+    DescriptionPublisher,
+    wait_for_output,
+)
 
-pytestmark = pytest.mark.timeout(600)
-ros_domain = node_harness.ros_domain
+pytestmark = [pytest.mark.system, pytest.mark.timeout(600)]
 HAND = 'barrett_like'
 CLOUD_TOPIC = '/camera/object/points'
 FRAME = 'camera_depth_optical_frame'
-
-
-@pytest.fixture(scope='module')
-def logs(tmp_path_factory):
-    return tmp_path_factory.mktemp('node_cli')
-
-
-@pytest.fixture(scope='module')
-def ros2(ros_domain, logs):
-    additions, why = ros2_cli_environment()
-    if additions is None:
-        pytest.skip(why)
-    tools = Ros2(additions, logs)
-    yield tools
-    tools.stop_daemon()
-
-
-@pytest.fixture(scope='module')
-def cloud_file(logs):
-    import numpy as np
-
-    from unimorph_grasp_ros.synthesis.catalog import sample_cloud, scaled_mesh
-
-    pts, _ = sample_cloud(scaled_mesh('pb_duck', 0.08), 2048, seed=0)
-    path = logs / 'duck.npy'
-    np.save(path, pts.astype(np.float64) + np.array([0.4, 0.0, 0.5]))
-    return path
 
 
 @pytest.fixture(scope='module')

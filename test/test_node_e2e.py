@@ -12,14 +12,21 @@ import os
 import signal
 from pathlib import Path
 
-import node_harness
 import numpy as np
 import pytest
 from lxml import etree
-from node_harness import REPO, ClientProc, DescriptionPublisher, ServerProc, server_executable
 
 from unimorph_grasp_ros.morphology import embedded_hands_dir, load_hand
 from unimorph_grasp_ros.morphology.hand_builder import rpy_matrix
+from unimorph_harness.node_harness import (
+    CLOUD_CENTER,
+    CLOUD_FRAME,
+    REPO,
+    ClientProc,
+    DescriptionPublisher,
+    ServerProc,
+    server_executable,
+)
 
 
 def _planner_missing() -> str:
@@ -34,15 +41,14 @@ def _planner_missing() -> str:
     return ''
 
 
-pytestmark = pytest.mark.timeout(300)
-ros_domain = node_harness.ros_domain  # fixture: fresh ROS_DOMAIN_ID + loopback DDS for this module
+pytestmark = [pytest.mark.system, pytest.mark.timeout(300)]
 
 OK, NO_HAND, NO_CLOUD, INVALID_CLOUD, TIMEOUT, BUSY, INVALID_REQUEST, CANCELED = 0, 1, 2, 3, 5, 6, 8, 9
 GOAL_SUCCEEDED, GOAL_CANCELED = 4, 5  # action_msgs/GoalStatus
 HANDS = ['barrett_like', 'allegro_like', 'shadow_like']
 FAST_HAND = 'barrett_like'  # fewest joints: used where the hand does not matter
-FRAME = 'camera_depth_optical_frame'
-OBJECT_CENTER = np.array([0.42, -0.07, 0.55])  # the object is somewhere in the camera's frame, not at its origin
+FRAME = CLOUD_FRAME
+OBJECT_CENTER = np.array(CLOUD_CENTER)  # the cloud_file fixture's duck
 NUM_GRASPS, NUM_SAMPLES = 2, 32
 SERVER_PARAMS = {'verifier.workers': 2, 'voxel_size': 0.0, 'timeout': 240.0, 'num_samples': NUM_SAMPLES}
 
@@ -87,22 +93,6 @@ def pose_matrix(pose: dict) -> np.ndarray:
 
 
 @pytest.fixture(scope='module')
-def logs(tmp_path_factory) -> Path:
-    return tmp_path_factory.mktemp('node_e2e')
-
-
-@pytest.fixture(scope='module')
-def cloud_file(logs) -> Path:
-    """2048 surface points of pybullet_data's duck, 8 cm long, placed at OBJECT_CENTER in the camera frame."""
-    from unimorph_grasp_ros.synthesis.catalog import sample_cloud, scaled_mesh
-
-    pts, _ = sample_cloud(scaled_mesh('pb_duck', 0.08), 2048, seed=0)
-    path = logs / 'duck.npy'
-    np.save(path, pts.astype(np.float64) + OBJECT_CENTER)
-    return path
-
-
-@pytest.fixture(scope='module')
 def server(ros_domain, logs):
     if _planner_missing():
         pytest.skip(_planner_missing())
@@ -111,21 +101,6 @@ def server(ros_domain, logs):
     yield srv
     if srv.alive():
         srv.stop()
-
-
-@pytest.fixture(scope='module')
-def client(server, logs):
-    c = ClientProc(logs)
-    c.wait_ready()
-    yield c
-    c.close()
-
-
-@pytest.fixture(scope='module')
-def descriptions(ros_domain, logs):
-    d = DescriptionPublisher(logs)
-    yield d
-    d.stop()
 
 
 def use_hand(descriptions: DescriptionPublisher, client: ClientProc, path: Path) -> dict:
@@ -427,7 +402,7 @@ def test_late_joiners_get_the_last_result(client, cloud_file):
 def test_a_full_robot_description_with_hand_root_link(client, descriptions, cloud_file, logs):
     """An authored 6-joint arm with the Barrett-like hand under its flange: hand_root_link selects the hand;
     no arm joint appears anywhere, and pose_link = the flange reports the flange's pose."""
-    from arm_description import ARM_JOINTS, FLANGE_TO_HAND_RPY, FLANGE_TO_HAND_XYZ, arm_with_hand
+    from unimorph_harness.arm_description import ARM_JOINTS, FLANGE_TO_HAND_RPY, FLANGE_TO_HAND_XYZ, arm_with_hand
 
     arm = logs / 'arm_with_barrett.urdf'
     arm.write_text(arm_with_hand(FAST_HAND))

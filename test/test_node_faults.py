@@ -20,23 +20,26 @@ import json
 import os
 import signal
 import subprocess
-import sys
 import threading
 import time
 from pathlib import Path
 
-import node_harness
 import numpy as np
 import proc_stats
 import pytest
-from node_harness import TOOLS, ClientProc, DescriptionPublisher, Proc, server_executable
 
 from unimorph_grasp_ros.morphology import embedded_hands_dir
+from unimorph_harness.node_harness import (
+    ClientProc,
+    DescriptionPublisher,
+    Proc,
+    harness_command,
+    server_executable,
+    write_duck_cloud,
+)
 
-pytestmark = pytest.mark.timeout(300)
-ros_domain = node_harness.ros_domain
+pytestmark = [pytest.mark.system, pytest.mark.timeout(300)]
 OK, NO_CLOUD, FAILED = 0, 2, 7
-OBJECT_CENTER = np.array([0.42, -0.07, 0.55])
 PARAMS = {'verifier.workers': 2, 'voxel_size': 0.0, 'max_points': 1024, 'verifier.profile': 'paper'}
 # a verifying request that keeps the workers busy for several seconds (paper profile: one run per candidate)
 LONG = {'num_grasps': 40, 'num_samples': 16, 'timeout': 12.0, 'verify': True, 'seed': 3}
@@ -114,18 +117,9 @@ def gone_within(pids: list[int], seconds: float) -> list[int]:
 
 
 @pytest.fixture(scope='module')
-def logs(tmp_path_factory) -> Path:
-    return tmp_path_factory.mktemp('node_faults')
-
-
-@pytest.fixture(scope='module')
 def cloud_file(logs) -> Path:
-    from unimorph_grasp_ros.synthesis.catalog import sample_cloud, scaled_mesh
-
-    pts, _ = sample_cloud(scaled_mesh('pb_duck', 0.08), 1024, seed=0)
-    path = logs / 'duck.npy'
-    np.save(path, pts.astype(np.float64) + OBJECT_CENTER)
-    return path
+    """The duck in 1024 points: the node's flood and kill faults need no more."""
+    return write_duck_cloud(logs / 'duck.npy', points=1024)
 
 
 @pytest.fixture(scope='module')
@@ -237,8 +231,8 @@ def test_a_urdf_update_mid_request_finishes_on_the_old_hand(server, client, desc
 
 def test_a_cloud_flood_keeps_the_latest_and_memory_bounded(server, client, cloud_file, logs):
     before = proc_stats.sample(server.p.pid).rss_mb
-    flood = Proc([sys.executable, str(TOOLS.parent / 'load_tools.py'), 'stream-clouds', str(cloud_file), '--rate',
-                  '200', '--reliable'], logs, 'flood')
+    flood = Proc(harness_command('load_tools', 'stream-clouds', str(cloud_file), '--rate', '200', '--reliable'), logs,
+                 'flood')
     peak = before
     quick = {'num_grasps': 1, 'num_samples': 4, 'timeout': 3.0, 'verify': False}
     try:

@@ -16,27 +16,23 @@ import re
 import signal
 import threading
 import time
-from pathlib import Path
 
-import node_harness
 import proc_stats
 import pytest
 import yaml
-from node_harness import (
+
+from unimorph_grasp_ros.morphology import embedded_hands_dir
+from unimorph_harness.node_harness import (
     REPO,
     ClientProc,
     DescriptionPublisher,
     Proc,
     Ros2,
-    ros2_cli_environment,
     server_executable,
     wait_for_output,
 )
 
-from unimorph_grasp_ros.morphology import embedded_hands_dir
-
-pytestmark = pytest.mark.timeout(600)
-ros_domain = node_harness.ros_domain
+pytestmark = [pytest.mark.system, pytest.mark.timeout(600)]
 NODE = 'lc_grasp'
 HAND = 'barrett_like'
 FRAME = 'camera_depth_optical_frame'
@@ -44,40 +40,6 @@ OK, FAILED, CANCELED = 0, 7, 9
 GOAL_CANCELED = 5  # action_msgs/GoalStatus
 PARAMS = ('-p', 'autostart:=false', '-p', 'verifier.workers:=2', '-p', 'voxel_size:=0.0', '-p', 'timeout:=240.0')
 INACTIVE = f'node inactive: activate it (ros2 lifecycle set /{NODE} activate)'
-
-
-@pytest.fixture(scope='module')
-def logs(tmp_path_factory) -> Path:
-    return tmp_path_factory.mktemp('node_lifecycle')
-
-
-@pytest.fixture(scope='module')
-def ros2(ros_domain, logs):
-    additions, why = ros2_cli_environment()
-    if additions is None:
-        pytest.skip(why)
-    tools = Ros2(additions, logs)
-    yield tools
-    tools.stop_daemon()
-
-
-@pytest.fixture(scope='module')
-def cloud_file(logs) -> Path:
-    import numpy as np
-
-    from unimorph_grasp_ros.synthesis.catalog import sample_cloud, scaled_mesh
-
-    pts, _ = sample_cloud(scaled_mesh('pb_duck', 0.08), 2048, seed=0)
-    path = logs / 'duck.npy'
-    np.save(path, pts.astype(np.float64) + np.array([0.42, -0.07, 0.55]))
-    return path
-
-
-@pytest.fixture(scope='module')
-def descriptions(ros_domain, logs):
-    d = DescriptionPublisher(logs)
-    yield d
-    d.stop()
 
 
 @pytest.fixture(scope='module')

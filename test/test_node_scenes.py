@@ -7,27 +7,19 @@ from __future__ import annotations
 
 import json
 import subprocess
-import sys
 from pathlib import Path
 
-import node_harness
 import numpy as np
 import pytest
 from lxml import etree
-from node_harness import REPO, DescriptionPublisher, ServerProc
 
 from unimorph_grasp_ros.morphology import EMBEDDED_GRIPPERS, embedded_hands_dir, load_hand
 from unimorph_grasp_ros.planning.scene import SupportPlane, approach_cone, hand_points
+from unimorph_harness.node_harness import REPO, ServerProc, harness_command
 
-pytestmark = pytest.mark.timeout(600)
-ros_domain = node_harness.ros_domain
+pytestmark = [pytest.mark.system, pytest.mark.timeout(600)]
 SERVER_PARAMS = {'verifier.workers': 2, 'voxel_size': 0.003, 'timeout': 240.0, 'num_samples': 32,
                  'remove_table': True, 'verifier.profile': 'paper'}
-
-
-@pytest.fixture(scope='module')
-def logs(tmp_path_factory) -> Path:
-    return tmp_path_factory.mktemp('node_scenes')
 
 
 @pytest.fixture(scope='module')
@@ -37,13 +29,6 @@ def server(ros_domain, logs):
     yield srv
     if srv.alive():
         srv.stop()
-
-
-@pytest.fixture(scope='module')
-def descriptions(ros_domain, logs):
-    d = DescriptionPublisher(logs)
-    yield d
-    d.stop()
 
 
 @pytest.fixture(scope='module')
@@ -60,8 +45,8 @@ def call(server, descriptions, logs: Path, hand: str, cloud: np.ndarray, **spec)
     path = logs / f'{hand}_request.json'
     path.write_text(json.dumps({'hand': hand, 'cloud': str(logs / f'{hand}_cloud.npy'), 'num_grasps': 2,
                                 'seed': 4, **spec}))
-    out = subprocess.run([sys.executable, str(REPO / 'test' / 'scene_client.py'), str(path)], capture_output=True,
-                         text=True, timeout=580)
+    out = subprocess.run(harness_command('scene_client', str(path)), capture_output=True, text=True, timeout=580,
+                         cwd=REPO)
     assert out.returncode == 0, out.stderr[-3000:]
     assert server.alive(), server.stderr()[-3000:]
     return json.loads(out.stdout.strip().splitlines()[-1])

@@ -7,16 +7,14 @@ from __future__ import annotations
 
 from pathlib import Path
 
-import node_harness
 import numpy as np
 import pytest
 import trimesh
-from node_harness import ClientProc, DescriptionPublisher, ServerProc
 
 from unimorph_grasp_ros.morphology import embedded_hands_dir
+from unimorph_harness.node_harness import ClientProc, DescriptionPublisher, ServerProc
 
-pytestmark = pytest.mark.timeout(600)
-ros_domain = node_harness.ros_domain
+pytestmark = [pytest.mark.system, pytest.mark.timeout(600)]
 
 OK, NO_HAND = 0, 1
 STAGE_WAITING_FOR_HAND = 3  # PlanGrasps.Feedback
@@ -28,11 +26,6 @@ FULL_CLOUDS = {  # shape, where the frame origin is
     'cylinder at its base': (lambda: trimesh.creation.cylinder(radius=0.03, height=0.08, sections=48), 'base'),
     'box at a corner': (lambda: trimesh.creation.box(extents=(0.05, 0.04, 0.07)), 'corner'),
 }
-
-
-@pytest.fixture(scope='module')
-def logs(tmp_path_factory) -> Path:
-    return tmp_path_factory.mktemp('node_setups')
 
 
 def object_cloud(logs: Path, name: str) -> Path:
@@ -76,21 +69,6 @@ def server(ros_domain, logs):
     yield srv
     if srv.alive():
         srv.stop()
-
-
-@pytest.fixture(scope='module')
-def client(server, logs):
-    c = ClientProc(logs)
-    c.wait_ready()
-    yield c
-    c.close()
-
-
-@pytest.fixture(scope='module')
-def descriptions(ros_domain, logs):
-    d = DescriptionPublisher(logs)
-    yield d
-    d.stop()
 
 
 def test_without_any_description_the_goal_waits_then_says_why(client, logs):

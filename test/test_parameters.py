@@ -18,6 +18,8 @@ from unimorph_grasp_ros.grasp_service import parameters as schema
 from unimorph_grasp_ros.grasp_service.scene_input import SceneSettings, scene_settings
 from unimorph_grasp_ros.grasp_service.serving import BUSY, Serving
 
+pytestmark = pytest.mark.unit
+
 REPO = __import__('pathlib').Path(__file__).resolve().parents[1]
 
 

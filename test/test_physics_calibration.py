@@ -17,6 +17,8 @@ from unimorph_grasp_ros.morphology import embedded_hands_dir, load_hand
 from unimorph_grasp_ros.morphology.closing import closing_directions
 from unimorph_grasp_ros.physics import GraspCandidate, Verifier, VerifierConfig, make_object
 
+pytestmark = pytest.mark.integration
+
 # box edge per hand: the three-finger hand spans wider, and closes one finger short on a 4 cm box; on a 4 cm box
 # allegro_like's built grasp is marginal (paper displacement 14 mm of the 20 allowed, one robust perturbation lost
 # the object on some machines), on 4.5 cm it holds to 1 mm in both profiles

@@ -12,7 +12,7 @@ import pytest
 from unimorph_grasp_ros.deadline import Deadline
 from unimorph_grasp_ros.morphology import embedded_hands_dir, load_hand
 
-pytestmark = pytest.mark.timeout(300)
+pytestmark = [pytest.mark.integration, pytest.mark.timeout(300)]
 
 
 @pytest.fixture(scope='module')

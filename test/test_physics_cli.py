@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 
 import numpy as np
+import pytest
 import trimesh
 from calibration_grasps import GraspBuilder
 from PIL import Image
@@ -13,6 +14,8 @@ from unimorph_grasp_ros.cli import main
 from unimorph_grasp_ros.morphology import embedded_hands_dir, load_hand
 from unimorph_grasp_ros.physics import GraspCandidate, make_object
 from unimorph_grasp_ros.physics.grasps_io import load_grasps, save_grasps
+
+pytestmark = pytest.mark.integration
 
 URDF = embedded_hands_dir() / 'barrett_like.urdf'
 

@@ -9,6 +9,8 @@ import torch
 from unimorph_grasp_ros.morphology import embedded_hands_dir, load_hand
 from unimorph_grasp_ros.morphology.closing import closing_directions, grasp_centre, multi_finger_joints
 
+pytestmark = pytest.mark.unit
+
 
 def _hand(name: str):
     return load_hand(embedded_hands_dir() / f'{name}.urdf')

@@ -15,7 +15,7 @@ from proc_stats import alive
 
 from unimorph_grasp_ros.morphology import embedded_hands_dir, load_hand
 
-pytestmark = pytest.mark.timeout(300)
+pytestmark = [pytest.mark.integration, pytest.mark.timeout(300)]
 
 
 @pytest.fixture(scope='module')

@@ -11,6 +11,8 @@ from unimorph_grasp_ros.physics.shapes import from_cloud
 from unimorph_grasp_ros.physics.shapes.from_cloud import CLOUD_SHAPES
 from unimorph_grasp_ros.physics.shapes.sim_object import load_points
 
+pytestmark = pytest.mark.unit
+
 BOX = (0.05, 0.04, 0.06)
 
 

@@ -6,9 +6,12 @@ runs are measured in benchmarks/study_settle.py, docs/verifier.md "Settle window
 from __future__ import annotations
 
 import numpy as np
+import pytest
 
 from unimorph_grasp_ros.physics.sim.config import VerifierConfig
 from unimorph_grasp_ros.physics.sim.settle import SettleDetector
+
+pytestmark = pytest.mark.unit
 
 
 class TremblingWorld:

@@ -15,6 +15,8 @@ from unimorph_grasp_ros.physics.parts_builder import build_parts
 from unimorph_grasp_ros.physics.sim.bullet import pb
 from unimorph_grasp_ros.physics.sim.world import World
 
+pytestmark = pytest.mark.integration
+
 
 @pytest.mark.parametrize('name', ['shadow_like', 'barrett_like'])
 def test_split_world_reproduces_forward_kinematics(name):
@@ -76,8 +78,7 @@ def test_object_frame_is_kept_with_an_offset_centre_of_mass():
     world.close()
 
 
-def test_vendor_mesh_hulls_are_thinned(tmp_path):
-    from conftest import shared_hand
+def test_vendor_mesh_hulls_are_thinned(tmp_path, shared_hand):
 
     hand = load_hand(shared_hand('shadow_hand'))
     parts = build_parts(hand, VerifierConfig.paper())

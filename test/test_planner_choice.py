@@ -14,6 +14,8 @@ from unimorph_grasp_ros.grasp_service.choice import AUTO, PLANNER_KEY, PlannerCh
 from unimorph_grasp_ros.grasp_service.core import planner_names
 from unimorph_grasp_ros.planning import PlannedGrasp
 
+pytestmark = pytest.mark.unit
+
 
 class _Hand:
     def __init__(self, sha1: str):

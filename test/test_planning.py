@@ -14,6 +14,8 @@ from unimorph_grasp_ros.physics.task_builder import make_tasks
 from unimorph_grasp_ros.planning import available_planners, make_planner, planner_class
 from unimorph_grasp_ros.planning.pregrasp import object_in_root_frames, pre_grasp
 
+pytestmark = pytest.mark.integration
+
 
 def test_planners_by_name():
     assert 'optimization' in available_planners()

@@ -22,6 +22,8 @@ from unimorph_grasp_ros.planning.wrist_rotations import ApproachCone, rotation_p
 from unimorph_grasp_ros.synthesis.handinfo import hand_info
 from unimorph_grasp_ros.training.train import TrainConfig, Trainer
 
+pytestmark = pytest.mark.integration
+
 
 @pytest.fixture(scope='module')
 def tiny_checkpoint(tmp_path_factory):

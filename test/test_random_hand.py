@@ -16,6 +16,8 @@ from unimorph_grasp_ros.morphology import FINGER_RANGES, load_hand
 from unimorph_grasp_ros.morphology.random_hand import coupled_hand, random_hand, random_hand_with_fingers
 from unimorph_grasp_ros.synthesis.generate import resolve_hands
 
+pytestmark = pytest.mark.integration
+
 SEEDS = range(30)
 
 

@@ -21,7 +21,7 @@ from unimorph_grasp_ros.grasp_service import GraspRequest, GraspService, HandOpt
 from unimorph_grasp_ros.morphology import embedded_hands_dir
 from unimorph_grasp_ros.planning import make_planner
 
-pytestmark = pytest.mark.timeout(600)
+pytestmark = [pytest.mark.integration, pytest.mark.timeout(600)]
 REFERENCE = Path(__file__).parent / 'data' / 'reference_grasps.json'
 HANDS = ('barrett_like', 'allegro_like', 'shadow_like')
 PLANNERS = ('optimization', 'diffusion')

@@ -9,7 +9,6 @@ import math
 import numpy as np
 import pytest
 import torch
-from conftest import REPO
 from test_training import SMALL, tiny_set
 
 from unimorph_grasp_ros.model.checkpoint import SPREAD_TOLERANCE, TRAINING_APPROACH, TRAINING_SPREAD, load_model
@@ -19,6 +18,9 @@ from unimorph_grasp_ros.planning.diffusion import DiffusionPlanner
 from unimorph_grasp_ros.training.batches import ObjectGroupedSampler
 from unimorph_grasp_ros.training.root_variants import random_rotations, training_frame, with_root_variants
 from unimorph_grasp_ros.training.train import TrainConfig, Trainer
+from unimorph_harness.paths import REPO
+
+pytestmark = pytest.mark.integration
 
 
 def _world_links(hand, position, rotation, q):

@@ -10,6 +10,8 @@ from unimorph_grasp_ros.model.pose import X_DIM
 from unimorph_grasp_ros.model.sampling import sample
 from unimorph_grasp_ros.model.scheduler import PREDICTIONS, DDIMScheduler, DDPMScheduler, NoiseSchedule
 
+pytestmark = pytest.mark.unit
+
 
 class Oracle:
     """The exact network for one known x0: at every (x_t, t) it outputs the target that maps x0 to x_t, and it

@@ -18,6 +18,8 @@ import pytest
 
 from unimorph_grasp_ros.ray_tasks import FAULT_ENV
 
+pytestmark = pytest.mark.system
+
 REPO = Path(__file__).resolve().parents[1]
 HANDS = ('barrett_like', 'allegro_like')
 # 2 hands x 2 objects, one object per shard: 4 shards of ~0.5 s each

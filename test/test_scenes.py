@@ -44,7 +44,7 @@ from unimorph_grasp_ros.planning.scene import (
     propose_in_scene,
 )
 
-pytestmark = pytest.mark.timeout(600)
+pytestmark = [pytest.mark.integration, pytest.mark.timeout(600)]
 
 
 @pytest.fixture(scope='module')

@@ -12,11 +12,11 @@ import sys
 
 import pytest
 import torch
-from node_harness import REPO
 
 from unimorph_grasp_ros.server import EXECUTOR_THREADS
+from unimorph_harness.node_harness import REPO
 
-pytestmark = pytest.mark.timeout(400)
+pytestmark = [pytest.mark.system, pytest.mark.timeout(400)]
 RSS_GROWTH_MB = 150.0  # measured growth over such runs: 10-60 MB (the second hand's model and caches included)
 # Threads the node creates lazily, so a short warm-up may not have seen them yet: the executor's pool grows to
 # EXECUTOR_THREADS as callbacks overlap, and each thread that first runs torch gets its own intra-op team

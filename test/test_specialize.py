@@ -7,12 +7,10 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-import node_harness
 import numpy as np
 import pytest
 import torch
 import trimesh
-from mesh_hands import meshed_hand
 
 from unimorph_grasp_ros.cli import main as cli_main
 from unimorph_grasp_ros.grasp_service.hands import description_sha1 as node_key
@@ -21,6 +19,9 @@ from unimorph_grasp_ros.morphology import embedded_hands_dir
 from unimorph_grasp_ros.specialization import registry
 from unimorph_grasp_ros.specialization.config import EvalSettings, FinetuneSettings, SpecializeConfig, SynthesisSettings
 from unimorph_grasp_ros.specialization.pipeline import Specialization
+from unimorph_harness.mesh_hands import meshed_hand
+
+pytestmark = pytest.mark.system
 
 TINY = dict(minutes=5.0, workers=1, threads=2,
             synthesis=SynthesisSettings(max_objects=2, grasps_per_object=4, candidates=8, steps=30, shard_size=1),
@@ -224,14 +225,13 @@ def test_the_service_plans_a_hand_on_its_own_weights_and_every_other_hand_on_the
         svc.close()
 
 
-ros_domain = node_harness.ros_domain  # fixture: fresh ROS_DOMAIN_ID + loopback DDS for this module's processes
 
 
 def test_the_node_started_with_the_folder_plans_that_hand_on_its_own_weights(small_run, ros_domain, tmp_path):
     """The small run's checkpoint in a folder the node is started with (`checkpoint_dir`): requests for that hand
     run on it, another hand's on the base weights, and each result says which. The tiny run's held-out evaluation
     (one object, two samples) is noise either way, so its record is set to say it won in the node's setting."""
-    from node_harness import ClientProc, DescriptionPublisher, ServerProc
+    from unimorph_harness.node_harness import ClientProc, DescriptionPublisher, ServerProc
 
     urdf, run, _ = small_run
     folder = tmp_path / 'ckpts'

@@ -18,6 +18,8 @@ from unimorph_grasp_ros.synthesis.dataset import load_records, plan_shards, unpa
 from unimorph_grasp_ros.synthesis.engine import EngineConfig, ObjectResult, _records
 from unimorph_grasp_ros.synthesis.optimizer import Candidates
 
+pytestmark = pytest.mark.integration
+
 
 def test_object_set_and_fixed_splits():
     objs = O.all_objects()
@@ -124,9 +126,8 @@ def test_cli_dry_run(tmp_path, capsys):
 def test_synthesize_and_train_a_urdf_whose_meshes_are_relative_to_it(tmp_path, monkeypatch):
     """The usual user hand: a URDF file naming its meshes by paths relative to itself, given as a relative path
     from another working folder; synthesis (workers and all) and training find the meshes as `plan --urdf` does."""
-    from mesh_hands import meshed_hand
-
     from unimorph_grasp_ros.training.data import training_set
+    from unimorph_harness.mesh_hands import meshed_hand
     urdf = meshed_hand(tmp_path / 'hand')
     assert 'filename="meshes/' in urdf.read_text()
     monkeypatch.chdir(tmp_path)
@@ -144,9 +145,8 @@ def test_synthesize_and_train_a_urdf_whose_meshes_are_relative_to_it(tmp_path, m
     assert cli_main(['synthesize', '--resume', '--out', str(out), '--workers', '1', '--no-progress']) == 0
 
 
-def test_synthesize_plans_a_real_hand_whose_meshes_sit_beside_its_urdf(tmp_path, monkeypatch, capsys):
+def test_synthesize_plans_a_real_hand_whose_meshes_sit_beside_its_urdf(tmp_path, monkeypatch, capsys, shared_hand):
     """A vendor hand folder as users have them (URDF + meshes/ with relative paths), from another folder."""
-    from conftest import shared_hand
 
     urdf = shared_hand('allegro_hand')
     monkeypatch.chdir(tmp_path)

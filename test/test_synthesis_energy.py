@@ -6,7 +6,6 @@ import numpy as np
 import pytest
 import torch
 import trimesh
-from conftest import shared_hand
 from scipy.spatial import cKDTree
 
 from unimorph_grasp_ros.morphology import embedded_hands_dir, load_hand
@@ -19,6 +18,8 @@ from unimorph_grasp_ros.synthesis.energy import (
     force_closure,
 )
 from unimorph_grasp_ros.synthesis.optimizer import contact_groups, initial_poses
+
+pytestmark = pytest.mark.unit
 
 BOX = (0.08, 0.06, 0.05)
 
@@ -207,7 +208,7 @@ def test_hand_info_is_derived_from_geometry(name):
     assert d[1] < d[0]
 
 
-def test_penetration_points_keep_the_fingers_share():
+def test_penetration_points_keep_the_fingers_share(shared_hand):
     """A link behind the palm gets no more points than the largest finger link, so the fingers keep their share: the
     vendor Shadow forearm is two thirds of that hand's surface (the area-shared sample gave each finger link 2-10 of
     384 points, and pybullet found those links inside the object in a third of the optimizer's proposals). Every link

@@ -10,6 +10,8 @@ from unimorph_grasp_ros.planning import available_planners, make_planner
 from unimorph_grasp_ros.synthesis import EngineConfig, OptimizerConfig, synthesize_object
 from unimorph_grasp_ros.synthesis.catalog import sample_cloud, scaled_mesh
 
+pytestmark = pytest.mark.integration
+
 FAST = EngineConfig(candidates=24, grasps_per_object=1, optimizer=OptimizerConfig(steps=120))
 
 

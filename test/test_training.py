@@ -18,6 +18,8 @@ from unimorph_grasp_ros.training.batches import ObjectGroupedSampler, TrainingSe
 from unimorph_grasp_ros.training.probe import probe_set, run_probe
 from unimorph_grasp_ros.training.train import TrainConfig, Trainer, sample_timesteps
 
+pytestmark = pytest.mark.integration
+
 SMALL = ModelConfig(dim=32, heads=4, morph_layers=1, denoiser_blocks=2, num_points=256, hand_points=64)
 
 

@@ -15,11 +15,13 @@ from pathlib import Path
 
 import pytest
 import torch
-from install_meta import closure, top_level_modules
 from packaging.requirements import Requirement
 
 from unimorph_grasp_ros.cli import main as cli_main
 from unimorph_grasp_ros.training.bundle import LIBRARIES, REQUIRES, ROOT
+from unimorph_harness.install_meta import closure, top_level_modules
+
+pytestmark = pytest.mark.system
 
 REPO = Path(__file__).resolve().parents[1]
 

@@ -18,6 +18,8 @@ from unimorph_grasp_ros.model.point_transformer import PointIndices
 from unimorph_grasp_ros.training.batches import Batch, ObjectGroupedSampler
 from unimorph_grasp_ros.training.train import TrainConfig, Trainer
 
+pytestmark = pytest.mark.system
+
 STEPS = 3
 # One process on the doubled batch against two ranks on its halves: the same mean loss and, after DDP's average,
 # the same gradient, summed in another order (float32 rounding, ~1e-7 relative per operation), and AdamW magnifies

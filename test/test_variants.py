@@ -8,7 +8,6 @@ from pathlib import Path
 import numpy as np
 import pytest
 import torch
-from conftest import fresh_urdf_model, shared_hand
 from lxml import etree
 
 from unimorph_grasp_ros.morphology import FINGER_RANGES, SLOT_NAMES, embedded_hands_dir, load_hand
@@ -22,6 +21,9 @@ from unimorph_grasp_ros.morphology.variants import (
     scale_fingers,
     strip_mapping,
 )
+from unimorph_harness.urdf_reference import fresh_urdf_model
+
+pytestmark = pytest.mark.unit
 
 
 def embedded(name: str):
@@ -204,7 +206,7 @@ def _meshes_absolute(text: str) -> None:
 
 
 @pytest.mark.parametrize('name', VENDOR)
-def test_vendor_hand_variants_map(name):
+def test_vendor_hand_variants_map(name, shared_hand):
     hand = load_hand(shared_hand(name))
     fingers = list(hand.mapping.fingers)
     removed = 'middle' if 'middle' in fingers else fingers[-1]

@@ -17,12 +17,10 @@ import rclpy
 from geometry_msgs.msg import Point, Vector3
 from rclpy.node import Node
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from ros_tools import LATCHED, response_to_json  # noqa: E402
-
-import msg_adapters as ma  # noqa: E402
-from unimorph_grasp_interfaces.msg import HandStatus  # noqa: E402
-from unimorph_grasp_interfaces.srv import GenerateGrasps  # noqa: E402
+import msg_adapters as ma
+from unimorph_grasp_interfaces.msg import HandStatus
+from unimorph_grasp_interfaces.srv import GenerateGrasps
+from unimorph_harness.ros_tools import LATCHED, response_to_json
 
 
 def cloud_message(arr: np.ndarray, frame_id: str):

@@ -8,7 +8,7 @@ paper's pure sampling (20 steps, physics guidance); on one hand and object, ever
 (fewer steps, no guidance, ancestral sampling, guidance before refinement, a start from noised optimizer hands,
 re-rooting, an approach cone).
 
-  source scripts/env.sh && python test/diffusion_reference.py            # writes test/data/diffusion_reference.npz
+  source scripts/env.sh && python -m unimorph_harness.diffusion_reference   # writes test/data/diffusion_reference.npz
 """
 
 from __future__ import annotations
@@ -26,8 +26,9 @@ from unimorph_grasp_ros.planning.diffusion import DiffusionPlanner
 from unimorph_grasp_ros.planning.wrist_rotations import ApproachCone
 from unimorph_grasp_ros.synthesis.catalog import object_scale, sample_cloud, scaled_mesh
 from unimorph_grasp_ros.synthesis.handinfo import hand_info
+from unimorph_harness.paths import REPO
 
-PATH = Path(__file__).resolve().parent / 'data' / 'diffusion_reference.npz'
+PATH = REPO / 'test' / 'data' / 'diffusion_reference.npz'
 OBJECTS = ('box_04', 'ru_008')  # test split: a primitive and a random mesh
 SAMPLES = 8
 #: planner settings run on every hand and object (the node's and the paper's)

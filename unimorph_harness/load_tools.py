@@ -1,20 +1,20 @@
 """Load-generating ROS processes for the soak benchmark and the fault tests (each runs as its own process, over DDS).
 
-  python test/load_tools.py stream-clouds CLOUD.npy [CLOUD2.npy ...] --rate HZ [--seconds S] [--switch-every S]
-                                           [--topic T] [--frame F] [--reliable]
+  python -m unimorph_harness.load_tools stream-clouds CLOUD.npy [CLOUD2.npy ...] --rate HZ [--seconds S]
+                                        [--switch-every S] [--topic T] [--frame F] [--reliable]
       Publishes PointCloud2 messages at HZ (a camera: sensor-data QoS unless --reliable), cycling through the given
       clouds every --switch-every seconds. Message k carries header.stamp.sec = k + 1 (nanosec 0), so whoever gets a
       result can tell which message the node used. Prints one JSON line per second ({"published": n, "rate": hz})
       and, at SIGINT/SIGTERM or after --seconds, {"done": true, "published": n, "last_stamp": k}.
 
-  python test/load_tools.py fuzz-client [--node unimorph_grasp]
+  python -m unimorph_harness.load_tools fuzz-client [--node unimorph_grasp]
       Reads one JSON command per line, answers one JSON line (latency = client seconds from call to answer):
         {"op": "cloud", "spec": <hostile.cloud_specs spec> | "five_million", "request": {...}, "wait": s}
         {"op": "request", "request": {...}, "via": "service"|"action", "cancel_after": s|null, "wait": s}
         {"op": "urdf", "text": "...", "wait": s}     publish on robot_description, wait for its ~/hand_status
         {"op": "quit"}
-      Messages are built from the specs by test/hostile.py, so the test process (hypothesis) and this process
-      agree on what was sent.
+      Messages are built from the specs by unimorph_harness/hostile.py, so the test process (hypothesis) and this
+      process agree on what was sent.
 
 The timing loop sleeps to absolute deadlines (no drift); when one message takes longer than the period it does not
 try to catch up (a camera drops frames too), and the achieved rate is reported.
@@ -25,9 +25,7 @@ from __future__ import annotations
 import argparse
 import json
 import signal
-import sys
 import time
-from pathlib import Path
 
 import numpy as np
 import rclpy
@@ -36,11 +34,8 @@ from rclpy.qos import QoSProfile, ReliabilityPolicy, qos_profile_sensor_data
 from sensor_msgs.msg import PointCloud2
 from std_msgs.msg import Header
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from ros_tools import serve_commands  # noqa: E402
-
-import msg_adapters as ma  # noqa: E402
+import msg_adapters as ma
+from unimorph_harness.ros_tools import serve_commands
 
 
 def stream_clouds(files: list[str], rate: float, seconds: float, switch_every: float, topic: str, frame: str,
@@ -129,7 +124,7 @@ class FuzzClient:
         return future.result() if future.done() else None
 
     def _fill(self, req, fields: dict):
-        import hostile
+        from unimorph_harness import hostile
         for k, v in hostile.request_fields(fields).items():
             setattr(req, k, v)
         return req
@@ -141,7 +136,7 @@ class FuzzClient:
                 'latency': time.monotonic() - t0}
 
     def op_cloud(self, cmd: dict) -> dict:
-        import hostile
+        from unimorph_harness import hostile
         msg = hostile.five_million_points() if cmd['spec'] == 'five_million' else hostile.build_cloud(cmd['spec'])
         req = self._fill(self.Request(), {'num_grasps': 1, 'num_samples': 4, 'timeout': 2.0, 'verify': False,
                                           **cmd.get('request', {})})

@@ -19,7 +19,8 @@ from packaging.requirements import Requirement
 from packaging.utils import canonicalize_name
 from setuptools import find_packages
 
-REPO = Path(__file__).resolve().parents[1]
+from unimorph_harness.paths import REPO
+
 PYTHON_SET = REPO / 'requirements.txt'
 ROS_SET = REPO / 'requirements-ros.txt'
 PACKAGE_XML = REPO / 'package.xml'
@@ -79,9 +80,19 @@ def read_package_xml(path: Path = PACKAGE_XML) -> PackageDeps:
         build=names('build_depend', 'depend'), exec=names('exec_depend', 'depend'), test=names('test_depend'))
 
 
+def setup_excludes() -> list[str]:
+    """The `exclude` of setup.py's find_packages call, read from the file: the packages the install leaves out (the
+    tests and this harness)."""
+    tree = ast.parse((REPO / 'setup.py').read_text())
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Call) and getattr(node.func, 'id', None) == 'find_packages':
+            return next((ast.literal_eval(k.value) for k in node.keywords if k.arg == 'exclude'), [])
+    raise AssertionError('setup.py has no find_packages call')
+
+
 def own_packages() -> list[str]:
-    """Top-level packages that setup.py installs (same find_packages call), i.e. the node's run-time code."""
-    return sorted({p.split('.')[0] for p in find_packages(str(REPO), exclude=['test', 'test.*'])})
+    """Top-level packages that setup.py installs (the same find_packages call), i.e. the node's run-time code."""
+    return sorted({p.split('.')[0] for p in find_packages(str(REPO), exclude=setup_excludes())})
 
 
 def runtime_files() -> list[Path]:

@@ -1,7 +1,10 @@
-"""Process harness for tests that start ROS nodes: isolated DDS settings, the installed server, helper processes.
+"""Process harness for tests and benchmarks that start ROS nodes: the installed server, helper processes, the ros2
+command-line tools.
 
-Every process started here inherits ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST, the loopback-only Fast DDS profile
-and a ROS_DOMAIN_ID drawn per test module (`ros_domain` fixture), so parallel runs and other machines never cross.
+Every process started here inherits the environment of the process that starts it; tests run under the `ros_domain`
+fixture (test/conftest.py: ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST, the loopback-only Fast DDS profile and a
+ROS_DOMAIN_ID drawn per test module), so parallel runs and other machines never cross. Helper processes are modules
+of this package, started as `python -m unimorph_harness.<module>` (`harness_command`).
 """
 
 from __future__ import annotations
@@ -16,22 +19,32 @@ import threading
 import time
 from pathlib import Path
 
-import pytest
+from unimorph_harness.paths import REPO, SHARED
 
-from unimorph_grasp_ros.local_dds import isolated_ros_env, random_domain
-
-REPO = Path(__file__).resolve().parents[1]
-TOOLS = REPO / 'test' / 'ros_tools.py'
+#: the JSON-lines client and description publisher (ros_tools.py); run it through `harness_command`
+TOOLS = REPO / 'unimorph_harness' / 'ros_tools.py'
 
 
-@pytest.fixture(scope='module')
-def ros_domain():
-    """A fresh random ROS_DOMAIN_ID (and loopback-only DDS) for this test module and every process it starts."""
-    domain = random_domain(1, 101, avoid=os.environ.get('ROS_DOMAIN_ID'))
-    with pytest.MonkeyPatch.context() as mp:
-        for k, v in isolated_ros_env(domain).items():
-            mp.setenv(k, v)
-        yield domain
+#: where the requests' object lies in the camera frame: somewhere in view, not at the frame's origin
+CLOUD_CENTER = (0.42, -0.07, 0.55)
+CLOUD_FRAME = 'camera_depth_optical_frame'
+
+
+def write_duck_cloud(path: Path, points: int = 2048, center: tuple[float, float, float] = CLOUD_CENTER) -> Path:
+    """`points` surface points (seed 0) of pybullet_data's duck, 8 cm long, at `center`, saved as (N, 3) float64 .npy:
+    the cloud the node tests and benchmarks send."""
+    import numpy as np
+
+    from unimorph_grasp_ros.synthesis.catalog import sample_cloud, scaled_mesh
+
+    pts, _ = sample_cloud(scaled_mesh('pb_duck', 0.08), points, seed=0)
+    np.save(path, pts.astype(np.float64) + np.asarray(center))
+    return path
+
+
+def harness_command(module: str, *args: str) -> list[str]:
+    """The command line that runs harness module `module` (ros_tools, load_tools, scene_client) as a process."""
+    return [sys.executable, '-m', f'unimorph_harness.{module}', *args]
 
 
 def server_executable() -> Path:
@@ -121,7 +134,7 @@ class DescriptionPublisher:
         import hashlib
 
         if self.proc is None or not self.proc.alive():
-            self.proc = Proc([sys.executable, str(TOOLS), 'publish-description', '--stdin', str(urdf_file)],
+            self.proc = Proc(harness_command('ros_tools', 'publish-description', '--stdin', str(urdf_file)),
                              self.log_dir, 'description', stdin=True)
         else:
             self.proc.p.stdin.write((str(urdf_file) + '\n').encode())
@@ -135,10 +148,12 @@ class DescriptionPublisher:
 
 
 class ClientProc(Proc):
-    """The JSON-lines client process of ros_tools.py."""
+    """A JSON-lines client process: ros_tools.py's `client` by default, or another harness module's command that
+    speaks the same protocol (load_tools.py's `fuzz-client`)."""
 
-    def __init__(self, log_dir: Path, name: str = 'client', args: tuple[str, ...] = ()):
-        super().__init__([sys.executable, str(TOOLS), 'client', *args], log_dir, name, stdin=True)
+    def __init__(self, log_dir: Path, name: str = 'client', args: tuple[str, ...] = (),
+                 command: tuple[str, str] = ('ros_tools', 'client')):
+        super().__init__(harness_command(*command, *args), log_dir, name, stdin=True)
         self._out.close()  # stdout is read live through a pipe instead
         self.p.stdout = None
         self._lines: queue.Queue[str] = queue.Queue()
@@ -195,7 +210,7 @@ class ClientProc(Proc):
 
 # -- the real ROS 2 command-line tools -----------------------------------------------------------------------------
 
-SHARED_ROS2 = Path(os.environ.get('UNIMORPH_SHARED_DIR', REPO.parent / 'shared')) / 'ros2'
+SHARED_ROS2 = SHARED / 'ros2'
 ROS2_PREFIX = REPO / 'build' / 'ros2_tools'
 
 

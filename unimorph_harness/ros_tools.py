@@ -1,11 +1,11 @@
 """Helper ROS processes for the end-to-end tests (run as separate processes, talking to the node over DDS).
 
-  python test/ros_tools.py publish-description URDF_FILE [--topic T] [--stdin]
+  python -m unimorph_harness.ros_tools publish-description URDF_FILE [--topic T] [--stdin]
       Publishes the file's text on robot_description with transient-local QoS (as robot_state_publisher does)
       and stays alive so late subscribers still receive it; with --stdin, each further line names a file to
       publish next through the same writer. Prints `published <sha1>` each time.
 
-  python test/ros_tools.py client [--node unimorph_grasp] [--cloud-topic object_cloud]
+  python -m unimorph_harness.ros_tools client [--node unimorph_grasp] [--cloud-topic object_cloud]
       Reads one JSON command per line on stdin and answers one JSON line on stdout:
         {"op": "call", "request": {...}, "cloud": "x.npy"|null, "frame_id": "f", "wait": s}
         {"op": "calls", "requests": [{...}, ...]}             concurrent calls (BUSY behaviour)
@@ -47,14 +47,12 @@ from sensor_msgs.msg import JointState, PointCloud2
 from std_msgs.msg import Header, String
 from visualization_msgs.msg import MarkerArray
 
+import msg_adapters as ma
+from msg_adapters.moveit import executable_record
+from msg_adapters.results import hand_status_record
 from unimorph_grasp_interfaces.action import PlanGrasps
 from unimorph_grasp_interfaces.msg import GraspArray, HandStatus
 from unimorph_grasp_interfaces.srv import GenerateGrasps
-
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-import msg_adapters as ma  # noqa: E402
-from msg_adapters.moveit import executable_record  # noqa: E402
-from msg_adapters.results import hand_status_record  # noqa: E402
 
 LATCHED = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL, reliability=ReliabilityPolicy.RELIABLE)
 
