@@ -106,10 +106,9 @@ def library(n: dict[str, int], seed_value: int, work: Path) -> dict:
 
 
 def wire(n: dict[str, int], seed_value: int, work: Path) -> dict:
-    from unimorph_harness.node_harness import ServerProc
-
     from unimorph_grasp_ros.local_dds import isolate_dds
     from unimorph_grasp_ros.morphology import embedded_hands_dir
+    from unimorph_harness.node_harness import ServerProc
 
     isolate_dds()
     assets = hostile.mesh_assets(work / 'meshes')

@@ -413,9 +413,8 @@ def main() -> int:
     domain = isolate_dds()
     print(f'soak: {args.requests} requests, seed {args.seed}, ROS_DOMAIN_ID {domain}, logs in {work}', flush=True)
 
-    from unimorph_harness.node_harness import TOOLS, DescriptionPublisher, Proc, ServerProc
-
     from unimorph_grasp_ros.morphology import embedded_hands_dir
+    from unimorph_harness.node_harness import TOOLS, DescriptionPublisher, Proc, ServerProc
 
     stream_files, own_cloud = clouds(work, args.points)
     server = ServerProc(work, NODE_PARAMS)

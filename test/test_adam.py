@@ -1,10 +1,7 @@
-"""The optimizer's written-out Adam: the same numbers as torch.optim.Adam, and no torch._dynamo import (the 2 s
-that every node start paid for it)."""
+"""The optimizer's written-out Adam: the same numbers as torch.optim.Adam (that it keeps torch._dynamo unloaded, the
+2 s every node start paid for it: test_imports.py)."""
 
 from __future__ import annotations
-
-import subprocess
-import sys
 
 import pytest
 import torch
@@ -37,17 +34,3 @@ def test_a_tensor_without_gradient_is_left_alone():
     (2 * p).sum().backward()
     opt.step()
     assert torch.allclose(p.detach(), torch.full((3,), 0.9)) and torch.equal(q.detach(), torch.ones(2))
-
-
-def test_optimizing_grasps_imports_no_dynamo():
-    code = ('import sys, numpy as np\n'
-            'from unimorph_grasp_ros.morphology import embedded_hands_dir, load_hand\n'
-            'from unimorph_grasp_ros.planning.optimization import OptimizationPlanner\n'
-            'hand = load_hand(embedded_hands_dir() / "barrett_like.urdf")\n'
-            'rng = np.random.default_rng(0)\n'
-            'cloud = rng.normal(size=(512, 3)); cloud = 0.03 * cloud / np.linalg.norm(cloud, axis=1, keepdims=True)\n'
-            'assert OptimizationPlanner(steps=3).propose(hand, cloud, 4, seed=0) is not None\n'
-            'print("torch._dynamo" in sys.modules)\n')
-    out = subprocess.run([sys.executable, '-c', code], capture_output=True, text=True, timeout=120)
-    assert out.returncode == 0, out.stderr[-2000:]
-    assert out.stdout.strip().splitlines()[-1] == 'False'

@@ -38,7 +38,7 @@ def _cloud(mesh: trimesh.Trimesh) -> tuple[torch.Tensor, torch.Tensor]:
 def test_swapping_the_object_moves_the_samples_by_centimetres(model, name):
     """Same noise, same wrist rotations, another object: a 10 cm cube and a 5 cm sphere. Version 1 of the model
     moved its samples by <= 2 mm on any swap; measured with the step-6000 weights 4.1-5.0 cm, with the shipped
-    root-variant weights (session 16) 3.2-3.9 cm."""
+    root-variant weights 3.2-3.9 cm."""
     torch.set_num_threads(2)
     hand = load_hand(embedded_hands_dir() / f'{name}.urdf')
     geometry, morph = HandGeometry(hand, model.config.hand_points), MorphologyBatch.from_graph(hand.graph)

@@ -192,3 +192,9 @@ def test_auto_plans_with_the_real_planners_and_learns_from_the_verdicts(service,
     assert sum(after[n].passed - before[n].passed for n in after) == out.num_verified
     assert '(auto: ' in out.message
     assert service.planner(AUTO).planners['optimization'] is service.planner('optimization')  # one of each
+
+
+def test_the_service_puts_the_optimizer_first_in_auto(service):
+    from unimorph_grasp_ros.grasp_service.choice import AUTO, PREFERRED
+
+    assert next(iter(service.planner(AUTO).planners)) == PREFERRED == 'optimization'

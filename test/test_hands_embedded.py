@@ -15,10 +15,10 @@ import yourdfpy
 
 from unimorph_grasp_ros.morphology import SLOT_NAMES, embedded_hands_dir, load_hand
 from unimorph_grasp_ros.morphology.hand_builder import HandSpec, Joint, Shape, build_urdf, inertial
+from unimorph_harness.paths import REPO
 
 pytestmark = pytest.mark.integration
 
-REPO = Path(__file__).resolve().parents[1]
 NAMES = ('barrett_like', 'allegro_like', 'shadow_like')
 GRIPPERS = ('two_finger_like', 'parallel_jaw_like')
 

@@ -1,5 +1,6 @@
-"""The layout's rules, checked: imports flow one way, physics workers import no torch, nothing below the node
-imports rclpy, and every module says its job in its opening docstring.
+"""The layout's rules, checked on the source: imports flow one way, physics workers import no torch, nothing below
+the node imports rclpy, Ray is imported only where it is used, and every module says its job in its opening
+docstring (what the modules really load when they run: test_imports.py).
 
 Rooms (docs/architecture.md): server -> msg_adapters, grasp_service, planning -> model / synthesis / physics ->
 morphology; specialization (fine-tuning to one hand) sits beside grasp_service, which may read its checkpoint
@@ -10,16 +11,14 @@ processes import, use neither torch nor the morphology package.
 from __future__ import annotations
 
 import ast
-import subprocess
-import sys
-import textwrap
 from pathlib import Path
 
 import pytest
 
-pytestmark = pytest.mark.integration
+from unimorph_harness.paths import REPO
 
-REPO = Path(__file__).resolve().parents[1]
+pytestmark = pytest.mark.unit
+
 PKG = 'unimorph_grasp_ros'
 BASE = {'clouds', 'deadline', 'ray_tasks'}  # shared utilities every room may use
 BELOW_NODE = {'morphology', 'clouds', 'deadline', 'ray_tasks', 'physics', 'model', 'synthesis', 'training', 'planning',
@@ -45,8 +44,6 @@ ALLOWED: dict[str, set[str]] = {
     'server': BELOW_NODE | {'msg_adapters'},
     'msg_adapters': {'clouds', 'morphology', 'planning', 'grasp_service'},  # grasp_service: GraspRequest
 }
-# transitional aliases kept for files another session is rewriting; each names who still imports it
-TRANSITIONAL: dict[str, str] = {}
 
 
 def _room(module: str) -> str:
@@ -97,7 +94,7 @@ def test_imports_flow_one_way():
     bad = []
     for path, module in _modules():
         rel = str(path.relative_to(REPO))
-        if rel in TRANSITIONAL or module == PKG:
+        if module == PKG:
             continue
         room = _room(module)
         for target in _imports(path, module):
@@ -138,56 +135,7 @@ def test_ray_is_imported_only_inside_the_ray_paths_functions():
     assert not bad, f'ray imported outside the functions of ray_tasks.py: {bad}'
 
 
-@pytest.mark.timeout(300)
-def test_the_node_and_the_default_synthesis_never_load_ray(tmp_path):
-    """The node's module, the request path and a default (process-pool) synthesis run leave `ray` unloaded."""
-    loaded = _python(f"""
-        import sys
-        import unimorph_grasp_ros.server, unimorph_grasp_ros.grasp_service, unimorph_grasp_ros.ray_tasks
-        from unimorph_grasp_ros.cli import main
-        code = main(['synthesize', '--hands', 'barrett_like', '--objects-per-hand', '1', '--grasps-per-object', '1',
-                     '--candidates', '4', '--steps', '5', '--workers', '1', '--no-progress',
-                     '--out', {str(tmp_path / 'ds')!r}])
-        print(code, sorted(m for m in sys.modules if m == 'ray' or m.startswith('ray.')))""")
-    assert loaded.splitlines()[-1] == '0 []', loaded
-
-
 def test_every_module_says_its_job():
     missing = [str(p.relative_to(REPO)) for p, _ in _modules()
                if p.stat().st_size and not ast.get_docstring(ast.parse(p.read_text()))]
     assert not missing, f'modules without an opening docstring: {missing}'
-
-
-def _python(code: str) -> str:
-    out = subprocess.run([sys.executable, '-c', textwrap.dedent(code)], cwd=REPO, capture_output=True, text=True,
-                         timeout=300)
-    assert out.returncode == 0, out.stderr[-3000:]
-    return out.stdout.strip()
-
-
-def test_the_library_loads_without_rclpy():
-    modules = [m for _, m in _modules() if m.startswith(PKG) and _room(m) != 'server'
-               and not m.endswith('__main__')]
-    loaded = _python(f"""
-        import importlib, sys
-        for m in {modules!r}:
-            importlib.import_module(m)
-        print('rclpy' in sys.modules)""")
-    assert loaded == 'False', 'importing the library pulled in rclpy'
-
-
-@pytest.mark.timeout(300)
-def test_physics_workers_import_no_torch():
-    """A real pool: its workers build worlds and run a grasp, then report whether torch was ever imported."""
-    out = _python("""
-        import numpy as np, trimesh
-        from unimorph_grasp_ros.morphology import embedded_hands_dir, load_hand
-        from unimorph_grasp_ros.physics import GraspCandidate, Verifier, VerifierConfig, make_object
-        hand = load_hand(embedded_hands_dir() / 'barrett_like.urdf')
-        box = make_object(trimesh.creation.box(extents=(0.04,) * 3))
-        far = GraspCandidate(np.array([0.5, 0.0, 0.0]), np.array([0.0, 0.0, 0.0, 1.0]), hand.zero_joints())
-        with Verifier(hand, box, VerifierConfig.paper(), workers=2) as v:
-            v.verify([far] * 4)
-            probe = "sorted(m for m in ('torch', 'unimorph_grasp_ros.morphology') if m in __import__('sys').modules)"
-            print([v.pool.executor.submit(eval, probe).result() for _ in range(4)])""")
-    assert out == str([[]] * 4), f'modules loaded in the workers: {out}'

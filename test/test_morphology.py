@@ -241,24 +241,23 @@ def test_load_hand_reads_a_carried_mapping():
     assert 'unimorph_mapping' not in variant.xml and variant.mapping.source.startswith('<unimorph_mapping>')
 
 
-def test_unlimited_limits_written_as_huge_numbers_become_finite_spans():
-    """A URDF that writes "unlimited" as +-1e30 (found by the hand fuzzer: the diffusion planner decoded infinite
-    joints): revolute limits keep at most two turns either way, prismatic ones a metre, and both planners propose
-    finite grasps for the hand."""
+def huge_limits_hand_text() -> str:
+    """barrett_like with two joints' limits written as +-1e30 ("unlimited", as some exporters write it)."""
     import re
 
     from unimorph_grasp_ros.morphology import embedded_hands_dir
-    from unimorph_grasp_ros.planning import make_planner
-    from unimorph_grasp_ros.synthesis.catalog import sample_cloud, scaled_mesh
 
     text = (embedded_hands_dir() / 'barrett_like.urdf').read_text()
     text = re.sub(r'lower="[^"]*" upper="[^"]*"', 'lower="-1e30" upper="1e30"', text, count=2)
     assert text.count('1e30') == 4
-    hand = load_hand(text)
+    return text
+
+
+def test_unlimited_limits_written_as_huge_numbers_become_finite_spans():
+    """A URDF that writes "unlimited" as +-1e30 (found by the hand fuzzer: the diffusion planner decoded infinite
+    joints): revolute limits keep at most two turns either way, prismatic ones a metre (that both planners then
+    propose finite grasps for it: test_planning.py)."""
+    hand = load_hand(huge_limits_hand_text())
     assert np.isfinite(hand.lower).all() and np.isfinite(hand.upper).all()
     assert hand.lower.min() == pytest.approx(-2 * np.pi) and hand.upper.max() == pytest.approx(2 * np.pi)
     assert np.isfinite(hand.graph.features).all()
-    cloud = sample_cloud(scaled_mesh('pb_duck', 0.08), 1024, seed=0)[0].astype(np.float64)
-    for name in ('diffusion', 'optimization'):
-        grasps = make_planner(name).propose(hand, cloud, 4, seed=1)
-        assert grasps and all(np.isfinite(g.joints).all() and np.isfinite(g.position).all() for g in grasps), name

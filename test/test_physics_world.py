@@ -146,3 +146,24 @@ def test_a_run_gives_what_a_fresh_world_gives_whatever_ran_before():
         record(world, tasks[before])
         assert record(world, tasks[22]) == want, before
         world.close()
+
+
+def test_a_variant_hand_loads_in_pybullet(tmp_path):
+    """A zero-shot variant (shadow_like with allegro_like's index finger) is a URDF pybullet loads with its joints."""
+    import pybullet as p
+
+    from unimorph_grasp_ros.morphology.variants import replace_finger
+
+    shadow, allegro = (load_hand(embedded_hands_dir() / f'{n}.urdf') for n in ('shadow_like', 'allegro_like'))
+    variant = load_hand(replace_finger(shadow, 'index', allegro, 'index'))
+    path = tmp_path / 'variant.urdf'
+    path.write_text(variant.xml)
+    cid = p.connect(p.DIRECT)
+    try:
+        body = p.loadURDF(str(path), physicsClientId=cid)
+        count = p.getNumJoints(body, physicsClientId=cid)
+        names = {p.getJointInfo(body, j, physicsClientId=cid)[1].decode() for j in range(count)}
+    finally:
+        p.disconnect(cid)
+    assert set(variant.joint_names) <= names
+

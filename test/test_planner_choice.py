@@ -149,15 +149,3 @@ def test_auto_is_a_planner_name_and_needs_a_planner():
     assert AUTO in planner_names() and 'optimization' in planner_names()
     with pytest.raises(ValueError):
         PlannerChoice({})
-
-
-def test_the_service_puts_the_optimizer_first():
-    from unimorph_grasp_ros.grasp_service import GraspService
-    from unimorph_grasp_ros.grasp_service.choice import PREFERRED
-    from unimorph_grasp_ros.planning import make_planner
-
-    svc = GraspService(make_planner)
-    try:
-        assert next(iter(svc.planner(AUTO).planners)) == PREFERRED == 'optimization'
-    finally:
-        svc.close()

@@ -75,3 +75,19 @@ def test_the_object_field_started_early_is_the_one_the_planner_waits_for():
     key, future = optimization.start_object_field(pts, nrm)
     assert optimization.start_object_field(pts, nrm) == (key, future)  # under way or built: not started twice
     assert optimization.object_field(pts, nrm) is future.result()
+
+
+def test_both_planners_propose_finite_grasps_for_a_hand_written_with_huge_limits():
+    """A URDF that writes "unlimited" as +-1e30 (found by the hand fuzzer: the diffusion planner decoded infinite
+    joints): with the limits clipped to finite spans (test_morphology.py), both planners propose finite grasps."""
+    import re
+
+    from unimorph_grasp_ros.synthesis.catalog import sample_cloud, scaled_mesh
+
+    text = (embedded_hands_dir() / 'barrett_like.urdf').read_text()
+    hand = load_hand(re.sub(r'lower="[^"]*" upper="[^"]*"', 'lower="-1e30" upper="1e30"', text, count=2))
+    assert hand.upper.max() == pytest.approx(2 * np.pi)
+    cloud = sample_cloud(scaled_mesh('pb_duck', 0.08), 1024, seed=0)[0].astype(np.float64)
+    for name in ('diffusion', 'optimization'):
+        grasps = make_planner(name).propose(hand, cloud, 4, seed=1)
+        assert grasps and all(np.isfinite(g.joints).all() and np.isfinite(g.position).all() for g in grasps), name

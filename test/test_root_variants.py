@@ -109,7 +109,7 @@ def test_exports_carry_the_training_frame_and_the_planner_uses_it(tmp_path):
     planner = DiffusionPlanner(checkpoint=path, steps=2, refine_steps=0)
     assert np.allclose(planner.align_target, own['approach'])
     assert planner.align_spread == pytest.approx(own['spread'] + SPREAD_TOLERANCE)
-    shipped = DiffusionPlanner(steps=2, refine_steps=0)  # trained with root variants (session 11): its own hands
+    shipped = DiffusionPlanner(steps=2, refine_steps=0)  # trained with root variants: its own hands
     frame = load_model().meta['training_frame']
     assert shipped.align_spread == pytest.approx(frame['own_spread'] + SPREAD_TOLERANCE)
     assert frame['own_spread'] < math.radians(40) < math.pi / 2 < frame['spread']

@@ -17,10 +17,10 @@ import numpy as np
 import pytest
 
 from unimorph_grasp_ros.ray_tasks import FAULT_ENV
+from unimorph_harness.paths import REPO
 
 pytestmark = pytest.mark.system
 
-REPO = Path(__file__).resolve().parents[1]
 HANDS = ('barrett_like', 'allegro_like')
 # 2 hands x 2 objects, one object per shard: 4 shards of ~0.5 s each
 ARGS = ['synthesize', '--hands', *HANDS, '--objects-per-hand', '2', '--grasps-per-object', '2', '--candidates', '8',

@@ -90,8 +90,8 @@ def test_checkpoint_errors_are_clear(tmp_path):
 
 def test_the_loader_resolves_older_formats(tmp_path):
     """Formats training wrote over time load as one kind of model: a config without 'support' (exports before the
-    support embedding), fp16 weights, and a training frame of the hands' own frames, of all hands (session 11), or
-    none (the step-6000 constants)."""
+    support embedding), fp16 weights, and a training frame of the hands' own frames, of all hands (root-variant copies
+    included), or none (the step-6000 constants)."""
     from unimorph_grasp_ros.model.checkpoint import (
         SPREAD_TOLERANCE,
         TRAINING_APPROACH,

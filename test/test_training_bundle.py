@@ -20,10 +20,10 @@ from packaging.requirements import Requirement
 from unimorph_grasp_ros.cli import main as cli_main
 from unimorph_grasp_ros.training.bundle import LIBRARIES, REQUIRES, ROOT
 from unimorph_harness.install_meta import closure, top_level_modules
+from unimorph_harness.paths import REPO
 
 pytestmark = pytest.mark.system
 
-REPO = Path(__file__).resolve().parents[1]
 
 
 def _guard(allowed: set[str], bundle: Path) -> str:

@@ -166,8 +166,8 @@ def test_replace_keeps_mimic_couplings_and_checks_slot_room():
         replace_finger(barrett, 'index', shadow, 'pinky')  # 5 joints do not fit 4 index slots
 
 
-def test_variant_fk_matches_yourdfpy_and_loads_in_pybullet(tmp_path):
-    import pybullet as p
+def test_variant_fk_matches_yourdfpy():
+    """(That the variant also loads in pybullet: test_physics_world.py.)"""
     variant = load_hand(replace_finger(embedded('shadow_like'), 'index', embedded('allegro_like'), 'index'))
     q = np.random.default_rng(2).uniform(variant.lower, variant.upper)
     q = variant.expand_mimic(q)
@@ -176,13 +176,6 @@ def test_variant_fk_matches_yourdfpy_and_loads_in_pybullet(tmp_path):
     model.update_cfg({n: v for n, v in zip(variant.joint_names, q) if n in variant.dof_names})
     for k, link in enumerate(variant.kinematics.link_names):
         assert np.allclose(poses[0, k].numpy(), model.get_transform(link, variant.tree.root_link), atol=1e-5)
-    path = tmp_path / 'variant.urdf'
-    path.write_text(variant.xml)
-    cid = p.connect(p.DIRECT)
-    try:
-        assert p.getNumJoints(p.loadURDF(str(path), physicsClientId=cid), physicsClientId=cid) > 0
-    finally:
-        p.disconnect(cid)
 
 
 def test_chained_variants_keep_the_carried_mapping():

@@ -14,9 +14,10 @@ from pathlib import Path
 
 import pytest
 
+from unimorph_harness.paths import REPO
+
 pytestmark = pytest.mark.unit
 
-REPO = Path(__file__).resolve().parents[1]
 
 #: (pattern, what it is about); case-insensitive, matched per line
 MAKING = [
