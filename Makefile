@@ -1,8 +1,9 @@
-# Two commands do everything on a fresh machine: `make demo` and `make test`.
+# Two commands do everything on a fresh machine: `make demo` and `make test`. `make check` is the edit-test loop: ruff and
+# the unit tier (pytest.ini; unimorph_harness/tiers.py says what each tier holds).
 SHELL := /bin/bash
 ENV := source scripts/env.sh
 
-.PHONY: setup demo test lint bench clean params params-check
+.PHONY: setup demo test check lint bench clean params params-check
 
 setup:
 	@bash scripts/setup.sh
@@ -12,6 +13,9 @@ demo: setup
 
 test: setup
 	@$(ENV) && ruff check . && python -m pytest -q test
+
+check: setup
+	@$(ENV) && ruff check . && python -m pytest -q -m unit test
 
 lint: setup
 	@$(ENV) && ruff check .
