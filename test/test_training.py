@@ -1,7 +1,11 @@
-"""Training loop and its data: the loss falls on a few grasps, checkpoints resume exactly, exports load in the
-planner and seed a new run, batches draw grasps without replacement, the probe measures what it says."""
+"""Training loop and its data: the loss falls on a few grasps and every weight gets a gradient from it, checkpoints
+resume exactly, exports load in the planner and seed a new run, batches draw grasps without replacement, the probe
+measures what it says (closed forms and hands placed where the answer is known)."""
 
 from __future__ import annotations
+
+import math
+from dataclasses import dataclass
 
 import numpy as np
 import pytest
@@ -11,11 +15,11 @@ import trimesh
 from unimorph_grasp_ros.clouds.normals import estimate_normals
 from unimorph_grasp_ros.model.checkpoint import CheckpointError, load_model
 from unimorph_grasp_ros.model.network import ModelConfig
-from unimorph_grasp_ros.model.pose import decode, world_position
+from unimorph_grasp_ros.model.pose import POS_SCALE, decode, world_position
 from unimorph_grasp_ros.morphology import embedded_hands_dir, load_hand
 from unimorph_grasp_ros.morphology.rotations import matrix_to_rot6d, quaternion_to_matrix, rot6d_to_matrix
-from unimorph_grasp_ros.training.batches import ObjectGroupedSampler, TrainingSet
-from unimorph_grasp_ros.training.probe import probe_set, run_probe
+from unimorph_grasp_ros.training.batches import Batch, ObjectGroupedSampler, TrainingSet
+from unimorph_grasp_ros.training.probe import contact_stats, probe_set, run_probe
 from unimorph_grasp_ros.training.train import TrainConfig, Trainer, sample_timesteps
 
 pytestmark = pytest.mark.integration
@@ -50,18 +54,61 @@ def _eval_loss(trainer: Trainer, batch) -> float:
         return float(trainer.losses(batch, with_physics=False, t=t, noise=noise)['total'])
 
 
-def test_loss_falls_resume_is_exact_and_exports_seed_new_runs(tmp_path):
+@dataclass
+class Trained:
+    """A SMALL model trained 40 steps on the tiny set, and its training loss on a fixed batch before and after."""
+
+    data: TrainingSet
+    cfg: TrainConfig
+    trainer: Trainer
+    fixed: Batch
+    before: float
+    after: float
+
+
+@pytest.fixture(scope='module')
+def trained(tmp_path_factory: pytest.TempPathFactory) -> Trained:
     data = tiny_set()
     cfg = TrainConfig(steps=40, lr=3e-3, warmup=2, objects_per_batch=2, grasps_per_object=8, checkpoint_every=20,
                       physics_every=10)
-    trainer = Trainer(data, tmp_path / 'run', SMALL, cfg)
+    trainer = Trainer(data, tmp_path_factory.mktemp('training') / 'run', SMALL, cfg)
     fixed = ObjectGroupedSampler(data, 2, 8, SMALL.num_points, seed=99)(trainer.model.point_encoder)
     before = _eval_loss(trainer, fixed)
     trainer.fit(progress=False)
-    after = _eval_loss(trainer, fixed)
-    assert after < 0.85 * before, (before, after)
+    return Trained(data, cfg, trainer, fixed, before, _eval_loss(trainer, fixed))
+
+
+def test_the_loss_falls_on_a_fixed_batch(trained):
+    assert trained.after < 0.85 * trained.before, (trained.before, trained.after)
+
+
+def test_every_weight_gets_a_gradient_from_the_training_loss(trained):
+    """Every parameter (the morphology encoder, the point encoder and its pose embedding, the contact encoder, the
+    support embedding, the denoiser) gets a finite, non-zero gradient from the full training loss (physics terms
+    included): a path cut by a stray detach() or no_grad, or an encoder whose output goes unused, leaves its
+    parameters without one while the loss still falls through the rest. (Right after initialization the
+    zero-initialized output layers of the residual blocks hold some gradients at zero: hence a trained model.)"""
+    trainer = trained.trainer
+    g = torch.Generator().manual_seed(5)
+    t = torch.randint(1, trainer.cfg.physics_max_t + 1, (trained.fixed.x0.shape[0],), generator=g)
+    trainer.model.zero_grad(set_to_none=True)
+    loss = trainer.losses(trained.fixed, with_physics=True, t=t, noise=torch.randn(trained.fixed.x0.shape, generator=g))
+    assert {'spf', 'erf', 'srf'} <= set(loss)
+    loss['total'].backward()
+    params = dict(trainer.model.named_parameters())
+    assert {name.split('.')[0] for name in params} == {'morph_encoder', 'point_encoder', 'point_pose',
+                                                      'contact_encoder', 'support_embed', 'denoiser'}
+    missing = [n for n, p in params.items() if p.grad is None or not bool((p.grad != 0).any())]
+    broken = [n for n, p in params.items() if p.grad is not None and not bool(torch.isfinite(p.grad).all())]
+    trainer.model.zero_grad(set_to_none=True)
+    assert not missing, f'no gradient reaches {missing}'
+    assert not broken, f'non-finite gradients in {broken}'
+
+
+def test_resume_is_exact_and_exports_seed_new_runs(trained, tmp_path):
+    data, cfg, trainer = trained.data, trained.cfg, trained.trainer
     # resume: a new trainer with more steps continues from step 40 with the same weights
-    again = Trainer(data, tmp_path / 'run', SMALL, TrainConfig(**{**cfg.__dict__, 'steps': 42}))
+    again = Trainer(data, trainer.out, SMALL, TrainConfig(**{**cfg.__dict__, 'steps': 42}))
     assert again.step == 40
     for a, b in zip(trainer.model.state_dict().values(), again.model.state_dict().values()):
         assert torch.equal(a, b)
@@ -163,9 +210,21 @@ def test_probe_measures_denoising_and_object_swaps(tmp_path):
     trainer = Trainer(data, tmp_path / 'run', SMALL, TrainConfig(steps=1, objects_per_batch=2, grasps_per_object=4))
     ps = probe_set(data, trainer.model, objects=2, grasps_per_object=4)
     res = run_probe(trainer.model, ps, ts=(5, 70), steps=3)
-    for k in ('t5_pos_mm', 't5_pos_mm_undenoised', 't70_swap_mm', 'sample_penetrating', 'sample_gap_mm'):
-        assert np.isfinite(res[k])
+    # not denoising at all misses x0 by the noise over sqrt(alpha_bar): |N(0, I_3)| sqrt((1 - ab) / ab) on average
+    for t in (5, 70):
+        ab = float(trainer.model.schedule.alpha_bar[t - 1])
+        expected_mm = 2 * math.sqrt(2 / math.pi) * math.sqrt((1 - ab) / ab) * POS_SCALE * 1000
+        assert 0.6 < res[f't{t}_pos_mm_undenoised'] / expected_mm < 1.4, (t, res[f't{t}_pos_mm_undenoised'])
+    for k in ('t5_penetrating', 't5_holding', 'data_penetrating', 'sample_penetrating', 'sample_holding'):
+        assert 0.0 <= res[k] <= 1.0, (k, res[k])
     assert res['t70_swap_mm'] > 0  # two different boxes: the untrained model still reads its inputs
+    # the contact numbers: hands a metre off neither touch nor penetrate, hands at the box's centre all penetrate
+    far, centre = ps.batch.x0.clone(), ps.batch.x0.clone()
+    far[:, :3] += 1.0 / POS_SCALE
+    centre[:, :3] = 0.0
+    away, inside = contact_stats(ps, far), contact_stats(ps, centre)
+    assert away['penetrating'] == away['holding'] == 0.0 and away['gap_mm'] > 500, away
+    assert inside['penetrating'] == 1.0 and inside['holding'] == 0.0, inside
     # one object only: a "swap" gives each grasp its own cloud, so nothing may move
     one = tiny_set(grasps=8)
     one.object_idx[:] = 0
