@@ -8,6 +8,9 @@ from __future__ import annotations
 
 import importlib.metadata as md
 import importlib.util
+import re
+import sys
+from pathlib import Path
 
 import pytest
 
@@ -20,11 +23,11 @@ from unimorph_harness.install_meta import (
     closure,
     read_package_xml,
     read_requirements,
-    readme_recipe,
-    readme_workspace_section,
     runtime_files,
     third_party_imports,
     top_level_modules,
+    workspace_recipe,
+    workspace_section,
 )
 
 pytestmark = pytest.mark.unit
@@ -123,13 +126,47 @@ def test_rosdep_keys_match_package_xml():
                                         f'package.xml {sorted(declared_test)}')
 
 
-def test_pip_only_dependencies_are_in_the_readme_recipe():
-    """Run-time pins without a rosdep key come from pip alone: the README's workspace section names each one."""
-    section = readme_workspace_section()
+def names_word(text: str, name: str) -> bool:
+    """`name` stands in `text` as a name of its own, not inside a longer one ('torch' is not named by
+    'pytorch-kinematics')."""
+    return re.search(rf'(?<![\w-]){re.escape(name)}(?![\w-])', text, re.IGNORECASE) is not None
+
+
+@pytest.mark.parametrize('text, named', [('torch, pybullet', True), ('`torch==2.13.0`', True),
+                                         ('pytorch-kinematics', False), ('torchvision', False)])
+def test_a_dependency_is_named_only_as_a_word_of_its_own(text, named):
+    assert names_word(text, 'torch') is named
+
+
+def test_pip_only_dependencies_are_named_in_the_workspace_recipe():
+    """Run-time pins without a rosdep key come from pip alone: the workspace section names each one, as a name of its
+    own, so a user with ROS knows what pip puts into the venv (the recipe's pip step installs requirements.txt:
+    test_workspace_recipe_names_both_packages_and_only_the_python_set)."""
+    section = workspace_section()
     pip_only = [p.requirement.name for p in read_requirements(PYTHON_SET) if not p.rosdep and not p.test_only]
     assert {'torch', 'pybullet', 'pytorch-kinematics', 'yourdfpy', 'trimesh'} <= set(pip_only)
-    unnamed = [n for n in pip_only if n not in section]
-    assert not unnamed, f'pip-only dependencies the README workspace section does not name: {unnamed}'
+    unnamed = [n for n in pip_only if not names_word(section, n)]
+    assert not unnamed, f'pip-only dependencies the workspace section does not name: {unnamed}'
+
+
+def test_the_venv_holds_the_pinned_versions():
+    """What the tests run with is what the requirement sets say: each pin of the Python set is installed at its
+    version, and so is each of the ROS set where the venv holds the ROS wheels (no system ROS); a pin edited
+    without re-running scripts/setup.sh, or a package upgraded by hand, fails here."""
+    mode_file = Path(sys.prefix) / '.setup_mode'
+    wheels = not mode_file.is_file() or mode_file.read_text().strip() == 'ros-wheels'
+    sets = [PYTHON_SET, ROS_SET] if wheels else [PYTHON_SET]
+    wrong = []
+    for path in sets:
+        for pin in read_requirements(path):
+            try:
+                version = md.version(pin.requirement.name)
+            except md.PackageNotFoundError:
+                wrong.append(f'{path.name}: {pin.line.split("#")[0].strip()} is not installed')
+                continue
+            if not pin.requirement.specifier.contains(version, prereleases=True):
+                wrong.append(f'{path.name}: {pin.requirement} but {version} is installed')
+    assert not wrong, 'run scripts/setup.sh (make setup):\n' + '\n'.join(wrong)
 
 
 def test_package_xml_is_format_3_with_the_interfaces_as_build_and_exec_dependency():
@@ -155,10 +192,10 @@ def test_declared_ros_packages_exist_here():
     assert not unknown, f'package.xml names ROS packages that this environment does not have: {unknown}'
 
 
-def test_readme_recipe_names_both_packages_and_only_the_python_set():
+def test_workspace_recipe_names_both_packages_and_only_the_python_set():
     """rosdep and colcon do not descend into a package's subfolders: the recipe names both package paths, and its pip
     step installs requirements.txt alone into a venv that sees the system's ROS."""
-    recipe = readme_recipe()
+    recipe = workspace_recipe()
     both = [CLONE_DIR, f'{CLONE_DIR}/{INTERFACES}']
     rosdep = next(c for c in recipe if c[:2] == ['rosdep', 'install'])
     assert '--from-paths' in rosdep and '--ignore-src' in rosdep and set(both) <= set(rosdep)

@@ -1,4 +1,4 @@
-"""The README's ROS-workspace path on a machine that has ROS: its pip step changes no ROS package, and the node starts.
+"""The ROS-workspace recipe (docs) on a machine that has ROS: its pip step changes no ROS package, and the node starts.
 
 The project's .venv (ROS 2 Jazzy wheels + the Python set) stands in for a system ROS install: a scratch venv made with
 --system-site-packages sees it through a .pth, as a venv sees the system's dist-packages, and runs the recipe's pip
@@ -20,7 +20,7 @@ from pathlib import Path
 
 import pytest
 
-from unimorph_harness.install_meta import CLONE_DIR, REPO, read_package_xml, readme_recipe
+from unimorph_harness.install_meta import CLONE_DIR, REPO, read_package_xml, workspace_recipe
 from unimorph_harness.node_harness import Proc, ServerProc, server_executable
 
 pytestmark = pytest.mark.system
@@ -88,8 +88,8 @@ def ws_venv(tmp_path_factory) -> Iterator[tuple[Path, dict[str, str]]]:
 
 
 def recipe_pip_command(python: Path) -> list[str]:
-    """The README recipe's pip step, run by the venv's Python, with the clone path mapped onto this checkout."""
-    pip = next(c for c in readme_recipe() if c[:1] == ['pip'])
+    """The recipe's pip step, run by the venv's Python, with the clone path mapped onto this checkout."""
+    pip = next(c for c in workspace_recipe() if c[:1] == ['pip'])
     args = [str(REPO / a.removeprefix(CLONE_DIR + '/')) if a.startswith(CLONE_DIR + '/') else a for a in pip[1:]]
     return [str(python), '-m', 'pip', *args]
 

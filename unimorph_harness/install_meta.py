@@ -1,4 +1,5 @@
-"""Readers for the install metadata (requirement sets, package.xml, the README's workspace recipe, the code's imports).
+"""Readers for the install metadata (requirement sets, package.xml, the ROS-workspace recipe users read, the code's
+imports).
 
 Shared by test_install_deps.py and test_install_workspace.py, so both check the files a user reads, not copies of them.
 """
@@ -24,9 +25,10 @@ from unimorph_harness.paths import REPO
 PYTHON_SET = REPO / 'requirements.txt'
 ROS_SET = REPO / 'requirements-ros.txt'
 PACKAGE_XML = REPO / 'package.xml'
-README = REPO / 'README.md'
+# The pages a user reads the workspace recipe in, in the order they are searched for its heading.
+WORKSPACE_DOCS = (REPO / 'docs' / 'getting_started.md', REPO / 'README.md')
 WORKSPACE_HEADING = '## In a ROS 2 Jazzy workspace'
-# Where the README's recipe clones the repository inside a workspace.
+# Where the recipe clones the repository inside a workspace.
 CLONE_DIR = 'src/unimorph_grasp_ros'
 
 
@@ -143,14 +145,26 @@ def third_party_imports(files: list[Path], optional: bool = False) -> dict[str, 
     return sites
 
 
-def readme_recipe() -> list[list[str]]:
-    """Commands of the README's workspace recipe (first bash block of its section), split at `&&`, comments dropped."""
-    text = README.read_text()
+def workspace_doc() -> Path:
+    """The page that holds the ROS-workspace recipe (its heading): the getting-started page, else the README."""
+    for path in WORKSPACE_DOCS:
+        if path.is_file() and WORKSPACE_HEADING in path.read_text():
+            return path
+    raise AssertionError(f'no page of {[str(p.relative_to(REPO)) for p in WORKSPACE_DOCS]} has {WORKSPACE_HEADING!r}')
+
+
+def workspace_section() -> str:
+    """The text of the workspace section, to the next heading of its level."""
+    text = workspace_doc().read_text()
     start = text.index(WORKSPACE_HEADING)
     end = text.find('\n## ', start + 1)
-    section = text[start:end if end > 0 else None]
-    block = re.search(r'```bash\n(.*?)```', section, re.S)
-    assert block, f'no bash block in the README section {WORKSPACE_HEADING!r}'
+    return text[start:end if end > 0 else None]
+
+
+def workspace_recipe() -> list[list[str]]:
+    """Commands of the workspace recipe (the section's first bash block), split at `&&`, comments dropped."""
+    block = re.search(r'```bash\n(.*?)```', workspace_section(), re.S)
+    assert block, f'no bash block in the section {WORKSPACE_HEADING!r} of {workspace_doc()}'
     commands = []
     for line in block.group(1).splitlines():
         words = shlex.split(line, comments=True)
@@ -159,13 +173,6 @@ def readme_recipe() -> list[list[str]]:
             commands.append(words[:cut])
             words = words[cut + 1:]
     return commands
-
-
-def readme_workspace_section() -> str:
-    text = README.read_text()
-    start = text.index(WORKSPACE_HEADING)
-    end = text.find('\n## ', start + 1)
-    return text[start:end if end > 0 else None]
 
 
 def closure(roots: list[Requirement]) -> dict[str, md.Distribution]:
