@@ -17,6 +17,22 @@ from unimorph_grasp_ros.server import EXECUTOR_THREADS
 from unimorph_harness.node_harness import REPO
 
 pytestmark = [pytest.mark.system, pytest.mark.timeout(400)]
+REQUESTS, SEED = 30, 3
+# Seed 3 draws 13 fast, 5 verify, 2 own_cloud, 3 action, 3 cancel and 4 invalid requests. Streaming is on for requests
+# 15-20, where fast 15, 18, 19 and action 16, 17 may meet BUSY. Outside it stand 13 unverified plannable requests
+# (10 fast, 2 own_cloud, 1 action: 1-2 s deadlines, four optimizer samples), each SUCCESS on a working node, and 5
+# verified ones (paper profile, 6 s) that may end in TIMEOUT. MIN_SUCCESS is those 13 less 4 TIMEOUTs allowed on a
+# loaded 2-core machine (the requests right after the start and the hand switch build the hand's caches), counting
+# none of the verified or streaming-phase requests.
+# What it catches: a node that answers every request but does not plan (NO_CLOUD for a stream it lost, NO_HAND after
+# the switch, FAILED from a broken planner, TIMEOUT everywhere from a planner grown several times slower) loses
+# nothing, logs no traceback and exits cleanly: every other check here passes, only this count sees it. Higher would
+# fail where other work shares the machine (1 s is a tight deadline there); lower would pass a node that fails most
+# of what it can plan.
+MIN_SUCCESS = 9
+# The 3 cancel goals (requests 7, 13, 25; outside streaming) ask for 50 verified grasps in 30 s and are cancelled
+# 0.5 s after acceptance: each ends CANCELED, never SUCCESS or lost.
+CANCELLED_GOALS = 3
 RSS_GROWTH_MB = 150.0  # measured growth over such runs: 10-60 MB (the second hand's model and caches included)
 # Threads the node creates lazily, so a short warm-up may not have seen them yet: the executor's pool grows to
 # EXECUTOR_THREADS as callbacks overlap, and each thread that first runs torch gets its own intra-op team
@@ -27,18 +43,20 @@ LAZY_THREADS = (EXECUTOR_THREADS + 1) * torch.get_num_threads()
 
 def test_mini_soak(tmp_path):
     out = tmp_path / 'soak.json'
-    proc = subprocess.run([sys.executable, str(REPO / 'benchmarks' / 'soak.py'), '--requests', '30', '--seed', '3',
-                           '--switch-every', '15', '--republish-every', '6', '--streaming-from', '0.5',
-                           '--streaming-to', '0.7', '--warmup', '0.2', '--sample-every', '1.0', '--max-minutes', '5',
-                           '--out', str(out), '--figure', ''], capture_output=True, text=True, timeout=380, cwd=REPO)
+    args = ['--requests', str(REQUESTS), '--seed', str(SEED), '--switch-every', '15', '--republish-every', '6',
+            '--streaming-from', '0.5', '--streaming-to', '0.7', '--warmup', '0.2', '--sample-every', '1.0',
+            '--max-minutes', '5', '--out', str(out), '--figure', '']
+    proc = subprocess.run([sys.executable, str(REPO / 'benchmarks' / 'soak.py'), *args], capture_output=True,
+                          text=True, timeout=380, cwd=REPO)
     assert out.is_file(), proc.stdout[-3000:] + proc.stderr[-3000:]
     s = json.loads(out.read_text())
     report = json.dumps({k: s[k] for k in ('statuses', 'lost', 'answered_twice', 'exit_code', 'leaked_processes',
                                            'node_rss_mb', 'node_threads', 'node_fds')})
-    assert s['requests'] == 30 and s['lost'] == 0 and s['answered_twice'] == 0, report
+    assert s['requests'] == REQUESTS and s['lost'] == 0 and s['answered_twice'] == 0, report
     assert s['exit_code'] == 0 and s['leaked_processes'] == [] and s['shutdown_seconds'] < 6.0, report
     assert s['node_tracebacks'] == 0, report
-    assert s['statuses'].get('SUCCESS', 0) >= 9, report
+    assert s['statuses'].get('SUCCESS', 0) >= MIN_SUCCESS, report
+    assert s['statuses'].get('CANCELED', 0) == CANCELLED_GOALS, report
     assert s['node_rss_mb']['last'] - s['node_rss_mb']['after_warmup'] < RSS_GROWTH_MB, report
     assert s['node_threads']['max'] <= s['node_threads']['after_warmup'] + LAZY_THREADS, report
     assert s['node_fds']['last'] <= s['node_fds']['after_warmup'] + 5, report
