@@ -414,13 +414,13 @@ def main() -> int:
     print(f'soak: {args.requests} requests, seed {args.seed}, ROS_DOMAIN_ID {domain}, logs in {work}', flush=True)
 
     from unimorph_grasp_ros.morphology import embedded_hands_dir
-    from unimorph_harness.node_harness import TOOLS, DescriptionPublisher, Proc, ServerProc
+    from unimorph_harness.node_harness import DescriptionPublisher, Proc, ServerProc
 
     stream_files, own_cloud = clouds(work, args.points)
     server = ServerProc(work, NODE_PARAMS)
     server.wait_ready(180)
     describer = DescriptionPublisher(work)
-    streamer = Proc([sys.executable, str(TOOLS.parent / 'load_tools.py'), 'stream-clouds', *map(str, stream_files),
+    streamer = Proc([sys.executable, '-m', 'unimorph_harness.load_tools', 'stream-clouds', *map(str, stream_files),
                      '--rate', str(args.stream_hz), '--switch-every', '30', '--frame', FRAME], work, 'streamer')
     client = Client()
     lines = open(out.with_suffix('.jsonl'), 'w')

@@ -21,10 +21,6 @@ from pathlib import Path
 
 from unimorph_harness.paths import REPO, SHARED
 
-#: the JSON-lines client and description publisher (ros_tools.py); run it through `harness_command`
-TOOLS = REPO / 'unimorph_harness' / 'ros_tools.py'
-
-
 #: where the requests' object lies in the camera frame: somewhere in view, not at the frame's origin
 CLOUD_CENTER = (0.42, -0.07, 0.55)
 CLOUD_FRAME = 'camera_depth_optical_frame'
