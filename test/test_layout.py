@@ -4,7 +4,7 @@ docstring (what the modules really load when they run: test_imports.py).
 
 Rooms (docs/architecture.md): server -> msg_adapters, grasp_service, planning -> model / synthesis / physics ->
 morphology; specialization (fine-tuning to one hand) sits beside grasp_service, which may read its checkpoint
-registry; clouds (numpy point clouds) and deadline serve every room; physics/sim and physics/shapes, what worker
+registry, and evaluates with the planners' evaluation protocol (evaluation, on synthesis and physics); clouds (numpy point clouds) and deadline serve every room; physics/sim and physics/shapes, what worker
 processes import, use neither torch nor the morphology package.
 """
 
@@ -22,7 +22,7 @@ pytestmark = pytest.mark.unit
 PKG = 'unimorph_grasp_ros'
 BASE = {'clouds', 'deadline', 'ray_tasks'}  # shared utilities every room may use
 BELOW_NODE = {'morphology', 'clouds', 'deadline', 'ray_tasks', 'physics', 'model', 'synthesis', 'training', 'planning',
-              'specialization', 'grasp_service', 'local_dds'}
+              'specialization', 'grasp_service', 'local_dds', 'evaluation'}
 # room -> the rooms its modules may import (besides itself)
 ALLOWED: dict[str, set[str]] = {
     'morphology': set(),
@@ -37,7 +37,8 @@ ALLOWED: dict[str, set[str]] = {
     'synthesis': {'physics', 'morphology'} | BASE,
     'training': {'model', 'synthesis', 'morphology'} | BASE,
     'planning': {'model', 'synthesis', 'physics', 'morphology'} | BASE,
-    'specialization': {'training', 'planning', 'model', 'synthesis', 'physics', 'morphology'} | BASE,
+    'evaluation': {'synthesis', 'physics', 'morphology'} | BASE,  # the evaluation protocol's cells
+    'specialization': {'evaluation', 'training', 'planning', 'model', 'synthesis', 'physics', 'morphology'} | BASE,
     'grasp_service': {'specialization', 'planning', 'model', 'synthesis', 'physics', 'morphology'} | BASE,
     'commands': BELOW_NODE - {'local_dds'},
     'cli': {'commands'},
