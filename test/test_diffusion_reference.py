@@ -1,11 +1,11 @@
-"""The diffusion planner reproduces its recorded proposals bit for bit (test/diffusion_reference.py made them with
-the shipped checkpoint before the sampling code was split into schedule, sampling loop and planner): the same
-wrist poses, joints, pre-grasps, scores and metrics for every embedded hand, object, setting and seed, and the
-same paper-profile verdicts for the node's and the paper's settings.
+"""The diffusion planner reproduces its recorded proposals bit for bit (unimorph_harness/diffusion_reference.py made
+them with the shipped checkpoint before the sampling code was split into schedule, sampling loop and planner): the same
+wrist poses, joints, pre-grasps, scores and metrics for every embedded hand, object, setting and seed, and the same
+paper-profile verdicts for the node's and the paper's settings.
 
-Bit-identical, not approximately equal: the refactor only moved code, it must not reorder a floating-point
-operation. Floats of this kind depend on torch's version and the CPU kernels it dispatches to, so the test runs
-where those match the recording and otherwise skips, naming the command that records a new reference."""
+Bit-identical, not approximately equal: the refactor only moved code, it must not reorder a floating-point operation.
+Floats of this kind depend on torch's version and the CPU kernels it dispatches to, so the test runs where those match
+the recording and otherwise skips, naming the command that records a new reference."""
 
 from __future__ import annotations
 
@@ -38,7 +38,7 @@ RECORDED = json.loads(str(REFERENCE['environment']))
 def one_thread():
     if RECORDED != environment():
         pytest.skip(f'reference recorded with {RECORDED}, this is {environment()}: '
-                    'python test/diffusion_reference.py records one here')
+                    'python -m unimorph_harness.diffusion_reference records one here')
     before = torch.get_num_threads()
     torch.set_num_threads(1)
     yield

@@ -1,8 +1,9 @@
-"""Hostile input over the wire: hypothesis draws cloud, request and URDF specs (test/hostile.py), a client process
-(test/load_tools.py fuzz-client) builds the messages and sends them to the installed node over loopback DDS. Every
-case is answered with a status (clouds and requests) or a ~/hand_status (URDFs) within its deadline + 2 s, requests
-too long to wait for are sent as goals and cancelled (answered within 2 s of the cancel), and the node is alive,
-serving and without a traceback at the end. Fixed seed, bounded examples; benchmarks/fuzz.py is the large run."""
+"""Hostile input over the wire: hypothesis draws cloud, request and URDF specs (unimorph_harness/hostile.py), a client
+process (unimorph_harness/load_tools.py fuzz-client) builds the messages and sends them to the installed node over
+loopback DDS. Every case is answered with a status (clouds and requests) or a ~/hand_status (URDFs) within its deadline
++ 2 s, requests too long to wait for are sent as goals and cancelled (answered within 2 s of the cancel), and the node
+is alive, serving and without a traceback at the end. Fixed seed, bounded examples; benchmarks/fuzz.py is the large run.
+"""
 
 from __future__ import annotations
 

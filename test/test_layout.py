@@ -1,12 +1,12 @@
-"""The layout's rules, checked on the source: imports flow one way, physics workers import no torch, nothing below
-the node imports rclpy, Ray is imported only where it is used, and every module says its job in its opening
-docstring (what the modules really load when they run: test_imports.py).
+"""The layout's rules, checked on the source: imports flow one way, physics workers import no torch, nothing below the
+node imports rclpy, Ray is imported only where it is used, and every module says its job in its opening docstring (what
+the modules really load when they run: test_imports.py).
 
 Rooms (docs/architecture.md): server -> msg_adapters, grasp_service, planning -> model / synthesis / physics ->
-morphology; specialization (fine-tuning to one hand) sits beside grasp_service, which may read its checkpoint
-registry, and evaluates with the planners' evaluation protocol (evaluation, on synthesis and physics); clouds (numpy point clouds) and deadline serve every room; physics/sim and physics/shapes, what worker
-processes import, use neither torch nor the morphology package.
-"""
+morphology; specialization (fine-tuning to one hand) sits beside grasp_service, which may read its checkpoint registry,
+and evaluates with the planners' evaluation protocol (evaluation, on synthesis and physics); clouds (numpy point clouds)
+and deadline serve every room; physics/sim and physics/shapes, what worker processes import, use neither torch nor the
+morphology package."""
 
 from __future__ import annotations
 

@@ -2,7 +2,7 @@
 command-line tools.
 
 Every process started here inherits the environment of the process that starts it; tests run under the `ros_domain`
-fixture (test/conftest.py: ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST, the loopback-only Fast DDS profile and a
+fixture (in the tests' conftest.py: ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST, the loopback-only Fast DDS profile and a
 ROS_DOMAIN_ID drawn per test module), so parallel runs and other machines never cross. Helper processes are modules
 of this package, started as `python -m unimorph_harness.<module>` (`harness_command`).
 """
