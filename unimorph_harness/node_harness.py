@@ -157,12 +157,20 @@ class ClientProc(Proc):
 
     def _start_reader(self) -> None:
         def read():
+            """Whole lines only: a readline at the end of a file the client is still writing returns the part of a
+            long answer written so far, which is kept until its newline arrives."""
+            partial = ''
             with open(self.out_path) as f:
                 while True:
-                    line = f.readline()
-                    if line:
-                        self._lines.put(line)
+                    chunk = f.readline()
+                    if chunk:
+                        partial += chunk
+                        if partial.endswith('\n'):
+                            self._lines.put(partial)
+                            partial = ''
                     elif not self.alive():
+                        if partial:
+                            self._lines.put(partial)
                         return
                     else:
                         time.sleep(0.02)
