@@ -17,6 +17,7 @@ import subprocess
 import sys
 import threading
 import time
+from collections.abc import Callable
 from pathlib import Path
 
 from unimorph_harness.paths import REPO, SHARED
@@ -143,6 +144,27 @@ class DescriptionPublisher:
             self.proc = None
 
 
+def follow_lines(path: Path, alive: Callable[[], bool], sink: Callable[[str], None], poll: float = 0.02) -> None:
+    """Hands each whole line of a file that another process is writing to `sink`, until that process has ended.
+    A readline at the end of the file returns what the writer has written so far, the first part of a long line:
+    that part waits for the rest (a last line without newline is handed on once the writer has ended)."""
+    partial = ''
+    with open(path) as f:
+        while True:
+            chunk = f.readline()
+            if chunk:
+                partial += chunk
+                if partial.endswith('\n'):
+                    sink(partial)
+                    partial = ''
+            elif not alive():
+                if partial:
+                    sink(partial)
+                return
+            else:
+                time.sleep(poll)
+
+
 class ClientProc(Proc):
     """A JSON-lines client process: ros_tools.py's `client` by default, or another harness module's command that
     speaks the same protocol (load_tools.py's `fuzz-client`)."""
@@ -156,25 +178,8 @@ class ClientProc(Proc):
         self._reader = None
 
     def _start_reader(self) -> None:
-        def read():
-            """Whole lines only: a readline at the end of a file the client is still writing returns the part of a
-            long answer written so far, which is kept until its newline arrives."""
-            partial = ''
-            with open(self.out_path) as f:
-                while True:
-                    chunk = f.readline()
-                    if chunk:
-                        partial += chunk
-                        if partial.endswith('\n'):
-                            self._lines.put(partial)
-                            partial = ''
-                    elif not self.alive():
-                        if partial:
-                            self._lines.put(partial)
-                        return
-                    else:
-                        time.sleep(0.02)
-        self._reader = threading.Thread(target=read, daemon=True)
+        self._reader = threading.Thread(target=follow_lines, args=(self.out_path, self.alive, self._lines.put),
+                                        daemon=True)
         self._reader.start()
 
     def _next(self, timeout: float) -> dict:
