@@ -1,31 +1,24 @@
-"""Hostile input over the wire: hypothesis draws cloud, request and URDF specs (test/hostile.py), a client process
-(test/load_tools.py fuzz-client) builds the messages and sends them to the installed node over loopback DDS. Every
-case is answered with a status (clouds and requests) or a ~/hand_status (URDFs) within its deadline + 2 s, requests
-too long to wait for are sent as goals and cancelled (answered within 2 s of the cancel), and the node is alive,
-serving and without a traceback at the end. Fixed seed, bounded examples; benchmarks/fuzz.py is the large run."""
+"""Hostile input over the wire: hypothesis draws cloud, request and URDF specs (unimorph_harness/hostile.py), a client
+process (unimorph_harness/load_tools.py fuzz-client) builds the messages and sends them to the installed node over
+loopback DDS. Every case is answered with a status (clouds and requests) or a ~/hand_status (URDFs) within its deadline
++ 2 s, requests too long to wait for are sent as goals and cancelled (answered within 2 s of the cancel), and the node
+is alive, serving and without a traceback at the end. Fixed seed, bounded examples; benchmarks/fuzz.py is the large run.
+"""
 
 from __future__ import annotations
 
 import time
-from pathlib import Path
 
-import node_harness
 import pytest
 from hypothesis import HealthCheck, given, settings
-from node_harness import ServerProc
 
 from unimorph_grasp_ros.morphology import embedded_hands_dir
 from unimorph_harness import hostile
+from unimorph_harness.node_harness import ServerProc
 
-pytestmark = pytest.mark.timeout(900)
-ros_domain = node_harness.ros_domain
+pytestmark = [pytest.mark.system, pytest.mark.timeout(900)]
 WIRE = settings(max_examples=40, derandomize=True, database=None, deadline=None,
                 suppress_health_check=list(HealthCheck))
-
-
-@pytest.fixture(scope='module')
-def logs(tmp_path_factory) -> Path:
-    return tmp_path_factory.mktemp('fuzz_wire')
 
 
 @pytest.fixture(scope='module')

@@ -6,7 +6,6 @@ import numpy as np
 import pytest
 import torch
 import yourdfpy
-from conftest import SHARED_HANDS, fresh_urdf_model, shared_hand
 
 from unimorph_grasp_ros.morphology import (
     SLOT_NAMES,
@@ -16,6 +15,10 @@ from unimorph_grasp_ros.morphology import (
     load_hand,
 )
 from unimorph_grasp_ros.morphology.features import UNREACHABLE
+from unimorph_harness.paths import SHARED_HANDS
+from unimorph_harness.urdf_reference import fresh_urdf_model
+
+pytestmark = pytest.mark.unit
 
 EXPECTED = {
     'shadow_hand': {n: n for n in SLOT_NAMES},  # vendor joint names are the Shadow slot names
@@ -56,7 +59,7 @@ def mimic_gripper() -> str:
 
 
 @pytest.mark.parametrize('name', sorted(EXPECTED))
-def test_shared_hands_map_without_override(name):
+def test_shared_hands_map_without_override(name, shared_hand):
     hand = load_hand(shared_hand(name))
     got = {s: j for s, j in hand.mapping.as_dict().items() if j is not None}
     assert got == EXPECTED[name]
@@ -86,7 +89,7 @@ def _fk_check(hand, n=8, seed=0):
 
 
 @pytest.mark.parametrize('name', sorted(EXPECTED))
-def test_fk_matches_yourdfpy(name):
+def test_fk_matches_yourdfpy(name, shared_hand):
     _fk_check(load_hand(shared_hand(name)))
 
 
@@ -106,7 +109,7 @@ def test_mimic_joints_are_coupled_not_slots(tmp_path):
 
 
 @pytest.mark.parametrize('name', sorted(EXPECTED))
-def test_canonical_round_trip_is_exact(name):
+def test_canonical_round_trip_is_exact(name, shared_hand):
     hand = load_hand(shared_hand(name))
     rng = np.random.default_rng(1)
     q = hand.expand_mimic(rng.uniform(hand.lower, hand.upper, size=(5, len(hand.joint_names))))
@@ -117,7 +120,7 @@ def test_canonical_round_trip_is_exact(name):
     assert torch.equal(hand.canonical_to_joints(hand.joints_to_canonical(qt)), qt)
 
 
-def test_graph_matrices_and_loss_weights():
+def test_graph_matrices_and_loss_weights(shared_hand):
     hand = load_hand(shared_hand('shadow_hand'))
     g = hand.graph
     idx = {n: i for i, n in enumerate(SLOT_NAMES)}
@@ -138,7 +141,7 @@ def test_graph_matrices_and_loss_weights():
     assert np.all(barrett.loss_weights[~barrett.mask] == 0)
 
 
-def test_features_are_the_papers_11_numbers():
+def test_features_are_the_papers_11_numbers(shared_hand):
     hand = load_hand(shared_hand('allegro_hand'))
     f = hand.graph.features[SLOT_NAMES.index('FFJ3')]
     joint = hand.tree.joints['joint_1.0']
@@ -147,7 +150,7 @@ def test_features_are_the_papers_11_numbers():
     assert np.all(f[0:3] > 0.005)  # a real link bounding box in metres
 
 
-def test_override_pins_the_mapping(tmp_path):
+def test_override_pins_the_mapping(tmp_path, shared_hand):
     from unimorph_grasp_ros.morphology import load_override
     path = tmp_path / 'swap.yaml'
     path.write_text('fingers:\n  thumb: [finger_1_prox_joint, finger_1_med_joint, finger_1_dist_joint]\n'
@@ -162,7 +165,7 @@ def test_override_pins_the_mapping(tmp_path):
         load_hand(shared_hand('barrett_hand'), override=load_override(bad))
 
 
-def test_surface_points_are_deterministic_with_link_ids():
+def test_surface_points_are_deterministic_with_link_ids(shared_hand):
     a = load_hand(shared_hand('allegro_hand'), num_surface_points=512).surface
     b = load_hand(shared_hand('allegro_hand'), num_surface_points=500).surface
     assert len(a.points) == 512 and len(b.points) == 500
@@ -216,7 +219,7 @@ def test_missing_mesh_and_search_paths(tmp_path):
     assert isinstance(loaded.model, yourdfpy.URDF)
 
 
-def test_string_and_path_give_the_same_hand():
+def test_string_and_path_give_the_same_hand(shared_hand):
     path = shared_hand('barrett_hand')
     by_path = load_hand(path)
     by_text = load_hand(path.read_text(), mesh_search_paths=[path.parent])
@@ -238,24 +241,23 @@ def test_load_hand_reads_a_carried_mapping():
     assert 'unimorph_mapping' not in variant.xml and variant.mapping.source.startswith('<unimorph_mapping>')
 
 
-def test_unlimited_limits_written_as_huge_numbers_become_finite_spans():
-    """A URDF that writes "unlimited" as +-1e30 (found by the hand fuzzer: the diffusion planner decoded infinite
-    joints): revolute limits keep at most two turns either way, prismatic ones a metre, and both planners propose
-    finite grasps for the hand."""
+def huge_limits_hand_text() -> str:
+    """barrett_like with two joints' limits written as +-1e30 ("unlimited", as some exporters write it)."""
     import re
 
     from unimorph_grasp_ros.morphology import embedded_hands_dir
-    from unimorph_grasp_ros.planning import make_planner
-    from unimorph_grasp_ros.synthesis.catalog import sample_cloud, scaled_mesh
 
     text = (embedded_hands_dir() / 'barrett_like.urdf').read_text()
     text = re.sub(r'lower="[^"]*" upper="[^"]*"', 'lower="-1e30" upper="1e30"', text, count=2)
     assert text.count('1e30') == 4
-    hand = load_hand(text)
+    return text
+
+
+def test_unlimited_limits_written_as_huge_numbers_become_finite_spans():
+    """A URDF that writes "unlimited" as +-1e30 (found by the hand fuzzer: the diffusion planner decoded infinite
+    joints): revolute limits keep at most two turns either way, prismatic ones a metre (that both planners then
+    propose finite grasps for it: test_planning.py)."""
+    hand = load_hand(huge_limits_hand_text())
     assert np.isfinite(hand.lower).all() and np.isfinite(hand.upper).all()
     assert hand.lower.min() == pytest.approx(-2 * np.pi) and hand.upper.max() == pytest.approx(2 * np.pi)
     assert np.isfinite(hand.graph.features).all()
-    cloud = sample_cloud(scaled_mesh('pb_duck', 0.08), 1024, seed=0)[0].astype(np.float64)
-    for name in ('diffusion', 'optimization'):
-        grasps = make_planner(name).propose(hand, cloud, 4, seed=1)
-        assert grasps and all(np.isfinite(g.joints).all() and np.isfinite(g.position).all() for g in grasps), name

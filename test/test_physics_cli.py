@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 
 import numpy as np
+import pytest
 import trimesh
 from PIL import Image
 
@@ -15,6 +16,8 @@ from unimorph_grasp_ros.physics.grasps_io import load_grasps, save_grasps
 from unimorph_grasp_ros.physics.render_grasp import OBJECT_RGBA
 from unimorph_harness.calibration_grasps import GraspBuilder
 from unimorph_harness.pictures import colour_pixels, framing_problems, panels
+
+pytestmark = pytest.mark.integration
 
 URDF = embedded_hands_dir() / 'barrett_like.urdf'
 

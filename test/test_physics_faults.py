@@ -15,7 +15,7 @@ import pytest
 from unimorph_grasp_ros.morphology import embedded_hands_dir, load_hand
 from unimorph_harness.proc_stats import alive
 
-pytestmark = pytest.mark.timeout(300)
+pytestmark = [pytest.mark.integration, pytest.mark.timeout(300)]
 
 
 @pytest.fixture(scope='module')

@@ -15,6 +15,8 @@ from unimorph_grasp_ros.physics.parts_builder import build_parts
 from unimorph_grasp_ros.physics.sim.bullet import pb
 from unimorph_grasp_ros.physics.sim.world import World
 
+pytestmark = pytest.mark.integration
+
 
 @pytest.mark.parametrize('name', ['shadow_like', 'barrett_like'])
 def test_split_world_reproduces_forward_kinematics(name):
@@ -76,8 +78,7 @@ def test_object_frame_is_kept_with_an_offset_centre_of_mass():
     world.close()
 
 
-def test_vendor_mesh_hulls_are_thinned(tmp_path):
-    from conftest import shared_hand
+def test_vendor_mesh_hulls_are_thinned(tmp_path, shared_hand):
 
     hand = load_hand(shared_hand('shadow_hand'))
     parts = build_parts(hand, VerifierConfig.paper())
@@ -145,3 +146,24 @@ def test_a_run_gives_what_a_fresh_world_gives_whatever_ran_before():
         record(world, tasks[before])
         assert record(world, tasks[22]) == want, before
         world.close()
+
+
+def test_a_variant_hand_loads_in_pybullet(tmp_path):
+    """A zero-shot variant (shadow_like with allegro_like's index finger) is a URDF pybullet loads with its joints."""
+    import pybullet as p
+
+    from unimorph_grasp_ros.morphology.variants import replace_finger
+
+    shadow, allegro = (load_hand(embedded_hands_dir() / f'{n}.urdf') for n in ('shadow_like', 'allegro_like'))
+    variant = load_hand(replace_finger(shadow, 'index', allegro, 'index'))
+    path = tmp_path / 'variant.urdf'
+    path.write_text(variant.xml)
+    cid = p.connect(p.DIRECT)
+    try:
+        body = p.loadURDF(str(path), physicsClientId=cid)
+        count = p.getNumJoints(body, physicsClientId=cid)
+        names = {p.getJointInfo(body, j, physicsClientId=cid)[1].decode() for j in range(count)}
+    finally:
+        p.disconnect(cid)
+    assert set(variant.joint_names) <= names
+

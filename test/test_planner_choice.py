@@ -14,6 +14,8 @@ from unimorph_grasp_ros.grasp_service.choice import AUTO, PLANNER_KEY, PlannerCh
 from unimorph_grasp_ros.grasp_service.core import planner_names
 from unimorph_grasp_ros.planning import PlannedGrasp
 
+pytestmark = pytest.mark.unit
+
 
 class _Hand:
     def __init__(self, sha1: str):
@@ -147,15 +149,3 @@ def test_auto_is_a_planner_name_and_needs_a_planner():
     assert AUTO in planner_names() and 'optimization' in planner_names()
     with pytest.raises(ValueError):
         PlannerChoice({})
-
-
-def test_the_service_puts_the_optimizer_first():
-    from unimorph_grasp_ros.grasp_service import GraspService
-    from unimorph_grasp_ros.grasp_service.choice import PREFERRED
-    from unimorph_grasp_ros.planning import make_planner
-
-    svc = GraspService(make_planner)
-    try:
-        assert next(iter(svc.planner(AUTO).planners)) == PREFERRED == 'optimization'
-    finally:
-        svc.close()

@@ -9,7 +9,6 @@ import math
 import numpy as np
 import pytest
 import torch
-from conftest import REPO
 from test_training import SMALL, tiny_set
 
 from unimorph_grasp_ros.model.checkpoint import SPREAD_TOLERANCE, TRAINING_APPROACH, TRAINING_SPREAD, load_model
@@ -19,6 +18,9 @@ from unimorph_grasp_ros.planning.diffusion import DiffusionPlanner
 from unimorph_grasp_ros.training.batches import ObjectGroupedSampler
 from unimorph_grasp_ros.training.root_variants import random_rotations, training_frame, with_root_variants
 from unimorph_grasp_ros.training.train import TrainConfig, Trainer
+from unimorph_harness.paths import REPO
+
+pytestmark = pytest.mark.integration
 
 
 def _world_links(hand, position, rotation, q):
@@ -107,7 +109,7 @@ def test_exports_carry_the_training_frame_and_the_planner_uses_it(tmp_path):
     planner = DiffusionPlanner(checkpoint=path, steps=2, refine_steps=0)
     assert np.allclose(planner.align_target, own['approach'])
     assert planner.align_spread == pytest.approx(own['spread'] + SPREAD_TOLERANCE)
-    shipped = DiffusionPlanner(steps=2, refine_steps=0)  # trained with root variants (session 11): its own hands
+    shipped = DiffusionPlanner(steps=2, refine_steps=0)  # trained with root variants: its own hands
     frame = load_model().meta['training_frame']
     assert shipped.align_spread == pytest.approx(frame['own_spread'] + SPREAD_TOLERANCE)
     assert frame['own_spread'] < math.radians(40) < math.pi / 2 < frame['spread']

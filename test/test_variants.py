@@ -8,7 +8,6 @@ from pathlib import Path
 import numpy as np
 import pytest
 import torch
-from conftest import fresh_urdf_model, shared_hand
 from lxml import etree
 
 from unimorph_grasp_ros.morphology import FINGER_RANGES, SLOT_NAMES, embedded_hands_dir, load_hand
@@ -22,6 +21,9 @@ from unimorph_grasp_ros.morphology.variants import (
     scale_fingers,
     strip_mapping,
 )
+from unimorph_harness.urdf_reference import fresh_urdf_model
+
+pytestmark = pytest.mark.unit
 
 
 def embedded(name: str):
@@ -164,8 +166,8 @@ def test_replace_keeps_mimic_couplings_and_checks_slot_room():
         replace_finger(barrett, 'index', shadow, 'pinky')  # 5 joints do not fit 4 index slots
 
 
-def test_variant_fk_matches_yourdfpy_and_loads_in_pybullet(tmp_path):
-    import pybullet as p
+def test_variant_fk_matches_yourdfpy():
+    """(That the variant also loads in pybullet: test_physics_world.py.)"""
     variant = load_hand(replace_finger(embedded('shadow_like'), 'index', embedded('allegro_like'), 'index'))
     q = np.random.default_rng(2).uniform(variant.lower, variant.upper)
     q = variant.expand_mimic(q)
@@ -174,13 +176,6 @@ def test_variant_fk_matches_yourdfpy_and_loads_in_pybullet(tmp_path):
     model.update_cfg({n: v for n, v in zip(variant.joint_names, q) if n in variant.dof_names})
     for k, link in enumerate(variant.kinematics.link_names):
         assert np.allclose(poses[0, k].numpy(), model.get_transform(link, variant.tree.root_link), atol=1e-5)
-    path = tmp_path / 'variant.urdf'
-    path.write_text(variant.xml)
-    cid = p.connect(p.DIRECT)
-    try:
-        assert p.getNumJoints(p.loadURDF(str(path), physicsClientId=cid), physicsClientId=cid) > 0
-    finally:
-        p.disconnect(cid)
 
 
 def test_chained_variants_keep_the_carried_mapping():
@@ -204,7 +199,7 @@ def _meshes_absolute(text: str) -> None:
 
 
 @pytest.mark.parametrize('name', VENDOR)
-def test_vendor_hand_variants_map(name):
+def test_vendor_hand_variants_map(name, shared_hand):
     hand = load_hand(shared_hand(name))
     fingers = list(hand.mapping.fingers)
     removed = 'middle' if 'middle' in fingers else fingers[-1]

@@ -14,7 +14,10 @@ from pathlib import Path
 
 import pytest
 
-REPO = Path(__file__).resolve().parents[1]
+from unimorph_harness.paths import REPO
+
+pytestmark = pytest.mark.unit
+
 
 #: (pattern, what it is about); case-insensitive, matched per line
 MAKING = [
