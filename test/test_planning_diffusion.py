@@ -8,7 +8,6 @@ import pytest
 import torch
 import trimesh
 from scipy.spatial.transform import Rotation
-from test_training import SMALL, tiny_set
 
 from unimorph_grasp_ros.morphology import embedded_hands_dir, load_hand
 from unimorph_grasp_ros.planning.diffusion import (
@@ -21,6 +20,7 @@ from unimorph_grasp_ros.planning.diffusion import (
 from unimorph_grasp_ros.planning.wrist_rotations import ApproachCone, rotation_proposals, uniform_rotations
 from unimorph_grasp_ros.synthesis.handinfo import hand_info
 from unimorph_grasp_ros.training.train import TrainConfig, Trainer
+from unimorph_harness.training_sets import SMALL, tiny_set
 
 pytestmark = pytest.mark.integration
 

@@ -10,11 +10,11 @@ import numpy as np
 import pytest
 import pytorch_kinematics as pk
 import yourdfpy
-from test_hands_embedded import overlaps
 
 from unimorph_grasp_ros.morphology import FINGER_RANGES, load_hand
 from unimorph_grasp_ros.morphology.random_hand import coupled_hand, random_hand, random_hand_with_fingers
 from unimorph_grasp_ros.synthesis.generate import resolve_hands
+from unimorph_harness.self_collision import overlaps
 
 pytestmark = pytest.mark.integration
 

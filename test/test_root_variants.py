@@ -9,7 +9,6 @@ import math
 import numpy as np
 import pytest
 import torch
-from test_training import SMALL, tiny_set
 
 from unimorph_grasp_ros.model.checkpoint import SPREAD_TOLERANCE, TRAINING_APPROACH, TRAINING_SPREAD, load_model
 from unimorph_grasp_ros.model.pose import decode, world_position
@@ -19,6 +18,7 @@ from unimorph_grasp_ros.training.batches import ObjectGroupedSampler
 from unimorph_grasp_ros.training.root_variants import random_rotations, training_frame, with_root_variants
 from unimorph_grasp_ros.training.train import TrainConfig, Trainer
 from unimorph_harness.paths import REPO
+from unimorph_harness.training_sets import SMALL, tiny_set
 
 pytestmark = pytest.mark.integration
 

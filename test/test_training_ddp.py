@@ -11,12 +11,12 @@ from pathlib import Path
 import pytest
 import torch
 import torch.multiprocessing as mp
-from test_training import SMALL, tiny_set
 
 from unimorph_grasp_ros.model.network import MorphologyBatch
 from unimorph_grasp_ros.model.point_transformer import PointIndices
 from unimorph_grasp_ros.training.batches import Batch, ObjectGroupedSampler
 from unimorph_grasp_ros.training.train import TrainConfig, Trainer
+from unimorph_harness.training_sets import SMALL, tiny_set
 
 pytestmark = pytest.mark.system
 
