@@ -1,7 +1,7 @@
 """When a protocol phase may end early (physics/sim/settle.py): the speed test and the settle window.
 
-A stand-in world feeds the detector positions (the logic alone; the verdicts it gives on real runs against full
-runs are measured in benchmarks/study_settle.py, docs/verifier.md "Settle window")."""
+A stand-in world feeds the detector positions (the logic alone; how its verdicts on real runs compare with full
+runs is in docs/decisions.md, "Phases end when the grasp has settled")."""
 
 from __future__ import annotations
 
