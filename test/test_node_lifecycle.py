@@ -59,11 +59,15 @@ def client(node, logs):
     c.close()
 
 
+DISCOVERY_S = '2'  # seconds each `ros2 lifecycle --no-daemon` call spins for discovery; a miss is retried
+
+
 def lifecycle(ros2: Ros2, verb: str, *args: str, wait: float = 90.0) -> str:
-    """`ros2 lifecycle VERB ...` (no daemon, 5 s discovery), again while discovery has not found the node yet."""
+    """`ros2 lifecycle VERB ...` (no daemon), again while discovery has not found the node yet: a `--no-daemon`
+    verb spins its whole discovery window, so a short window with a retry costs less than a long one every time."""
     end = time.monotonic() + wait
     while True:
-        out = ros2.run('lifecycle', verb, '--no-daemon', '--spin-time', '5', *args, timeout=240)
+        out = ros2.run('lifecycle', verb, '--no-daemon', '--spin-time', DISCOVERY_S, *args, timeout=240)
         text = out.stdout + out.stderr
         if 'Node not found' not in text or time.monotonic() > end:
             return text
@@ -85,7 +89,7 @@ def servers(ros2: Ros2, name: str = NODE) -> str:
     """The node's service and action servers as `ros2 node info` lists them (its lifecycle services included)."""
     end = time.monotonic() + 60
     while True:
-        out = ros2.run('node', 'info', '--no-daemon', '--spin-time', '5', f'/{name}', timeout=120)
+        out = ros2.run('node', 'info', '--no-daemon', '--spin-time', '5', f'/{name}', timeout=120)  # whole lists
         if f'/{name}/get_state' in out.stdout or time.monotonic() > end:
             return out.stdout
 
