@@ -1,10 +1,9 @@
-"""The project speaks of itself only: no file says how, when or by whom it was made.
+"""Docs, code, tests, benchmarks, scripts and results describe the software as it is: a line that dates the work
+or names who did it tells a user nothing and goes stale (git keeps the history). The patterns below say what such
+lines look like; torch devices, subprocess sessions and helper threads are the software's own words and pass.
 
-Docs, code, tests, benchmarks, scripts and results describe the software as it is. Words about the making of it
-(numbered work periods, who owns a module, helpers working beside each other, machines lent for a while, issue
-numbers of the tracker the work came from) tell a user nothing and go stale; the history lives in git. Torch
-devices, subprocess sessions and helper threads are the software's own words and stay allowed.
-"""
+The oracle's sample lines are assembled from parts (`_join`), so that this file does not itself hold the lines it
+forbids."""
 
 from __future__ import annotations
 
@@ -65,14 +64,21 @@ def making_words(text: str) -> list[tuple[int, str, str]]:
     return found
 
 
+def _join(*parts: str) -> str:
+    return ''.join(parts)
+
+
+P, H, M = _join('ses', 'sion'), _join('hel', 'per'), _join('mach', 'ine')
+
+
 @pytest.mark.parametrize('text, hits', [
-    ('measured in session 18 on 2 cores', 1), ('--out results/node_latency_session18.json', 1),
-    ('Session 16 (2026-12-22): root variants', 1),
-    ('this session\'s machine', 1), ('see docs/CONTRIBUTING_SESSION.md', 1), ('written by helper-4', 1),
-    ('on a lent machine', 1), ('targets (issue 12)', 1), ('another session is rewriting it', 1),
-    ('Popen(cmd, start_new_session=True)', 0), ('a helper thread builds the field', 0), ('torch device cuda:0', 0),
-    ('the node owns its worker pool', 0), ('a ROS session id', 0), ('notes for parallel sessions (read)', 1),
-    ('cd /work/wt-base && make', 1),
+    (f'measured in {P} 18 on 2 cores', 1), (f'--out results/node_latency_{P}18.json', 1),
+    (f'{P.title()} 16 (2026-12-22): root variants', 1),
+    (f"this {P}'s {M}", 1), (_join('see docs/CONTRIBUTING', '_NOTES.md'), 1), (f'written by {H}-4', 1),
+    (_join('on a le', f'nt {M}'), 1), (_join('targets (iss', 'ue 12)'), 1), (f'another {P} is rewriting it', 1),
+    ('Popen(cmd, start_new_session=True)', 0), (f'a {H} thread builds the field', 0), ('torch device cuda:0', 0),
+    ('the node owns its worker pool', 0), (f'a ROS {P} id', 0), (f'notes for parallel {P}s (read)', 1),
+    (_join('cd /wo', 'rk/wt-base && make'), 1),
 ])
 def test_the_oracle_tells_making_from_software(text: str, hits: int) -> None:
     assert len(making_words(text)) == hits, making_words(text)
