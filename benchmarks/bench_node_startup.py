@@ -78,9 +78,9 @@ def main() -> None:
     ap.add_argument('--out', default=str(result_path('node_startup')))
     args = ap.parse_args()
     run = Run('node_startup')
-    from unimorph_grasp_ros.local_dds import isolated_ros_env, random_domain
+    from unimorph_grasp_ros.local_dds import fresh_domain, isolated_ros_env
 
-    env = {**os.environ, **isolated_ros_env(random_domain(1, 101))}
+    env = {**os.environ, **isolated_ros_env(fresh_domain())}
     seconds: dict[str, list[float]] = {p: [] for p in args.preload}
     with tempfile.TemporaryDirectory() as tmp:
         log = Path(tmp) / 'server.err'

@@ -30,12 +30,13 @@ from pathlib import Path
 import numpy as np
 import trimesh
 
+from unimorph_grasp_ros.evaluation import Verifiers
 from unimorph_grasp_ros.morphology import EMBEDDED_HANDS, load_hand
 from unimorph_grasp_ros.morphology.closing import joint_span
 from unimorph_grasp_ros.physics import GraspCandidate, Verifier, VerifierConfig, make_object
 from unimorph_grasp_ros.physics.grasps_io import candidate_from_dict, candidate_to_dict
 from unimorph_grasp_ros.physics.shapes.from_cloud import CLOUD_SHAPES
-from unimorph_harness.bench import REPO, Run, VerifierCache, hand_path, read_result, result_path, write_result
+from unimorph_harness.bench import REPO, Run, hand_path, read_result, result_path, write_result
 from unimorph_harness.calibration_grasps import GraspBuilder
 
 WORK = REPO / 'out' / 'bench_verifier'  # grasp sets, interrupted agreement cells, per-grasp records (not committed)
@@ -121,7 +122,7 @@ def load_or_build_grasps(hands: list[str], objects, rebuild: bool = False) -> di
 
 
 # -- measurements ---------------------------------------------------------------------------------------------
-VERIFIERS = VerifierCache()
+VERIFIERS = Verifiers()
 
 
 def verdicts(hand, obj, grasps, config, workers: int) -> tuple[list[bool], float, float]:
@@ -134,7 +135,7 @@ def results_of(hand, obj, grasps, config, workers: int) -> tuple[list, float, fl
     """VerificationResults, CPU seconds (this process + its workers) and wall seconds for the batch.
 
     One Verifier per (hand, config, workers) is kept and switched between objects, as the node does."""
-    v = VERIFIERS.get(hand, obj, config, workers)
+    v = VERIFIERS.get(hand, config, obj, workers)
     c0, w0 = _cpu(v), time.perf_counter()
     res = v.verify(grasps)
     return res, _cpu(v) - c0, time.perf_counter() - w0

@@ -13,7 +13,7 @@ from pathlib import Path
 
 import pytest
 
-from unimorph_grasp_ros.local_dds import isolated_ros_env, random_domain
+from unimorph_grasp_ros.local_dds import DOMAINS_ENV, isolated_ros_env, random_domain
 from unimorph_harness.node_harness import (
     ClientProc,
     DescriptionPublisher,
@@ -23,6 +23,22 @@ from unimorph_harness.node_harness import (
     write_duck_cloud,
 )
 from unimorph_harness.paths import shared_hand_path
+
+
+def worker_share(low: int, high: int) -> tuple[int, int]:
+    """This pytest-xdist worker's own part of [low, high] (all of it without xdist): the domain ids of processes
+    that tests in two workers start never meet."""
+    worker = os.environ.get('PYTEST_XDIST_WORKER')
+    if not worker:
+        return low, high
+    k, n = int(worker.removeprefix('gw')), int(os.environ['PYTEST_XDIST_WORKER_COUNT'])
+    span = (high - low + 1) // n
+    return low + k * span, low + (k + 1) * span - 1
+
+
+def pytest_configure(config: pytest.Config) -> None:
+    if os.environ.get('PYTEST_XDIST_WORKER'):  # benchmarks and the demo draw theirs in 110-199 (fresh_domain)
+        os.environ[DOMAINS_ENV] = '{}-{}'.format(*worker_share(110, 199))
 
 
 @pytest.fixture(scope='session')
@@ -39,7 +55,7 @@ def shared_hand() -> Callable[[str], Path]:
 @pytest.fixture(scope='module')
 def ros_domain() -> Iterator[int]:
     """A fresh random ROS_DOMAIN_ID, with loopback-only DDS, for this test module and every process it starts."""
-    domain = random_domain(1, 101, avoid=os.environ.get('ROS_DOMAIN_ID'))
+    domain = random_domain(*worker_share(1, 101), avoid=os.environ.get('ROS_DOMAIN_ID'))
     with pytest.MonkeyPatch.context() as mp:
         for k, v in isolated_ros_env(domain).items():
             mp.setenv(k, v)

@@ -11,6 +11,8 @@ morphology package."""
 from __future__ import annotations
 
 import ast
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -134,6 +136,14 @@ def test_ray_is_imported_only_inside_the_ray_paths_functions():
                 if module != f'{PKG}.ray_tasks' or id(node) in top:
                     bad.append(f'{path.relative_to(REPO)}:{node.lineno}')
     assert not bad, f'ray imported outside the functions of ray_tasks.py: {bad}'
+
+
+def test_the_command_line_parser_loads_no_torch():
+    """Every subcommand's `--help` answers at once: the parser is built without torch, trimesh or the hand model."""
+    code = ('import sys; from unimorph_grasp_ros.cli import build_parser; build_parser(); '
+            'print(sorted(m for m in ("torch", "trimesh", "unimorph_grasp_ros.morphology") if m in sys.modules))')
+    out = subprocess.run([sys.executable, '-c', code], capture_output=True, text=True, timeout=120, cwd=REPO)
+    assert out.returncode == 0 and out.stdout.strip() == '[]', out.stdout + out.stderr
 
 
 def test_every_module_says_its_job():

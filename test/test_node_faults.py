@@ -72,17 +72,6 @@ def start_server(log_dir: Path, params: dict, name: str, env: dict | None = None
     return proc
 
 
-def workers(proc: Proc, n: int = 2, wait: float = 90.0) -> list[int]:
-    """The node's verifier worker pids once `n` are up."""
-    end = time.monotonic() + wait
-    while time.monotonic() < end:
-        pids = proc_stats.worker_pids(proc.p.pid)
-        if len(pids) == n:
-            return pids
-        time.sleep(0.1)
-    raise TimeoutError(f'{n} workers not up: {proc_stats.worker_pids(proc.p.pid)}')
-
-
 def busy_worker(pids: list[int], wait: float = 60.0) -> int:
     """The first worker whose CPU time rises by 0.3 s: it is simulating a candidate."""
     base = {p: proc_stats.cpu_seconds(p) for p in pids}
@@ -186,7 +175,7 @@ def test_an_unwritable_cache_folder_does_not_matter(server, broken_home):
 
 
 def test_a_worker_killed_mid_request_is_replaced(server, client, cloud_file):
-    before = workers(server)
+    before = proc_stats.wait_for_workers(server.p.pid, 2)
     t, out = in_background(client.send, 'call', request=LONG, cloud=str(cloud_file), wait=120)
     victim = busy_worker(before)
     t_kill = time.monotonic()
@@ -196,7 +185,7 @@ def test_a_worker_killed_mid_request_is_replaced(server, client, cloud_file):
     t_answer = time.monotonic() - t_kill
     assert res['status'] in (OK, 5) or (res['status'] == FAILED and 'worker' in res['message']), res['message']
     assert not gone_within(before, 5.0), 'workers of the broken pool are still running'
-    after = workers(server)
+    after = proc_stats.wait_for_workers(server.p.pid, 2)
     record('worker_killed', status=res['status'], message=res['message'], request_seconds=res['client_seconds'],
            kill_to_answer_seconds=t_answer, fresh_workers_seconds=time.monotonic() - t_kill)
     assert not set(after) & set(before)
@@ -207,7 +196,7 @@ def test_a_worker_killed_mid_request_is_replaced(server, client, cloud_file):
 
 
 def test_a_urdf_update_mid_request_finishes_on_the_old_hand(server, client, describer, cloud_file):
-    old = workers(server)
+    old = proc_stats.wait_for_workers(server.p.pid, 2)
     n = client.send('status_count')['n']
     t, out = in_background(client.send, 'call', request=LONG, cloud=str(cloud_file), wait=120)
     busy_worker(old)
@@ -226,7 +215,7 @@ def test_a_urdf_update_mid_request_finishes_on_the_old_hand(server, client, desc
                       cloud=str(cloud_file))
     assert nxt['hand_name'] == 'allegro_like' and nxt['status'] in (OK, FAILED), nxt['message']
     assert 'planning failed' not in nxt['message'], nxt['message']
-    assert len(workers(server)) == 2
+    assert len(proc_stats.wait_for_workers(server.p.pid, 2)) == 2
 
 
 def test_a_cloud_flood_keeps_the_latest_and_memory_bounded(server, client, cloud_file, logs):
@@ -264,7 +253,7 @@ def test_a_cloud_flood_keeps_the_latest_and_memory_bounded(server, client, cloud
 
 def test_sigint_mid_request_leaves_no_process_behind(server, client, cloud_file):
     tree = proc_stats.descendants(server.p.pid)
-    pids = workers(server)
+    pids = proc_stats.wait_for_workers(server.p.pid, 2)
     in_background(client.send, 'call', request=LONG, cloud=str(cloud_file), wait=60)
     busy_worker(pids)
     t0 = time.monotonic()
@@ -298,7 +287,7 @@ def test_a_missing_checkpoint_for_the_default_planner_then_sigterm_mid_request(r
         assert res['status'] == FAILED and str(missing) in res['message'] and 'optimization' in res['message'], res
         record('missing_checkpoint', status=res['status'], seconds=res['client_seconds'], message=res['message'])
         tree = proc_stats.descendants(srv.p.pid)
-        pids = workers(srv)
+        pids = proc_stats.wait_for_workers(srv.p.pid, 2)
         in_background(c.send, 'call', request={**LONG, 'planner': 'optimization'}, cloud=str(cloud_file), wait=60)
         busy_worker(pids)
         t0 = time.monotonic()

@@ -94,17 +94,6 @@ def servers(ros2: Ros2, name: str = NODE) -> str:
             return out.stdout
 
 
-def workers(proc, n: int, wait: float = 120.0) -> list[int]:
-    """The node's verifier worker pids once there are `n` (0: once none is left)."""
-    end = time.monotonic() + wait
-    while time.monotonic() < end:
-        pids = proc_stats.worker_pids(proc.p.pid)
-        if len(pids) == n:
-            return pids
-        time.sleep(0.1)
-    raise AssertionError(f'{n} workers expected, found {proc_stats.worker_pids(proc.p.pid)}')
-
-
 def use_hand(descriptions: DescriptionPublisher, client: ClientProc) -> None:
     seen = client.send('status_count')['n']
     sha1 = descriptions.publish(embedded_hands_dir() / f'{HAND}.urdf')
@@ -141,7 +130,7 @@ def test_activate_serves(ros2, node, client, descriptions, cloud_file):
     transition(ros2, 'activate')
     assert state(ros2) == 'active'
     use_hand(descriptions, client)
-    workers(node, 2)  # the hand's verifier started with it
+    proc_stats.wait_for_workers(node.p.pid, 2)  # the hand's verifier started with it
     out = client.send('call', request={'num_grasps': 1, 'num_samples': 4, 'verify': False}, cloud=str(cloud_file),
                       frame_id=FRAME)
     assert out['status'] == OK and out['hand_name'] == HAND, out
@@ -184,7 +173,7 @@ def test_cleanup_ends_every_worker(ros2, node):
     assert len(proc_stats.worker_pids(node.p.pid)) == 2
     transition(ros2, 'cleanup')
     assert state(ros2) == 'unconfigured'
-    workers(node, 0, wait=30)
+    proc_stats.wait_for_workers(node.p.pid, 0, wait=30)
     info = servers(ros2)
     assert 'generate_grasps' not in info and 'plan_grasps' not in info, info
 
@@ -236,7 +225,7 @@ def test_the_launch_file_manages_the_node_and_a_shutdown_from_active_ends_it(ros
         client = ClientProc(logs, name='launch_client')
         client.wait_ready()
         use_hand(descriptions, client)
-        workers(launch, 2)
+        proc_stats.wait_for_workers(launch.p.pid, 2)
         tree = proc_stats.descendants(launch.p.pid)
         transition(ros2, 'shutdown', 'unimorph_grasp')
         launch.p.wait(60)

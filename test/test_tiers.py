@@ -1,6 +1,7 @@
 """The tier check (unimorph_harness/tiers.py): a module with no tier or two fails its collection, a test with a tier
-of its own besides its module's stops the run, a misspelt tier is refused, and `-m <tier>` selects exactly that
-tier's modules. Each case runs a small pytest session in this process on modules written for it."""
+of its own besides its module's stops the run, a misspelt tier is refused, `-m <tier>` selects exactly that tier's
+modules, and the heaviest tier runs first. Each case runs a small pytest session in this process on modules written
+for it."""
 
 from __future__ import annotations
 
@@ -71,3 +72,16 @@ def test_a_tier_selects_exactly_its_modules(pytester):
     assert result.ret == pytest.ExitCode.OK
     result.assert_outcomes(passed=1, deselected=2)
     result.stdout.fnmatch_lines(['*test_unit_module.py::test_one PASSED*'])
+
+
+def test_the_heaviest_tier_runs_first_and_modules_stay_whole(pytester):
+    modules = {'test_a_unit': 'pytestmark = pytest.mark.unit', 'test_b_system': 'pytestmark = pytest.mark.system',
+               'test_c_integration': 'pytestmark = pytest.mark.integration'}
+    pytester.makepyfile(**{name: 'import pytest\n' + text + BODY + BODY.replace('one', 'two')
+                           for name, text in modules.items()})
+    result = pytester.runpytest_inprocess(*PLUGIN, '--collect-only', '-q')
+    assert result.ret == pytest.ExitCode.OK
+    ids = [line for line in result.stdout.lines if '::' in line]
+    assert [i.split('::')[0] for i in ids] == ['test_b_system.py'] * 2 + ['test_c_integration.py'] * 2 + \
+        ['test_a_unit.py'] * 2
+    assert [i.split('::')[1] for i in ids] == ['test_one', 'test_two'] * 3

@@ -33,12 +33,14 @@ class Verifiers:
     def __init__(self) -> None:
         self._verifiers: dict = {}
 
-    def get(self, hand, profile: str, obj, workers: int = 1):
+    def get(self, hand, profile, obj, workers: int = 1):
+        """The verifier of `hand` under `profile` (a profile name or a VerifierConfig), switched to `obj`."""
         from .physics import Verifier, VerifierConfig
 
-        key = (hand.sha1, profile, workers)
+        config = VerifierConfig.from_profile(profile) if isinstance(profile, str) else profile
+        key = (hand.sha1, repr(config), workers)
         if key not in self._verifiers:
-            self._verifiers[key] = Verifier(hand, obj, VerifierConfig.from_profile(profile), workers=workers)
+            self._verifiers[key] = Verifier(hand, obj, config, workers=workers)
             self._verifiers[key].start()
         verifier = self._verifiers[key]
         verifier.set_object(obj)

@@ -39,8 +39,20 @@ def random_domain(low: int, high: int, avoid: str | None = None) -> int:
             return domain
 
 
+#: 'LOW-HIGH': the ids fresh_domain draws from instead of its own range. A parallel test run gives each of its
+#: workers a range of its own, so nodes started by two workers never share a domain.
+DOMAINS_ENV = 'UNIMORPH_ROS_DOMAINS'
+
+
+def fresh_domain(low: int = 110, high: int = 199) -> int:
+    """A random domain id in [low, high] (or the range UNIMORPH_ROS_DOMAINS names), not the current ROS_DOMAIN_ID."""
+    if span := os.environ.get(DOMAINS_ENV):
+        low, high = (int(x) for x in span.split('-'))
+    return random_domain(low, high, os.environ.get('ROS_DOMAIN_ID'))
+
+
 def isolate_dds(low: int = 110, high: int = 199) -> int:
     """Put this process (and every child it starts) on loopback DDS and a fresh random domain; returns the id."""
-    domain = random_domain(low, high, os.environ.get('ROS_DOMAIN_ID'))
+    domain = fresh_domain(low, high)
     os.environ.update(isolated_ros_env(domain))
     return domain

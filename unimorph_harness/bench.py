@@ -1,5 +1,5 @@
 """What every benchmark shares: the one record a result file is, hand paths, the latency requests' clouds, and
-verifiers kept for a whole run.
+running a script as a user does (verifiers kept for a whole run: unimorph_grasp_ros.evaluation.Verifiers).
 
 A result file is one JSON object: `{"benchmark": name, "schema": SCHEMA, "command": ..., "date": ..., "machine":
 {...}, ...the benchmark's own data}`, written by `Run.record` and `write_result`. The machine is what a figure needs
@@ -213,30 +213,6 @@ def latency_requests(repeats: int, points: int = 2048) -> tuple[list[str], list]
 def table_cell(value, spec: str) -> str:
     """A report table cell: `value` formatted with `spec`, '-' when there is none."""
     return '-' if value is None else format(value, spec)
-
-
-class VerifierCache:
-    """One Verifier per (hand, config, workers) for the whole run, switched between objects as the node does:
-    its worker processes and hand worlds start once, outside any timing."""
-
-    def __init__(self) -> None:
-        self._verifiers: dict = {}
-
-    def get(self, hand, obj, config, workers: int):
-        from unimorph_grasp_ros.physics import Verifier
-
-        key = (hand.sha1, repr(config), workers)
-        if key not in self._verifiers:
-            self._verifiers[key] = Verifier(hand, obj, config, workers=workers)
-            self._verifiers[key].start()
-        verifier = self._verifiers[key]
-        verifier.set_object(obj)
-        return verifier
-
-    def close(self) -> None:
-        for v in self._verifiers.values():
-            v.close()
-        self._verifiers.clear()
 
 
 def option_value(text: str) -> int | float | str:

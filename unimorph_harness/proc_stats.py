@@ -6,6 +6,7 @@ No psutil: the project pins no such dependency, and /proc says all that a leak c
 from __future__ import annotations
 
 import os
+import time
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -78,6 +79,17 @@ def worker_pids(pid: int) -> list[int]:
     """The verifier's pool workers below `pid`: spawned multiprocessing children (`--multiprocessing-fork`), not
     the resource tracker."""
     return [c for c in descendants(pid) if 'multiprocessing' in cmdline(c) and 'resource_tracker' not in cmdline(c)]
+
+
+def wait_for_workers(pid: int, n: int, wait: float = 120.0) -> list[int]:
+    """The verifier worker pids below `pid` once there are exactly `n` (0: once none is left)."""
+    end = time.monotonic() + wait
+    while time.monotonic() < end:
+        pids = worker_pids(pid)
+        if len(pids) == n:
+            return pids
+        time.sleep(0.1)
+    raise AssertionError(f'{n} verifier workers expected below {pid}, found {worker_pids(pid)}')
 
 
 def cpu_seconds(pid: int) -> float:

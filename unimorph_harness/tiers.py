@@ -60,3 +60,7 @@ def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item
              if len(tiers := {m.name for m in item.iter_markers() if m.name in TIERS}) != 1]
     if mixed:
         raise pytest.UsageError('tests with more than one tier (split the module by tier):\n' + '\n'.join(mixed))
+    # heaviest tier first (a stable sort: modules stay whole and in order): on parallel workers the long system
+    # modules start at once and the many short unit modules fill the end, so no worker finishes long after the rest
+    order = list(TIERS)[::-1]
+    items.sort(key=lambda item: order.index(next(m.name for m in item.iter_markers() if m.name in TIERS)))

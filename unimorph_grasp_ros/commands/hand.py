@@ -6,7 +6,6 @@ import argparse
 import json
 import sys
 
-from ..morphology import SLOT_NAMES
 from .hand_args import add_mesh_path, hand_from_args
 
 
@@ -21,6 +20,8 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    from ..morphology import SLOT_NAMES
+
     hand = hand_from_args(args)
     if hand is None:
         return 2

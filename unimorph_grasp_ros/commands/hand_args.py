@@ -4,8 +4,10 @@ from __future__ import annotations
 
 import argparse
 import sys
+from typing import TYPE_CHECKING
 
-from ..morphology import Hand, HandModelError, load_hand, load_override
+if TYPE_CHECKING:  # the hand model imports torch: `--help` of every subcommand stays quick without it
+    from ..morphology import Hand
 
 
 def add_mesh_path(p: argparse.ArgumentParser) -> None:
@@ -15,6 +17,8 @@ def add_mesh_path(p: argparse.ArgumentParser) -> None:
 def hand_from_args(args: argparse.Namespace) -> Hand | None:
     """The hand `args.urdf` names (with `args.override` if the subcommand has one); None after printing why it
     cannot be used (the caller exits with status 2)."""
+    from ..morphology import HandModelError, load_hand, load_override
+
     try:
         override = load_override(args.override) if getattr(args, 'override', None) else None
         return load_hand(args.urdf, mesh_search_paths=args.mesh_path, override=override)
