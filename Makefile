@@ -12,7 +12,7 @@ demo: setup
 	@$(ENV) && python scripts/demo.py
 
 test: setup
-	@$(ENV) && ruff check . && python -m pytest -q -n auto --maxprocesses 4 --dist loadfile test
+	@$(ENV) && ruff check . && python -m pytest -q -n auto --dist loadfile test
 
 check: setup
 	@$(ENV) && ruff check . && python -m pytest -q -m unit test

@@ -40,12 +40,16 @@ def percentile(xs: list[float], q: float) -> float:
     return float(np.percentile(np.asarray(xs), q)) if xs else float('nan')
 
 
+def checkpoint_dir(value: str) -> str:
+    return value if value == 'none' else str(Path(value).resolve())
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument('--planners', nargs='+', default=None, help='default: every registered planner, and auto')
     ap.add_argument('--hands', nargs='+', default=None,
-                    help='embedded hands (the default: all), or real (test-only) ones of ../shared/hands, e.g. '
-                         'allegro_hand')
+                    help='embedded hands (the default: all), real (test-only) ones of ../shared/hands, e.g. '
+                         'allegro_hand, or URDF files')
     ap.add_argument('--repeats', type=int, default=10,
                     help='requests per (planner, hand), one test object each (5 flattered allegro_like: docs/node.md)')
     ap.add_argument('--num-grasps', type=int, default=5)
@@ -56,6 +60,9 @@ def main() -> int:
     ap.add_argument('--checkpoint', default='',
                     help="the node's checkpoint parameter (empty: the shipped weights); to compare weights through the"
                          ' node, alternate short runs (one node serves one checkpoint)')
+    ap.add_argument('--checkpoint-dir', default='none',
+                    help="the node's checkpoint_dir parameter: a folder of hands' own weights (unimorph-grasp "
+                         "specialize), or 'none' (the default: every hand on --checkpoint)")
     ap.add_argument('--out', default=str(result_path('node_latency')))
     args = ap.parse_args()
     run = Run('node_latency')
@@ -91,6 +98,7 @@ def main() -> int:
     server = subprocess.Popen([str(exe), '--ros-args', '-p', f'verifier.workers:={args.workers}',
                                '-p', 'voxel_size:=0.0', '-p', f'max_points:={args.points}',
                                '-p', f'mesh_search_paths:={json.dumps(meshes)}',
+                               '-p', f'checkpoint_dir:={checkpoint_dir(args.checkpoint_dir)}',
                                *(['-p', f'checkpoint:={Path(args.checkpoint).resolve()}'] if args.checkpoint else [])],
                               stdout=log, stderr=log)
     rclpy.init()
@@ -161,7 +169,8 @@ def main() -> int:
         log.close()
     meta = {'num_grasps': args.num_grasps, 'num_samples': args.num_samples, 'points': args.points,
             'repeats': args.repeats, 'workers': args.workers or os.cpu_count(), 'verifier_profile': 'robust',
-            'checkpoint': args.checkpoint or 'shipped', 'load_average_1min_at_end': os.getloadavg()[0]}
+            'checkpoint': args.checkpoint or 'shipped', 'checkpoint_dir': args.checkpoint_dir,
+            'load_average_1min_at_end': os.getloadavg()[0]}
     write_result(args.out, run.record({'settings': meta, 'rows': rows}))
     print(f'\n{args.num_grasps} verified grasps from a {args.points}-point cloud, {args.num_samples} samples, '
           f'{meta["workers"]} verifier workers on {os.cpu_count()} cores (client round trip)\n')

@@ -40,6 +40,7 @@ SECTIONS = {
     'scenes': ('Table scenes', 'single camera views against full clouds, and the grippers'),
     'single_view': ('Single view or full cloud', 'the cloud classifier on camera views and full clouds'),
     'scale': ('Scale', 'synthesis, evaluation and training on 1 and 2 workers, local pool and Ray'),
+    'specialize': ('Specialization', "a hand's own weights (`unimorph-grasp specialize`) against the base weights"),
 }
 
 
@@ -393,10 +394,36 @@ def scale(r: dict) -> list[str]:
     return lines
 
 
+def specialize(r: dict) -> list[str]:
+    lines = para(f'`specialize --minutes {r["settings"]["minutes"]:g}` per hand, its held-out objects x '
+                 f'{r["hands"][0]["samples_per_object"] if r["hands"] else 0} proposals for each weights; the '
+                 'optimizer on the same objects and clouds; the node with a fresh start per run, planner auto.')
+    rows = []
+    for h in r['hands']:
+        c, v, lat = h['cost'], h['node_robust_per_planner_s'], h.get('latency')
+        med = (lambda xs: sorted(xs)[len(xs) // 2]) if lat else None
+        rows.append([h['hand'], h['group'], f'{c["synthesis_s"]:.0f} s, {c["grasps"]} grasps, {c["steps"]} steps',
+                     f'{pct(h["pure_paper_rate"]["base"])} -> {pct(h["pure_paper_rate"]["specialized"])}',
+                     f'{num(v["base"])} -> {num(v["specialized"])} ({num(v["optimizer"])})',
+                     '-' if not lat else f'{num(med(lat["p50_s"]["base"]))} -> {num(med(lat["p50_s"]["specialized"]))}',
+                     ', '.join(h['use_for']) or 'nothing'])
+    lines += table(['hand', 'group', 'cost', 'pure samples, paper profile', 'node setting: robust grasps per '
+                    'planner-s (optimizer)', 'node p50 (s)', 'own weights kept for'], rows)
+    for group, g in r.get('summary', {}).items():
+        v = g['node_robust_per_planner_s']
+        lines += para(f'{group} hands ({len(g["hands"])}): pure samples {pct(g["pure_paper_rate"]["base"])} -> '
+                      f'{pct(g["pure_paper_rate"]["specialized"])}; node setting {num(v["base"])} -> '
+                      f'{num(v["specialized"])} robust grasps per planner-second (optimizer {num(v["optimizer"])});'
+                      ' node latency own / base: '
+                      f'{"not measured" if g["latency_vs_base"] is None else num(g["latency_vs_base"])}.')
+    return lines
+
+
 RENDER: dict[str, Callable[[dict], list[str]]] = {
     'node_latency': node_latency, 'node_action': node_action, 'node_startup': node_startup, 'soak': soak,
     'faults': faults, 'fuzz': fuzz, 'eval_planners': eval_planners, 'verifier': verifier, 'synthesis': synthesis,
-    'sampling': sampling, 'morphology': morphology, 'scenes': scenes, 'single_view': single_view, 'scale': scale}
+    'sampling': sampling, 'morphology': morphology, 'scenes': scenes, 'single_view': single_view, 'scale': scale,
+    'specialize': specialize}
 #: benchmarks whose parts carry their own command, machine and date (no whole-file provenance line)
 BY_PART = ('verifier', 'synthesis', 'scale')
 

@@ -24,7 +24,7 @@ SCRIPTS = {'node_latency': 'bench_node_latency.py', 'node_action': 'bench_node_a
            'node_startup': 'bench_node_startup.py', 'soak': 'soak.py', 'faults': 'faults.py', 'fuzz': 'fuzz.py',
            'eval_planners': 'eval_planners.py', 'verifier': 'bench_verifier.py', 'synthesis': 'bench_synthesis.py',
            'sampling': 'bench_sampling.py', 'morphology': 'bench_morphology.py', 'scenes': 'bench_scenes.py',
-           'single_view': 'bench_single_view.py', 'scale': 'bench_scale.py'}
+           'single_view': 'bench_single_view.py', 'scale': 'bench_scale.py', 'specialize': 'bench_specialize.py'}
 TOOLS = ('figures.py', 'plot_training.py')  # not benchmarks: the figures page, training curves
 
 

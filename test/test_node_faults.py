@@ -41,8 +41,11 @@ from unimorph_harness.node_harness import (
 pytestmark = [pytest.mark.system, pytest.mark.timeout(300)]
 OK, NO_CLOUD, FAILED = 0, 2, 7
 PARAMS = {'verifier.workers': 2, 'voxel_size': 0.0, 'max_points': 1024, 'verifier.profile': 'paper'}
-# a verifying request that keeps the workers busy for several seconds (paper profile: one run per candidate)
-LONG = {'num_grasps': 40, 'num_samples': 16, 'timeout': 12.0, 'verify': True, 'seed': 3}
+# a verifying request that keeps the workers busy for several seconds (paper profile: one run per candidate); its
+# timeout leaves a loaded machine time to propose before verifying. KILLED: a request the test ends by stopping the
+# node, which must still be verifying then however slowly it got there
+LONG = {'num_grasps': 40, 'num_samples': 16, 'timeout': 20.0, 'verify': True, 'seed': 3}
+KILLED = {**LONG, 'timeout': 300.0}
 
 
 def record(name: str, **values) -> None:
@@ -72,7 +75,7 @@ def start_server(log_dir: Path, params: dict, name: str, env: dict | None = None
     return proc
 
 
-def busy_worker(pids: list[int], wait: float = 60.0) -> int:
+def busy_worker(pids: list[int], wait: float = 180.0) -> int:
     """The first worker whose CPU time rises by 0.3 s: it is simulating a candidate."""
     base = {p: proc_stats.cpu_seconds(p) for p in pids}
     end = time.monotonic() + wait
@@ -254,7 +257,7 @@ def test_a_cloud_flood_keeps_the_latest_and_memory_bounded(server, client, cloud
 def test_sigint_mid_request_leaves_no_process_behind(server, client, cloud_file):
     tree = proc_stats.descendants(server.p.pid)
     pids = proc_stats.wait_for_workers(server.p.pid, 2)
-    in_background(client.send, 'call', request=LONG, cloud=str(cloud_file), wait=60)
+    in_background(client.send, 'call', request=KILLED, cloud=str(cloud_file), wait=300)
     busy_worker(pids)
     t0 = time.monotonic()
     server.p.send_signal(signal.SIGINT)
@@ -288,7 +291,7 @@ def test_a_missing_checkpoint_for_the_default_planner_then_sigterm_mid_request(r
         record('missing_checkpoint', status=res['status'], seconds=res['client_seconds'], message=res['message'])
         tree = proc_stats.descendants(srv.p.pid)
         pids = proc_stats.wait_for_workers(srv.p.pid, 2)
-        in_background(c.send, 'call', request={**LONG, 'planner': 'optimization'}, cloud=str(cloud_file), wait=60)
+        in_background(c.send, 'call', request={**KILLED, 'planner': 'optimization'}, cloud=str(cloud_file), wait=300)
         busy_worker(pids)
         t0 = time.monotonic()
         srv.p.send_signal(signal.SIGTERM)

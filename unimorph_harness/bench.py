@@ -30,7 +30,7 @@ SCHEMA = 1
 NOT_RECORDED = 'not recorded'
 #: the regression benchmarks, by the name of their result file (benchmarks/results/<name>.json)
 BENCHMARKS = ('node_latency', 'node_action', 'node_startup', 'soak', 'faults', 'fuzz', 'eval_planners', 'verifier',
-              'synthesis', 'sampling', 'morphology', 'scenes', 'single_view', 'scale')
+              'synthesis', 'sampling', 'morphology', 'scenes', 'single_view', 'scale', 'specialize')
 MACHINE_KEYS = ('cpu', 'logical_cores', 'os', 'python', 'torch', 'load_average')
 HEADER_KEYS = ('benchmark', 'schema', 'command', 'date', 'machine')
 
@@ -181,9 +181,12 @@ def embedded_hands() -> tuple[str, ...]:
 
 
 def hand_path(name: str) -> Path | None:
-    """URDF of an embedded hand, else of a shared (vendor, test-only) hand; None when neither exists here."""
+    """URDF of an embedded hand, else of a shared (vendor, test-only) hand, else `name` itself when it is a URDF
+    file; None when none exists here."""
     from unimorph_grasp_ros.morphology import EMBEDDED_HANDS, embedded_hands_dir
 
+    if name.endswith('.urdf') and Path(name).is_file():
+        return Path(name).resolve()
     if name in EMBEDDED_HANDS:
         return embedded_hands_dir() / f'{name}.urdf'
     shared = SHARED_HANDS / name / f'{name}.urdf'
