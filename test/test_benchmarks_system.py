@@ -1,6 +1,7 @@
 """The regression benchmarks that start the installed node, in their smoke settings (one start, one request, two
 goals, one fault): each runs as a user runs it and writes a result whose schema and figures hold together. The soak's
-smoke run is test/test_soak.py. Smoke runs write to tmp paths: the committed results stay what full runs measured.
+smoke run is test/test_soak.py, the specialization benchmark's test/test_benchmarks_specialize.py. Smoke runs write to
+tmp paths: the committed results stay what full runs measured.
 """
 
 from __future__ import annotations
@@ -53,24 +54,3 @@ def test_faults_smoke(tmp_path):
     assert set(data['faults']) == {'sigint'} and data['faults']['sigint']['exit_code']['max'] == 0.0
     assert data['faults']['sigint']['tree_gone_seconds']['max'] < 5.0
 
-
-def test_specialize_smoke(tmp_path):
-    """One small specialize run, the optimizer on its held-out object, one fresh node per weights, the report."""
-    out, work = tmp_path / 'specialize.json', tmp_path / 'work'
-    common = ('--work', str(work), '--out', str(out))
-    bench('bench_specialize.py', *common, 'run', '--hands', 'barrett_like', '--minutes', '5', '--workers', '1',
-          '--max-objects', '2', '--candidates', '8', '--grasps-per-object', '4', '--max-steps', '2',
-          '--eval-objects', '1', '--eval-samples', '2', timeout=600)
-    (hand,) = result(out, 'specialize')['hands']
-    assert (hand['hand'], hand['group'], hand['samples_per_object'], len(hand['objects'])) == \
-        ('barrett_like', 'seen', 2, 1)
-    assert hand['cost']['steps'] == 2 and 0 < hand['cost']['grasps'] <= 8
-    assert set(hand['node_robust_per_planner_s']) == {'base', 'specialized', 'optimizer'}
-    assert hand['installed'] == bool(hand['use_for'])
-    bench('bench_specialize.py', *common, 'latency', '--pairs', '1', '--repeats', '1', timeout=600)
-    data = result(out, 'specialize')
-    (hand,) = data['hands']
-    assert {k: len(v) for k, v in hand['latency']['p50_s'].items()} == {'base': 1, 'specialized': 1}
-    assert data['summary']['seen']['latency_vs_base'] > 0
-    report = bench('bench_specialize.py', *common, 'report').stdout
-    assert report.startswith('| hand |') and '| barrett_like | seen |' in report
