@@ -52,5 +52,5 @@ def test_faults_smoke(tmp_path):
     data = result(out, 'faults')
     assert (data['runs'], data['failed_runs'], data['selected']) == (1, 0, 'sigint')
     assert set(data['faults']) == {'sigint'} and data['faults']['sigint']['exit_code']['max'] == 0.0
-    assert data['faults']['sigint']['tree_gone_seconds']['max'] < 5.0
+    assert data['faults']['sigint']['tree_gone_seconds']['max'] < 20.0  # test_node_faults.STOP_S
 

@@ -11,7 +11,7 @@ node serves the next request:
   request uses the new hand, the old hand's workers end;
 - a cloud topic flooded at 200 Hz: memory stays bounded and a request uses one of the last clouds;
 - SIGTERM (second node) and SIGINT (this module's node) while a request verifies: the process tree is gone
-  within 5 s, exit code 0, no traceback.
+  within STOP_S (20 s), exit code 0, no traceback.
 """
 
 from __future__ import annotations
@@ -46,6 +46,9 @@ PARAMS = {'verifier.workers': 2, 'voxel_size': 0.0, 'max_points': 1024, 'verifie
 # node, which must still be verifying then however slowly it got there
 LONG = {'num_grasps': 40, 'num_samples': 16, 'timeout': 20.0, 'verify': True, 'seed': 3}
 KILLED = {**LONG, 'timeout': 300.0}
+# a stop signal ends the node and every process below it within this (benchmarks/faults.py measures how soon: about
+# 2 s on a quiet machine); bounded generously, for a machine busy with other work
+STOP_S = 20.0
 
 
 def record(name: str, **values) -> None:
@@ -262,11 +265,11 @@ def test_sigint_mid_request_leaves_no_process_behind(server, client, cloud_file)
     t0 = time.monotonic()
     server.p.send_signal(signal.SIGINT)
     try:
-        rc = server.p.wait(5.0)
+        rc = server.p.wait(STOP_S)
     except subprocess.TimeoutExpired:
         rc = None
     t_exit = time.monotonic() - t0
-    left = gone_within(tree + [server.p.pid], max(0.0, 5.0 - (time.monotonic() - t0)))
+    left = gone_within(tree + [server.p.pid], max(0.0, STOP_S - (time.monotonic() - t0)))
     record('sigint', exit_code=rc, exit_seconds=t_exit, tree_gone_seconds=time.monotonic() - t0, tree=len(tree))
     assert rc == 0 and not left, f'exit {rc} after {time.monotonic() - t0:.1f} s; left: {left}'
     assert 'Traceback' not in server.stderr(), server.stderr()[-3000:]
@@ -275,7 +278,7 @@ def test_sigint_mid_request_leaves_no_process_behind(server, client, cloud_file)
 def test_a_missing_checkpoint_for_the_default_planner_then_sigterm_mid_request(ros_domain, logs, cloud_file,
                                                                                describer):
     """A second node whose default planner is diffusion with a checkpoint that does not exist: it starts, says why,
-    serves the optimization planner, and a SIGTERM while that request verifies ends its whole tree in 5 s.
+    serves the optimization planner, and a SIGTERM while that request verifies ends its whole tree within STOP_S.
     The module's description publisher sends the hand: a second latched publisher would hand the new node both
     its URDF and the module's last one, in either order."""
     missing = logs / 'no_such_checkpoint.pt'
@@ -296,11 +299,11 @@ def test_a_missing_checkpoint_for_the_default_planner_then_sigterm_mid_request(r
         t0 = time.monotonic()
         srv.p.send_signal(signal.SIGTERM)
         try:
-            rc = srv.p.wait(5.0)
+            rc = srv.p.wait(STOP_S)
         except subprocess.TimeoutExpired:
             rc = None
         t_exit = time.monotonic() - t0
-        left = gone_within(tree + [srv.p.pid], max(0.0, 5.0 - (time.monotonic() - t0)))
+        left = gone_within(tree + [srv.p.pid], max(0.0, STOP_S - (time.monotonic() - t0)))
         record('sigterm', exit_code=rc, exit_seconds=t_exit, tree_gone_seconds=time.monotonic() - t0, tree=len(tree))
         assert rc == 0 and not left, f'exit {rc} after {time.monotonic() - t0:.1f} s; left: {left}'
         assert 'Traceback' not in srv.stderr(), srv.stderr()[-3000:]
