@@ -85,3 +85,14 @@ def test_the_heaviest_tier_runs_first_and_modules_stay_whole(pytester):
     assert [i.split('::')[0] for i in ids] == ['test_b_system.py'] * 2 + ['test_c_integration.py'] * 2 + \
         ['test_a_unit.py'] * 2
     assert [i.split('::')[1] for i in ids] == ['test_one', 'test_two'] * 3
+
+
+def test_within_a_tier_the_longest_modules_run_first(pytester, monkeypatch):
+    import unimorph_harness.tiers as tiers
+
+    monkeypatch.setattr(tiers, 'module_seconds', lambda: {'test_b_short.py': 1.0, 'test_c_long.py': 90.0})
+    modules = {name: 'pytestmark = pytest.mark.system' for name in ('test_a_unknown', 'test_b_short', 'test_c_long')}
+    pytester.makepyfile(**{name: 'import pytest\n' + text + BODY for name, text in modules.items()})
+    result = pytester.runpytest_inprocess(*PLUGIN, '--collect-only', '-q')
+    assert [line.split('::')[0] for line in result.stdout.lines if '::' in line] == \
+        ['test_c_long.py', 'test_b_short.py', 'test_a_unknown.py']

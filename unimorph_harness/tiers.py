@@ -60,7 +60,19 @@ def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item
              if len(tiers := {m.name for m in item.iter_markers() if m.name in TIERS}) != 1]
     if mixed:
         raise pytest.UsageError('tests with more than one tier (split the module by tier):\n' + '\n'.join(mixed))
-    # heaviest tier first (a stable sort: modules stay whole and in order): on parallel workers the long system
-    # modules start at once and the many short unit modules fill the end, so no worker finishes long after the rest
-    order = list(TIERS)[::-1]
-    items.sort(key=lambda item: order.index(next(m.name for m in item.iter_markers() if m.name in TIERS)))
+    # heaviest tier first, and within a tier the longest modules first (module_seconds.json: a serial run's seconds
+    # per module; a module not listed counts as short). A stable sort: modules stay whole and their tests in order.
+    # On parallel workers the long modules start at once and the short ones fill the end, so no worker finishes
+    # long after the rest
+    order, seconds = list(TIERS)[::-1], module_seconds()
+    items.sort(key=lambda item: (order.index(next(m.name for m in item.iter_markers() if m.name in TIERS)),
+                                 -seconds.get(item.path.name, 0.0)))
+
+
+def module_seconds() -> dict[str, float]:
+    """Seconds per test module file name from a serial run (refresh: sum a --junitxml run's times per module)."""
+    import json
+    from pathlib import Path
+
+    path = Path(__file__).with_name('module_seconds.json')
+    return json.loads(path.read_text()) if path.is_file() else {}
