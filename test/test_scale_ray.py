@@ -73,14 +73,45 @@ def _assert_same_grasps(root: Path, reference: Path) -> None:
     assert total > 0  # grasps were compared, not empty files
 
 
+def _terminal_signals() -> None:
+    """Ctrl-C reaches the run as it does from a terminal: a suite started as a background job (`make test &`)
+    has SIGINT ignored, children inherit that, and Python then never raises KeyboardInterrupt."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
 def _ray(args: list[str], env: dict | None = None, **kw) -> subprocess.Popen:
+    # a session of its own: a run that fails the test is killed with the local Ray instance it started
     return subprocess.Popen([*LOOPBACK_NS, sys.executable, '-m', 'unimorph_grasp_ros.cli', *args, '--ray'],
                             cwd=REPO, env={**os.environ, **(env or {})}, stdout=subprocess.PIPE,
-                            stderr=subprocess.STDOUT, text=True, **kw)
+                            stderr=subprocess.STDOUT, text=True, preexec_fn=_terminal_signals,
+                            start_new_session=True, **kw)
+
+
+def _kill(proc: subprocess.Popen) -> None:
+    try:
+        os.killpg(proc.pid, signal.SIGKILL)
+    except ProcessLookupError:
+        pass
+
+
+def _stopped(proc: subprocess.Popen, timeout: float) -> str:
+    """The output of a run told to stop; one still running after `timeout` fails the test with its stacks."""
+    try:
+        return proc.communicate(timeout=timeout)[0]
+    except subprocess.TimeoutExpired:
+        proc.send_signal(signal.SIGUSR1)  # the CLI prints every thread's stack (faulthandler)
+        time.sleep(5)
+        _kill(proc)
+        stacks = proc.communicate(timeout=60)[0][-8000:]
+        pytest.fail(f'still running {timeout:.0f} s after the signal; its stacks:\n{stacks}')
 
 
 def _finish(proc: subprocess.Popen, timeout: float = 240) -> str:
-    out, _ = proc.communicate(timeout=timeout)
+    try:
+        out, _ = proc.communicate(timeout=timeout)
+    except subprocess.TimeoutExpired:
+        _kill(proc)
+        raise
     assert proc.returncode == 0, out[-3000:]
     return out
 
@@ -108,10 +139,10 @@ def test_an_interrupted_ray_run_resumes_without_redoing_finished_shards(netns, r
     while len(_shards(out)) < 3 and proc.poll() is None and time.monotonic() < deadline:
         time.sleep(0.2)  # waiting for the condition: every shard but the stuck one on disk
     if len(_shards(out)) < 3 or proc.poll() is not None:
-        proc.kill()
+        _kill(proc)
         pytest.fail(f'3 finished shards expected while one hangs: {proc.communicate(timeout=60)[0][-3000:]}')
     proc.send_signal(signal.SIGINT)  # Ctrl-C: the driver stops, its local Ray instance with it
-    text, _ = proc.communicate(timeout=120)
+    text = _stopped(proc, 120)
     assert proc.returncode == 130, text[-3000:]
     finished = {rel: os.stat(out / rel) for rel in _shards(out)}
     assert Path(stuck) not in finished

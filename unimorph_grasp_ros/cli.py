@@ -5,8 +5,10 @@ helpers the subcommands share)."""
 from __future__ import annotations
 
 import argparse
+import faulthandler
 import importlib
 import pkgutil
+import signal
 import sys
 
 from . import commands
@@ -24,6 +26,8 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
+    # a run that seems stuck: `kill -USR1 PID` prints every thread's stack to stderr and the run goes on
+    faulthandler.register(signal.SIGUSR1, all_threads=True)
     try:
         return int(args.func(args) or 0)
     except KeyboardInterrupt:
