@@ -146,6 +146,17 @@ def test_the_command_line_parser_loads_no_torch():
     assert out.returncode == 0 and out.stdout.strip() == '[]', out.stdout + out.stderr
 
 
+def test_a_run_prints_its_stacks_on_sigusr1_and_goes_on():
+    """`kill -USR1` on a run that seems stuck shows where every thread is, without ending it; called in-process
+    (stderr not a file) the CLI goes without."""
+    code = ('import io, os, signal, sys; from unimorph_grasp_ros import cli; cli._stacks_on_sigusr1(); '
+            'os.kill(os.getpid(), signal.SIGUSR1); print("alive"); '
+            'sys.stderr = io.StringIO(); cli._stacks_on_sigusr1()')
+    out = subprocess.run([sys.executable, '-c', code], capture_output=True, text=True, timeout=120, cwd=REPO)
+    assert out.returncode == 0 and out.stdout.strip() == 'alive', out.stdout + out.stderr
+    assert 'most recent call first' in out.stderr and '<string>' in out.stderr, out.stderr
+
+
 def test_every_module_says_its_job():
     missing = [str(p.relative_to(REPO)) for p, _ in _modules()
                if p.stat().st_size and not ast.get_docstring(ast.parse(p.read_text()))]

@@ -24,10 +24,17 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _stacks_on_sigusr1() -> None:
+    """A run that seems stuck: `kill -USR1 PID` prints every thread's stack to stderr and the run goes on."""
+    try:
+        faulthandler.register(signal.SIGUSR1, all_threads=True)
+    except (AttributeError, ValueError, OSError):  # stderr is not a file (the CLI called in-process): no stacks
+        pass
+
+
 def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
-    # a run that seems stuck: `kill -USR1 PID` prints every thread's stack to stderr and the run goes on
-    faulthandler.register(signal.SIGUSR1, all_threads=True)
+    _stacks_on_sigusr1()
     try:
         return int(args.func(args) or 0)
     except KeyboardInterrupt:
