@@ -383,7 +383,7 @@ def test_service_and_action_side_by_side_follow_the_busy_rule(client, cloud_file
                       cloud=str(cloud_file), frame_id=FRAME,
                       during={'call': {'request': {'verify': False}}, 'goal': {'request': {'verify': False}}},
                       cancel_after_feedback=1)
-    assert out['accepted'], out
+    assert out['accepted'] and 'error' not in out, out
     assert out['during']['call']['status'] == BUSY and 'busy' in out['during']['call']['message']
     assert out['during']['goal_accepted'] is False
     assert out['result']['status'] == CANCELED

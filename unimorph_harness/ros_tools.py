@@ -54,6 +54,8 @@ from unimorph_grasp_interfaces.action import PlanGrasps
 from unimorph_grasp_interfaces.msg import GraspArray, HandStatus
 from unimorph_grasp_interfaces.srv import GenerateGrasps
 
+# how long a request's acknowledgement (goal response, cancel response, a BUSY answer) may take on a loaded machine
+ANSWER_S = 120.0
 LATCHED = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL, reliability=ReliabilityPolicy.RELIABLE)
 
 
@@ -264,7 +266,8 @@ class Client(Node):
             first_feedback.set()
             if cmd.get('mark_verified') and f.num_verified > 0:  # the test acts once a grasp passed
                 Path(cmd['mark_verified']).touch()
-        handle = self._await(self.action.send_goal_async(goal, feedback_callback=on_feedback), 30, 'goal response')
+        handle = self._await(self.action.send_goal_async(goal, feedback_callback=on_feedback), ANSWER_S,
+                             'goal response')
         out: dict = {'accepted': bool(handle.accepted), 't_accept': time.monotonic() - t0, 'feedback': feedback}
         if not handle.accepted:
             return out
@@ -273,7 +276,11 @@ class Client(Node):
         except Exception as exc:
             # a failed check must not leave the goal running: the node would answer BUSY to the next tests
             handle.cancel_goal_async()
-            out['error'] = f'{type(exc).__name__}: {exc} (goal cancelled)'
+            result = handle.get_result_async()
+            end = time.monotonic() + ANSWER_S
+            while not result.done() and time.monotonic() < end:
+                time.sleep(0.05)
+            out['error'] = f'{type(exc).__name__}: {exc} (goal cancelled{"" if result.done() else ", still running"})'
             return out
 
     def _follow_goal(self, cmd: dict, handle, out: dict, feedback: list, first_feedback, t0: float) -> dict:
@@ -282,13 +289,13 @@ class Client(Node):
         if during and first_feedback.wait(60):
             out['during'] = {}
             if 'call' in during:
-                resp = self._await(self.srv.call_async(self._request(during['call'])), 60, 'service response')
+                resp = self._await(self.srv.call_async(self._request(during['call'])), ANSWER_S, 'service response')
                 out['during']['call'] = response_to_json(resp)
             if 'goal' in during:
                 g2 = PlanGrasps.Goal()
                 for name in PlanGrasps.Goal.get_fields_and_field_types():
                     setattr(g2, name, getattr(self._request(during['goal']), name))
-                h2 = self._await(self.action.send_goal_async(g2), 30, 'second goal response')
+                h2 = self._await(self.action.send_goal_async(g2), ANSWER_S, 'second goal response')
                 out['during']['goal_accepted'] = bool(h2.accepted)
         stage = {'preprocessing': 0, 'proposing': 1, 'verifying': 2}.get(cmd.get('cancel_on_stage', ''), None)
         n_cancel = cmd.get('cancel_after_feedback')
@@ -298,7 +305,7 @@ class Client(Node):
                 stage is not None and any(f['stage'] == stage for f in feedback))
             if want and 't_cancel' not in out:
                 out['t_cancel'] = time.monotonic() - t0
-                cancel = self._await(handle.cancel_goal_async(), 30, 'cancel response')
+                cancel = self._await(handle.cancel_goal_async(), ANSWER_S, 'cancel response')
                 out['cancel_accepted'] = len(cancel.goals_canceling) > 0
             time.sleep(0.01)
         if not result_future.done():
