@@ -276,11 +276,12 @@ class Client(Node):
         except Exception as exc:
             # a failed check must not leave the goal running: the node would answer BUSY to the next tests
             handle.cancel_goal_async()
-            result = handle.get_result_async()
-            end = time.monotonic() + ANSWER_S
-            while not result.done() and time.monotonic() < end:
-                time.sleep(0.05)
-            out['error'] = f'{type(exc).__name__}: {exc} (goal cancelled{"" if result.done() else ", still running"})'
+            try:
+                self._await(handle.get_result_async(), ANSWER_S, 'result after the cancel')
+                left = ''
+            except TimeoutError:
+                left = ', still running'
+            out['error'] = f'{type(exc).__name__}: {exc} (goal cancelled{left})'
             return out
 
     def _follow_goal(self, cmd: dict, handle, out: dict, feedback: list, first_feedback, t0: float) -> dict:
