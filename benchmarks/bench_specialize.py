@@ -40,23 +40,28 @@ TARGETS = {'unseen': {'pure_paper_rate': 0.25}, 'real': {'pure_paper_rate': 0.15
 
 
 def resolve(name: str, work: Path) -> tuple[str, str, Path]:
-    """(label, group, URDF path) of a hand argument; random hands are written to WORK/hands."""
-    if name.startswith('unseen:'):
+    """(label, group, URDF path) of a hand argument; random hands are written to WORK/hands.
+
+    A random hand is `unseen:SEED` or the label the results give it (`random_hand_SEED`), so a name from `report`
+    works as an argument.
+    """
+    digits = name.split(':', 1)[1] if name.startswith('unseen:') else name.removeprefix('random_hand_')
+    if digits != name and digits.isdigit():
         from unimorph_grasp_ros.morphology.random_hand import random_hand
 
-        seed = int(name.split(':', 1)[1])
-        path = work / 'hands' / f'random_hand_{seed}.urdf'
+        label = f'random_hand_{int(digits)}'
+        path = work / 'hands' / f'{label}.urdf'
         path.parent.mkdir(parents=True, exist_ok=True)
-        text = random_hand(seed)
+        text = random_hand(int(digits))
         if not path.is_file() or path.read_text() != text:
             path.write_text(text)
-        return f'random_hand_{seed}', 'unseen', path
+        return label, 'unseen', path
     from unimorph_grasp_ros.morphology import EMBEDDED_HANDS
 
     path = hand_path(name)
     if path is None:
-        raise SystemExit(f'unknown hand {name!r}: unseen:SEED, an embedded hand, a folder of ../shared/hands, or a '
-                         'URDF file')
+        raise SystemExit(f'unknown hand {name!r}: unseen:SEED (or random_hand_SEED), an embedded hand, a folder of '
+                         '../shared/hands, or a URDF file')
     return path.stem, 'seen' if name in EMBEDDED_HANDS else 'real', path
 
 

@@ -161,3 +161,16 @@ def test_plot_training_keeps_every_probe_row_and_averages_the_loss(tmp_path):
     assert rec['probe'] == [history[4]] and (tmp_path / 'c.png').stat().st_size > 1000
 
 
+
+
+def test_specialize_takes_a_random_hand_by_its_result_label(tmp_path):
+    """`latency --hands random_hand_1001` names the hand as `report` prints it; both spellings are one hand."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location('bench_specialize', REPO / 'benchmarks' / 'bench_specialize.py')
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    assert mod.resolve('random_hand_7', tmp_path) == mod.resolve('unseen:7', tmp_path)
+    assert mod.resolve('unseen:7', tmp_path)[:2] == ('random_hand_7', 'unseen')
+    with pytest.raises(SystemExit, match='unknown hand'):
+        mod.resolve('random_hand_x', tmp_path)
