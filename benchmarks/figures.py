@@ -401,11 +401,11 @@ def specialize(r: dict) -> list[str]:
     rows = []
     for h in r['hands']:
         c, v, lat = h['cost'], h['node_robust_per_planner_s'], h.get('latency')
-        med = (lambda xs: sorted(xs)[len(xs) // 2]) if lat else None
         rows.append([h['hand'], h['group'], f'{c["synthesis_s"]:.0f} s, {c["grasps"]} grasps, {c["steps"]} steps',
                      f'{pct(h["pure_paper_rate"]["base"])} -> {pct(h["pure_paper_rate"]["specialized"])}',
                      f'{num(v["base"])} -> {num(v["specialized"])} ({num(v["optimizer"])})',
-                     '-' if not lat else f'{num(med(lat["p50_s"]["base"]))} -> {num(med(lat["p50_s"]["specialized"]))}',
+                     '-' if not lat else f'{num(statistics.median(lat["p50_s"]["base"]))} -> '
+                     f'{num(statistics.median(lat["p50_s"]["specialized"]))}',
                      ', '.join(h['use_for']) or 'nothing'])
     lines += table(['hand', 'group', 'cost', 'pure samples, paper profile', 'node setting: robust grasps per '
                     'planner-s (optimizer)', 'node p50 (s)', 'own weights kept for'], rows)
@@ -415,7 +415,10 @@ def specialize(r: dict) -> list[str]:
                       f'{pct(g["pure_paper_rate"]["specialized"])}; node setting {num(v["base"])} -> '
                       f'{num(v["specialized"])} robust grasps per planner-second (optimizer {num(v["optimizer"])});'
                       ' node latency own / base: '
-                      f'{"not measured" if g["latency_vs_base"] is None else num(g["latency_vs_base"])}.')
+                      f'{"not measured" if g["latency_vs_base"] is None else num(g["latency_vs_base"], ".3f")}. '
+                      'Targets met: ' + (', '.join(k for k, ok in g.get('targets', {}).items() if ok) or 'none')
+                      + '; not met: ' + (', '.join(k for k, ok in g.get('targets', {}).items() if ok is False)
+                                         or 'none') + '.')
     return lines
 
 
