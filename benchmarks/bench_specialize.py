@@ -49,10 +49,11 @@ def resolve(name: str, work: Path) -> tuple[str, str, Path]:
     if digits != name and digits.isdigit():
         from unimorph_grasp_ros.morphology.random_hand import random_hand
 
-        label = f'random_hand_{int(digits)}'
+        seed = int(digits)
+        label = f'random_hand_{seed}'
         path = work / 'hands' / f'{label}.urdf'
         path.parent.mkdir(parents=True, exist_ok=True)
-        text = random_hand(int(digits))
+        text = random_hand(seed)
         if not path.is_file() or path.read_text() != text:
             path.write_text(text)
         return label, 'unseen', path

@@ -410,15 +410,15 @@ def specialize(r: dict) -> list[str]:
     lines += table(['hand', 'group', 'cost', 'pure samples, paper profile', 'node setting: robust grasps per '
                     'planner-s (optimizer)', 'node p50 (s)', 'own weights kept for'], rows)
     for group, g in r.get('summary', {}).items():
-        v = g['node_robust_per_planner_s']
+        v, targets = g['node_robust_per_planner_s'], g.get('targets', {})
+        met = ', '.join(k for k, ok in targets.items() if ok) or 'none'
+        missed = ', '.join(k for k, ok in targets.items() if ok is False) or 'none'
         lines += para(f'{group} hands ({len(g["hands"])}): pure samples {pct(g["pure_paper_rate"]["base"])} -> '
                       f'{pct(g["pure_paper_rate"]["specialized"])}; node setting {num(v["base"])} -> '
                       f'{num(v["specialized"])} robust grasps per planner-second (optimizer {num(v["optimizer"])});'
                       ' node latency own / base: '
                       f'{"not measured" if g["latency_vs_base"] is None else num(g["latency_vs_base"], ".3f")}. '
-                      'Targets met: ' + (', '.join(k for k, ok in g.get('targets', {}).items() if ok) or 'none')
-                      + '; not met: ' + (', '.join(k for k, ok in g.get('targets', {}).items() if ok is False)
-                                         or 'none') + '.')
+                      f'Targets met: {met}; not met: {missed}.')
     return lines
 
 

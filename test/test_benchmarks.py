@@ -161,8 +161,6 @@ def test_plot_training_keeps_every_probe_row_and_averages_the_loss(tmp_path):
     assert rec['probe'] == [history[4]] and (tmp_path / 'c.png').stat().st_size > 1000
 
 
-
-
 def test_specialize_takes_a_random_hand_by_its_result_label(tmp_path):
     """`latency --hands random_hand_1001` names the hand as `report` prints it; both spellings are one hand."""
     import importlib.util
